@@ -1,0 +1,33 @@
+cmake_minimum_required(VERSION 3.16)
+project(PBVR VERSION 0.1 LANGUAGES C CXX)
+
+# The sampling core (C11, OpenMP) builds and tests on its own; the ParaView
+# plugin and everything that reads VTK files need ParaView 5.11.
+set(CMAKE_C_STANDARD 11)
+set(CMAKE_C_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_STANDARD 17)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+find_package(OpenMP REQUIRED COMPONENTS C)
+
+option(PBVR_USE_PARAVIEW "Build the parts that need ParaView (VTK file reading, the plugin)" ON)
+option(PBVR_SANITIZE "Build the core and its tests with AddressSanitizer and UBSan" OFF)
+if(PBVR_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+if(PBVR_USE_PARAVIEW)
+  find_package(ParaView 5.11 QUIET COMPONENTS RemotingViews)
+  if(ParaView_FOUND)
+    message(STATUS "PBVR: ParaView ${ParaView_VERSION} found")
+  else()
+    message(STATUS "PBVR: ParaView not found; building the core, its tests and the benchmark without VTK input")
+  endif()
+endif()
+
+enable_testing()
+add_subdirectory(Filters/Core)
+add_subdirectory(Testing)

@@ -1,0 +1,17 @@
+# The sampling core: no VTK types, one file per idea.
+add_library(pbvr_core STATIC
+  pbvr_density.c
+  pbvr_error.c
+  pbvr_exact.c
+  pbvr_layered.c
+  pbvr_montecarlo.c
+  pbvr_previous.c
+  pbvr_rejection.c
+  pbvr_sampler.c
+  pbvr_tet.c)
+target_include_directories(pbvr_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(pbvr_core PUBLIC OpenMP::OpenMP_C m)
+set_target_properties(pbvr_core PROPERTIES POSITION_INDEPENDENT_CODE ON)
+if(CMAKE_C_COMPILER_ID MATCHES "GNU|Clang")
+  target_compile_options(pbvr_core PRIVATE -Wall -Wextra -Wshadow -Wconversion -Wno-sign-conversion)
+endif()

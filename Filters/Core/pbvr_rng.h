@@ -1,0 +1,72 @@
+/* Counter-based random numbers.
+ *
+ * Every draw is a pure function of (seed, cell key, stream, counter): the
+ * generator is SplitMix64 (Steele, Lea and Flood 2014), whose n-th output is
+ * mix(base + n * golden), with base derived from the key. No state is shared
+ * between cells or threads, so a cell's particles depend on nothing but its
+ * own key, whatever the thread count, rank count or cell order.
+ *
+ * Streams: one cell uses PBVR_STREAM_COUNT for the decisions that fix its
+ * particle count (rounding, Monte Carlo points) and PBVR_STREAM_PLACE for the
+ * particles themselves, so the counting pass and the filling pass agree on
+ * the count without replaying each other's draws.
+ */
+#ifndef PBVR_RNG_H
+#define PBVR_RNG_H
+
+#include <stdint.h>
+
+enum { PBVR_STREAM_COUNT = 1, PBVR_STREAM_PLACE = 2, PBVR_STREAM_PREGEN = 3 };
+
+typedef struct pbvr_rng
+{
+  uint64_t state;
+} pbvr_rng;
+
+static inline uint64_t pbvr_mix64(uint64_t z)
+{
+  z = (z ^ (z >> 30)) * UINT64_C(0xBF58476D1CE4E5B9);
+  z = (z ^ (z >> 27)) * UINT64_C(0x94D049BB133111EB);
+  return z ^ (z >> 31);
+}
+
+/* The stream of (seed, key, stream): its base is a hash of the three. */
+static inline pbvr_rng pbvr_rng_make(uint64_t seed, uint64_t key, uint64_t stream)
+{
+  pbvr_rng r;
+  r.state = pbvr_mix64(pbvr_mix64(seed ^ UINT64_C(0x6A09E667F3BCC909)) ^ key) +
+    stream * UINT64_C(0xD1B54A32D192ED03);
+  r.state = pbvr_mix64(r.state);
+  return r;
+}
+
+static inline uint64_t pbvr_rng_next(pbvr_rng* r)
+{
+  r->state += UINT64_C(0x9E3779B97F4A7C15);
+  return pbvr_mix64(r->state);
+}
+
+/* Uniform in [0, 1), 53 bits. */
+static inline double pbvr_rng_uniform(pbvr_rng* r)
+{
+  return (double)(pbvr_rng_next(r) >> 11) * 0x1.0p-53;
+}
+
+/* Uniform integer in [0, n), n > 0, without bias (Lemire 2019). */
+static inline uint32_t pbvr_rng_below(pbvr_rng* r, uint32_t n)
+{
+  uint64_t m = (pbvr_rng_next(r) >> 32) * (uint64_t)n;
+  uint32_t low = (uint32_t)m;
+  if (low < n)
+  {
+    uint32_t threshold = (uint32_t)(-n) % n;
+    while (low < threshold)
+    {
+      m = (pbvr_rng_next(r) >> 32) * (uint64_t)n;
+      low = (uint32_t)m;
+    }
+  }
+  return (uint32_t)(m >> 32);
+}
+
+#endif

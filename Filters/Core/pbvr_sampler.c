@@ -1,0 +1,698 @@
+#include "pbvr_sampler.h"
+
+#include "pbvr_error.h"
+#include "pbvr_exact.h"
+#include "pbvr_montecarlo.h"
+#include "pbvr_previous.h"
+#include "pbvr_rejection.h"
+#include "pbvr_rng.h"
+#include "pbvr_tet.h"
+
+#include <math.h>
+#include <stdatomic.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include <omp.h>
+
+#if defined(__linux__)
+#include <sys/mman.h>
+#endif
+
+/* Cells per block: the unit of scheduling, of progress and of the ordered
+ * partial sums. Fixed, so sums do not depend on the thread count. */
+#define PBVR_BLOCK 2048
+
+static const char* const method_names[] = { "exact", "layered", "previous", "metropolis",
+  "montecarlo" };
+
+const char* pbvr_method_name(pbvr_method m)
+{
+  return (m >= PBVR_EXACT && m <= PBVR_MONTECARLO) ? method_names[m] : "unknown";
+}
+
+int pbvr_method_from_name(const char* name)
+{
+  for (int m = PBVR_EXACT; m <= PBVR_MONTECARLO; ++m)
+    if (strcmp(name, method_names[m]) == 0)
+      return m;
+  return -1;
+}
+
+void pbvr_params_default(pbvr_params* p)
+{
+  memset(p, 0, sizeof(*p));
+  p->method = PBVR_EXACT;
+  p->repeat_level = 1;
+  p->seed = 1;
+  p->delta = 1.0 / 1024.0;
+  p->samples = 64;
+}
+
+/* Output arrays: hundreds of megabytes written once. On Linux they are
+ * asked for transparent huge pages, which cuts the first-touch page faults
+ * (a quarter of the filling time on a virtual machine) by 512 times. The
+ * memory is released with free(). */
+static void* alloc_output(size_t bytes)
+{
+  const size_t huge = (size_t)2 << 20;
+  if (bytes < 2 * huge)
+    return malloc(bytes);
+  void* p = NULL;
+  size_t rounded = (bytes + huge - 1) / huge * huge;
+  if (posix_memalign(&p, huge, rounded) != 0)
+    return NULL;
+#if defined(__linux__) && defined(MADV_HUGEPAGE)
+  madvise(p, rounded, MADV_HUGEPAGE);
+#endif
+  return p;
+}
+
+void pbvr_particles_free(pbvr_particles* p)
+{
+  free(p->xyz);
+  free(p->scalar);
+  free(p->normal);
+  free(p->pass);
+  memset(p, 0, sizeof(*p));
+}
+
+uint64_t pbvr_cell_key_from_points(const double v[4][3])
+{
+  uint64_t h[4];
+  for (int i = 0; i < 4; ++i)
+  {
+    uint64_t k = UINT64_C(0x243F6A8885A308D3);
+    for (int c = 0; c < 3; ++c)
+    {
+      double x = v[i][c] == 0.0 ? 0.0 : v[i][c]; /* -0 and +0 hash alike */
+      uint64_t bits;
+      memcpy(&bits, &x, sizeof(bits));
+      k = pbvr_mix64(k ^ bits);
+    }
+    h[i] = k;
+  }
+  /* Order-independent: sort the four point hashes, then chain them. */
+  for (int i = 1; i < 4; ++i)
+    for (int j = i; j > 0 && h[j] < h[j - 1]; --j)
+    {
+      uint64_t t = h[j];
+      h[j] = h[j - 1];
+      h[j - 1] = t;
+    }
+  uint64_t key = 0;
+  for (int i = 0; i < 4; ++i)
+    key = pbvr_mix64(key ^ h[i]);
+  return key;
+}
+
+/* ---- one cell ------------------------------------------------------------ */
+
+typedef struct run_context
+{
+  const pbvr_mesh* mesh;
+  const pbvr_density_table* table;
+  const pbvr_params* params;
+  double inv_width;
+  atomic_int error; /* first error seen by any thread */
+  atomic_int abort;
+} run_context;
+
+/* Per-thread scratch. */
+typedef struct scratch
+{
+  pbvr_exact_piece* pieces;
+  uint32_t* inside; /* LAYERED: indices of the pre-generated particles in the cell */
+  uint16_t* passes;
+  size_t passes_cap;
+  size_t* pass_count; /* R counters, for cells with many particles */
+} scratch;
+
+static int scratch_init(scratch* s, const run_context* ctx)
+{
+  memset(s, 0, sizeof(*s));
+  s->pieces = malloc(sizeof(pbvr_exact_piece) * pbvr_exact_max_pieces(ctx->table));
+  s->pass_count = malloc(sizeof(size_t) * (size_t)ctx->params->repeat_level);
+  if (ctx->params->method == PBVR_LAYERED && ctx->params->pregen->N > 0)
+    s->inside = malloc(sizeof(uint32_t) * ctx->params->pregen->N);
+  int ok = s->pieces && s->pass_count &&
+    (s->inside || ctx->params->method != PBVR_LAYERED || ctx->params->pregen->N == 0);
+  return ok ? PBVR_OK : PBVR_ERR_MEMORY;
+}
+
+static void scratch_free(scratch* s)
+{
+  free(s->pieces);
+  free(s->inside);
+  free(s->passes);
+  free(s->pass_count);
+}
+
+static double read_value(const void* data, pbvr_type type, size_t i)
+{
+  return type == PBVR_FLOAT64 ? ((const double*)data)[i] : (double)((const float*)data)[i];
+}
+
+/* Loads cell c; returns 0 when a point id is out of range. */
+static int load_cell(const run_context* ctx, size_t c, pbvr_tet* tet, uint64_t* key)
+{
+  const pbvr_mesh* m = ctx->mesh;
+  double v[4][3], S[4];
+  for (int i = 0; i < 4; ++i)
+  {
+    int64_t id = m->tets[4 * c + (size_t)i];
+    if (id < 0 || (uint64_t)id >= m->npoints)
+      return 0;
+    for (int k = 0; k < 3; ++k)
+      v[i][k] = read_value(m->points, m->points_type, 3 * (size_t)id + (size_t)k);
+    S[i] = read_value(m->scalars, m->scalars_type, (size_t)id);
+  }
+  pbvr_tet_setup(tet, v, S, ctx->table->range_min, ctx->inv_width);
+  *key = m->cell_keys ? m->cell_keys[c] : pbvr_cell_key_from_points(v);
+  return 1;
+}
+
+static int layered_single_point(const pbvr_tet* tet, const pbvr_params* p)
+{
+  return tet->status == PBVR_TET_FLAT || !(tet->d[3] >= p->delta);
+}
+
+/* The expected count per pass of one cell (the count stream may be used). */
+static double cell_expected(const run_context* ctx, const pbvr_tet* tet, pbvr_rng* rng,
+  scratch* s, int* delta_cell, size_t* N_in_out)
+{
+  const pbvr_params* p = ctx->params;
+  *delta_cell = 0;
+  *N_in_out = 0;
+  if (tet->status == PBVR_TET_INVALID || tet->status == PBVR_TET_ZERO_VOLUME ||
+    ctx->table->n == 0)
+    return 0.0;
+  switch (p->method)
+  {
+    case PBVR_EXACT:
+      return pbvr_exact_count(ctx->table, tet, s->pieces);
+    case PBVR_LAYERED:
+    {
+      if (layered_single_point(tet, p))
+      {
+        *delta_cell = 1;
+        return pbvr_previous_count(ctx->table, tet);
+      }
+      pbvr_layered_cell cell;
+      pbvr_layered_fit(p->pregen, tet, &cell);
+      *N_in_out = pbvr_layered_insert(p->pregen, &cell, NULL);
+      return pbvr_layered_count(p->pregen, &cell, *N_in_out);
+    }
+    case PBVR_MONTECARLO:
+      return pbvr_montecarlo_count(ctx->table, tet, p->samples, rng);
+    default:
+      return pbvr_previous_count(ctx->table, tet);
+  }
+}
+
+/* floor(R n) plus a Bernoulli draw of the fraction. */
+static uint64_t round_count(double total, pbvr_rng* rng)
+{
+  double f = floor(total);
+  return (uint64_t)f + (pbvr_rng_uniform(rng) < total - f ? 1u : 0u);
+}
+
+static void sort_passes(uint16_t* a, size_t n, size_t* count, int R)
+{
+  if (n <= 64)
+  {
+    for (size_t i = 1; i < n; ++i)
+    {
+      uint16_t v = a[i];
+      size_t j = i;
+      for (; j > 0 && a[j - 1] > v; --j)
+        a[j] = a[j - 1];
+      a[j] = v;
+    }
+    return;
+  }
+  memset(count, 0, sizeof(size_t) * (size_t)R);
+  for (size_t i = 0; i < n; ++i)
+    ++count[a[i]];
+  size_t k = 0;
+  for (int r = 0; r < R; ++r)
+    for (size_t j = 0; j < count[r]; ++j)
+      a[k++] = (uint16_t)r;
+}
+
+typedef struct cell_tallies
+{
+  size_t shortage, fallbacks;
+} cell_tallies;
+
+typedef struct writer
+{
+  pbvr_particles* out;
+  size_t next;
+  const pbvr_tet* tet;
+  double range_min, width;
+  float normal[3];
+} writer;
+
+static void emit(writer* w, const double x[3], double s, uint16_t pass)
+{
+  size_t i = w->next++;
+  for (int c = 0; c < 3; ++c)
+    w->out->xyz[3 * i + (size_t)c] = (float)(w->tet->v0[c] + x[c]);
+  w->out->scalar[i] = (float)(w->range_min + s * w->width);
+  w->out->pass[i] = pass;
+  if (w->out->normal)
+    for (int c = 0; c < 3; ++c)
+      w->out->normal[3 * i + (size_t)c] = w->normal[c];
+}
+
+/* One particle by rejection, or exactly when rejection gives up. */
+static void draw_by_rejection(const run_context* ctx, const pbvr_tet* tet, double rho_max,
+  pbvr_rng* rng, scratch* s, size_t* npieces, cell_tallies* tally, double x[3], double* v)
+{
+  if (pbvr_rejection_draw(ctx->table, tet, rho_max, rng, x, v))
+    return;
+  if (*npieces == 0)
+    *npieces = pbvr_exact_pieces(ctx->table, tet, s->pieces);
+  pbvr_exact_draw(tet, s->pieces, *npieces, rng, x, v);
+  ++tally->fallbacks;
+}
+
+/* Selection of `take` of the N_in pre-generated particles inside the cell,
+ * without replacement, mapped back to the cell. Few of many are picked by
+ * rejection from the slab (uniform in the slab, kept if inside and not yet
+ * chosen: a uniform subset, at an expected take (hi - lo) / N_in tests);
+ * otherwise the inside list is built once per cell and a partial
+ * Fisher-Yates shuffle picks from it. The shuffle draws a uniform subset
+ * from the list in any order, so the passes can share the list as the
+ * previous pass left it. */
+#define PBVR_PICK_BY_REJECTION 64
+static void layered_select(const pbvr_params* p, const pbvr_layered_cell* cell, size_t N_in,
+  size_t take, scratch* s, int* list_built, pbvr_rng* rng, const pbvr_tet* tet, writer* w,
+  uint16_t pass)
+{
+  double x[3];
+  if (take <= PBVR_PICK_BY_REJECTION && 4 * take <= N_in)
+  {
+    uint32_t chosen[PBVR_PICK_BY_REJECTION];
+    uint32_t span = (uint32_t)(cell->hi - cell->lo);
+    for (size_t j = 0; j < take; ++j)
+    {
+      uint32_t i;
+      int fresh;
+      do
+      {
+        i = (uint32_t)cell->lo + pbvr_rng_below(rng, span);
+        fresh = pbvr_layered_contains(p->pregen, cell, i);
+        for (size_t q = 0; q < j && fresh; ++q)
+          fresh = chosen[q] != i;
+      } while (!fresh);
+      chosen[j] = i;
+      pbvr_layered_to_local(p->pregen, cell, i, x);
+      emit(w, x, pbvr_tet_scalar(tet, x), pass);
+    }
+    return;
+  }
+  if (!*list_built)
+  {
+    pbvr_layered_insert(p->pregen, cell, s->inside);
+    *list_built = 1;
+  }
+  for (size_t j = 0; j < take; ++j)
+  {
+    size_t pick = j + pbvr_rng_below(rng, (uint32_t)(N_in - j));
+    uint32_t chosen = s->inside[pick];
+    s->inside[pick] = s->inside[j];
+    s->inside[j] = chosen;
+    pbvr_layered_to_local(p->pregen, cell, chosen, x);
+    emit(w, x, pbvr_tet_scalar(tet, x), pass);
+  }
+}
+
+static int fill_cell(const run_context* ctx, const pbvr_tet* tet, uint64_t key, size_t count,
+  size_t N_in, writer* w, scratch* s, cell_tallies* tally)
+{
+  const pbvr_params* p = ctx->params;
+  const int R = p->repeat_level;
+  pbvr_rng rng = pbvr_rng_make(p->seed, key, PBVR_STREAM_PLACE);
+
+  if (count > s->passes_cap)
+  {
+    size_t cap = count > 2 * s->passes_cap ? count : 2 * s->passes_cap;
+    uint16_t* grown = realloc(s->passes, sizeof(uint16_t) * cap);
+    if (!grown)
+      return PBVR_ERR_MEMORY;
+    s->passes = grown;
+    s->passes_cap = cap;
+  }
+  for (size_t j = 0; j < count; ++j)
+    s->passes[j] = (uint16_t)pbvr_rng_below(&rng, (uint32_t)R);
+  if (p->method == PBVR_LAYERED) /* selection is per pass: group the passes */
+    sort_passes(s->passes, count, s->pass_count, R);
+
+  w->tet = tet;
+  for (int c = 0; c < 3; ++c)
+    w->normal[c] = tet->gnorm > 0.0 ? (float)(-tet->g[c] / tet->gnorm) : 0.0f;
+
+  size_t npieces = 0;
+  double rho_max = 0.0;
+  int single_point = p->method == PBVR_LAYERED && layered_single_point(tet, p);
+  if (p->method == PBVR_MONTECARLO || single_point ||
+    (p->method == PBVR_LAYERED && tet->status == PBVR_TET_OK))
+    rho_max = pbvr_density_max(ctx->table, tet->t0, tet->t0 + tet->d[3]);
+  if (p->method == PBVR_EXACT)
+    npieces = pbvr_exact_pieces(ctx->table, tet, s->pieces);
+  pbvr_metropolis chain;
+  if (p->method == PBVR_METROPOLIS)
+    pbvr_metropolis_start(&chain, ctx->table, tet, &rng);
+  pbvr_layered_cell cell;
+  int shortage = 0, list_built = 0;
+  if (p->method == PBVR_LAYERED && !single_point)
+    pbvr_layered_fit(p->pregen, tet, &cell);
+
+  double x[3], v;
+  for (size_t run = 0; run < count;)
+  {
+    uint16_t pass = s->passes[run];
+    size_t k = 0; /* particles in this pass */
+    while (run + k < count && s->passes[run + k] == pass)
+      ++k;
+    run += k;
+    switch (p->method)
+    {
+      case PBVR_EXACT:
+        for (size_t j = 0; j < k; ++j)
+        {
+          pbvr_exact_draw(tet, s->pieces, npieces, &rng, x, &v);
+          emit(w, x, v, pass);
+        }
+        break;
+      case PBVR_PREVIOUS:
+        for (size_t j = 0; j < k; ++j)
+        {
+          pbvr_tet_uniform_point(tet, &rng, x);
+          emit(w, x, pbvr_tet_scalar(tet, x), pass);
+        }
+        break;
+      case PBVR_METROPOLIS:
+        for (size_t j = 0; j < k; ++j)
+        {
+          pbvr_metropolis_step(&chain, tet, &rng);
+          emit(w, chain.x, pbvr_tet_scalar(tet, chain.x), pass);
+        }
+        break;
+      case PBVR_LAYERED:
+        if (!single_point)
+        {
+          size_t take = k < N_in ? k : N_in;
+          layered_select(p, &cell, N_in, take, s, &list_built, &rng, tet, w, pass);
+          shortage |= k > N_in;
+          for (size_t j = take; j < k; ++j) /* the shortage: rejection sampling */
+          {
+            draw_by_rejection(ctx, tet, rho_max, &rng, s, &npieces, tally, x, &v);
+            emit(w, x, v, pass);
+          }
+          break;
+        }
+        /* a thin cell is placed by rejection, as MONTECARLO's are */
+        /* fall through */
+      default: /* MONTECARLO */
+        for (size_t j = 0; j < k; ++j)
+        {
+          draw_by_rejection(ctx, tet, rho_max, &rng, s, &npieces, tally, x, &v);
+          emit(w, x, v, pass);
+        }
+        break;
+    }
+  }
+  tally->shortage += (size_t)shortage;
+  return PBVR_OK;
+}
+
+/* ---- the two passes ---------------------------------------------------- */
+
+static int report(const run_context* ctx, double fraction)
+{
+  const pbvr_params* p = ctx->params;
+  return p->progress ? p->progress(p->progress_user, fraction) : 0;
+}
+
+static int stopped(run_context* ctx)
+{
+  return atomic_load(&ctx->error) != PBVR_OK || atomic_load(&ctx->abort);
+}
+
+static void request_abort(run_context* ctx)
+{
+  atomic_store(&ctx->abort, 1);
+}
+
+static void set_error(run_context* ctx, int code)
+{
+  int expected = PBVR_OK;
+  atomic_compare_exchange_strong(&ctx->error, &expected, code);
+}
+
+typedef struct block_sums
+{
+  double estimate;
+  size_t particles, flat, zero_volume, invalid, delta, shortage, fallbacks;
+} block_sums;
+
+static int validate(const pbvr_mesh* mesh, const pbvr_density_table* table, const pbvr_params* p)
+{
+  if (!mesh || !table || !p || p->repeat_level < 1 || p->repeat_level > 65535 ||
+    !(p->delta >= 0.0) || p->method < PBVR_EXACT || p->method > PBVR_MONTECARLO ||
+    (p->method == PBVR_MONTECARLO && p->samples < 1) || p->threads < 0)
+    return PBVR_ERR_ARGUMENT;
+  if (mesh->ncells > 0 && (!mesh->tets || !mesh->points || !mesh->scalars))
+    return PBVR_ERR_ARGUMENT;
+  if (table->n > 0 && !(table->range_max > table->range_min))
+    return PBVR_ERR_ARGUMENT;
+  if (p->method == PBVR_LAYERED &&
+    (!p->pregen || (table->n > 0 && table->M > 0.0 && p->pregen->N == 0)))
+    return PBVR_ERR_NO_PREGEN;
+  return PBVR_OK;
+}
+
+/* Counting pass: counts[c] (if not NULL) and per-block sums. */
+static int counting_pass(
+  run_context* ctx, uint32_t* counts, uint32_t* n_in, block_sums* blocks, size_t nblocks)
+{
+  const pbvr_params* p = ctx->params;
+  size_t ncells = ctx->mesh->ncells;
+  size_t done = 0;
+  int threads = p->threads;
+#pragma omp parallel num_threads(threads > 0 ? threads : omp_get_max_threads())
+  {
+    scratch s;
+    int err = scratch_init(&s, ctx);
+    if (err != PBVR_OK)
+      set_error(ctx, err);
+#pragma omp barrier
+#pragma omp for schedule(dynamic, 1)
+    for (size_t b = 0; b < nblocks; ++b)
+    {
+      if (stopped(ctx))
+        continue;
+      block_sums sum;
+      memset(&sum, 0, sizeof(sum));
+      size_t end = (b + 1) * PBVR_BLOCK < ncells ? (b + 1) * PBVR_BLOCK : ncells;
+      for (size_t c = b * PBVR_BLOCK; c < end; ++c)
+      {
+        pbvr_tet tet;
+        uint64_t key;
+        if (!load_cell(ctx, c, &tet, &key))
+        {
+          set_error(ctx, PBVR_ERR_MESH);
+          break;
+        }
+        sum.flat += tet.status == PBVR_TET_FLAT;
+        sum.zero_volume += tet.status == PBVR_TET_ZERO_VOLUME;
+        sum.invalid += tet.status == PBVR_TET_INVALID;
+        pbvr_rng rng = pbvr_rng_make(p->seed, key, PBVR_STREAM_COUNT);
+        int delta_cell;
+        size_t N_in;
+        double n = cell_expected(ctx, &tet, &rng, &s, &delta_cell, &N_in);
+        if (n_in)
+          n_in[c] = (uint32_t)N_in;
+        double total = n * p->repeat_level;
+        sum.delta += (size_t)delta_cell;
+        sum.estimate += total;
+        if (!(total < 4294967295.0))
+        {
+          set_error(ctx, PBVR_ERR_TOO_MANY);
+          break;
+        }
+        uint64_t k = round_count(total, &rng);
+        sum.particles += k;
+        if (counts)
+          counts[c] = (uint32_t)k;
+      }
+      blocks[b] = sum;
+      size_t finished;
+#pragma omp atomic capture
+      finished = ++done;
+      if (omp_get_thread_num() == 0 && report(ctx, 0.5 * (double)finished / (double)nblocks))
+        request_abort(ctx);
+    }
+    scratch_free(&s);
+  }
+  return atomic_load(&ctx->abort) ? PBVR_ERR_ABORTED : atomic_load(&ctx->error);
+}
+
+static void add_sums(pbvr_stats* st, const block_sums* blocks, size_t nblocks)
+{
+  for (size_t b = 0; b < nblocks; ++b)
+  {
+    st->estimate += blocks[b].estimate;
+    st->particles += blocks[b].particles;
+    st->cells_flat += blocks[b].flat;
+    st->cells_zero_volume += blocks[b].zero_volume;
+    st->cells_invalid += blocks[b].invalid;
+    st->cells_delta += blocks[b].delta;
+  }
+}
+
+static int run(const pbvr_mesh* mesh, const pbvr_density_table* table, const pbvr_params* p,
+  pbvr_particles* out, pbvr_stats* st)
+{
+  memset(st, 0, sizeof(*st));
+  if (out)
+    memset(out, 0, sizeof(*out));
+  int err = validate(mesh, table, p);
+  if (err != PBVR_OK)
+    return err;
+  run_context ctx;
+  ctx.mesh = mesh;
+  ctx.table = table;
+  ctx.params = p;
+  ctx.inv_width = 0.0;
+  atomic_init(&ctx.error, PBVR_OK);
+  atomic_init(&ctx.abort, 0);
+  if (table->n > 0)
+    ctx.inv_width = 1.0 / (table->range_max - table->range_min);
+  size_t ncells = mesh->ncells;
+  size_t nblocks = (ncells + PBVR_BLOCK - 1) / PBVR_BLOCK;
+  block_sums* blocks = calloc(nblocks ? nblocks : 1, sizeof(block_sums));
+  uint32_t* counts = out ? malloc(sizeof(uint32_t) * (ncells ? ncells : 1)) : NULL;
+  uint32_t* n_in = out && p->method == PBVR_LAYERED
+    ? malloc(sizeof(uint32_t) * (ncells ? ncells : 1)) : NULL;
+  size_t* offsets = out ? malloc(sizeof(size_t) * (nblocks + 1)) : NULL;
+  if (!blocks || (out && (!counts || !offsets || (p->method == PBVR_LAYERED && !n_in))))
+  {
+    free(blocks);
+    free(counts);
+    free(n_in);
+    free(offsets);
+    return PBVR_ERR_MEMORY;
+  }
+
+  double t0 = omp_get_wtime();
+  err = counting_pass(&ctx, counts, n_in, blocks, nblocks);
+  add_sums(st, blocks, nblocks);
+  st->count_seconds = omp_get_wtime() - t0;
+  if (err == PBVR_OK && out && p->max_particles > 0 && st->particles > p->max_particles)
+    err = PBVR_ERR_TOO_MANY;
+  if (err != PBVR_OK || !out)
+  {
+    free(blocks);
+    free(counts);
+    free(n_in);
+    free(offsets);
+    return err;
+  }
+
+  /* The prefix sum, per block; cells within a block are summed in the fill. */
+  offsets[0] = 0;
+  for (size_t b = 0; b < nblocks; ++b)
+    offsets[b + 1] = offsets[b] + blocks[b].particles;
+  size_t n = st->particles;
+  size_t alloc = n ? n : 1;
+  out->xyz = alloc_output(sizeof(float) * 3 * alloc);
+  out->scalar = alloc_output(sizeof(float) * alloc);
+  out->pass = alloc_output(sizeof(uint16_t) * alloc);
+  out->normal = p->compute_normals ? alloc_output(sizeof(float) * 3 * alloc) : NULL;
+  if (!out->xyz || !out->scalar || !out->pass || (p->compute_normals && !out->normal))
+  {
+    pbvr_particles_free(out);
+    free(blocks);
+    free(counts);
+    free(n_in);
+    free(offsets);
+    return PBVR_ERR_MEMORY;
+  }
+  out->count = n;
+
+  double t1 = omp_get_wtime();
+  size_t done = 0;
+  size_t shortage = 0, fallbacks = 0;
+  int threads = p->threads;
+#pragma omp parallel num_threads(threads > 0 ? threads : omp_get_max_threads()) \
+  reduction(+ : shortage, fallbacks)
+  {
+    scratch s;
+    int serr = scratch_init(&s, &ctx);
+    if (serr != PBVR_OK)
+      set_error(&ctx, serr);
+#pragma omp barrier
+#pragma omp for schedule(dynamic, 1)
+    for (size_t b = 0; b < nblocks; ++b)
+    {
+      if (stopped(&ctx))
+        continue;
+      writer w = { out, offsets[b], NULL, table->range_min, table->range_max - table->range_min,
+        { 0.0f, 0.0f, 0.0f } };
+      cell_tallies tally = { 0, 0 };
+      size_t end = (b + 1) * PBVR_BLOCK < ncells ? (b + 1) * PBVR_BLOCK : ncells;
+      for (size_t c = b * PBVR_BLOCK; c < end; ++c)
+      {
+        if (counts[c] == 0)
+          continue;
+        pbvr_tet tet;
+        uint64_t key;
+        load_cell(&ctx, c, &tet, &key); /* ids were checked by the counting pass */
+        int cerr = fill_cell(&ctx, &tet, key, counts[c], n_in ? n_in[c] : 0, &w, &s, &tally);
+        if (cerr != PBVR_OK)
+        {
+          set_error(&ctx, cerr);
+          break;
+        }
+      }
+      shortage += tally.shortage;
+      fallbacks += tally.fallbacks;
+      size_t finished;
+#pragma omp atomic capture
+      finished = ++done;
+      if (omp_get_thread_num() == 0 &&
+        report(&ctx, 0.5 + 0.5 * (double)finished / (double)nblocks))
+        request_abort(&ctx);
+    }
+    scratch_free(&s);
+  }
+  st->cells_shortage = shortage;
+  st->rejection_fallbacks = fallbacks;
+  st->fill_seconds = omp_get_wtime() - t1;
+  free(blocks);
+  free(counts);
+  free(n_in);
+  free(offsets);
+  err = atomic_load(&ctx.abort) ? PBVR_ERR_ABORTED : atomic_load(&ctx.error);
+  if (err != PBVR_OK)
+    pbvr_particles_free(out);
+  return err;
+}
+
+int pbvr_sample(const pbvr_mesh* mesh, const pbvr_density_table* table, const pbvr_params* p,
+  pbvr_particles* out, pbvr_stats* st)
+{
+  pbvr_stats local;
+  return run(mesh, table, p, out, st ? st : &local);
+}
+
+int pbvr_count(
+  const pbvr_mesh* mesh, const pbvr_density_table* table, const pbvr_params* p, pbvr_stats* st)
+{
+  pbvr_stats local;
+  return run(mesh, table, p, NULL, st ? st : &local);
+}

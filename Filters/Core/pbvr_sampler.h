@@ -1,0 +1,119 @@
+/* The cell loop: a tetrahedral mesh and a density table -> particles.
+ *
+ * Two passes over the cells, OpenMP over fixed blocks of cells:
+ *  1. count: each cell's expected count per pass n (by the chosen method),
+ *     and its integer total for R passes: floor(R n) plus one with
+ *     probability equal to the fraction (the same rounding for every
+ *     method); then an exclusive prefix sum gives each cell its slice;
+ *  2. fill: each cell writes its particles into its own slice.
+ * No locks and nothing to merge. Every random draw of a cell comes from
+ * streams keyed by (seed, cell key) (pbvr_rng.h), so the particles, and
+ * their order, are byte-identical for any thread count, and a cell's
+ * particles are the same whatever the position of the cell in the mesh.
+ * Sums (the estimate, the exact reference) are added per block and then
+ * block by block in order, so they do not depend on the thread count either.
+ *
+ * Repeat level R: R independent sets of density ρ, one per ensemble pass;
+ * equivalently one set of density R ρ whose particles each get a uniformly
+ * random pass, which is what is drawn. LAYERED selects without replacement
+ * within each pass, as the paper does for one set, and so writes a cell's
+ * particles in pass order; the other methods write them as drawn.
+ *
+ * Cell keys: a global cell id where the caller has one, otherwise
+ * pbvr_cell_key_from_points, a hash of the cell's four points that does not
+ * depend on their order in the cell, nor on the partition of the mesh.
+ */
+#ifndef PBVR_SAMPLER_H
+#define PBVR_SAMPLER_H
+
+#include "pbvr_density.h"
+#include "pbvr_layered.h"
+
+#include <stddef.h>
+#include <stdint.h>
+
+typedef enum pbvr_method
+{
+  PBVR_EXACT = 0,
+  PBVR_LAYERED = 1,
+  PBVR_PREVIOUS = 2,
+  PBVR_METROPOLIS = 3,
+  PBVR_MONTECARLO = 4
+} pbvr_method;
+
+const char* pbvr_method_name(pbvr_method method);
+/* Returns -1 for an unknown name. */
+int pbvr_method_from_name(const char* name);
+
+typedef enum pbvr_type
+{
+  PBVR_FLOAT32 = 0,
+  PBVR_FLOAT64 = 1
+} pbvr_type;
+
+typedef struct pbvr_mesh
+{
+  size_t npoints, ncells;
+  const void* points;       /* 3 per point */
+  pbvr_type points_type;
+  const void* scalars;      /* 1 per point, data units */
+  pbvr_type scalars_type;
+  const int64_t* tets;      /* 4 point ids per cell */
+  const uint64_t* cell_keys; /* NULL: pbvr_cell_key_from_points */
+} pbvr_mesh;
+
+typedef struct pbvr_params
+{
+  pbvr_method method;
+  int repeat_level;          /* R >= 1 */
+  uint64_t seed;
+  double delta;              /* LAYERED: δ, normalised scalar units */
+  const pbvr_pregen* pregen; /* LAYERED: the pre-generated particles */
+  int samples;               /* MONTECARLO: K points per cell */
+  int threads;               /* 0: OpenMP's default */
+  int compute_normals;
+  size_t max_particles;      /* 0: no limit */
+  /* Called now and then from one thread with the fraction done; a non-zero
+   * return aborts the run (PBVR_ERR_ABORTED, no particles). */
+  int (*progress)(void* user, double fraction);
+  void* progress_user;
+} pbvr_params;
+
+void pbvr_params_default(pbvr_params* params);
+
+typedef struct pbvr_particles
+{
+  size_t count;
+  float* xyz;      /* 3 per particle, object space */
+  float* scalar;   /* data units */
+  float* normal;   /* 3 per particle, -g/|g| (zero in flat cells); NULL unless asked */
+  uint16_t* pass;  /* 0 .. R-1 */
+} pbvr_particles;
+
+void pbvr_particles_free(pbvr_particles* particles);
+
+typedef struct pbvr_stats
+{
+  double estimate;    /* Σ R n over cells, before rounding (EXACT: the analytic integral) */
+  size_t particles;   /* the integer total (also set when over max_particles) */
+  size_t cells_flat, cells_zero_volume, cells_invalid; /* pbvr_tet.h */
+  size_t cells_delta;          /* LAYERED: single-point cells, S_max - S_min < δ */
+  size_t cells_shortage;       /* LAYERED: cells with a pass short of pre-generated particles */
+  size_t rejection_fallbacks;  /* rejection draws that gave up and drew exactly */
+  double count_seconds, fill_seconds;
+} pbvr_stats;
+
+/* Samples the mesh. On success fills `out` (owned by the caller: free it
+ * with pbvr_particles_free) and returns PBVR_OK. On any error `out` is
+ * empty; stats are filled as far as the run got (with PBVR_ERR_TOO_MANY,
+ * stats->particles is the count that would have been made). */
+int pbvr_sample(const pbvr_mesh* mesh, const pbvr_density_table* table,
+  const pbvr_params* params, pbvr_particles* out, pbvr_stats* stats);
+
+/* The counting pass alone: fills stats (estimate, particles, cell classes). */
+int pbvr_count(const pbvr_mesh* mesh, const pbvr_density_table* table,
+  const pbvr_params* params, pbvr_stats* stats);
+
+uint64_t pbvr_cell_key_from_points(const double v[4][3]);
+
+#endif

@@ -1,0 +1,3 @@
+add_subdirectory(Synthetic)
+add_subdirectory(Core)
+add_subdirectory(Benchmark)
