@@ -135,16 +135,21 @@ double pbvr_exact_count(const pbvr_density_table* t, const pbvr_tet* tet, pbvr_e
 }
 
 /* The k-th smallest (k = 0..3) of four uniforms: a Beta(k+1, 4-k) draw.
- * A min/max sorting network: no data-dependent branches. */
+ * A min/max sorting network on the 53-bit integers behind the uniforms:
+ * integer minima and maxima compile to conditional moves, so there is no
+ * data-dependent branch to mispredict. */
 static double order_statistic_of_four(pbvr_rng* rng, int k)
 {
-  double a = pbvr_rng_uniform(rng), b = pbvr_rng_uniform(rng);
-  double c = pbvr_rng_uniform(rng), d = pbvr_rng_uniform(rng);
-  double lo1 = fmin(a, b), hi1 = fmax(a, b), lo2 = fmin(c, d), hi2 = fmax(c, d);
-  double u0 = fmin(lo1, lo2), u3 = fmax(hi1, hi2);
-  double m1 = fmax(lo1, lo2), m2 = fmin(hi1, hi2);
-  double u[4] = { u0, fmin(m1, m2), fmax(m1, m2), u3 };
-  return u[k];
+  int64_t a = (int64_t)(pbvr_rng_next(rng) >> 11), b = (int64_t)(pbvr_rng_next(rng) >> 11);
+  int64_t c = (int64_t)(pbvr_rng_next(rng) >> 11), d = (int64_t)(pbvr_rng_next(rng) >> 11);
+#define PBVR_MIN(x, y) ((x) < (y) ? (x) : (y))
+#define PBVR_MAX(x, y) ((x) < (y) ? (y) : (x))
+  int64_t lo1 = PBVR_MIN(a, b), hi1 = PBVR_MAX(a, b), lo2 = PBVR_MIN(c, d), hi2 = PBVR_MAX(c, d);
+  int64_t m1 = PBVR_MAX(lo1, lo2), m2 = PBVR_MIN(hi1, hi2);
+  int64_t u[4] = { PBVR_MIN(lo1, lo2), PBVR_MIN(m1, m2), PBVR_MAX(m1, m2), PBVR_MAX(hi1, hi2) };
+#undef PBVR_MIN
+#undef PBVR_MAX
+  return (double)u[k] * 0x1.0p-53;
 }
 
 /* The point at x on the edge from sorted vertex i to sorted vertex j. */
@@ -161,7 +166,9 @@ static void edge_point(const pbvr_tet* tet, int i, int j, double x, double out[3
     out[c] = a[c] + f * (b[c] - a[c]);
 }
 
-static double triangle_area2(const double a[3], const double b[3], const double c[3])
+/* Twice the area of a triangle in the cross-section plane: the section's
+ * normal is the gradient, so the area is a projection onto it (no sqrt). */
+static double section_area2(const double g[3], const double a[3], const double b[3], const double c[3])
 {
   double u[3], v[3];
   for (int k = 0; k < 3; ++k)
@@ -169,29 +176,80 @@ static double triangle_area2(const double a[3], const double b[3], const double 
     u[k] = b[k] - a[k];
     v[k] = c[k] - a[k];
   }
-  double n0 = u[1] * v[2] - u[2] * v[1];
-  double n1 = u[2] * v[0] - u[0] * v[2];
-  double n2 = u[0] * v[1] - u[1] * v[0];
-  return sqrt(n0 * n0 + n1 * n1 + n2 * n2);
+  return fabs(g[0] * (u[1] * v[2] - u[2] * v[1]) + g[1] * (u[2] * v[0] - u[0] * v[2]) +
+    g[2] * (u[0] * v[1] - u[1] * v[0]));
+}
+
+void pbvr_exact_alias_build(
+  const pbvr_exact_piece* pieces, size_t np, pbvr_exact_alias* table, uint32_t* work)
+{
+  uint32_t* small = work;
+  uint32_t* large = work + np;
+  size_t ns = 0, nl = 0;
+  double scale = (double)np / pieces[np - 1].cum;
+  for (size_t i = 0; i < np; ++i)
+  {
+    double mass = pieces[i].cum - (i ? pieces[i - 1].cum : 0.0);
+    table[i].prob = mass * scale;
+    table[i].alias = (uint32_t)i;
+    if (table[i].prob < 1.0)
+      small[ns++] = (uint32_t)i;
+    else
+      large[nl++] = (uint32_t)i;
+  }
+  while (ns > 0 && nl > 0)
+  {
+    uint32_t s = small[--ns], l = large[nl - 1];
+    table[s].alias = l;
+    table[l].prob -= 1.0 - table[s].prob;
+    if (table[l].prob < 1.0)
+    {
+      --nl;
+      small[ns++] = l;
+    }
+  }
+  /* What is left is 1 up to rounding. */
+  while (nl > 0)
+    table[large[--nl]].prob = 1.0;
+  while (ns > 0)
+    table[small[--ns]].prob = 1.0;
 }
 
 void pbvr_exact_draw(const pbvr_tet* tet, const pbvr_exact_piece* pieces, size_t np,
-  pbvr_rng* rng, double x[3], double* s)
+  const pbvr_exact_alias* alias, pbvr_rng* rng, double x[3], double* s)
 {
+  /* The piece: from the alias table, or the first with cum > target. A
+   * linear scan mispredicts once (at its end); a binary search at every
+   * level, so it is only worth it for many pieces. */
   const pbvr_exact_piece* p = pieces;
-  if (np > 1)
+  if (np > 1 && alias)
+  {
+    double u = pbvr_rng_uniform(rng) * (double)np;
+    size_t i = (size_t)u;
+    i = i < np ? i : np - 1;
+    size_t j = alias[i].alias;
+    p = pieces + ((u - (double)i) < alias[i].prob ? i : j);
+  }
+  else if (np > 1)
   {
     double target = pbvr_rng_uniform(rng) * pieces[np - 1].cum;
-    size_t lo = 0, hi = np - 1; /* first piece with cum > target */
-    while (lo < hi)
+    const pbvr_exact_piece* last = pieces + np - 1;
+    if (np > 48)
     {
-      size_t mid = (lo + hi) / 2;
-      if (pieces[mid].cum > target)
-        hi = mid;
-      else
-        lo = mid + 1;
+      size_t lo = 0, hi = np - 1;
+      while (lo < hi)
+      {
+        size_t mid = (lo + hi) / 2;
+        if (pieces[mid].cum > target)
+          hi = mid;
+        else
+          lo = mid + 1;
+      }
+      p = pieces + lo;
     }
-    p = &pieces[lo];
+    else
+      while (p < last && p->cum <= target)
+        ++p;
   }
   if (p->section < 0) /* flat cell */
   {
@@ -201,12 +259,8 @@ void pbvr_exact_draw(const pbvr_tet* tet, const pbvr_exact_piece* pieces, size_t
   }
   double csum = p->c[0] + p->c[1] + p->c[2] + p->c[3];
   double r = pbvr_rng_uniform(rng) * csum;
-  int i = 0;
-  while (i < 3 && r >= p->c[i])
-  {
-    r -= p->c[i];
-    ++i;
-  }
+  double c01 = p->c[0] + p->c[1];
+  int i = (r >= p->c[0]) + (r >= c01) + (r >= c01 + p->c[2]); /* the Bernstein term */
   double xs = p->x0 + order_statistic_of_four(rng, i) * p->h;
   *s = tet->t0 + xs;
 
@@ -225,12 +279,12 @@ void pbvr_exact_draw(const pbvr_tet* tet, const pbvr_exact_piece* pieces, size_t
       edge_point(tet, 0, 3, xs, b);
       edge_point(tet, 1, 3, xs, c);
       edge_point(tet, 1, 2, xs, d);
-      double abc = triangle_area2(a, b, c);
-      double acd = triangle_area2(a, c, d);
-      if (pbvr_rng_uniform(rng) * (abc + acd) < abc)
-        pbvr_uniform_in_triangle(a, b, c, rng, x);
-      else
-        pbvr_uniform_in_triangle(a, c, d, rng, x);
+      double abc = section_area2(tet->g, a, b, c);
+      double acd = section_area2(tet->g, a, c, d);
+      int first = pbvr_rng_uniform(rng) * (abc + acd) < abc;
+      const double* second = first ? b : c; /* pointer selects: no branch */
+      const double* third = first ? c : d;
+      pbvr_uniform_in_triangle(a, second, third, rng, x);
       break;
     }
     default:

@@ -31,6 +31,7 @@
 #include "pbvr_tet.h"
 
 #include <stddef.h>
+#include <stdint.h>
 
 typedef struct pbvr_exact_piece
 {
@@ -56,9 +57,22 @@ size_t pbvr_exact_pieces(
 double pbvr_exact_count(
   const pbvr_density_table* table, const pbvr_tet* tet, pbvr_exact_piece* scratch);
 
+/* Walker's alias table over the pieces (Vose's construction, O(pieces)):
+ * a piece in O(1) with no search, worth building when a cell draws more
+ * than a few particles. `work` has room for 2 npieces indices. */
+typedef struct pbvr_exact_alias
+{
+  double prob;     /* keep this piece with this probability ... */
+  uint32_t alias;  /* ... else take this one */
+} pbvr_exact_alias;
+
+void pbvr_exact_alias_build(
+  const pbvr_exact_piece* pieces, size_t npieces, pbvr_exact_alias* table, uint32_t* work);
+
 /* One particle from the pieces of a cell with positive mass: a local
- * position and its normalised scalar. */
+ * position and its normalised scalar. `alias` is NULL (the piece is found by
+ * search) or the cell's alias table. */
 void pbvr_exact_draw(const pbvr_tet* tet, const pbvr_exact_piece* pieces, size_t npieces,
-  pbvr_rng* rng, double x[3], double* s);
+  const pbvr_exact_alias* alias, pbvr_rng* rng, double x[3], double* s);
 
 #endif

@@ -46,10 +46,11 @@ static inline uint64_t pbvr_rng_next(pbvr_rng* r)
   return pbvr_mix64(r->state);
 }
 
-/* Uniform in [0, 1), 53 bits. */
+/* Uniform in [0, 1), 53 bits. (Converted through int64_t: a signed
+ * conversion is one instruction, an unsigned one a branchy sequence.) */
 static inline double pbvr_rng_uniform(pbvr_rng* r)
 {
-  return (double)(pbvr_rng_next(r) >> 11) * 0x1.0p-53;
+  return (double)(int64_t)(pbvr_rng_next(r) >> 11) * 0x1.0p-53;
 }
 
 /* Uniform integer in [0, n), n > 0, without bias (Lemire 2019). */

@@ -122,6 +122,8 @@ typedef struct run_context
 typedef struct scratch
 {
   pbvr_exact_piece* pieces;
+  pbvr_exact_alias* alias;
+  uint32_t* alias_work;
   uint32_t* inside; /* LAYERED: indices of the pre-generated particles in the cell */
   uint16_t* passes;
   size_t passes_cap;
@@ -131,11 +133,14 @@ typedef struct scratch
 static int scratch_init(scratch* s, const run_context* ctx)
 {
   memset(s, 0, sizeof(*s));
-  s->pieces = malloc(sizeof(pbvr_exact_piece) * pbvr_exact_max_pieces(ctx->table));
+  size_t max_pieces = pbvr_exact_max_pieces(ctx->table);
+  s->pieces = malloc(sizeof(pbvr_exact_piece) * max_pieces);
+  s->alias = malloc(sizeof(pbvr_exact_alias) * max_pieces);
+  s->alias_work = malloc(sizeof(uint32_t) * 2 * max_pieces);
   s->pass_count = malloc(sizeof(size_t) * (size_t)ctx->params->repeat_level);
   if (ctx->params->method == PBVR_LAYERED && ctx->params->pregen->N > 0)
     s->inside = malloc(sizeof(uint32_t) * ctx->params->pregen->N);
-  int ok = s->pieces && s->pass_count &&
+  int ok = s->pieces && s->alias && s->alias_work && s->pass_count &&
     (s->inside || ctx->params->method != PBVR_LAYERED || ctx->params->pregen->N == 0);
   return ok ? PBVR_OK : PBVR_ERR_MEMORY;
 }
@@ -143,6 +148,8 @@ static int scratch_init(scratch* s, const run_context* ctx)
 static void scratch_free(scratch* s)
 {
   free(s->pieces);
+  free(s->alias);
+  free(s->alias_work);
   free(s->inside);
   free(s->passes);
   free(s->pass_count);
@@ -274,7 +281,7 @@ static void draw_by_rejection(const run_context* ctx, const pbvr_tet* tet, doubl
     return;
   if (*npieces == 0)
     *npieces = pbvr_exact_pieces(ctx->table, tet, s->pieces);
-  pbvr_exact_draw(tet, s->pieces, *npieces, rng, x, v);
+  pbvr_exact_draw(tet, s->pieces, *npieces, NULL, rng, x, v);
   ++tally->fallbacks;
 }
 
@@ -360,8 +367,16 @@ static int fill_cell(const run_context* ctx, const pbvr_tet* tet, uint64_t key, 
   if (p->method == PBVR_MONTECARLO || single_point ||
     (p->method == PBVR_LAYERED && tet->status == PBVR_TET_OK))
     rho_max = pbvr_density_max(ctx->table, tet->t0, tet->t0 + tet->d[3]);
+  const pbvr_exact_alias* alias = NULL;
   if (p->method == PBVR_EXACT)
+  {
     npieces = pbvr_exact_pieces(ctx->table, tet, s->pieces);
+    if (npieces > 1 && count >= 4) /* the table costs about one search over the pieces */
+    {
+      pbvr_exact_alias_build(s->pieces, npieces, s->alias, s->alias_work);
+      alias = s->alias;
+    }
+  }
   pbvr_metropolis chain;
   if (p->method == PBVR_METROPOLIS)
     pbvr_metropolis_start(&chain, ctx->table, tet, &rng);
@@ -383,7 +398,7 @@ static int fill_cell(const run_context* ctx, const pbvr_tet* tet, uint64_t key, 
       case PBVR_EXACT:
         for (size_t j = 0; j < k; ++j)
         {
-          pbvr_exact_draw(tet, s->pieces, npieces, &rng, x, &v);
+          pbvr_exact_draw(tet, s->pieces, npieces, alias, &rng, x, &v);
           emit(w, x, v, pass);
         }
         break;

@@ -141,11 +141,11 @@ void pbvr_uniform_in_triangle(
 {
   double r1 = pbvr_rng_uniform(rng);
   double r2 = pbvr_rng_uniform(rng);
-  if (r1 + r2 > 1.0)
-  {
-    r1 = 1.0 - r1;
-    r2 = 1.0 - r2;
-  }
+  /* Fold the far half of the unit square back onto the triangle, without a
+   * branch (it would mispredict half the time). */
+  double fold = (double)(r1 + r2 > 1.0);
+  r1 += fold * (1.0 - 2.0 * r1);
+  r2 += fold * (1.0 - 2.0 * r2);
   for (int k = 0; k < 3; ++k)
     x[k] = a[k] + r1 * (b[k] - a[k]) + r2 * (c[k] - a[k]);
 }
