@@ -96,8 +96,10 @@ size_t pbvr_exact_pieces(const pbvr_density_table* t, const pbvr_tet* tet, pbvr_
     double h = xb - xa;
     if (h > 0.0)
     {
-      double ra = rho_between(t, k, t0 + xa);
-      double rb = rho_between(t, k, t0 + xb);
+      /* t0 + xa can land one rounding step past a knot where ρ falls to 0:
+       * the linear extrapolation is then slightly negative. */
+      double ra = fmax(rho_between(t, k, t0 + xa), 0.0);
+      double rb = fmax(rho_between(t, k, t0 + xb), 0.0);
       double m0 = bspline_eval(&m, section, xa);
       double m2 = bspline_eval(&m, section, xb);
       double m1 = 2.0 * bspline_eval(&m, section, 0.5 * (xa + xb)) - 0.5 * (m0 + m2);

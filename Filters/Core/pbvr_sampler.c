@@ -551,6 +551,11 @@ static int counting_pass(
       if (omp_get_thread_num() == 0 && report(ctx, 0.5 * (double)finished / (double)nblocks))
         request_abort(ctx);
     }
+    /* The loop's barrier has passed: the calling thread reports the end of
+     * the pass, so the callback is called (and can abort) even when other
+     * threads took every block. */
+    if (omp_get_thread_num() == 0 && !stopped(ctx) && report(ctx, 0.5))
+      request_abort(ctx);
     scratch_free(&s);
   }
   return atomic_load(&ctx->abort) ? PBVR_ERR_ABORTED : atomic_load(&ctx->error);
@@ -585,7 +590,7 @@ static int run(const pbvr_mesh* mesh, const pbvr_density_table* table, const pbv
   ctx.inv_width = 0.0;
   atomic_init(&ctx.error, PBVR_OK);
   atomic_init(&ctx.abort, 0);
-  if (table->n > 0)
+  if (table->range_max > table->range_min) /* also for an empty table: cells are classified */
     ctx.inv_width = 1.0 / (table->range_max - table->range_min);
   size_t ncells = mesh->ncells;
   size_t nblocks = (ncells + PBVR_BLOCK - 1) / PBVR_BLOCK;
@@ -683,6 +688,8 @@ static int run(const pbvr_mesh* mesh, const pbvr_density_table* table, const pbv
         report(&ctx, 0.5 + 0.5 * (double)finished / (double)nblocks))
         request_abort(&ctx);
     }
+    if (omp_get_thread_num() == 0 && !stopped(&ctx) && report(&ctx, 1.0))
+      request_abort(&ctx);
     scratch_free(&s);
   }
   st->cells_shortage = shortage;

@@ -97,7 +97,7 @@ typedef struct pbvr_stats
   double estimate;    /* Σ R n over cells, before rounding (EXACT: the analytic integral) */
   size_t particles;   /* the integer total (also set when over max_particles) */
   size_t cells_flat, cells_zero_volume, cells_invalid; /* pbvr_tet.h */
-  size_t cells_delta;          /* LAYERED: single-point cells, S_max - S_min < δ */
+  size_t cells_delta;          /* LAYERED: single-point cells, S_max - S_min < δ or flat */
   size_t cells_shortage;       /* LAYERED: cells with a pass short of pre-generated particles */
   size_t rejection_fallbacks;  /* rejection draws that gave up and drew exactly */
   double count_seconds, fill_seconds;
@@ -105,8 +105,11 @@ typedef struct pbvr_stats
 
 /* Samples the mesh. On success fills `out` (owned by the caller: free it
  * with pbvr_particles_free) and returns PBVR_OK. On any error `out` is
- * empty; stats are filled as far as the run got (with PBVR_ERR_TOO_MANY,
- * stats->particles is the count that would have been made). */
+ * empty; stats are filled as far as the run got. PBVR_ERR_TOO_MANY means
+ * either the total is above max_particles (stats->particles is then the
+ * count that would have been made) or one cell alone would make 2^32 or
+ * more (stats->estimate then holds the expected count of the blocks
+ * counted so far). */
 int pbvr_sample(const pbvr_mesh* mesh, const pbvr_density_table* table,
   const pbvr_params* params, pbvr_particles* out, pbvr_stats* stats);
 

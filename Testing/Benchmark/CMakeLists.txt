@@ -1,11 +1,22 @@
 # pbvr-bench: a program, not a test. Reads .vtu files through VTK where
 # ParaView is present.
 add_executable(pbvr-bench pbvr_bench.c pbvr_tf_json.c)
-target_link_libraries(pbvr-bench PRIVATE pbvr_core pbvr_synthetic)
+target_link_libraries(pbvr-bench PRIVATE pbvr_core pbvr_synthetic pbvr_reference)
 if(ParaView_FOUND)
   add_library(pbvr_bench_input STATIC pbvr_bench_input.cxx)
   target_link_libraries(pbvr_bench_input PRIVATE VTK::CommonCore VTK::CommonDataModel VTK::IOXML VTK::IOLegacy)
   target_compile_definitions(pbvr-bench PRIVATE PBVR_BENCH_HAVE_VTK)
   target_link_libraries(pbvr-bench PRIVATE pbvr_bench_input)
   set_target_properties(pbvr-bench PROPERTIES LINKER_LANGUAGE CXX)
+endif()
+
+# The benchmark run as a user would: its CSV checked, on data the project
+# makes, and on SPX and Blunt Fin from ../shared/data (skipped if absent).
+add_test(NAME bench.synthetic
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_bench.py $<TARGET_FILE:pbvr-bench> synthetic)
+if(ParaView_FOUND)
+  add_test(NAME bench.datasets
+    COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_bench.py $<TARGET_FILE:pbvr-bench> datasets
+            ${PROJECT_SOURCE_DIR}/../shared/data)
+  set_tests_properties(bench.datasets PROPERTIES SKIP_RETURN_CODE 77)
 endif()

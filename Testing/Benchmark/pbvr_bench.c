@@ -3,11 +3,13 @@
  * One header line, then one row per (method, N or K, threads, trial). The
  * particle size is l = D / P (D the diagonal of the mesh's bounds, P the
  * image resolution), the unit distance u defaults to ParaView's default for
- * volume rendering, D / cbrt(cells). "exact" is EXACT's analytic integral
- * for the same table and R; rel_error = |estimate - exact| / exact.
+ * volume rendering, D / cbrt(cells). "exact" is the expected count for the
+ * same table and R from an independent quadrature (Testing/Reference, not
+ * EXACT's formula); rel_error = |estimate - exact| / exact.
  */
 #include "pbvr_error.h"
 #include "pbvr_layered.h"
+#include "pbvr_reference.h"
 #include "pbvr_sampler.h"
 #include "pbvr_synthetic.h"
 #include "pbvr_tf_json.h"
@@ -379,19 +381,9 @@ int main(int argc, char** argv)
     return 1;
   }
 
-  /* The reference: EXACT's analytic integral. */
-  pbvr_params ref;
-  pbvr_params_default(&ref);
-  ref.method = PBVR_EXACT;
-  ref.repeat_level = repeat;
-  pbvr_stats ref_stats;
-  err = pbvr_count(&d.mesh, &table, &ref, &ref_stats);
-  if (err != PBVR_OK)
-  {
-    fprintf(stderr, "pbvr-bench: %s\n", pbvr_strerror(err));
-    return 1;
-  }
-  double exact = ref_stats.estimate;
+  /* The reference: an independent long-double quadrature of the same table
+   * (geometric cross-section areas, Gauss-Legendre), not EXACT's formula. */
+  double exact = (double)pbvr_ref_mesh_count(&table, &d.mesh, repeat);
 
   if (header)
     printf("dataset,cells,method,pregen,samples,threads,seconds,pregen_seconds,particles,"

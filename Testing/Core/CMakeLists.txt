@@ -1,1 +1,31 @@
+# Tests of the sampling core: one C11 executable per topic, each asserting
+# exact values or fixed-seed statistics with stated tolerances.
+set(pbvr_core_tests
+  test_density
+  test_tet
+  test_exact_quadrature
+  test_layered_convergence
+  test_exact_distribution
+  test_layered_sampling
+  test_threads
+  test_previous_montecarlo
+  test_degenerate)
 
+# Which tests need the synthetic meshes.
+set(pbvr_synthetic_tests
+  test_exact_distribution
+  test_layered_sampling
+  test_threads)
+
+foreach(name IN LISTS pbvr_core_tests)
+  add_executable(${name} ${name}.c)
+  target_link_libraries(${name} PRIVATE pbvr_core pbvr_reference)
+  if(name IN_LIST pbvr_synthetic_tests)
+    target_link_libraries(${name} PRIVATE pbvr_synthetic)
+  endif()
+  if(CMAKE_C_COMPILER_ID MATCHES "GNU|Clang")
+    target_compile_options(${name} PRIVATE -Wall -Wextra -Wshadow -Wno-unused-function)
+  endif()
+  add_test(NAME core.${name} COMMAND ${name})
+  set_tests_properties(core.${name} PROPERTIES TIMEOUT 60 LABELS core)
+endforeach()
