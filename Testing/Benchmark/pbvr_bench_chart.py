@@ -91,7 +91,7 @@ def datasets(csv_path, png):
             names.append(r["dataset"])
     fig, axes = plt.subplots(1, len(names), figsize=(5.5 * len(names), 4.5), squeeze=False)
     markers = {"exact": "*", "layered": "o", "previous": "s", "metropolis": "^", "montecarlo": "D"}
-    floor = 1e-12  # EXACT's error is 0 against itself: drawn at this floor
+    floor = 1e-17  # an error of exactly 0 is drawn here (log axes)
     for ax, name in zip(axes[0], names):
         by_method = defaultdict(list)
         for r in rows:
@@ -107,7 +107,7 @@ def datasets(csv_path, png):
                     ax.annotate(tag, (t, e), fontsize=7, xytext=(3, 3), textcoords="offset points")
         ax.set_title("%s (%s cells)" % (name, rs[0]["cells"]))
         ax.set_xlabel("sampling time [s], %s threads" % rs[0]["threads"])
-        ax.set_ylabel("relative count error (EXACT drawn at 1e-12)")
+        ax.set_ylabel("relative count error against the reference quadrature")
         ax.grid(True, which="both", alpha=0.3)
         ax.legend(fontsize=8)
     fig.tight_layout()

@@ -13,7 +13,7 @@ sizes=1000,3000,10000,30000,100000,300000,1000000
 
 # (a) The paper's figure 2: one tetrahedron, a sharp peak (0.2 % of the range).
 $bench --tet --count-only --method layered,montecarlo --pregen $sizes --samples $sizes \
-  --trials 20 --threads 1 --peak-width 0.002 > "$out/single_tet.csv"
+  --trials 40 --threads 1 --peak-width 0.002 > "$out/single_tet.csv"
 $chart single-tet "$out/single_tet.csv" "$out/single_tet.png"
 
 # (b) SPX and Blunt Fin, the default sharp peak (1 % of the range), 2 threads.
@@ -36,7 +36,7 @@ fi
 # Speed: EXACT at the paper's Aorta scale (1.43 M tets, about 18 M particles)
 # on 1 and 2 threads, and LAYERED on SPX with N = 100,000; three trials each.
 {
-  $bench --synthetic 62 --peak-width 0.1 --method exact --threads 1,2 --trials 3
+  $bench --synthetic 62 --peak-width 0.09 --method exact --threads 1,2 --trials 3
   [ -d "$data" ] && $bench --input "$data/spx.vtu" --no-header --method layered,exact,previous \
     --pregen 100000 --threads 1,2 --trials 3
 } > "$out/speed.csv"
