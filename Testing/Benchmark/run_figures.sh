@@ -1,10 +1,10 @@
 #!/usr/bin/env bash
 # Makes the README's benchmark charts and tables from a build in build/:
-#   bash Testing/Benchmark/run_figures.sh [OUTDIR]     (default docs/)
+#   bash Testing/Benchmark/run_figures.sh [OUTDIR]     (default Testing/Benchmark/figures/)
 # CSV goes to OUTDIR/*.csv (not committed), charts to OUTDIR/*.png.
 set -euo pipefail
 cd "$(dirname "$0")/../.."
-out=${1:-docs}
+out=${1:-Testing/Benchmark/figures}
 mkdir -p "$out"
 bench=build/Testing/Benchmark/pbvr-bench
 chart="/usr/bin/python3 Testing/Benchmark/pbvr_bench_chart.py"
