@@ -56,11 +56,14 @@ static void usage(FILE* f)
     "                     and full width W of the data range at its centre (default 0.01)\n"
     "  --table-resolution T  uniform intervals of the density table (default 256)\n"
     "  --count-only       the counting pass alone (no particles): integration time and accuracy\n"
+    "  --reference R      the exact column: quadrature (independent long-double quadrature, about\n"
+    "                     8 us per cell per core) or exact (EXACT's own integral); default\n"
+    "                     quadrature up to 2,000,000 cells, exact above\n"
     "  --dataset NAME     the name in the dataset column\n"
     "\n"
     "columns: dataset,cells,method,pregen,samples,threads,seconds,pregen_seconds,particles,\n"
     "         estimate,exact,rel_error,seed,repeat,resolution,delta,cells_delta,cells_shortage,\n"
-    "         rejection_fallbacks\n");
+    "         rejection_fallbacks,reference\n");
 }
 
 static int parse_list(const char* arg, double* out)
@@ -129,6 +132,7 @@ int main(int argc, char** argv)
   const char* dataset = NULL;
   int synthetic = 0, single_tet = 0, trials = 1, repeat = 144, table_resolution = 256;
   int count_only = 0, header = 1;
+  const char* reference = NULL;
   pbvr_field field = PBVR_FIELD_MARSCHNER_LOBB;
   double methods[MAX_LIST], pregens[MAX_LIST] = { 100000 }, samples[MAX_LIST] = { 64 },
                             threads[MAX_LIST] = { 0 };
@@ -263,6 +267,16 @@ int main(int argc, char** argv)
       NEED_VALUE;
       dataset = v;
     }
+    else if (!strcmp(a, "--reference"))
+    {
+      NEED_VALUE;
+      if (strcmp(v, "quadrature") && strcmp(v, "exact"))
+      {
+        fprintf(stderr, "pbvr-bench: --reference is quadrature or exact\n");
+        return 2;
+      }
+      reference = v;
+    }
     else if (!strcmp(a, "--count-only"))
       count_only = 1;
     else if (!strcmp(a, "--no-header"))
@@ -382,13 +396,32 @@ int main(int argc, char** argv)
   }
 
   /* The reference: an independent long-double quadrature of the same table
-   * (geometric cross-section areas, Gauss-Legendre), not EXACT's formula. */
-  double exact = (double)pbvr_ref_mesh_count(&table, &d.mesh, repeat);
+   * (geometric cross-section areas, Gauss-Legendre), not EXACT's formula;
+   * or, for big meshes, EXACT's own integral. */
+  if (!reference)
+    reference = d.mesh.ncells <= 2000000 ? "quadrature" : "exact";
+  double exact;
+  if (!strcmp(reference, "quadrature"))
+    exact = (double)pbvr_ref_mesh_count(&table, &d.mesh, repeat);
+  else
+  {
+    pbvr_params ref;
+    pbvr_params_default(&ref);
+    ref.repeat_level = repeat;
+    pbvr_stats ref_stats;
+    err = pbvr_count(&d.mesh, &table, &ref, &ref_stats);
+    if (err != PBVR_OK)
+    {
+      fprintf(stderr, "pbvr-bench: %s\n", pbvr_strerror(err));
+      return 1;
+    }
+    exact = ref_stats.estimate;
+  }
 
   if (header)
     printf("dataset,cells,method,pregen,samples,threads,seconds,pregen_seconds,particles,"
            "estimate,exact,rel_error,seed,repeat,resolution,delta,cells_delta,cells_shortage,"
-           "rejection_fallbacks\n");
+           "rejection_fallbacks,reference\n");
   for (int mi = 0; mi < nmethods; ++mi)
   {
     pbvr_method method = (pbvr_method)methods[mi];
@@ -440,11 +473,11 @@ int main(int argc, char** argv)
               pbvr_particles_free(&out);
             int used_threads = p.threads > 0 ? p.threads : omp_get_max_threads();
             double rel = exact > 0.0 ? fabs(st.estimate - exact) / exact : 0.0;
-            printf("%s,%zu,%s,%zu,%d,%d,%.6g,%.6g,%zu,%.10g,%.10g,%.6g,%llu,%d,%g,%g,%zu,%zu,%zu\n",
+            printf("%s,%zu,%s,%zu,%d,%d,%.6g,%.6g,%zu,%.10g,%.10g,%.6g,%llu,%d,%g,%g,%zu,%zu,%zu,%s\n",
               d.name, d.mesh.ncells, pbvr_method_name(method), N, K, used_threads, seconds,
               pregen_seconds, st.particles, st.estimate, exact, rel, s, repeat, resolution,
               method == PBVR_LAYERED ? delta : 0.0, st.cells_delta, st.cells_shortage,
-              st.rejection_fallbacks);
+              st.rejection_fallbacks, reference);
             fflush(stdout);
             pbvr_pregen_free(&pre);
           }
