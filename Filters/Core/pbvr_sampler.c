@@ -160,11 +160,8 @@ static double read_value(const void* data, pbvr_type type, size_t i)
   return type == PBVR_FLOAT64 ? ((const double*)data)[i] : (double)((const float*)data)[i];
 }
 
-/* Loads cell c; returns 0 when a point id is out of range. */
-static int load_cell(const run_context* ctx, size_t c, pbvr_tet* tet, uint64_t* key)
+int pbvr_mesh_cell(const pbvr_mesh* m, size_t c, double v[4][3], double S[4])
 {
-  const pbvr_mesh* m = ctx->mesh;
-  double v[4][3], S[4];
   for (int i = 0; i < 4; ++i)
   {
     int64_t id = m->tets[4 * c + (size_t)i];
@@ -174,8 +171,18 @@ static int load_cell(const run_context* ctx, size_t c, pbvr_tet* tet, uint64_t* 
       v[i][k] = read_value(m->points, m->points_type, 3 * (size_t)id + (size_t)k);
     S[i] = read_value(m->scalars, m->scalars_type, (size_t)id);
   }
+  return 1;
+}
+
+/* Loads cell c; returns 0 when a point id is out of range. */
+static int load_cell(const run_context* ctx, size_t c, pbvr_tet* tet, uint64_t* key)
+{
+  double v[4][3], S[4];
+  *key = 0;
+  if (!pbvr_mesh_cell(ctx->mesh, c, v, S))
+    return 0;
   pbvr_tet_setup(tet, v, S, ctx->table->range_min, ctx->inv_width);
-  *key = m->cell_keys ? m->cell_keys[c] : pbvr_cell_key_from_points(v);
+  *key = ctx->mesh->cell_keys ? ctx->mesh->cell_keys[c] : pbvr_cell_key_from_points(v);
   return 1;
 }
 

@@ -119,4 +119,8 @@ int pbvr_count(const pbvr_mesh* mesh, const pbvr_density_table* table,
 
 uint64_t pbvr_cell_key_from_points(const double v[4][3]);
 
+/* The four vertices and data values of cell c, as the sampler reads them;
+ * returns 0 when a point id is out of range. */
+int pbvr_mesh_cell(const pbvr_mesh* mesh, size_t c, double v[4][3], double S[4]);
+
 #endif

@@ -14,21 +14,10 @@
 #include <stdlib.h>
 #include <string.h>
 
-static double test_read(const void* data, pbvr_type type, size_t i)
-{
-  return type == PBVR_FLOAT64 ? ((const double*)data)[i] : (double)((const float*)data)[i];
-}
-
 /* The four vertices and values of cell c, as the core reads them. */
 static void test_cell_data(const pbvr_mesh* m, size_t c, double v[4][3], double S[4])
 {
-  for (int i = 0; i < 4; ++i)
-  {
-    size_t id = (size_t)m->tets[4 * c + (size_t)i];
-    for (int k = 0; k < 3; ++k)
-      v[i][k] = test_read(m->points, m->points_type, 3 * id + (size_t)k);
-    S[i] = test_read(m->scalars, m->scalars_type, id);
-  }
+  pbvr_mesh_cell(m, c, v, S);
 }
 
 static void test_cell_tet(

@@ -335,11 +335,6 @@ ld pbvr_ref_cdf_eval(const pbvr_ref_cdf* c, ld s)
 }
 
 
-static double mesh_value(const void* data, pbvr_type type, size_t i)
-{
-  return type == PBVR_FLOAT64 ? ((const double*)data)[i] : (double)((const float*)data)[i];
-}
-
 long double pbvr_ref_mesh_count(const pbvr_density_table* t, const pbvr_mesh* m, int R)
 {
   long double sum = 0.0L;
@@ -348,13 +343,8 @@ long double pbvr_ref_mesh_count(const pbvr_density_table* t, const pbvr_mesh* m,
   for (long c = 0; c < n; ++c)
   {
     double v[4][3], S[4];
-    for (int i = 0; i < 4; ++i)
-    {
-      size_t id = (size_t)m->tets[4 * (size_t)c + (size_t)i];
-      for (int k = 0; k < 3; ++k)
-        v[i][k] = mesh_value(m->points, m->points_type, 3 * id + (size_t)k);
-      S[i] = mesh_value(m->scalars, m->scalars_type, id);
-    }
+    if (!pbvr_mesh_cell(m, (size_t)c, v, S))
+      continue;
     pbvr_tet tet;
     pbvr_tet_setup(&tet, v, S, t->range_min, 1.0 / (t->range_max - t->range_min));
     if (tet.status == PBVR_TET_INVALID || tet.status == PBVR_TET_ZERO_VOLUME)
