@@ -72,6 +72,11 @@ def datasets(bench, data):
         print("     %s: PREVIOUS's error on the sharp peak: %s" % (name, by["previous"]["rel_error"]))
         for r in rows:
             check(rounding_ok(r), "%s %s: particles agree with the estimate" % (name, r["method"]))
+    for name, array in (("combustor_tets.vtu", "Density"), ("oxygen_post_tets.vtu", "Pressure")):
+        path = os.path.join(data, name)
+        if os.path.exists(path):
+            r = run(bench, "--input", path, "--array", array, "--method", "exact", "--threads", "2")[0]
+            check(float(r["rel_error"]) < 1e-6, "%s: EXACT below 1e-6: %s" % (name, r["rel_error"]))
     # The preset file gives the built-in default peak on SPX, up to the data
     # range (0.2 and 1 in the file, float32 0.2000000030 and 1 in the data).
     preset = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "Data", "spx_peak_preset.json")
