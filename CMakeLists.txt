@@ -20,6 +20,8 @@ if(PBVR_SANITIZE)
 endif()
 
 if(PBVR_USE_PARAVIEW)
+  # ParaView's Python wrapping refers to Python3::Module: find it first.
+  find_package(Python3 QUIET COMPONENTS Interpreter Development)
   find_package(ParaView 5.11 QUIET COMPONENTS RemotingViews)
   if(ParaView_FOUND)
     message(STATUS "PBVR: ParaView ${ParaView_VERSION} found")
@@ -30,4 +32,18 @@ endif()
 
 enable_testing()
 add_subdirectory(Filters/Core)
+if(ParaView_FOUND)
+  include(GNUInstallDirs)
+  set(BUILD_SHARED_LIBS ON) # the plugin is a shared library that ParaView loads
+  set(CMAKE_LIBRARY_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}")
+  set(CMAKE_RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_BINDIR}")
+  paraview_plugin_scan(
+    PLUGIN_FILES "${CMAKE_CURRENT_SOURCE_DIR}/Plugin/paraview.plugin"
+    ENABLE_BY_DEFAULT ON
+    PROVIDES_PLUGINS pbvr_plugins
+    REQUIRES_MODULES pbvr_required_modules)
+  paraview_plugin_build(
+    LIBRARY_SUBDIRECTORY "paraview-plugins"
+    PLUGINS ${pbvr_plugins})
+endif()
 add_subdirectory(Testing)

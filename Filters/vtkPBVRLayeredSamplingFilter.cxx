@@ -1,0 +1,619 @@
+#include "vtkPBVRLayeredSamplingFilter.h"
+
+#include "vtkCell.h"
+#include "vtkCellArray.h"
+#include "vtkCellData.h"
+#include "vtkCellType.h"
+#include "vtkDataArray.h"
+#include "vtkDataObjectTree.h"
+#include "vtkDataObjectTreeIterator.h"
+#include "vtkDoubleArray.h"
+#include "vtkFieldData.h"
+#include "vtkFloatArray.h"
+#include "vtkGenericCell.h"
+#include "vtkIdList.h"
+#include "vtkIdTypeArray.h"
+#include "vtkInformation.h"
+#include "vtkInformationVector.h"
+#include "vtkIntArray.h"
+#include "vtkNew.h"
+#include "vtkObjectFactory.h"
+#include "vtkPiecewiseFunction.h"
+#include "vtkPointData.h"
+#include "vtkPoints.h"
+#include "vtkPolyData.h"
+#include "vtkScalarsToColors.h"
+#include "vtkSmartPointer.h"
+#include "vtkStreamingDemandDrivenPipeline.h"
+#include "vtkStringArray.h"
+#include "vtkTypeInt64Array.h"
+#include "vtkUnsignedCharArray.h"
+#include "vtkUnstructuredGrid.h"
+
+extern "C"
+{
+#include "pbvr_error.h"
+#include "pbvr_layered.h"
+#include "pbvr_sampler.h"
+}
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+#include <vector>
+
+vtkStandardNewMacro(vtkPBVRLayeredSamplingFilter);
+vtkCxxSetObjectMacro(vtkPBVRLayeredSamplingFilter, OpacityFunction, vtkPiecewiseFunction);
+vtkCxxSetObjectMacro(vtkPBVRLayeredSamplingFilter, LookupTable, vtkScalarsToColors);
+
+namespace
+{
+const char* const MethodNames[] = { "Layered", "Exact", "Previous", "Metropolis" };
+const pbvr_method CoreMethods[] = { PBVR_LAYERED, PBVR_EXACT, PBVR_PREVIOUS, PBVR_METROPOLIS };
+constexpr int ColorTableSize = 4096;
+
+/* One block, as the core reads it. Arrays are borrowed from VTK where their
+ * layout allows it, else converted into the vectors here. */
+struct CoreMesh
+{
+  pbvr_mesh Mesh{};
+  std::vector<double> Points, Scalars;
+  std::vector<int64_t> Tets;
+  vtkIdType Skipped = 0; /* 0D, 1D and 2D cells */
+};
+}
+
+struct vtkPBVRLayeredSamplingFilter::Context
+{
+  pbvr_density_table Table{};
+  pbvr_pregen Pregen{};
+  double ParticleSide = 0.0, UnitDistance = 0.0;
+  std::vector<unsigned char> Colors; /* ColorTableSize RGB entries */
+  double ColorRange[2] = { 0.0, 1.0 };
+  vtkIdType Skipped = 0;
+  ~Context()
+  {
+    pbvr_density_free(&this->Table);
+    pbvr_pregen_free(&this->Pregen);
+  }
+};
+
+vtkPBVRLayeredSamplingFilter::vtkPBVRLayeredSamplingFilter()
+{
+  this->SetInputArrayToProcess(
+    0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, vtkDataSetAttributes::SCALARS);
+}
+
+vtkPBVRLayeredSamplingFilter::~vtkPBVRLayeredSamplingFilter()
+{
+  this->SetOpacityFunction(nullptr);
+  this->SetLookupTable(nullptr);
+}
+
+vtkMTimeType vtkPBVRLayeredSamplingFilter::GetMTime()
+{
+  vtkMTimeType t = this->Superclass::GetMTime();
+  if (this->OpacityFunction)
+    t = std::max(t, this->OpacityFunction->GetMTime());
+  if (this->LookupTable)
+    t = std::max(t, this->LookupTable->GetMTime());
+  return t;
+}
+
+int vtkPBVRLayeredSamplingFilter::FillInputPortInformation(int, vtkInformation* info)
+{
+  info->Remove(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE());
+  info->Append(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkUnstructuredGrid");
+  info->Append(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkDataObjectTree");
+  return 1;
+}
+
+int vtkPBVRLayeredSamplingFilter::FillOutputPortInformation(int, vtkInformation* info)
+{
+  info->Set(vtkDataObject::DATA_TYPE_NAME(), "vtkDataObject"); /* vtkPolyData, or a tree of them */
+  return 1;
+}
+
+int vtkPBVRLayeredSamplingFilter::RequestDataObject(
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  vtkDataObject* input = vtkDataObject::GetData(inputVector[0], 0);
+  vtkInformation* outInfo = outputVector->GetInformationObject(0);
+  vtkDataObject* output = vtkDataObject::GetData(outInfo);
+  if (auto tree = vtkDataObjectTree::SafeDownCast(input))
+  {
+    if (!output || !output->IsA(tree->GetClassName()))
+    {
+      vtkSmartPointer<vtkDataObject> made = vtk::TakeSmartPointer(tree->NewInstance());
+      outInfo->Set(vtkDataObject::DATA_OBJECT(), made);
+    }
+    return 1;
+  }
+  if (!vtkPolyData::SafeDownCast(output))
+  {
+    vtkNew<vtkPolyData> made;
+    outInfo->Set(vtkDataObject::DATA_OBJECT(), made);
+  }
+  return 1;
+}
+
+namespace
+{
+/* Opacity control points of a vtkPiecewiseFunction as linear pieces: a
+ * segment with ParaView's non-default midpoint or sharpness is followed by
+ * 32 samples of the function itself. */
+void OpacityPoints(vtkPiecewiseFunction* f, std::vector<double>& x, std::vector<double>& a)
+{
+  const int n = f->GetSize();
+  for (int i = 0; i < n; ++i)
+  {
+    double node[4], next[4];
+    f->GetNodeValue(i, node);
+    x.push_back(node[0]);
+    a.push_back(std::min(1.0, std::max(0.0, node[1])));
+    if (i + 1 == n)
+      break;
+    f->GetNodeValue(i + 1, next);
+    if (std::abs(node[2] - 0.5) < 1e-9 && node[3] < 0.01)
+      continue;
+    for (int r = 1; r < 32; ++r)
+    {
+      double s = node[0] + (next[0] - node[0]) * r / 32.0;
+      x.push_back(s);
+      a.push_back(std::min(1.0, std::max(0.0, f->GetValue(s))));
+    }
+  }
+}
+
+int ReportProgress(void* user, double fraction)
+{
+  auto* self = static_cast<std::pair<vtkAlgorithm*, double[2]>*>(user);
+  self->first->UpdateProgress(self->second[0] + fraction * (self->second[1] - self->second[0]));
+  return self->first->GetAbortExecute();
+}
+
+/* The scalar to sample at each point (or cell) of `array`. */
+bool ScalarValues(vtkDataArray* array, int component, std::vector<double>& out)
+{
+  const vtkIdType n = array->GetNumberOfTuples();
+  const int nc = array->GetNumberOfComponents();
+  out.resize(static_cast<size_t>(n));
+  for (vtkIdType i = 0; i < n; ++i)
+  {
+    if (nc == 1)
+      out[i] = array->GetComponent(i, 0);
+    else if (component >= 0 && component < nc)
+      out[i] = array->GetComponent(i, component);
+    else
+    {
+      double m = 0.0;
+      for (int c = 0; c < nc; ++c)
+      {
+        double v = array->GetComponent(i, c);
+        m += v * v;
+      }
+      out[i] = std::sqrt(m);
+    }
+  }
+  return true;
+}
+
+/* The block's cells as linear tets (point ids), 0D/1D/2D cells counted. */
+void LinearTets(vtkUnstructuredGrid* grid, std::vector<int64_t>& tets, std::vector<vtkIdType>& source,
+  vtkIdType& skipped)
+{
+  const vtkIdType ncells = grid->GetNumberOfCells();
+  tets.reserve(4 * static_cast<size_t>(ncells));
+  vtkNew<vtkGenericCell> cell;
+  vtkNew<vtkIdList> ids;
+  vtkNew<vtkPoints> pts;
+  for (vtkIdType c = 0; c < ncells; ++c)
+  {
+    int type = grid->GetCellType(c);
+    if (type == VTK_TETRA)
+    {
+      vtkIdType n;
+      const vtkIdType* p;
+      grid->GetCellPoints(c, n, p);
+      for (int k = 0; k < 4; ++k)
+        tets.push_back(p[k]);
+      source.push_back(c);
+      continue;
+    }
+    if (type == VTK_EMPTY_CELL)
+      continue;
+    grid->GetCell(c, cell);
+    if (cell->GetCellDimension() != 3)
+    {
+      ++skipped;
+      continue;
+    }
+    cell->Triangulate(0, ids, pts);
+    for (vtkIdType k = 0; k + 3 < ids->GetNumberOfIds(); k += 4)
+    {
+      for (int j = 0; j < 4; ++j)
+        tets.push_back(ids->GetId(k + j));
+      source.push_back(c);
+    }
+  }
+}
+}
+
+int vtkPBVRLayeredSamplingFilter::SampleBlock(
+  vtkUnstructuredGrid* input, vtkPolyData* output, Context& ctx, double p0, double p1)
+{
+  output->Initialize();
+  if (!input || input->GetNumberOfCells() == 0)
+    return 1;
+  int association = vtkDataObject::FIELD_ASSOCIATION_POINTS;
+  vtkDataArray* array = this->GetInputArrayToProcess(0, input, association);
+  if (!array)
+  {
+    vtkErrorMacro("The input has no array to sample: choose one with Scalars (SetInputArrayToProcess).");
+    return 0;
+  }
+  const bool cellScalars = association == vtkDataObject::FIELD_ASSOCIATION_CELLS;
+
+  CoreMesh m;
+  std::vector<vtkIdType> source; /* the input cell of each tet */
+  LinearTets(input, m.Tets, source, m.Skipped);
+  ctx.Skipped += m.Skipped;
+  std::vector<double> values;
+  ScalarValues(array, this->VectorComponent, values);
+  const size_t ntets = source.size();
+
+  if (cellScalars)
+  {
+    /* Constant per cell: each tet gets four points of its own, all with the
+     * cell's value. */
+    m.Points.resize(12 * ntets);
+    m.Scalars.resize(4 * ntets);
+    std::vector<int64_t> own(4 * ntets);
+    for (size_t t = 0; t < ntets; ++t)
+      for (int k = 0; k < 4; ++k)
+      {
+        double x[3];
+        input->GetPoint(m.Tets[4 * t + k], x);
+        std::copy(x, x + 3, &m.Points[3 * (4 * t + k)]);
+        m.Scalars[4 * t + k] = values[source[t]];
+        own[4 * t + k] = static_cast<int64_t>(4 * t + k);
+      }
+    m.Tets.swap(own);
+    m.Mesh.npoints = 4 * ntets;
+    m.Mesh.points = m.Points.data();
+    m.Mesh.points_type = PBVR_FLOAT64;
+  }
+  else
+  {
+    m.Scalars.swap(values);
+    vtkDataArray* pts = input->GetPoints()->GetData();
+    m.Mesh.npoints = static_cast<size_t>(input->GetNumberOfPoints());
+    if (auto f = vtkFloatArray::SafeDownCast(pts))
+    {
+      m.Mesh.points = f->GetPointer(0);
+      m.Mesh.points_type = PBVR_FLOAT32;
+    }
+    else if (auto d = vtkDoubleArray::SafeDownCast(pts))
+    {
+      m.Mesh.points = d->GetPointer(0);
+      m.Mesh.points_type = PBVR_FLOAT64;
+    }
+    else
+    {
+      m.Points.resize(3 * m.Mesh.npoints);
+      for (vtkIdType i = 0; i < input->GetNumberOfPoints(); ++i)
+        input->GetPoint(i, &m.Points[3 * i]);
+      m.Mesh.points = m.Points.data();
+      m.Mesh.points_type = PBVR_FLOAT64;
+    }
+  }
+  m.Mesh.ncells = ntets;
+  m.Mesh.scalars = m.Scalars.data();
+  m.Mesh.scalars_type = PBVR_FLOAT64;
+  m.Mesh.tets = m.Tets.data();
+  m.Mesh.cell_keys = nullptr; /* keys from point coordinates: partition-independent */
+
+  pbvr_params p;
+  pbvr_params_default(&p);
+  p.method = CoreMethods[this->SamplingMethod];
+  p.repeat_level = this->RepeatLevel;
+  p.seed = static_cast<uint64_t>(static_cast<uint32_t>(this->Seed));
+  p.delta = this->Delta;
+  p.pregen = &ctx.Pregen;
+  p.threads = this->NumberOfThreads;
+  p.compute_normals = this->ComputeNormals ? 1 : 0;
+  p.max_particles = static_cast<size_t>(std::max<vtkIdType>(0, this->MaximumNumberOfParticles));
+  std::pair<vtkAlgorithm*, double[2]> progress;
+  progress.first = this;
+  progress.second[0] = p0;
+  progress.second[1] = p1;
+  p.progress = ReportProgress;
+  p.progress_user = &progress;
+
+  pbvr_particles parts;
+  pbvr_stats stats;
+  int err = pbvr_sample(&m.Mesh, &ctx.Table, &p, &parts, &stats);
+  if (err == PBVR_ERR_TOO_MANY)
+  {
+    vtkErrorMacro("Sampling would make " << stats.particles
+                                         << " particles, above MaximumNumberOfParticles = "
+                                         << this->MaximumNumberOfParticles
+                                         << ". Lower ImageResolution (the count grows with its "
+                                            "square) or RepeatLevel, or raise the maximum.");
+    return 0;
+  }
+  if (err == PBVR_ERR_ABORTED)
+    return 0;
+  if (err != PBVR_OK)
+  {
+    vtkErrorMacro("Sampling failed: " << pbvr_strerror(err));
+    return 0;
+  }
+
+  /* Pack: particles sorted by pass (a stable counting sort), RGB colours. */
+  const int R = this->RepeatLevel;
+  const size_t n = parts.count;
+  std::vector<vtkIdType> offsets(static_cast<size_t>(R) + 1, 0);
+  for (size_t i = 0; i < n; ++i)
+    ++offsets[parts.pass[i] + 1];
+  for (int r = 0; r < R; ++r)
+    offsets[r + 1] += offsets[r];
+  std::vector<vtkIdType> cursor(offsets.begin(), offsets.end() - 1);
+
+  vtkNew<vtkFloatArray> xyz;
+  xyz->SetNumberOfComponents(3);
+  xyz->SetNumberOfTuples(static_cast<vtkIdType>(n));
+  vtkNew<vtkUnsignedCharArray> rgb;
+  rgb->SetName("Colors");
+  rgb->SetNumberOfComponents(3);
+  rgb->SetNumberOfTuples(static_cast<vtkIdType>(n));
+  vtkSmartPointer<vtkFloatArray> normals;
+  if (parts.normal)
+  {
+    normals = vtkSmartPointer<vtkFloatArray>::New();
+    normals->SetName("Normals");
+    normals->SetNumberOfComponents(3);
+    normals->SetNumberOfTuples(static_cast<vtkIdType>(n));
+  }
+  float* X = xyz->GetPointer(0);
+  unsigned char* C = rgb->GetPointer(0);
+  float* N = normals ? normals->GetPointer(0) : nullptr;
+  const double c0 = ctx.ColorRange[0];
+  const double cscale =
+    ctx.ColorRange[1] > c0 ? (ColorTableSize - 1) / (ctx.ColorRange[1] - c0) : 0.0;
+  for (size_t i = 0; i < n; ++i)
+  {
+    const vtkIdType j = cursor[parts.pass[i]]++;
+    std::copy(parts.xyz + 3 * i, parts.xyz + 3 * i + 3, X + 3 * j);
+    if (N)
+      std::copy(parts.normal + 3 * i, parts.normal + 3 * i + 3, N + 3 * j);
+    double f = (parts.scalar[i] - c0) * cscale + 0.5;
+    int k = f <= 0.0 ? 0 : (f >= ColorTableSize - 1 ? ColorTableSize - 1 : static_cast<int>(f));
+    std::copy(&ctx.Colors[3 * k], &ctx.Colors[3 * k] + 3, C + 3 * j);
+  }
+  pbvr_particles_free(&parts);
+
+  vtkNew<vtkPoints> points;
+  points->SetData(xyz);
+  output->SetPoints(points);
+  output->GetPointData()->AddArray(rgb);
+  output->GetPointData()->SetActiveScalars("Colors");
+  if (normals)
+    output->GetPointData()->SetNormals(normals);
+
+  vtkFieldData* fd = output->GetFieldData();
+  auto addDouble = [fd](const char* name, const double* v, vtkIdType count) {
+    vtkNew<vtkDoubleArray> a;
+    a->SetName(name);
+    a->SetNumberOfTuples(count);
+    std::copy(v, v + count, a->GetPointer(0));
+    fd->AddArray(a);
+  };
+  vtkNew<vtkStringArray> method;
+  method->SetName("PBVRMethod");
+  method->InsertNextValue(MethodNames[this->SamplingMethod]);
+  fd->AddArray(method);
+  addDouble("PBVRParticleSide", &ctx.ParticleSide, 1);
+  addDouble("PBVRUnitDistance", &ctx.UnitDistance, 1);
+  double scalarRange[2] = { ctx.Table.range_min, ctx.Table.range_max };
+  addDouble("PBVRScalarRange", scalarRange, 2);
+  addDouble("PBVRDensityKnots", ctx.Table.s, ctx.Table.n);
+  addDouble("PBVRDensityValues", ctx.Table.rho, ctx.Table.n);
+  addDouble("PBVRExpectedCount", &stats.estimate, 1);
+  double generated = static_cast<double>(n);
+  addDouble("PBVRGeneratedCount", &generated, 1);
+  double delta = this->Delta;
+  addDouble("PBVRDelta", &delta, 1);
+  vtkNew<vtkIntArray> ints;
+  ints->SetName("PBVRRepeatLevel");
+  ints->InsertNextValue(R);
+  fd->AddArray(ints);
+  vtkNew<vtkIntArray> seed;
+  seed->SetName("PBVRSeed");
+  seed->InsertNextValue(this->Seed);
+  fd->AddArray(seed);
+  vtkNew<vtkIntArray> pregen;
+  pregen->SetName("PBVRPregeneratedParticles");
+  pregen->InsertNextValue(this->SamplingMethod == LAYERED ? this->PregeneratedParticles : 0);
+  fd->AddArray(pregen);
+  vtkNew<vtkIdTypeArray> passes;
+  passes->SetName("PBVRPassOffsets");
+  passes->SetNumberOfTuples(R + 1);
+  std::copy(offsets.begin(), offsets.end(), passes->GetPointer(0));
+  fd->AddArray(passes);
+  return 1;
+}
+
+int vtkPBVRLayeredSamplingFilter::RequestData(
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  vtkDataObject* input = vtkDataObject::GetData(inputVector[0], 0);
+  vtkDataObject* output = vtkDataObject::GetData(outputVector, 0);
+
+  /* The blocks: one grid, or every leaf of a tree. */
+  std::vector<vtkUnstructuredGrid*> grids;
+  std::vector<vtkSmartPointer<vtkPolyData>> outs;
+  auto tree = vtkDataObjectTree::SafeDownCast(input);
+  auto outTree = vtkDataObjectTree::SafeDownCast(output);
+  if (tree && outTree)
+  {
+    outTree->CopyStructure(tree);
+    vtkSmartPointer<vtkDataObjectTreeIterator> it = vtk::TakeSmartPointer(tree->NewTreeIterator());
+    for (it->InitTraversal(); !it->IsDoneWithTraversal(); it->GoToNextItem())
+    {
+      auto grid = vtkUnstructuredGrid::SafeDownCast(it->GetCurrentDataObject());
+      if (!grid)
+      {
+        vtkWarningMacro("Block " << it->GetCurrentFlatIndex() << " is a "
+                                 << it->GetCurrentDataObject()->GetClassName()
+                                 << ", not an unstructured grid: not sampled.");
+        continue;
+      }
+      auto pd = vtkSmartPointer<vtkPolyData>::New();
+      outTree->SetDataSet(it, pd);
+      grids.push_back(grid);
+      outs.push_back(pd);
+    }
+  }
+  else
+  {
+    grids.push_back(vtkUnstructuredGrid::SafeDownCast(input));
+    outs.push_back(vtkPolyData::SafeDownCast(output));
+    if (!grids[0] || !outs[0])
+    {
+      vtkErrorMacro("Input must be a vtkUnstructuredGrid or a composite dataset of them.");
+      return 0;
+    }
+  }
+
+  if (!this->OpacityFunction || this->OpacityFunction->GetSize() == 0)
+  {
+    vtkErrorMacro("No OpacityFunction: give the filter an opacity transfer function.");
+    return 0;
+  }
+  if (this->ImageResolution < 1 || this->ImageResolution > 16384)
+  {
+    vtkErrorMacro("ImageResolution " << this->ImageResolution << " is outside [1, 16384].");
+    return 0;
+  }
+  if (this->RepeatLevel < 1 || this->RepeatLevel > 65535)
+  {
+    vtkErrorMacro("RepeatLevel " << this->RepeatLevel << " is outside [1, 65535].");
+    return 0;
+  }
+
+  /* Scene size: the diagonal of all blocks' bounds, and their cells. */
+  double bounds[6] = { VTK_DOUBLE_MAX, -VTK_DOUBLE_MAX, VTK_DOUBLE_MAX, -VTK_DOUBLE_MAX,
+    VTK_DOUBLE_MAX, -VTK_DOUBLE_MAX };
+  vtkIdType cells = 0;
+  for (vtkUnstructuredGrid* g : grids)
+  {
+    if (!g || g->GetNumberOfPoints() == 0)
+      continue;
+    double b[6];
+    g->GetBounds(b);
+    for (int k = 0; k < 3; ++k)
+    {
+      bounds[2 * k] = std::min(bounds[2 * k], b[2 * k]);
+      bounds[2 * k + 1] = std::max(bounds[2 * k + 1], b[2 * k + 1]);
+    }
+    cells += g->GetNumberOfCells();
+  }
+  if (cells == 0)
+    return 1; /* nothing to sample: empty output */
+  const double D = std::sqrt((bounds[1] - bounds[0]) * (bounds[1] - bounds[0]) +
+    (bounds[3] - bounds[2]) * (bounds[3] - bounds[2]) +
+    (bounds[5] - bounds[4]) * (bounds[5] - bounds[4]));
+  if (!(D > 0.0))
+  {
+    vtkErrorMacro("The input's bounds have zero size: there is no volume to sample.");
+    return 0;
+  }
+
+  Context ctx;
+  ctx.ParticleSide = D / this->ImageResolution;
+  ctx.UnitDistance = this->ScalarOpacityUnitDistance > 0.0
+    ? this->ScalarOpacityUnitDistance
+    : D / std::cbrt(static_cast<double>(cells));
+  std::vector<double> x, a;
+  OpacityPoints(this->OpacityFunction, x, a);
+  double range[2];
+  this->OpacityFunction->GetRange(range);
+  int err = pbvr_density_build(&ctx.Table, x.data(), a.data(), static_cast<int>(x.size()), range[0],
+    range[1], ctx.UnitDistance, ctx.ParticleSide, this->DensityTableResolution);
+  if (err != PBVR_OK)
+  {
+    vtkErrorMacro("The opacity function cannot be used (range " << range[0] << " to " << range[1]
+                                                                << "): " << pbvr_strerror(err));
+    return 0;
+  }
+  if (this->SamplingMethod == LAYERED)
+  {
+    err = pbvr_pregen_make(&ctx.Pregen, &ctx.Table, static_cast<size_t>(this->PregeneratedParticles),
+      static_cast<uint64_t>(static_cast<uint32_t>(this->Seed)));
+    if (err != PBVR_OK)
+    {
+      vtkErrorMacro("Pre-generation failed: " << pbvr_strerror(err));
+      return 0;
+    }
+  }
+
+  /* Colours: the lookup table sampled at ColorTableSize values over its range. */
+  ctx.Colors.assign(3 * ColorTableSize, 255);
+  if (this->LookupTable)
+  {
+    const double* lr = this->LookupTable->GetRange();
+    ctx.ColorRange[0] = lr[0];
+    ctx.ColorRange[1] = lr[1];
+    vtkNew<vtkDoubleArray> samples;
+    samples->SetNumberOfTuples(ColorTableSize);
+    for (int k = 0; k < ColorTableSize; ++k)
+      samples->SetValue(k, lr[0] + (lr[1] - lr[0]) * k / (ColorTableSize - 1.0));
+    vtkSmartPointer<vtkUnsignedCharArray> mapped = vtk::TakeSmartPointer(
+      this->LookupTable->MapScalars(samples, VTK_COLOR_MODE_MAP_SCALARS, -1, VTK_RGB));
+    const int nc = mapped->GetNumberOfComponents();
+    for (int k = 0; k < ColorTableSize; ++k)
+      for (int c = 0; c < 3; ++c)
+        ctx.Colors[3 * k + c] = mapped->GetValue(k * nc + std::min(c, nc - 1));
+  }
+
+  /* Each block, with its share of the progress bar by cells. */
+  vtkIdType done = 0;
+  for (size_t b = 0; b < grids.size(); ++b)
+  {
+    const vtkIdType nb = grids[b] ? grids[b]->GetNumberOfCells() : 0;
+    const double p0 = static_cast<double>(done) / cells;
+    const double p1 = static_cast<double>(done + nb) / cells;
+    if (!this->SampleBlock(grids[b], outs[b], ctx, p0, p1))
+    {
+      for (auto& pd : outs) /* nothing partial is presented as complete */
+        pd->Initialize();
+      if (grids.size() > 1)
+        vtkErrorMacro("Block " << b << " of " << grids.size() << " failed; no output.");
+      return 0;
+    }
+    done += nb;
+  }
+  if (ctx.Skipped > 0)
+    vtkWarningMacro(<< ctx.Skipped << " cells that are not 3D (vertices, lines, polygons) were skipped.");
+  return 1;
+}
+
+void vtkPBVRLayeredSamplingFilter::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "SamplingMethod: " << MethodNames[this->SamplingMethod] << "\n";
+  os << indent << "OpacityFunction: " << this->OpacityFunction << "\n";
+  os << indent << "LookupTable: " << this->LookupTable << "\n";
+  os << indent << "ScalarOpacityUnitDistance: " << this->ScalarOpacityUnitDistance << "\n";
+  os << indent << "ImageResolution: " << this->ImageResolution << "\n";
+  os << indent << "RepeatLevel: " << this->RepeatLevel << "\n";
+  os << indent << "Delta: " << this->Delta << "\n";
+  os << indent << "PregeneratedParticles: " << this->PregeneratedParticles << "\n";
+  os << indent << "Seed: " << this->Seed << "\n";
+  os << indent << "DensityTableResolution: " << this->DensityTableResolution << "\n";
+  os << indent << "NumberOfThreads: " << this->NumberOfThreads << "\n";
+  os << indent << "ComputeNormals: " << this->ComputeNormals << "\n";
+  os << indent << "MaximumNumberOfParticles: " << this->MaximumNumberOfParticles << "\n";
+  os << indent << "VectorComponent: " << this->VectorComponent << "\n";
+}

@@ -1,0 +1,181 @@
+/**
+ * @class   vtkPBVRLayeredSamplingFilter
+ * @brief   Unstructured grid -> opaque particles for particle-based volume rendering.
+ *
+ * Turns the 3D cells of a vtkUnstructuredGrid (or of every block of a
+ * composite dataset, each an independent sub-volume) into the particles of
+ * particle-based volume rendering, with the sampling core of Filters/Core
+ * (layered sampling of Sakamoto et al., the previous technique, Metropolis
+ * placement and exact sampling). The particle density follows the opacity
+ * transfer function, the unit distance and the particle size l = D / P (D
+ * the diagonal of the input's bounds, P = ImageResolution); see the README.
+ *
+ * Cells: linear tetrahedra directly; every other 3D cell (hexahedra,
+ * voxels, wedges, pyramids, polyhedra, quadratic and higher-order cells) is
+ * split into linear tetrahedra by its own vtkCell::Triangulate (a quadratic
+ * tet gives 8); 0D, 1D and 2D cells are skipped with one warning that says
+ * how many. Point scalars are interpolated linearly in each tet; cell
+ * scalars are constant per cell (each tet's four values equal). A vector
+ * array is sampled by its magnitude, or by one component (VectorMode).
+ *
+ * Output: vtkPolyData (for a composite input, the same composite structure
+ * of vtkPolyData) with float32 points sorted by ensemble pass, uint8 RGB
+ * "Colors" from the LookupTable at each particle's scalar, optional float32
+ * "Normals" (-gradient), and field data recording how the particles were
+ * made: PBVRMethod, PBVRParticleSide (l), PBVRUnitDistance (u),
+ * PBVRRepeatLevel (R), PBVRSeed, PBVRScalarRange, PBVRDensityKnots and
+ * PBVRDensityValues (the table ρ(s), s normalised), PBVRExpectedCount,
+ * PBVRGeneratedCount, and PBVRPassOffsets (R + 1 offsets: the particles of
+ * pass r are [offsets[r], offsets[r+1]) ). There are no vertex cells: 15
+ * bytes per particle without normals, 27 with.
+ */
+#ifndef vtkPBVRLayeredSamplingFilter_h
+#define vtkPBVRLayeredSamplingFilter_h
+
+#include "PBVRFiltersModule.h"
+#include "vtkDataObjectAlgorithm.h"
+
+class vtkPiecewiseFunction;
+class vtkScalarsToColors;
+class vtkUnstructuredGrid;
+class vtkPolyData;
+
+class PBVRFILTERS_EXPORT vtkPBVRLayeredSamplingFilter : public vtkDataObjectAlgorithm
+{
+public:
+  static vtkPBVRLayeredSamplingFilter* New();
+  vtkTypeMacro(vtkPBVRLayeredSamplingFilter, vtkDataObjectAlgorithm);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  enum SamplingMethods
+  {
+    LAYERED = 0,
+    EXACT = 1,
+    PREVIOUS = 2,
+    METROPOLIS = 3
+  };
+  ///@{
+  /// The sampler (default LAYERED).
+  vtkSetClampMacro(SamplingMethod, int, LAYERED, METROPOLIS);
+  vtkGetMacro(SamplingMethod, int);
+  ///@}
+
+  ///@{
+  /// Opacity transfer function (required); its range is the TF's scalar range.
+  void SetOpacityFunction(vtkPiecewiseFunction*);
+  vtkGetObjectMacro(OpacityFunction, vtkPiecewiseFunction);
+  ///@}
+
+  ///@{
+  /// Colour transfer function for the particles' Colors (white when unset).
+  void SetLookupTable(vtkScalarsToColors*);
+  vtkGetObjectMacro(LookupTable, vtkScalarsToColors);
+  ///@}
+
+  ///@{
+  /// Length of ray whose opacity is the transfer function's α; 0 (default)
+  /// means ParaView's default, D / cbrt(number of cells).
+  vtkSetMacro(ScalarOpacityUnitDistance, double);
+  vtkGetMacro(ScalarOpacityUnitDistance, double);
+  ///@}
+
+  ///@{
+  /// P: the particle side is l = D / P (default 512). Limited to [1, 16384].
+  vtkSetMacro(ImageResolution, int);
+  vtkGetMacro(ImageResolution, int);
+  ///@}
+
+  ///@{
+  /// R, the number of ensemble passes (default 144). Limited to [1, 65535].
+  vtkSetMacro(RepeatLevel, int);
+  vtkGetMacro(RepeatLevel, int);
+  ///@}
+
+  ///@{
+  /// LAYERED: cells with S_max - S_min below Delta (normalised scalar
+  /// units) take single-point integration (default 1/1024).
+  vtkSetClampMacro(Delta, double, 0.0, 1.0);
+  vtkGetMacro(Delta, double);
+  ///@}
+
+  ///@{
+  /// LAYERED: N, the pre-generated particles (default 100000).
+  vtkSetClampMacro(PregeneratedParticles, int, 1, 100000000);
+  vtkGetMacro(PregeneratedParticles, int);
+  ///@}
+
+  ///@{
+  /// The seed of every random draw (default 1).
+  vtkSetMacro(Seed, int);
+  vtkGetMacro(Seed, int);
+  ///@}
+
+  ///@{
+  /// Uniform intervals of the density table (default 256).
+  vtkSetClampMacro(DensityTableResolution, int, 1, 1000000);
+  vtkGetMacro(DensityTableResolution, int);
+  ///@}
+
+  ///@{
+  /// OpenMP threads; 0 (default) means all cores.
+  vtkSetClampMacro(NumberOfThreads, int, 0, 4096);
+  vtkGetMacro(NumberOfThreads, int);
+  ///@}
+
+  ///@{
+  /// Whether to output float32 Normals, -gradient/|gradient| (default on).
+  vtkSetMacro(ComputeNormals, bool);
+  vtkGetMacro(ComputeNormals, bool);
+  vtkBooleanMacro(ComputeNormals, bool);
+  ///@}
+
+  ///@{
+  /// A memory guard: above this many particles in one block the filter
+  /// fails with an error that gives the count, and makes no output
+  /// (default 200,000,000, about 3 GB without normals).
+  vtkSetMacro(MaximumNumberOfParticles, vtkIdType);
+  vtkGetMacro(MaximumNumberOfParticles, vtkIdType);
+  ///@}
+
+  ///@{
+  /// For vector arrays: -1 (default) samples the magnitude, 0, 1, 2 a component.
+  vtkSetClampMacro(VectorComponent, int, -1, 2);
+  vtkGetMacro(VectorComponent, int);
+  ///@}
+
+  /// Includes the transfer functions, so editing them re-executes the filter.
+  vtkMTimeType GetMTime() override;
+
+protected:
+  vtkPBVRLayeredSamplingFilter();
+  ~vtkPBVRLayeredSamplingFilter() override;
+
+  int FillInputPortInformation(int port, vtkInformation* info) override;
+  int FillOutputPortInformation(int port, vtkInformation* info) override;
+  int RequestDataObject(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+  int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+
+private:
+  vtkPBVRLayeredSamplingFilter(const vtkPBVRLayeredSamplingFilter&) = delete;
+  void operator=(const vtkPBVRLayeredSamplingFilter&) = delete;
+
+  struct Context;
+  int SampleBlock(vtkUnstructuredGrid* input, vtkPolyData* output, Context& ctx, double progressStart, double progressEnd);
+
+  int SamplingMethod = LAYERED;
+  vtkPiecewiseFunction* OpacityFunction = nullptr;
+  vtkScalarsToColors* LookupTable = nullptr;
+  double ScalarOpacityUnitDistance = 0.0;
+  int ImageResolution = 512;
+  int RepeatLevel = 144;
+  double Delta = 1.0 / 1024.0;
+  int PregeneratedParticles = 100000;
+  int Seed = 1;
+  int DensityTableResolution = 256;
+  int NumberOfThreads = 0;
+  bool ComputeNormals = true;
+  vtkIdType MaximumNumberOfParticles = 200000000;
+  int VectorComponent = -1;
+};
+
+#endif
