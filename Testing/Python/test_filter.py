@@ -1,0 +1,265 @@
+"""The PBVR Layered Sampling filter as a pvpython or pvbatch user drives it.
+
+  pvpython test_filter.py PLUGIN.so PBVR_BENCH DATA_DIR
+
+The synthetic part (ParaView's Wavelet, tetrahedralised) always runs; the
+datasets of DATA_DIR are used where present (a line says which are skipped).
+Particle counts are compared with the core run directly (pbvr-bench) on the
+same cells, transfer function and seed: they must be identical.
+"""
+import csv
+import io
+import json
+import math
+import os
+import subprocess
+import sys
+import tempfile
+
+from paraview.simple import *
+from paraview import servermanager as sm
+from vtkmodules.vtkCommonCore import vtkOutputWindow, vtkStringOutputWindow
+
+plugin, bench, data = sys.argv[1], sys.argv[2], sys.argv[3]
+LoadPlugin(plugin, remote=False, ns=globals())
+
+failures = []
+
+
+def messages(update):
+    """What update() writes to VTK's output window (errors and warnings).
+    pvpython prints through that window too, so it is swapped only here."""
+    original = vtkOutputWindow.GetInstance()
+    log = vtkStringOutputWindow()
+    vtkOutputWindow.SetInstance(log)
+    try:
+        update()
+    finally:
+        vtkOutputWindow.SetInstance(original)
+    return log.GetOutput()
+
+
+def check(cond, what):
+    print(("ok   " if cond else "FAIL ") + what, flush=True)
+    if not cond:
+        failures.append(what)
+
+
+def field(d, name, i=0):
+    a = d.GetFieldData().GetAbstractArray(name)
+    return a.GetValue(i) if a is not None else None
+
+
+def peak_points(lo, hi, width=0.02, alpha=0.6):
+    """A triangular opacity peak at the centre of [lo, hi] (x, a, mid, sharp)."""
+    c, w = 0.5 * (lo + hi), width * (hi - lo)
+    xs = [lo, c - w / 2, c, c + w / 2, hi]
+    alphas = [0.0, 0.0, alpha, 0.0, 0.0]
+    pts = []
+    for x, a in zip(xs, alphas):
+        pts += [x, a, 0.5, 0.0]
+    return pts
+
+
+def bench_count(vtu, array, points, method, extra=()):
+    """The core run directly on a .vtu of tets with the same TF."""
+    with tempfile.NamedTemporaryFile("w", suffix=".json", delete=False) as f:
+        json.dump([{"Name": "test", "Points": points, "RGBPoints": [points[0], 1, 1, 1, points[-4], 1, 1, 1]}], f)
+        preset = f.name
+    out = subprocess.run([bench, "--input", vtu, "--array", array, "--tf", preset, "--method", method,
+                          "--reference", "exact", *extra], check=True, capture_output=True, text=True).stdout
+    os.unlink(preset)
+    return list(csv.DictReader(io.StringIO(out)))[0]
+
+
+def sample(source, array, points, association="POINTS", **props):
+    pwf = CreatePiecewiseFunction(Points=points)
+    lut = GetColorTransferFunction(array)
+    f = PBVRLayeredSampling(Input=source)
+    f.Scalars = [association, array]
+    f.OpacityFunction = pwf
+    f.LookupTable = lut
+    for k, v in props.items():
+        setattr(f, k, v)
+    f.UpdatePipeline()
+    return f, pwf
+
+
+def leaves(d):
+    if d.IsA("vtkPolyData"):
+        return [d]
+    it = d.NewIterator()
+    out = []
+    it.InitTraversal()
+    while not it.IsDoneWithTraversal():
+        out.append(it.GetCurrentDataObject())
+        it.GoToNextItem()
+    return out
+
+
+def check_record(d, name, R):
+    n = d.GetNumberOfPoints()
+    check(field(d, "PBVRGeneratedCount") == n, "%s: PBVRGeneratedCount equals the points (%d)" % (name, n))
+    expected = field(d, "PBVRExpectedCount")
+    check(abs(n - expected) <= 5 * math.sqrt(max(expected, 1.0)) + 1,
+          "%s: generated %d against expected %.1f" % (name, n, expected))
+    off = d.GetFieldData().GetArray("PBVRPassOffsets")
+    check(off.GetNumberOfTuples() == R + 1 and off.GetValue(0) == 0 and off.GetValue(R) == n,
+          "%s: PBVRPassOffsets has R + 1 entries from 0 to the count" % name)
+    check(all(off.GetValue(r) <= off.GetValue(r + 1) for r in range(R)), "%s: pass offsets increase" % name)
+    colors = d.GetPointData().GetArray("Colors")
+    check(colors is not None and colors.GetNumberOfComponents() == 3 and colors.GetDataTypeAsString() == "unsigned char",
+          "%s: Colors are uint8 RGB" % name)
+    check(d.GetPoints().GetData().GetDataTypeAsString() == "float", "%s: float32 points" % name)
+
+
+# ---- synthetic: ParaView's Wavelet, tetrahedralised --------------------------
+wavelet = Wavelet(WholeExtent=[-10, 10, -10, 10, -10, 10])
+tets = Tetrahedralize(Input=wavelet)
+tets.UpdatePipeline()
+grid = sm.Fetch(tets)
+lo, hi = grid.GetPointData().GetArray("RTData").GetRange()
+pts = peak_points(lo, hi)
+ncells = grid.GetNumberOfCells()
+bounds = grid.GetBounds()
+D = math.sqrt(sum((bounds[2 * k + 1] - bounds[2 * k]) ** 2 for k in range(3)))
+
+f, pwf = sample(tets, "RTData", pts, SamplingMethod="Exact")
+d = sm.Fetch(f)
+check(d.IsA("vtkPolyData"), "an unstructured grid gives a vtkPolyData")
+check_record(d, "wavelet", 144)
+check(field(d, "PBVRMethod") == "Exact", "the record names the method")
+check(abs(field(d, "PBVRParticleSide") - D / 512) < 1e-12 * D, "l = D / ImageResolution")
+check(abs(field(d, "PBVRUnitDistance") - D / ncells ** (1 / 3)) < 1e-9 * D, "u defaults to D / cbrt(cells)")
+check(field(d, "PBVRRepeatLevel") == 144 and field(d, "PBVRSeed") == 1, "R and the seed are recorded")
+normals = d.GetPointData().GetNormals()
+check(normals is not None and abs(math.sqrt(sum(normals.GetComponent(0, c) ** 2 for c in range(3))) - 1) < 1e-5,
+      "unit Normals by default")
+n_exact = d.GetNumberOfPoints()
+
+# Editing the transfer function re-executes the filter.
+pwf.Points = peak_points(lo, hi, width=0.04)
+f.UpdatePipeline()
+n_wider = sm.Fetch(f).GetNumberOfPoints()
+check(n_wider > 1.5 * n_exact, "a wider opacity peak (TF edit) re-executes: %d -> %d particles" % (n_exact, n_wider))
+pwf.Points = pts
+f.UpdatePipeline()
+check(sm.Fetch(f).GetNumberOfPoints() == n_exact, "restoring the TF restores the particles")
+
+# Same count as the core run directly, for every method.
+tmp = tempfile.mkdtemp()
+vtu = os.path.join(tmp, "wavelet_tets.vtu")
+SaveData(vtu, proxy=tets)
+for method in ("Exact", "Layered", "Previous", "Metropolis"):
+    f.SamplingMethod = method
+    f.UpdatePipeline()
+    n = sm.Fetch(f).GetNumberOfPoints()
+    row = bench_count(vtu, "RTData", pts, method.lower())
+    check(int(row["particles"]) == n, "%s: filter %d particles, core %s" % (method, n, row["particles"]))
+f.SamplingMethod = "Exact"
+
+# Two threads give the same particles as one.
+f.NumberOfThreads = 1
+f.UpdatePipeline()
+one = sm.Fetch(f)
+f.NumberOfThreads = 2
+f.UpdatePipeline()
+two = sm.Fetch(f)
+same = one.GetNumberOfPoints() == two.GetNumberOfPoints() and all(
+    one.GetPoint(i) == two.GetPoint(i) for i in range(0, one.GetNumberOfPoints(), 97))
+check(same, "1 and 2 threads give the same particles")
+
+# Composite input: per-block output, and the total of the merged grid.
+ids = GenerateIds(Input=tets, GenerateCellIds=1, GeneratePointIds=0)  # point ids would replace RTData
+ids.UpdatePipeline()
+half = ncells // 2
+a = Threshold(Input=ids, Scalars=["CELLS", "CellIds"], LowerThreshold=0, UpperThreshold=half - 1)
+b = Threshold(Input=ids, Scalars=["CELLS", "CellIds"], LowerThreshold=half, UpperThreshold=ncells)
+group = GroupDatasets(Input=[a, b])
+g, _ = sample(group, "RTData", pts, SamplingMethod="Exact")
+out = sm.Fetch(g)
+blocks = leaves(out)
+check(out.IsA("vtkMultiBlockDataSet") and len(blocks) == 2, "a multiblock gives a multiblock of 2 particle blocks")
+check(all(x.GetNumberOfPoints() > 0 for x in blocks), "both blocks have particles")
+total = sum(x.GetNumberOfPoints() for x in blocks)
+check(total == n_exact, "blocks total %d, the merged grid %d" % (total, n_exact))
+
+# The memory guard: a clear error, no output.
+f.MaximumNumberOfParticles = 10
+text = messages(f.UpdatePipeline)
+check("would make" in text and "MaximumNumberOfParticles = 10" in text, "over the maximum: the error says so")
+check(sm.Fetch(f).GetNumberOfPoints() == 0, "over the maximum: no output")
+f.MaximumNumberOfParticles = 200000000
+
+# ---- the shared datasets ------------------------------------------------------
+def dataset(name):
+    path = os.path.join(data, name)
+    if not os.path.exists(path):
+        print("SKIP %s: not in %s" % (name, data))
+        return None
+    return path
+
+
+for name, array in (("spx.vtu", "density"), ("bluntfin_tets.vtu", "Density")):
+    path = dataset(name)
+    if not path:
+        continue
+    r = XMLUnstructuredGridReader(FileName=[path])
+    r.UpdatePipeline()
+    lo, hi = r.PointData[array].GetRange()
+    p = peak_points(lo, hi, width=0.01, alpha=0.5)
+    for method in ("Layered", "Exact"):
+        s, _ = sample(r, array, p, SamplingMethod=method)
+        d = sm.Fetch(s)
+        check_record(d, "%s %s" % (name, method), 144)
+        row = bench_count(path, array, p, method.lower())
+        check(int(row["particles"]) == d.GetNumberOfPoints(),
+              "%s %s: filter %d particles, core %s" % (name, method, d.GetNumberOfPoints(), row["particles"]))
+
+path = dataset("disk_out_ref.ex2")
+if path:
+    r = ExodusIIReader(FileName=[path])
+    r.PointVariables = ["Temp"]
+    r.UpdatePipeline()
+    lo, hi = r.PointData["Temp"].GetRange()
+    s, _ = sample(r, "Temp", peak_points(lo, hi, width=0.05), SamplingMethod="Exact")
+    out = sm.Fetch(s)
+    parts = [x for x in leaves(out) if x is not None]
+    n = sum(x.GetNumberOfPoints() for x in parts)
+    check(n > 0, "disk_out_ref (hexahedra, multiblock): %d particles" % n)
+    for x in parts:
+        if x.GetNumberOfPoints():
+            check_record(x, "disk_out_ref block", 144)
+
+path = dataset("kiefer_quadratic_tets.vtu")
+if path:
+    r = XMLUnstructuredGridReader(FileName=[path])
+    r.UpdatePipeline()
+    arr = r.CellData.keys()[0]
+    lo, hi = r.CellData[arr].GetRange()
+    s, _ = sample(r, arr, peak_points(lo, hi, width=0.2, alpha=0.3), association="CELLS",
+                  SamplingMethod="Exact", RepeatLevel=4)
+    d = sm.Fetch(s)
+    check(d.GetNumberOfPoints() > 0, "quadratic tets with cell data: %d particles" % d.GetNumberOfPoints())
+    check_record(d, "kiefer", 4)
+    v = d.GetPointData().GetNormals()
+    check(v is not None and max(abs(v.GetComponent(i, c)) for i in range(min(50, d.GetNumberOfPoints())) for c in range(3)) == 0.0,
+          "cell scalars are constant per cell: zero normals")
+
+for name, array in (("uGridEx.vtk", "scalars"), ("PentaHexa.vtk", "scalar2")):
+    path = dataset(name)
+    if not path:
+        continue
+    r = LegacyVTKReader(FileNames=[path])
+    r.UpdatePipeline()
+    lo, hi = r.PointData[array].GetRange()
+    made = []
+    text = messages(lambda: made.append(sample(r, array, [lo, 0.3, 0.5, 0.0, hi, 0.3, 0.5, 0.0],
+                                               SamplingMethod="Exact", RepeatLevel=8, ImageResolution=256)[0]))
+    d = sm.Fetch(made[0])
+    check(d.GetNumberOfPoints() > 0, "%s: %d particles" % (name, d.GetNumberOfPoints()))
+    if name == "uGridEx.vtk":
+        check("cells that are not 3D" in text, "uGridEx: the skipped 0D/1D/2D cells are reported: " + text.strip()[:120])
+
+print("%d failed" % len(failures))
+sys.exit(1 if failures else 0)
