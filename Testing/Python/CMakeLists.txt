@@ -10,3 +10,10 @@ foreach(exe IN ITEMS PVPYTHON PVBATCH)
     set_tests_properties(filter.${name} PROPERTIES TIMEOUT 300 LABELS filter)
   endif()
 endforeach()
+
+if(PBVR_PVPYTHON AND PBVR_PVBATCH)
+  add_test(NAME main.picture
+    COMMAND ${PBVR_PVPYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/test_picture.py
+            ${PBVR_PVBATCH} $<TARGET_FILE:PBVR> ${CMAKE_CURRENT_BINARY_DIR})
+  set_tests_properties(main.picture PROPERTIES TIMEOUT 300 LABELS filter)
+endif()
