@@ -17,3 +17,14 @@ if(PBVR_PVPYTHON AND PBVR_PVBATCH)
             ${PBVR_PVBATCH} $<TARGET_FILE:PBVR> ${CMAKE_CURRENT_BINARY_DIR})
   set_tests_properties(main.picture PROPERTIES TIMEOUT 300 LABELS filter)
 endif()
+
+# The GUI: paraview exits 0 whatever happens, so the output decides.
+find_program(PBVR_PARAVIEW paraview)
+if(PBVR_PARAVIEW)
+  add_test(NAME gui.filter
+    COMMAND ${PBVR_PARAVIEW} --plugin-search-paths=$<TARGET_FILE_DIR:PBVR> --plugins=PBVR
+            --script=${CMAKE_CURRENT_SOURCE_DIR}/gui_filter.py --exit)
+  set_tests_properties(gui.filter PROPERTIES TIMEOUT 300 LABELS gui
+    PASS_REGULAR_EXPRESSION "PBVR_GUI_OK"
+    FAIL_REGULAR_EXPRESSION "PBVR_GUI_FAIL;Traceback")
+endif()
