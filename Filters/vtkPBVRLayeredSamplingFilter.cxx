@@ -38,6 +38,7 @@ extern "C"
 }
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <string>
 #include <vector>
@@ -48,6 +49,11 @@ vtkCxxSetObjectMacro(vtkPBVRLayeredSamplingFilter, LookupTable, vtkScalarsToColo
 
 namespace
 {
+double Now()
+{
+  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
+}
+
 const char* const MethodNames[] = { "Layered", "Exact", "Previous", "Metropolis" };
 const pbvr_method CoreMethods[] = { PBVR_LAYERED, PBVR_EXACT, PBVR_PREVIOUS, PBVR_METROPOLIS };
 constexpr int ColorTableSize = 4096;
@@ -198,11 +204,40 @@ bool ScalarValues(vtkDataArray* array, int component, std::vector<double>& out)
   return true;
 }
 
+/* Whether every cell is a linear tet: then the connectivity is the core's
+ * tet list as it stands. */
+bool AllTets(vtkUnstructuredGrid* grid)
+{
+  vtkUnsignedCharArray* types = grid->GetCellTypesArray();
+  if (!types)
+    return false;
+  const unsigned char* t = types->GetPointer(0);
+  const vtkIdType n = types->GetNumberOfTuples();
+  for (vtkIdType i = 0; i < n; ++i)
+    if (t[i] != VTK_TETRA)
+      return false;
+  return true;
+}
+
 /* The block's cells as linear tets (point ids), 0D/1D/2D cells counted. */
 void LinearTets(vtkUnstructuredGrid* grid, std::vector<int64_t>& tets, std::vector<vtkIdType>& source,
   vtkIdType& skipped)
 {
   const vtkIdType ncells = grid->GetNumberOfCells();
+  if (AllTets(grid))
+  {
+    vtkDataArray* conn = grid->GetCells()->GetConnectivityArray();
+    tets.resize(4 * static_cast<size_t>(ncells));
+    if (auto c64 = vtkTypeInt64Array::SafeDownCast(conn))
+      std::copy(c64->GetPointer(0), c64->GetPointer(0) + tets.size(), tets.begin());
+    else
+      for (size_t i = 0; i < tets.size(); ++i)
+        tets[i] = static_cast<int64_t>(conn->GetComponent(static_cast<vtkIdType>(i), 0));
+    source.resize(static_cast<size_t>(ncells));
+    for (vtkIdType c = 0; c < ncells; ++c)
+      source[c] = c;
+    return;
+  }
   tets.reserve(4 * static_cast<size_t>(ncells));
   vtkNew<vtkGenericCell> cell;
   vtkNew<vtkIdList> ids;
@@ -254,16 +289,17 @@ int vtkPBVRLayeredSamplingFilter::SampleBlock(
   }
   const bool cellScalars = association == vtkDataObject::FIELD_ASSOCIATION_CELLS;
 
+  const double T0 = Now(); /* conversion, sampling and packing are timed */
   CoreMesh m;
   std::vector<vtkIdType> source; /* the input cell of each tet */
   LinearTets(input, m.Tets, source, m.Skipped);
   ctx.Skipped += m.Skipped;
-  std::vector<double> values;
-  ScalarValues(array, this->VectorComponent, values);
   const size_t ntets = source.size();
 
   if (cellScalars)
   {
+    std::vector<double> values;
+    ScalarValues(array, this->VectorComponent, values);
     /* Constant per cell: each tet gets four points of its own, all with the
      * cell's value. */
     m.Points.resize(12 * ntets);
@@ -285,7 +321,6 @@ int vtkPBVRLayeredSamplingFilter::SampleBlock(
   }
   else
   {
-    m.Scalars.swap(values);
     vtkDataArray* pts = input->GetPoints()->GetData();
     m.Mesh.npoints = static_cast<size_t>(input->GetNumberOfPoints());
     if (auto f = vtkFloatArray::SafeDownCast(pts))
@@ -308,8 +343,27 @@ int vtkPBVRLayeredSamplingFilter::SampleBlock(
     }
   }
   m.Mesh.ncells = ntets;
-  m.Mesh.scalars = m.Scalars.data();
-  m.Mesh.scalars_type = PBVR_FLOAT64;
+  if (!m.Scalars.empty())
+  {
+    m.Mesh.scalars = m.Scalars.data();
+    m.Mesh.scalars_type = PBVR_FLOAT64;
+  }
+  else if (array->GetNumberOfComponents() == 1 && vtkFloatArray::SafeDownCast(array))
+  {
+    m.Mesh.scalars = vtkFloatArray::SafeDownCast(array)->GetPointer(0);
+    m.Mesh.scalars_type = PBVR_FLOAT32;
+  }
+  else if (array->GetNumberOfComponents() == 1 && vtkDoubleArray::SafeDownCast(array))
+  {
+    m.Mesh.scalars = vtkDoubleArray::SafeDownCast(array)->GetPointer(0);
+    m.Mesh.scalars_type = PBVR_FLOAT64;
+  }
+  else
+  {
+    ScalarValues(array, this->VectorComponent, m.Scalars);
+    m.Mesh.scalars = m.Scalars.data();
+    m.Mesh.scalars_type = PBVR_FLOAT64;
+  }
   m.Mesh.tets = m.Tets.data();
   m.Mesh.cell_keys = nullptr; /* keys from point coordinates: partition-independent */
 
@@ -332,7 +386,9 @@ int vtkPBVRLayeredSamplingFilter::SampleBlock(
 
   pbvr_particles parts;
   pbvr_stats stats;
+  const double T1 = Now();
   int err = pbvr_sample(&m.Mesh, &ctx.Table, &p, &parts, &stats);
+  const double T2 = Now();
   if (err == PBVR_ERR_TOO_MANY)
   {
     vtkErrorMacro("Sampling would make " << stats.particles
@@ -392,6 +448,7 @@ int vtkPBVRLayeredSamplingFilter::SampleBlock(
     std::copy(&ctx.Colors[3 * k], &ctx.Colors[3 * k] + 3, C + 3 * j);
   }
   pbvr_particles_free(&parts);
+  const double seconds[3] = { T1 - T0, T2 - T1, Now() - T2 };
 
   vtkNew<vtkPoints> points;
   points->SetData(xyz);
@@ -424,6 +481,7 @@ int vtkPBVRLayeredSamplingFilter::SampleBlock(
   addDouble("PBVRGeneratedCount", &generated, 1);
   double delta = this->Delta;
   addDouble("PBVRDelta", &delta, 1);
+  addDouble("PBVRSeconds", seconds, 3);
   vtkNew<vtkIntArray> ints;
   ints->SetName("PBVRRepeatLevel");
   ints->InsertNextValue(R);

@@ -25,8 +25,9 @@
  * made: PBVRMethod, PBVRParticleSide (l), PBVRUnitDistance (u),
  * PBVRRepeatLevel (R), PBVRSeed, PBVRScalarRange, PBVRDensityKnots and
  * PBVRDensityValues (the table ρ(s), s normalised), PBVRExpectedCount,
- * PBVRGeneratedCount, and PBVRPassOffsets (R + 1 offsets: the particles of
- * pass r are [offsets[r], offsets[r+1]) ). There are no vertex cells: 15
+ * PBVRGeneratedCount, PBVRPassOffsets (R + 1 offsets: the particles of
+ * pass r are [offsets[r], offsets[r+1]) ), and PBVRSeconds (the wall time of
+ * the block's conversion to the core, of the sampling, and of the packing). There are no vertex cells: 15
  * bytes per particle without normals, 27 with.
  */
 #ifndef vtkPBVRLayeredSamplingFilter_h

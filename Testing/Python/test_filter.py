@@ -191,6 +191,37 @@ check("would make" in text and "MaximumNumberOfParticles = 10" in text, "over th
 check(sm.Fetch(f).GetNumberOfPoints() == 0, "over the maximum: no output")
 f.MaximumNumberOfParticles = 200000000
 
+# Progress: the filter's progress reaches 1; an abort leaves no output.
+algo = f.GetClientSideObject()
+seen = []
+tag = algo.AddObserver("ProgressEvent", lambda o, e: seen.append(o.GetProgress()))
+f.Seed = 2
+f.UpdatePipeline()
+algo.RemoveObserver(tag)
+check(len(seen) >= 3 and max(seen) == 1.0 and seen == sorted(seen),
+      "progress is reported, rises and reaches 1 (%d events)" % len(seen))
+tag = algo.AddObserver("ProgressEvent", lambda o, e: o.SetAbortExecute(1) if o.GetProgress() > 0.2 else None)
+f.Seed = 3
+f.UpdatePipeline()
+algo.RemoveObserver(tag)
+aborted = algo.GetOutputDataObject(0).GetNumberOfPoints()  # not Fetch: it would re-execute
+algo.SetAbortExecute(0)
+check(aborted == 0, "an aborted run leaves no particles (%d)" % aborted)
+f.Seed = 1
+
+# Every 3D cell type of ParaView's Unstructured Cell Types source, split into tets.
+for kind in ("Tet", "Hex", "Wedge", "Pyramid", "Quadratic Tet", "Quadratic Hex", "Quadratic Wedge",
+             "Quadratic Pyramid", "Lagrange Hexahedron", "Bezier Tetrahedron"):
+    src = UnstructuredCellTypes(CellType=kind, BlocksDimensions=[4, 4, 4])
+    src.UpdatePipeline()
+    lo, hi = src.PointData["DistanceToCenter"].GetRange()
+    s_, _ = sample(src, "DistanceToCenter", peak_points(lo, hi, width=0.3, alpha=0.5), SamplingMethod="Exact",
+                   RepeatLevel=4, ImageResolution=128)
+    d = sm.Fetch(s_)
+    check(d.GetNumberOfPoints() > 0, "%s cells: %d particles" % (kind, d.GetNumberOfPoints()))
+    check_record(d, kind, 4)
+    Delete(s_)
+
 # ---- the shared datasets ------------------------------------------------------
 def dataset(name):
     path = os.path.join(data, name)
