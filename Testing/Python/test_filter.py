@@ -85,6 +85,54 @@ def sample(source, array, points, association="POINTS", **props):
     return f, pwf
 
 
+def split_to_tets(grid, path, cell_array=None):
+    """The cells of `grid` split into linear tets the way the filter does
+    (vtkCell::Triangulate), written to `path` for the core to read. With a
+    cell array, every tet gets four points of its own carrying the cell's
+    value (as the filter samples cell data)."""
+    from vtkmodules.vtkCommonCore import vtkDoubleArray, vtkIdList, vtkPoints
+    from vtkmodules.vtkCommonDataModel import vtkGenericCell, vtkUnstructuredGrid
+    from vtkmodules.vtkIOXML import vtkXMLUnstructuredGridWriter
+    out = vtkUnstructuredGrid()
+    ids, pts, cell = vtkIdList(), vtkPoints(), vtkGenericCell()
+    tets = []
+    for c in range(grid.GetNumberOfCells()):
+        grid.GetCell(c, cell)
+        if cell.GetCellDimension() != 3:
+            continue
+        if cell.GetCellType() == 10:  # VTK_TETRA: as it is
+            tets.append((c, [cell.GetPointId(k) for k in range(4)]))
+            continue
+        cell.Triangulate(0, ids, pts)
+        for k in range(0, ids.GetNumberOfIds() - 3, 4):
+            tets.append((c, [ids.GetId(k + j) for j in range(4)]))
+    values = vtkDoubleArray()
+    values.SetName("value")
+    points = vtkPoints()
+    points.SetDataTypeToDouble()
+    if cell_array is None:
+        points.DeepCopy(grid.GetPoints())
+        src = grid.GetPointData().GetArray(0)
+        for i in range(grid.GetNumberOfPoints()):
+            values.InsertNextValue(src.GetComponent(i, 0))
+        for _, t in tets:
+            out.InsertNextCell(10, 4, t)
+    else:
+        src = grid.GetCellData().GetArray(cell_array)
+        for c, t in tets:
+            first = points.GetNumberOfPoints()
+            for p in t:
+                points.InsertNextPoint(grid.GetPoint(p))
+                values.InsertNextValue(src.GetComponent(c, 0))
+            out.InsertNextCell(10, 4, [first, first + 1, first + 2, first + 3])
+    out.SetPoints(points)
+    out.GetPointData().AddArray(values)
+    w = vtkXMLUnstructuredGridWriter()
+    w.SetFileName(path)
+    w.SetInputData(out)
+    w.Write()
+
+
 def leaves(d):
     if d.IsA("vtkPolyData"):
         return [d]
@@ -253,7 +301,8 @@ if path:
     r.PointVariables = ["Temp"]
     r.UpdatePipeline()
     lo, hi = r.PointData["Temp"].GetRange()
-    s, _ = sample(r, "Temp", peak_points(lo, hi, width=0.05), SamplingMethod="Exact")
+    p = peak_points(lo, hi, width=0.05)
+    s, _ = sample(r, "Temp", p, SamplingMethod="Exact")
     out = sm.Fetch(s)
     parts = [x for x in leaves(out) if x is not None]
     n = sum(x.GetNumberOfPoints() for x in parts)
@@ -261,6 +310,21 @@ if path:
     for x in parts:
         if x.GetNumberOfPoints():
             check_record(x, "disk_out_ref block", 144)
+    merged = MergeBlocks(Input=r)
+    merged.UpdatePipeline()
+    grid = sm.Fetch(merged)
+    grid.GetPointData().SetActiveScalars("Temp")
+    vtu = os.path.join(tmp, "disk_tets.vtu")
+    from vtkmodules.vtkCommonDataModel import vtkUnstructuredGrid
+    g = vtkUnstructuredGrid()
+    g.ShallowCopy(grid)
+    for name in [g.GetPointData().GetArrayName(i) for i in range(g.GetPointData().GetNumberOfArrays())]:
+        if name != "Temp":
+            g.GetPointData().RemoveArray(name)
+    split_to_tets(g, vtu)
+    # u from the filter's record: its default counts the input's cells, not the tets
+    row = bench_count(vtu, "value", p, "exact", ("--unit-distance", "%.17g" % field(parts[0], "PBVRUnitDistance")))
+    check(int(row["particles"]) == n, "disk_out_ref: filter %d particles, core on the same tets %s" % (n, row["particles"]))
 
 path = dataset("kiefer_quadratic_tets.vtu")
 if path:
@@ -273,6 +337,13 @@ if path:
     d = sm.Fetch(s)
     check(d.GetNumberOfPoints() > 0, "quadratic tets with cell data: %d particles" % d.GetNumberOfPoints())
     check_record(d, "kiefer", 4)
+    vtu = os.path.join(tmp, "kiefer_tets.vtu")
+    split_to_tets(sm.Fetch(r), vtu, cell_array=arr)
+    row = bench_count(vtu, "value", peak_points(lo, hi, width=0.2, alpha=0.3), "exact",
+                      ("--repeat", "4", "--unit-distance", "%.17g" % field(d, "PBVRUnitDistance")))
+    check(int(row["particles"]) == d.GetNumberOfPoints(),
+          "kiefer (8 linear tets per quadratic tet, cell data): filter %d particles, core %s"
+          % (d.GetNumberOfPoints(), row["particles"]))
     v = d.GetPointData().GetNormals()
     check(v is not None and max(abs(v.GetComponent(i, c)) for i in range(min(50, d.GetNumberOfPoints())) for c in range(3)) == 0.0,
           "cell scalars are constant per cell: zero normals")
