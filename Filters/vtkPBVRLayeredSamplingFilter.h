@@ -11,7 +11,7 @@
  * the diagonal of the input's bounds, P = ImageResolution); see the README.
  *
  * Cells: linear tetrahedra directly; every other 3D cell (hexahedra,
- * voxels, wedges, pyramids, polyhedra, quadratic and higher-order cells) is
+ * voxels, wedges, pyramids, prisms, quadratic and higher-order cells) is
  * split into linear tetrahedra by its own vtkCell::Triangulate (a quadratic
  * tet gives 8); 0D, 1D and 2D cells are skipped with one warning that says
  * how many. Point scalars are interpolated linearly in each tet; cell

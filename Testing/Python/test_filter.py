@@ -270,6 +270,22 @@ for kind in ("Tet", "Hex", "Wedge", "Pyramid", "Quadratic Tet", "Quadratic Hex",
     check_record(d, kind, 4)
     Delete(s_)
 
+# Voxels: an image turned into an unstructured grid; the core on the same split.
+vox = MergeBlocks(Input=Wavelet(WholeExtent=[-6, 6, -6, 6, -6, 6]))
+vox.UpdatePipeline()
+vgrid = sm.Fetch(vox)
+check(vgrid.GetCellType(0) == 11, "MergeBlocks of an image gives voxels")
+vlo, vhi = vgrid.GetPointData().GetArray("RTData").GetRange()
+vp = peak_points(vlo, vhi, width=0.05)
+vs, _ = sample(vox, "RTData", vp, SamplingMethod="Exact", RepeatLevel=16)
+vd = sm.Fetch(vs)
+vtu = os.path.join(tmp, "voxel_tets.vtu")
+split_to_tets(vgrid, vtu)
+row = bench_count(vtu, "value", vp, "exact", ("--repeat", "16", "--unit-distance",
+                                                "%.17g" % field(vd, "PBVRUnitDistance")))
+check(vd.GetNumberOfPoints() > 0 and int(row["particles"]) == vd.GetNumberOfPoints(),
+      "voxels: filter %d particles, core on the same tets %s" % (vd.GetNumberOfPoints(), row["particles"]))
+
 # ---- the shared datasets ------------------------------------------------------
 def dataset(name):
     path = os.path.join(data, name)
