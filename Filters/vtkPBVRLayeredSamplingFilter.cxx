@@ -544,11 +544,6 @@ int vtkPBVRLayeredSamplingFilter::RequestData(
     }
   }
 
-  if (!this->OpacityFunction || this->OpacityFunction->GetSize() == 0)
-  {
-    vtkErrorMacro("No OpacityFunction: give the filter an opacity transfer function.");
-    return 0;
-  }
   if (this->ImageResolution < 1 || this->ImageResolution > 16384)
   {
     vtkErrorMacro("ImageResolution " << this->ImageResolution << " is outside [1, 16384].");
@@ -593,10 +588,37 @@ int vtkPBVRLayeredSamplingFilter::RequestData(
   ctx.UnitDistance = this->ScalarOpacityUnitDistance > 0.0
     ? this->ScalarOpacityUnitDistance
     : D / std::cbrt(static_cast<double>(cells));
+  /* Without an opacity function: ParaView's default, a ramp from 0 to 1
+   * over the array's range (over all blocks). */
+  vtkSmartPointer<vtkPiecewiseFunction> opacity = this->OpacityFunction;
+  if (!opacity || opacity->GetSize() == 0)
+  {
+    double lo = VTK_DOUBLE_MAX, hi = -VTK_DOUBLE_MAX;
+    for (vtkUnstructuredGrid* g : grids)
+    {
+      int association;
+      vtkDataArray* arr = g ? this->GetInputArrayToProcess(0, g, association) : nullptr;
+      if (!arr || arr->GetNumberOfTuples() == 0)
+        continue;
+      double r[2];
+      arr->GetRange(r, arr->GetNumberOfComponents() == 1 ? 0 : this->VectorComponent);
+      lo = std::min(lo, r[0]);
+      hi = std::max(hi, r[1]);
+    }
+    if (!(hi > lo))
+    {
+      vtkErrorMacro("No OpacityFunction, and the array to sample has no range to put a default "
+                    "ramp on: give the filter an opacity transfer function.");
+      return 0;
+    }
+    opacity = vtkSmartPointer<vtkPiecewiseFunction>::New();
+    opacity->AddPoint(lo, 0.0);
+    opacity->AddPoint(hi, 1.0);
+  }
   std::vector<double> x, a;
-  OpacityPoints(this->OpacityFunction, x, a);
+  OpacityPoints(opacity, x, a);
   double range[2];
-  this->OpacityFunction->GetRange(range);
+  opacity->GetRange(range);
   int err = pbvr_density_build(&ctx.Table, x.data(), a.data(), static_cast<int>(x.size()), range[0],
     range[1], ctx.UnitDistance, ctx.ParticleSide, this->DensityTableResolution);
   if (err != PBVR_OK)

@@ -62,7 +62,8 @@ public:
   ///@}
 
   ///@{
-  /// Opacity transfer function (required); its range is the TF's scalar range.
+  /// Opacity transfer function; its range is the TF's scalar range. Unset:
+  /// ParaView's default, a ramp from 0 to 1 over the array's range.
   void SetOpacityFunction(vtkPiecewiseFunction*);
   vtkGetObjectMacro(OpacityFunction, vtkPiecewiseFunction);
   ///@}

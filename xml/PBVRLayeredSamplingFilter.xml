@@ -40,7 +40,7 @@ Particles are opaque squares of side l = D / ImageResolution (D the diagonal of 
         <ProxyGroupDomain name="groups">
           <Group name="piecewise_functions"/>
         </ProxyGroupDomain>
-        <Documentation>The opacity transfer function, e.g. GetOpacityTransferFunction('density'); its range is the scalar range of the transfer function. Editing it re-executes the filter.</Documentation>
+        <Documentation>The opacity transfer function, e.g. GetOpacityTransferFunction('density') (in the GUI, the array's PiecewiseFunction, which the color map editor edits); its range is the scalar range of the transfer function. Editing it re-executes the filter. Unset: ParaView's default, a ramp from 0 to 1 over the array's range.</Documentation>
       </ProxyProperty>
       <ProxyProperty name="LookupTable" label="Lookup Table" command="SetLookupTable">
         <ProxyGroupDomain name="groups">

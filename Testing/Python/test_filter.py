@@ -232,6 +232,15 @@ check(all(x.GetNumberOfPoints() > 0 for x in blocks), "both blocks have particle
 total = sum(x.GetNumberOfPoints() for x in blocks)
 check(total == n_exact, "blocks total %d, the merged grid %d" % (total, n_exact))
 
+# No opacity function: ParaView's default ramp over the array's range.
+ramp = PBVRLayeredSampling(Input=tets, Scalars=["POINTS", "RTData"], SamplingMethod="Exact", RepeatLevel=1)
+ramp.UpdatePipeline()
+rd = sm.Fetch(ramp)
+rr = [rd.GetFieldData().GetArray("PBVRScalarRange").GetValue(k) for k in range(2)]
+check(rd.GetNumberOfPoints() > 0 and abs(rr[0] - lo) < 1e-6 * (hi - lo) and abs(rr[1] - hi) < 1e-6 * (hi - lo),
+      "without an opacity function: a ramp over the data range [%g, %g], %d particles" % (rr[0], rr[1], rd.GetNumberOfPoints()))
+Delete(ramp)
+
 # The memory guard: a clear error, no output.
 f.MaximumNumberOfParticles = 10
 text = messages(f.UpdatePipeline)
