@@ -162,4 +162,23 @@ static double test_ks(double* v, size_t n, double (*cdf)(double))
  * sqrt(-ln(0.001 / 2) / 2). */
 #define PBVR_KS_CRIT_0001 1.9495
 
+/* The 24 permutations of (0, 1, 2, 3); returns 24. */
+static int test_permutations4(int out[24][4])
+{
+  int n = 0;
+  for (int a = 0; a < 4; ++a)
+    for (int b = 0; b < 4; ++b)
+      for (int c = 0; c < 4; ++c)
+        for (int d = 0; d < 4; ++d)
+          if (a != b && a != c && a != d && b != c && b != d && c != d)
+          {
+            out[n][0] = a;
+            out[n][1] = b;
+            out[n][2] = c;
+            out[n][3] = d;
+            ++n;
+          }
+  return n;
+}
+
 #endif

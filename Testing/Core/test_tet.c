@@ -265,21 +265,17 @@ static void test_degenerate(void)
     /* All 24 permutations of four distinct values sort. */
     double v[4][3] = { { 0, 0, 0 }, { 1, 0, 0 }, { 0, 1, 0 }, { 0, 0, 1 } };
     const double vals[4] = { 0.1, 0.35, 0.6, 0.95 };
-    int p[4];
-    for (p[0] = 0; p[0] < 4; ++p[0])
-      for (p[1] = 0; p[1] < 4; ++p[1])
-        for (p[2] = 0; p[2] < 4; ++p[2])
-          for (p[3] = 0; p[3] < 4; ++p[3])
-          {
-            if (p[0] == p[1] || p[0] == p[2] || p[0] == p[3] || p[1] == p[2] || p[1] == p[3] ||
-              p[2] == p[3])
-              continue;
-            double S[4] = { vals[p[0]], vals[p[1]], vals[p[2]], vals[p[3]] };
-            pbvr_tet_setup(&t, v, S, 0.0, 1.0);
-            check_sorted(&t, S, 0.0, 1.0);
-            CHECK_DBL(t.t0, 0.1);
-            CHECK_DBL(t.d[3], 0.95 - 0.1);
-          }
+    int perm[24][4];
+    CHECK_INT(test_permutations4(perm), 24);
+    for (int k = 0; k < 24; ++k)
+    {
+      const int* p = perm[k];
+      double S[4] = { vals[p[0]], vals[p[1]], vals[p[2]], vals[p[3]] };
+      pbvr_tet_setup(&t, v, S, 0.0, 1.0);
+      check_sorted(&t, S, 0.0, 1.0);
+      CHECK_DBL(t.t0, 0.1);
+      CHECK_DBL(t.d[3], 0.95 - 0.1);
+    }
   }
 }
 

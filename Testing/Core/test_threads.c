@@ -56,20 +56,15 @@ static void test_keys(void)
     uint64_t key = pbvr_cell_key_from_points(v);
     CHECK(key != prev);
     prev = key;
-    int p[4];
-    for (p[0] = 0; p[0] < 4; ++p[0])
-      for (p[1] = 0; p[1] < 4; ++p[1])
-        for (p[2] = 0; p[2] < 4; ++p[2])
-          for (p[3] = 0; p[3] < 4; ++p[3])
-          {
-            if (p[0] == p[1] || p[0] == p[2] || p[0] == p[3] || p[1] == p[2] || p[1] == p[3] ||
-              p[2] == p[3])
-              continue;
-            double w[4][3];
-            for (int i = 0; i < 4; ++i)
-              memcpy(w[i], v[p[i]], sizeof(w[i]));
-            CHECK(pbvr_cell_key_from_points(w) == key);
-          }
+    int perm[24][4];
+    CHECK_INT(test_permutations4(perm), 24);
+    for (int k = 0; k < 24; ++k)
+    {
+      double w[4][3];
+      for (int i = 0; i < 4; ++i)
+        memcpy(w[i], v[perm[k][i]], sizeof(w[i]));
+      CHECK(pbvr_cell_key_from_points(w) == key);
+    }
     v[2][1] = nextafter(v[2][1], 2.0); /* one ulp elsewhere: another cell */
     CHECK(pbvr_cell_key_from_points(v) != key);
   }
