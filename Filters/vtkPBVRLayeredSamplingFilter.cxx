@@ -219,8 +219,9 @@ bool AllTets(vtkUnstructuredGrid* grid)
   return true;
 }
 
-/* The block's cells as linear tets (point ids), 0D/1D/2D cells counted. */
-void LinearTets(vtkUnstructuredGrid* grid, std::vector<int64_t>& tets, std::vector<vtkIdType>& source,
+/* The block's cells as linear tets (point ids), 0D/1D/2D cells counted;
+ * `source` (if not null) gets the input cell of each tet, for cell data. */
+void LinearTets(vtkUnstructuredGrid* grid, std::vector<int64_t>& tets, std::vector<vtkIdType>* source,
   vtkIdType& skipped)
 {
   const vtkIdType ncells = grid->GetNumberOfCells();
@@ -233,9 +234,12 @@ void LinearTets(vtkUnstructuredGrid* grid, std::vector<int64_t>& tets, std::vect
     else
       for (size_t i = 0; i < tets.size(); ++i)
         tets[i] = static_cast<int64_t>(conn->GetComponent(static_cast<vtkIdType>(i), 0));
-    source.resize(static_cast<size_t>(ncells));
-    for (vtkIdType c = 0; c < ncells; ++c)
-      source[c] = c;
+    if (source)
+    {
+      source->resize(static_cast<size_t>(ncells));
+      for (vtkIdType c = 0; c < ncells; ++c)
+        (*source)[c] = c;
+    }
     return;
   }
   tets.reserve(4 * static_cast<size_t>(ncells));
@@ -252,7 +256,8 @@ void LinearTets(vtkUnstructuredGrid* grid, std::vector<int64_t>& tets, std::vect
       grid->GetCellPoints(c, n, p);
       for (int k = 0; k < 4; ++k)
         tets.push_back(p[k]);
-      source.push_back(c);
+      if (source)
+        source->push_back(c);
       continue;
     }
     if (type == VTK_EMPTY_CELL)
@@ -268,7 +273,8 @@ void LinearTets(vtkUnstructuredGrid* grid, std::vector<int64_t>& tets, std::vect
     {
       for (int j = 0; j < 4; ++j)
         tets.push_back(ids->GetId(k + j));
-      source.push_back(c);
+      if (source)
+        source->push_back(c);
     }
   }
 }
@@ -292,9 +298,9 @@ int vtkPBVRLayeredSamplingFilter::SampleBlock(
   const double T0 = Now(); /* conversion, sampling and packing are timed */
   CoreMesh m;
   std::vector<vtkIdType> source; /* the input cell of each tet */
-  LinearTets(input, m.Tets, source, m.Skipped);
+  LinearTets(input, m.Tets, cellScalars ? &source : nullptr, m.Skipped);
   ctx.Skipped += m.Skipped;
-  const size_t ntets = source.size();
+  const size_t ntets = m.Tets.size() / 4;
 
   if (cellScalars)
   {

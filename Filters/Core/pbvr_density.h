@@ -66,10 +66,4 @@ double pbvr_density_eval(const pbvr_density_table* table, double s);
 /* max ρ over [a, b]. */
 double pbvr_density_max(const pbvr_density_table* table, double a, double b);
 
-/* Normalised scalar of a data value. */
-static inline double pbvr_density_normalise(const pbvr_density_table* table, double S)
-{
-  return (S - table->range_min) / (table->range_max - table->range_min);
-}
-
 #endif

@@ -82,7 +82,6 @@ typedef struct mesh_data
   char name[256];
   double diagonal;
   double range[2];
-  void (*release)(struct mesh_data*);
   pbvr_synthetic synthetic;
 #ifdef PBVR_BENCH_HAVE_VTK
   pbvr_bench_mesh file;
