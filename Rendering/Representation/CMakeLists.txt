@@ -1,0 +1,4 @@
+# The ParaView representation "PBVR" (built by the plugin, Plugin/CMakeLists.txt).
+vtk_module_add_module(PBVR::Representation
+  FORCE_STATIC
+  CLASSES vtkPBVRRepresentation)

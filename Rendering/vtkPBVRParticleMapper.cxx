@@ -1,0 +1,586 @@
+#include "vtkPBVRParticleMapper.h"
+#include "vtkPBVRParticleShaders.h"
+
+#include "vtkAlgorithmOutput.h"
+#include "vtkCompositeDataIterator.h"
+#include "vtkCompositeDataSet.h"
+#include "vtkDataArray.h"
+#include "vtkFieldData.h"
+#include "vtkHardwareSelector.h"
+#include "vtkIdTypeArray.h"
+#include "vtkInformation.h"
+#include "vtkMath.h"
+#include "vtkMatrix3x3.h"
+#include "vtkMatrix4x4.h"
+#include "vtkNew.h"
+#include "vtkObjectFactory.h"
+#include "vtkOpenGLBufferObject.h"
+#include "vtkOpenGLCamera.h"
+#include "vtkOpenGLError.h"
+#include "vtkOpenGLFramebufferObject.h"
+#include "vtkOpenGLQuadHelper.h"
+#include "vtkOpenGLRenderWindow.h"
+#include "vtkOpenGLShaderCache.h"
+#include "vtkOpenGLState.h"
+#include "vtkOpenGLVertexArrayObject.h"
+#include "vtkPointData.h"
+#include "vtkPolyData.h"
+#include "vtkRenderer.h"
+#include "vtkShaderProgram.h"
+#include "vtkSmartPointer.h"
+#include "vtkTextureObject.h"
+#include "vtkTimerLog.h"
+#include "vtkUnsignedCharArray.h"
+#include "vtkVolume.h"
+#include "vtk_glew.h"
+
+#include <algorithm>
+#include <cmath>
+#include <vector>
+
+vtkStandardNewMacro(vtkPBVRParticleMapper);
+
+namespace
+{
+/* One vtkPolyData of particles and its buffers on the GPU. */
+struct Block
+{
+  vtkPolyData* Data = nullptr; // not owned; identifies the block
+  vtkMTimeType UploadTime = 0;
+  unsigned int FlatIndex = 0;
+  double Side = 0.0;               // l, object space
+  std::vector<vtkIdType> Offsets; // R + 1
+  bool HasNormals = false;
+  vtkNew<vtkOpenGLBufferObject> Points, Colors, Normals;
+  vtkNew<vtkOpenGLVertexArrayObject> VAO;
+};
+
+vtkSmartPointer<vtkTextureObject> NewTexture(vtkOpenGLRenderWindow* win)
+{
+  auto t = vtkSmartPointer<vtkTextureObject>::New();
+  t->SetContext(win);
+  t->SetMinificationFilter(vtkTextureObject::Nearest);
+  t->SetMagnificationFilter(vtkTextureObject::Nearest);
+  t->SetWrapS(vtkTextureObject::ClampToEdge);
+  t->SetWrapT(vtkTextureObject::ClampToEdge);
+  return t;
+}
+}
+
+struct vtkPBVRParticleMapper::Internals
+{
+  std::vector<std::unique_ptr<Block>> Blocks;
+  vtkMTimeType BlocksTime = 0;
+  vtkDataObject* BlocksInput = nullptr;
+  bool WarnedNoColors = false, WarnedPointSize = false;
+  // Frame-sized GPU images: a copy of the scene's depth (when it cannot be
+  // sampled where it is), one pass (colour + depth) and the running sum.
+  int Width = 0, Height = 0;
+  vtkSmartPointer<vtkTextureObject> SceneDepth, PassColor, PassDepth, Sum;
+  vtkNew<vtkOpenGLFramebufferObject> PassFBO, SumFBO;
+  std::unique_ptr<vtkOpenGLQuadHelper> Accumulate, Resolve;
+  vtkShaderProgram* Particles = nullptr;
+  float MaxPointSize = 0.f;
+
+  void Release(vtkWindow* win)
+  {
+    for (auto& b : this->Blocks)
+    {
+      b->Points->ReleaseGraphicsResources();
+      b->Colors->ReleaseGraphicsResources();
+      b->Normals->ReleaseGraphicsResources();
+      b->VAO->ReleaseGraphicsResources();
+    }
+    this->Blocks.clear();
+    this->BlocksTime = 0;
+    this->BlocksInput = nullptr;
+    for (auto* t : { this->SceneDepth.Get(), this->PassColor.Get(), this->PassDepth.Get(),
+           this->Sum.Get() })
+      if (t)
+        t->ReleaseGraphicsResources(win);
+    this->SceneDepth = this->PassColor = this->PassDepth = this->Sum = nullptr;
+    for (auto* f : { this->PassFBO.Get(), this->SumFBO.Get() })
+      f->ReleaseGraphicsResources(win);
+    if (this->Accumulate)
+      this->Accumulate->ReleaseGraphicsResources(win);
+    if (this->Resolve)
+      this->Resolve->ReleaseGraphicsResources(win);
+    this->Accumulate.reset();
+    this->Resolve.reset();
+    this->Particles = nullptr;
+    this->Width = this->Height = 0;
+  }
+};
+
+vtkPBVRParticleMapper::vtkPBVRParticleMapper()
+  : Impl(new Internals)
+{
+}
+
+vtkPBVRParticleMapper::~vtkPBVRParticleMapper() = default;
+
+int vtkPBVRParticleMapper::FillInputPortInformation(int, vtkInformation* info)
+{
+  info->Remove(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE());
+  info->Append(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkPolyData");
+  info->Append(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkCompositeDataSet");
+  return 1;
+}
+
+namespace
+{
+/* The particle blocks of the input: (polydata, flat index) of every leaf. */
+std::vector<std::pair<vtkPolyData*, unsigned int>> Leaves(vtkDataObject* input)
+{
+  std::vector<std::pair<vtkPolyData*, unsigned int>> leaves;
+  if (auto pd = vtkPolyData::SafeDownCast(input))
+    leaves.emplace_back(pd, 0u);
+  else if (auto cd = vtkCompositeDataSet::SafeDownCast(input))
+  {
+    vtkSmartPointer<vtkCompositeDataIterator> it;
+    it.TakeReference(cd->NewIterator());
+    for (it->InitTraversal(); !it->IsDoneWithTraversal(); it->GoToNextItem())
+      if (auto leaf = vtkPolyData::SafeDownCast(it->GetCurrentDataObject()))
+        leaves.emplace_back(leaf, it->GetCurrentFlatIndex());
+  }
+  return leaves;
+}
+
+/* Pass offsets from the field data; without them, one pass of all points. */
+std::vector<vtkIdType> PassOffsets(vtkPolyData* pd)
+{
+  std::vector<vtkIdType> offsets;
+  auto a = vtkIdTypeArray::SafeDownCast(pd->GetFieldData()->GetAbstractArray("PBVRPassOffsets"));
+  vtkIdType n = pd->GetNumberOfPoints();
+  if (a && a->GetNumberOfTuples() >= 2 && a->GetValue(a->GetNumberOfTuples() - 1) == n)
+    offsets.assign(a->GetPointer(0), a->GetPointer(0) + a->GetNumberOfTuples());
+  else
+    offsets = { 0, n };
+  return offsets;
+}
+}
+
+static vtkDataObject* UpdatedInput(vtkAlgorithm* mapper)
+{
+  if (mapper->GetNumberOfInputConnections(0) < 1)
+    return nullptr;
+  mapper->GetInputAlgorithm(0, 0)->Update(mapper->GetInputConnection(0, 0)->GetIndex());
+  return mapper->GetInputDataObject(0, 0);
+}
+
+int vtkPBVRParticleMapper::GetInputRepeatLevel()
+{
+  int R = 0;
+  for (auto& leaf : Leaves(UpdatedInput(this)))
+  {
+    if (leaf.first->GetNumberOfPoints() == 0)
+      continue;
+    int r = static_cast<int>(PassOffsets(leaf.first).size()) - 1;
+    R = R == 0 ? r : std::min(R, r);
+  }
+  return R;
+}
+
+double* vtkPBVRParticleMapper::GetBounds()
+{
+  vtkMath::UninitializeBounds(this->Bounds);
+  for (auto& leaf : Leaves(UpdatedInput(this)))
+  {
+    if (leaf.first->GetNumberOfPoints() == 0)
+      continue;
+    double b[6];
+    leaf.first->GetBounds(b);
+    if (!vtkMath::AreBoundsInitialized(this->Bounds))
+      std::copy(b, b + 6, this->Bounds);
+    for (int i = 0; i < 3; i++)
+    {
+      this->Bounds[2 * i] = std::min(this->Bounds[2 * i], b[2 * i]);
+      this->Bounds[2 * i + 1] = std::max(this->Bounds[2 * i + 1], b[2 * i + 1]);
+    }
+  }
+  return this->Bounds;
+}
+
+namespace
+{
+/* Uploads one block's points, colours (RGBA8) and normals. */
+bool Upload(Block& b, vtkPolyData* pd, bool& warnedNoColors, vtkObject* self)
+{
+  vtkIdType n = pd->GetNumberOfPoints();
+  std::vector<float> xyz(3 * n);
+  vtkDataArray* pts = pd->GetPoints()->GetData();
+  if (pts->GetDataType() == VTK_FLOAT)
+    std::copy_n(static_cast<float*>(pts->GetVoidPointer(0)), 3 * n, xyz.data());
+  else
+    for (vtkIdType i = 0; i < n; i++)
+      for (int c = 0; c < 3; c++)
+        xyz[3 * i + c] = static_cast<float>(pts->GetComponent(i, c));
+  if (!b.Points->Upload(xyz, vtkOpenGLBufferObject::ArrayBuffer))
+    return false;
+
+  std::vector<unsigned char> rgba(4 * n, 255);
+  auto colors = vtkUnsignedCharArray::SafeDownCast(pd->GetPointData()->GetArray("Colors"));
+  if (colors && colors->GetNumberOfComponents() >= 3)
+  {
+    int nc = colors->GetNumberOfComponents();
+    const unsigned char* c = colors->GetPointer(0);
+    for (vtkIdType i = 0; i < n; i++)
+      for (int k = 0; k < 3; k++)
+        rgba[4 * i + k] = c[nc * i + k];
+  }
+  else if (!warnedNoColors)
+  {
+    warnedNoColors = true;
+    vtkWarningWithObjectMacro(self, "Particles without a uint8 \"Colors\" array: drawn white.");
+  }
+  if (!b.Colors->Upload(rgba, vtkOpenGLBufferObject::ArrayBuffer))
+    return false;
+
+  vtkDataArray* normals = pd->GetPointData()->GetArray("Normals");
+  b.HasNormals = normals && normals->GetNumberOfComponents() == 3;
+  if (b.HasNormals)
+  {
+    std::vector<float> nrm(3 * n);
+    for (vtkIdType i = 0; i < n; i++)
+      for (int c = 0; c < 3; c++)
+        nrm[3 * i + c] = static_cast<float>(normals->GetComponent(i, c));
+    if (!b.Normals->Upload(nrm, vtkOpenGLBufferObject::ArrayBuffer))
+      return false;
+  }
+  b.Offsets = PassOffsets(pd);
+  vtkDataArray* side = vtkDataArray::SafeDownCast(
+    pd->GetFieldData()->GetAbstractArray("PBVRParticleSide"));
+  b.Side = side && side->GetNumberOfTuples() > 0 ? side->GetTuple1(0) : 0.0;
+  b.UploadTime = pd->GetMTime();
+  return true;
+}
+
+/* (Re)allocates a frame-sized texture. */
+void Size(vtkSmartPointer<vtkTextureObject>& t, vtkOpenGLRenderWindow* win, int w, int h,
+  bool depth)
+{
+  if (!t)
+    t = NewTexture(win);
+  if (static_cast<int>(t->GetWidth()) == w && static_cast<int>(t->GetHeight()) == h &&
+    t->GetHandle())
+    return;
+  t->ReleaseGraphicsResources(win);
+  if (depth)
+    t->AllocateDepth(w, h, vtkTextureObject::Float32);
+  else
+    t->Allocate2D(w, h, 4, VTK_FLOAT);
+}
+}
+
+void vtkPBVRParticleMapper::ReleaseGraphicsResources(vtkWindow* win)
+{
+  this->Impl->Release(win);
+}
+
+void vtkPBVRParticleMapper::Render(vtkRenderer* ren, vtkVolume* vol)
+{
+  auto win = vtkOpenGLRenderWindow::SafeDownCast(ren->GetRenderWindow());
+  if (!win)
+  {
+    vtkErrorMacro("vtkPBVRParticleMapper needs an OpenGL render window.");
+    return;
+  }
+  vtkDataObject* input = UpdatedInput(this);
+  Internals& I = *this->Impl;
+  vtkNew<vtkTimerLog> timer;
+  timer->StartTimer();
+
+  /* Blocks: re-upload when the input changed. */
+  auto leaves = Leaves(input);
+  bool same = input == I.BlocksInput && input && input->GetMTime() <= I.BlocksTime &&
+    leaves.size() == I.Blocks.size();
+  for (size_t i = 0; same && i < leaves.size(); i++)
+    same = I.Blocks[i]->Data == leaves[i].first &&
+      leaves[i].first->GetMTime() <= I.Blocks[i]->UploadTime;
+  if (!same)
+  {
+    vtkWindow* w = win;
+    I.Release(w);
+    for (auto& leaf : leaves)
+    {
+      if (leaf.first->GetNumberOfPoints() == 0)
+        continue;
+      auto b = std::make_unique<Block>();
+      b->Data = leaf.first;
+      b->FlatIndex = leaf.second;
+      if (!Upload(*b, leaf.first, I.WarnedNoColors, this))
+      {
+        vtkErrorMacro("Could not upload " << leaf.first->GetNumberOfPoints()
+                                          << " particles to the GPU.");
+        I.Release(w);
+        return;
+      }
+      if (b->Side <= 0.0)
+      {
+        vtkErrorMacro("Particles without PBVRParticleSide field data: not made by the PBVR "
+                      "Layered Sampling filter?");
+        I.Release(w);
+        return;
+      }
+      I.Blocks.push_back(std::move(b));
+    }
+    I.BlocksInput = input;
+    I.BlocksTime = input ? input->GetMTime() : 0;
+  }
+  this->LastPassCount = 0;
+  this->LastParticleCount = 0;
+  if (I.Blocks.empty())
+    return;
+
+  /* Passes to draw. */
+  int R = 0;
+  for (auto& b : I.Blocks)
+  {
+    int r = static_cast<int>(b->Offsets.size()) - 1;
+    R = R == 0 ? r : std::min(R, r);
+  }
+  vtkHardwareSelector* selector = ren->GetSelector();
+  bool interactive = !selector && win->GetDesiredUpdateRate() >= 1.0;
+  int passes = R;
+  if (interactive)
+    passes = this->InteractiveRepeatLevel > 0 ? this->InteractiveRepeatLevel : R / 16;
+  else if (this->RepeatLevel > 0)
+    passes = this->RepeatLevel;
+  passes = std::max(1, std::min(passes, R));
+
+  vtkOpenGLState* ostate = win->GetState();
+  int w, h, x0, y0;
+  ren->GetTiledSizeAndOrigin(&w, &h, &x0, &y0);
+  if (w < 1 || h < 1)
+    return;
+
+  /* Matrices: model (the volume's matrix) to world to view to clip. */
+  auto cam = vtkOpenGLCamera::SafeDownCast(ren->GetActiveCamera());
+  vtkMatrix4x4 *wcvc, *vcdc, *wcdc;
+  vtkMatrix3x3* wcvcNormals;
+  cam->GetKeyMatrices(ren, wcvc, wcvcNormals, vcdc, wcdc);
+  vtkNew<vtkMatrix4x4> mcwc, mcdc, mcvc;
+  vtkMatrix4x4::Transpose(vol->GetMatrix(), mcwc); // VTK's key matrices are transposed
+  vtkMatrix4x4::Multiply4x4(mcwc, wcdc, mcdc);
+  vtkMatrix4x4::Multiply4x4(mcwc, wcvc, mcvc);
+  vtkNew<vtkMatrix3x3> m3, normals;
+  for (int i = 0; i < 3; i++)
+    for (int j = 0; j < 3; j++)
+      m3->SetElement(i, j, vol->GetMatrix()->GetElement(i, j));
+  double modelScale = std::cbrt(std::fabs(m3->Determinant()));
+  m3->Invert();
+  vtkMatrix3x3::Multiply3x3(m3, wcvcNormals, normals);
+
+  /* The particle program. */
+  if (!I.Particles || I.MaxPointSize <= 0.f)
+  {
+    float range[2] = { 1.f, 1.f };
+    glGetFloatv(GL_ALIASED_POINT_SIZE_RANGE, range);
+    I.MaxPointSize = range[1];
+  }
+  I.Particles = win->GetShaderCache()->ReadyShaderProgram(vtkPBVRParticleVS, vtkPBVRParticleFS, "");
+  if (!I.Particles)
+  {
+    vtkErrorMacro("The particle shader did not compile.");
+    return;
+  }
+  vtkShaderProgram* prog = I.Particles;
+  prog->SetUniformMatrix("MCDCMatrix", mcdc);
+  prog->SetUniformMatrix("MCVCMatrix", mcvc);
+  prog->SetUniformMatrix("normalMatrix", normals);
+  prog->SetUniformi("seed", this->Seed);
+  prog->SetUniformi("parallelProjection", cam->GetParallelProjection() ? 1 : 0);
+  prog->SetUniformf("ambient", static_cast<float>(this->Ambient));
+  prog->SetUniformf("diffuse", static_cast<float>(this->Diffuse));
+  prog->SetUniformf("maxPointSize", I.MaxPointSize);
+  double pixelsAtUnitW = vcdc->GetElement(1, 1) * 0.5 * h * modelScale;
+
+  auto bindBlock = [&](Block& b) {
+    b.VAO->Bind();
+    b.VAO->AddAttributeArray(prog, b.Points, "vertexMC", 0, 3 * sizeof(float), VTK_FLOAT, 3, false);
+    b.VAO->AddAttributeArray(prog, b.Colors, "colorIn", 0, 4, VTK_UNSIGNED_CHAR, 4, true);
+    if (b.HasNormals)
+      b.VAO->AddAttributeArray(
+        prog, b.Normals, "normalMC", 0, 3 * sizeof(float), VTK_FLOAT, 3, false);
+    prog->SetUniformf("sidePixelsAtUnitW", static_cast<float>(b.Side * pixelsAtUnitW));
+    prog->SetUniformi("blockSeed", static_cast<int>(b.FlatIndex));
+    prog->SetUniformi("shading", this->Shading && b.HasNormals ? 1 : 0);
+  };
+
+  vtkOpenGLState::ScopedglEnableDisable depthSaver(ostate, GL_DEPTH_TEST);
+  vtkOpenGLState::ScopedglEnableDisable blendSaver(ostate, GL_BLEND);
+  vtkOpenGLState::ScopedglDepthMask maskSaver(ostate);
+  vtkOpenGLState::ScopedglDepthFunc funcSaver(ostate);
+  vtkOpenGLState::ScopedglViewport viewportSaver(ostate);
+  vtkOpenGLState::ScopedglBlendFuncSeparate blendFuncSaver(ostate);
+  vtkOpenGLState::ScopedglClearColor clearSaver(ostate);
+  glEnable(GL_PROGRAM_POINT_SIZE);
+
+  if (selector)
+  {
+    /* Selection: every particle of the passes, opaque, into the selector's
+     * frame, depth-tested and depth-writing like opaque geometry. */
+    int pass = selector->GetCurrentPass();
+    int mode = 1;
+    if (pass == vtkHardwareSelector::POINT_ID_LOW24 || pass == vtkHardwareSelector::CELL_ID_LOW24)
+      mode = 2;
+    else if (pass == vtkHardwareSelector::POINT_ID_HIGH24 ||
+      pass == vtkHardwareSelector::CELL_ID_HIGH24)
+      mode = 3;
+    prog->SetUniformi("mode", mode);
+    prog->SetUniformi("roundUp", 1);
+    prog->SetUniformi("useSceneDepth", 0);
+    ostate->vtkglEnable(GL_DEPTH_TEST);
+    ostate->vtkglDepthFunc(GL_LEQUAL);
+    ostate->vtkglDepthMask(GL_TRUE);
+    ostate->vtkglDisable(GL_BLEND);
+    for (auto& b : I.Blocks)
+    {
+      selector->RenderCompositeIndex(b->FlatIndex);
+      prog->SetUniform3f("selectionColor", selector->GetPropColorValue());
+      bindBlock(*b);
+      glDrawArrays(GL_POINTS, 0, static_cast<GLsizei>(b->Offsets[passes]));
+      b->VAO->Release();
+      this->LastParticleCount += b->Offsets[passes];
+    }
+    glDisable(GL_PROGRAM_POINT_SIZE);
+    this->LastPassCount = passes;
+    return;
+  }
+
+  /* Frame-sized images. */
+  Size(I.PassColor, win, w, h, false);
+  Size(I.PassDepth, win, w, h, true);
+  Size(I.Sum, win, w, h, false);
+  if (I.Width != w || I.Height != h)
+  {
+    I.Width = w;
+    I.Height = h;
+    ostate->PushFramebufferBindings();
+    I.PassFBO->SetContext(win);
+    I.PassFBO->Bind();
+    I.PassFBO->AddColorAttachment(0, I.PassColor);
+    I.PassFBO->AddDepthAttachment(I.PassDepth);
+    I.PassFBO->ActivateDrawBuffers(1);
+    I.SumFBO->SetContext(win);
+    I.SumFBO->Bind();
+    I.SumFBO->AddColorAttachment(0, I.Sum);
+    I.SumFBO->ActivateDrawBuffers(1);
+    ostate->PopFramebufferBindings();
+  }
+  if (!I.Accumulate)
+    I.Accumulate.reset(new vtkOpenGLQuadHelper(win, nullptr, vtkPBVRAccumulateFS, ""));
+  if (!I.Resolve)
+    I.Resolve.reset(new vtkOpenGLQuadHelper(win, nullptr, vtkPBVRResolveFS, ""));
+
+  /* The scene's depth: sampled where VTK keeps it (the window's render
+   * framebuffer), otherwise copied from the frame being drawn. */
+  unsigned int frameFBO = 0, frameBuffer = 0;
+  ostate->GetCurrentDrawFramebufferState(frameFBO, frameBuffer);
+  vtkTextureObject* sceneDepth = nullptr;
+  int depthOrigin[2] = { 0, 0 };
+  vtkOpenGLFramebufferObject* rfb = win->GetRenderFramebuffer();
+  if (rfb && rfb->GetFBOIndex() == frameFBO && rfb->GetMultiSamples() <= 1 &&
+    rfb->GetDepthAttachmentAsTextureObject())
+  {
+    sceneDepth = rfb->GetDepthAttachmentAsTextureObject();
+    depthOrigin[0] = x0;
+    depthOrigin[1] = y0;
+  }
+  ostate->PushFramebufferBindings();
+  if (!sceneDepth)
+  {
+    while (glGetError() != GL_NO_ERROR)
+    {
+    }
+    ostate->vtkglBindFramebuffer(GL_READ_FRAMEBUFFER, frameFBO);
+    Size(I.SceneDepth, win, w, h, true);
+    I.SceneDepth->Activate();
+    glCopyTexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, x0, y0, w, h);
+    I.SceneDepth->Deactivate();
+    if (glGetError() == GL_NO_ERROR)
+      sceneDepth = I.SceneDepth;
+    else
+      vtkWarningMacro("Could not read the scene's depth: particles are not occluded by it.");
+  }
+
+  /* The passes. */
+  I.SumFBO->Bind(GL_DRAW_FRAMEBUFFER);
+  ostate->vtkglViewport(0, 0, w, h);
+  ostate->vtkglClearColor(0.f, 0.f, 0.f, 0.f);
+  ostate->vtkglClear(GL_COLOR_BUFFER_BIT);
+  if (sceneDepth)
+    sceneDepth->Activate();
+  for (int r = 0; r < passes; r++)
+  {
+    I.PassFBO->Bind(GL_DRAW_FRAMEBUFFER);
+    ostate->vtkglEnable(GL_DEPTH_TEST);
+    ostate->vtkglDepthFunc(GL_LESS);
+    ostate->vtkglDepthMask(GL_TRUE);
+    ostate->vtkglDisable(GL_BLEND);
+    ostate->vtkglClearDepth(1.0);
+    ostate->vtkglClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    win->GetShaderCache()->ReadyShaderProgram(prog);
+    prog->SetUniformi("mode", 0);
+    prog->SetUniformi("roundUp", 0);
+    prog->SetUniformi("useSceneDepth", sceneDepth ? 1 : 0);
+    if (sceneDepth)
+      prog->SetUniformi("sceneDepth", sceneDepth->GetTextureUnit());
+    prog->SetUniform2i("sceneDepthOrigin", depthOrigin);
+    for (auto& b : I.Blocks)
+    {
+      vtkIdType first = b->Offsets[r], count = b->Offsets[r + 1] - first;
+      if (count == 0)
+        continue;
+      bindBlock(*b);
+      glDrawArrays(GL_POINTS, static_cast<GLint>(first), static_cast<GLsizei>(count));
+      b->VAO->Release();
+      this->LastParticleCount += count;
+    }
+    I.SumFBO->Bind(GL_DRAW_FRAMEBUFFER);
+    ostate->vtkglDisable(GL_DEPTH_TEST);
+    ostate->vtkglDepthMask(GL_FALSE);
+    ostate->vtkglEnable(GL_BLEND);
+    ostate->vtkglBlendFuncSeparate(GL_ONE, GL_ONE, GL_ONE, GL_ONE);
+    win->GetShaderCache()->ReadyShaderProgram(I.Accumulate->Program);
+    I.PassColor->Activate();
+    I.Accumulate->Program->SetUniformi("passImage", I.PassColor->GetTextureUnit());
+    I.Accumulate->Render();
+    I.PassColor->Deactivate();
+  }
+  if (sceneDepth)
+    sceneDepth->Deactivate();
+  glDisable(GL_PROGRAM_POINT_SIZE);
+  ostate->PopFramebufferBindings();
+
+  /* The mean over the scene, into the frame. */
+  ostate->vtkglViewport(x0, y0, w, h);
+  ostate->vtkglDisable(GL_DEPTH_TEST);
+  ostate->vtkglDepthMask(GL_FALSE);
+  ostate->vtkglEnable(GL_BLEND);
+  ostate->vtkglBlendFuncSeparate(GL_ONE, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
+  win->GetShaderCache()->ReadyShaderProgram(I.Resolve->Program);
+  I.Sum->Activate();
+  I.Resolve->Program->SetUniformi("sumImage", I.Sum->GetTextureUnit());
+  I.Resolve->Program->SetUniformf("invPasses", 1.f / passes);
+  I.Resolve->Render();
+  I.Sum->Deactivate();
+  vtkOpenGLCheckErrorMacro("failed after rendering PBVR particles");
+
+  glFinish();
+  timer->StopTimer();
+  this->LastPassCount = passes;
+  this->LastRenderSeconds = timer->GetElapsedTime();
+  this->TimeToDraw = this->LastRenderSeconds;
+}
+
+void vtkPBVRParticleMapper::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "RepeatLevel: " << this->RepeatLevel << "\n"
+     << indent << "InteractiveRepeatLevel: " << this->InteractiveRepeatLevel << "\n"
+     << indent << "Shading: " << this->Shading << "\n"
+     << indent << "Ambient: " << this->Ambient << "\n"
+     << indent << "Diffuse: " << this->Diffuse << "\n"
+     << indent << "Seed: " << this->Seed << "\n";
+}

@@ -1,0 +1,133 @@
+/**
+ * @class   vtkPBVRParticleMapper
+ * @brief   Renders PBVR particles with repeat-level ensemble averaging.
+ *
+ * Input: the vtkPolyData made by vtkPBVRLayeredSamplingFilter (or a composite
+ * dataset of them, as ParaView delivers it): float points sorted by ensemble
+ * pass, uint8 RGB "Colors", optional "Normals", and the field data
+ * PBVRParticleSide (l) and PBVRPassOffsets (R + 1 offsets).
+ *
+ * The mapper is a volume mapper: a vtkVolume renders after all opaque (and
+ * translucent) geometry of the renderer, so the particles are depth-tested
+ * against every opaque surface of the scene. For each pass r < R it draws the
+ * particles of pass r as opaque squares of object-space side l, depth-tested
+ * against the scene's depth and each other, into a float image; a square
+ * whose projected side s (in pixels) is not an integer gets the side
+ * floor(s) or floor(s) + 1 at random (a hash of the particle's index), with
+ * the probability that makes its expected area exactly s² pixels. Colours
+ * are Lambert-shaded (two-sided, headlight) with the particles' normals when
+ * they have them and Shading is on. The pass images are summed in 32-bit
+ * float together with the number of passes that hit each pixel, and the mean
+ * of the R passes, with the scene behind where a pass hit no particle, is
+ * blended into the frame once:
+ *
+ *   frame = (Σ_r colour_r + (R - hits) · scene) / R.
+ *
+ * Depth: the frame's depth buffer is left as the scene left it (the
+ * particles write none), as VTK's volume mappers do; props rendered after
+ * the volume see the scene's depth.
+ *
+ * RepeatLevel (0, the default, means the particles' R) caps the passes;
+ * while the render window asks for an interactive frame rate
+ * (DesiredUpdateRate >= 1, as VTK's interactor and ParaView set during
+ * camera motion) InteractiveRepeatLevel passes are drawn (0: R / 16, at
+ * least one).
+ *
+ * Selection (vtkHardwareSelector): every particle of the rendered passes is
+ * drawn once, opaque, with the selector's colours (prop, composite block,
+ * process, and particle index for point and cell id passes), no averaging.
+ */
+#ifndef vtkPBVRParticleMapper_h
+#define vtkPBVRParticleMapper_h
+
+#include "PBVRRenderingModule.h"
+#include "vtkAbstractVolumeMapper.h"
+
+#include <memory>
+
+class vtkOpenGLRenderWindow;
+
+class PBVRRENDERING_EXPORT vtkPBVRParticleMapper : public vtkAbstractVolumeMapper
+{
+public:
+  static vtkPBVRParticleMapper* New();
+  vtkTypeMacro(vtkPBVRParticleMapper, vtkAbstractVolumeMapper);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  ///@{
+  /// Passes drawn in a still frame, at most the particles' R; 0 (default): R.
+  vtkSetClampMacro(RepeatLevel, int, 0, 65535);
+  vtkGetMacro(RepeatLevel, int);
+  ///@}
+
+  ///@{
+  /// Passes drawn while the camera moves; 0 (default): R / 16, at least 1.
+  vtkSetClampMacro(InteractiveRepeatLevel, int, 0, 65535);
+  vtkGetMacro(InteractiveRepeatLevel, int);
+  ///@}
+
+  ///@{
+  /// Lambert shading with the particles' normals (default on; off, or
+  /// without normals, the colours are drawn as they are).
+  vtkSetMacro(Shading, bool);
+  vtkGetMacro(Shading, bool);
+  vtkBooleanMacro(Shading, bool);
+  ///@}
+
+  ///@{
+  /// Lambert coefficients: colour · (Ambient + Diffuse · |N · L|), L towards
+  /// the camera (a headlight). Defaults 0.3 and 0.7.
+  vtkSetClampMacro(Ambient, double, 0.0, 1.0);
+  vtkGetMacro(Ambient, double);
+  vtkSetClampMacro(Diffuse, double, 0.0, 1.0);
+  vtkGetMacro(Diffuse, double);
+  ///@}
+
+  ///@{
+  /// Seed of the stochastic rounding of the particles' projected sides.
+  vtkSetMacro(Seed, int);
+  vtkGetMacro(Seed, int);
+  ///@}
+
+  /// Passes drawn in the last frame, particles drawn, and its wall time in
+  /// seconds (measured after a glFinish, so the GPU work is included).
+  vtkGetMacro(LastPassCount, int);
+  vtkGetMacro(LastParticleCount, vtkIdType);
+  vtkGetMacro(LastRenderSeconds, double);
+
+  /// The repeat level of the input (the smallest over its blocks; 0 without
+  /// particles). Updates the input.
+  int GetInputRepeatLevel();
+
+  /// The particles (vtkPolyData or a composite dataset of them).
+  void SetInputData(vtkDataObject* particles) { this->SetInputDataInternal(0, particles); }
+
+  void Render(vtkRenderer* ren, vtkVolume* vol) override;
+  void ReleaseGraphicsResources(vtkWindow*) override;
+  double* GetBounds() override;
+  using vtkAbstractVolumeMapper::GetBounds;
+
+protected:
+  vtkPBVRParticleMapper();
+  ~vtkPBVRParticleMapper() override;
+  int FillInputPortInformation(int port, vtkInformation* info) override;
+
+  int RepeatLevel = 0;
+  int InteractiveRepeatLevel = 0;
+  bool Shading = true;
+  double Ambient = 0.3;
+  double Diffuse = 0.7;
+  int Seed = 0;
+  int LastPassCount = 0;
+  vtkIdType LastParticleCount = 0;
+  double LastRenderSeconds = 0.0;
+
+private:
+  vtkPBVRParticleMapper(const vtkPBVRParticleMapper&) = delete;
+  void operator=(const vtkPBVRParticleMapper&) = delete;
+
+  struct Internals;
+  std::unique_ptr<Internals> Impl;
+};
+
+#endif

@@ -1,0 +1,127 @@
+// GLSL of vtkPBVRParticleMapper (GLSL 1.50 through VTK's shader cache, which
+// replaces //VTK::System::Dec and //VTK::Output::Dec).
+#ifndef vtkPBVRParticleShaders_h
+#define vtkPBVRParticleShaders_h
+
+// Particles as squares (GL points). Mode 0: shaded colour (ensemble pass);
+// 1: the selector's colour; 2 and 3: the particle index, low and high 24 bits.
+static const char* const vtkPBVRParticleVS = R"GLSL(//VTK::System::Dec
+in vec3 vertexMC;
+in vec4 colorIn;
+in vec3 normalMC;
+uniform mat4 MCDCMatrix;
+uniform mat4 MCVCMatrix;
+uniform mat3 normalMatrix;
+uniform float sidePixelsAtUnitW; // l (world) * VCDC[1][1] * viewport height / 2
+uniform int seed;
+uniform int blockSeed;
+uniform int shading;   // 1: Lambert with normalMC
+uniform int parallelProjection;
+uniform float ambient;
+uniform float diffuse;
+uniform float maxPointSize;
+uniform int mode;
+uniform int roundUp;   // selection: every particle at least one pixel
+flat out vec4 particleColor;
+flat out int particleIndex;
+
+float uniformHash(int index)
+{
+  // A 32-bit integer mix (lowbias32) of the particle index and the seeds.
+  uint h = uint(index) ^ (uint(seed) * 0x9E3779B9u) ^ (uint(blockSeed) * 0x85EBCA6Bu);
+  h ^= h >> 16; h *= 0x7FEB352Du;
+  h ^= h >> 15; h *= 0x846CA68Bu;
+  h ^= h >> 16;
+  return float(h >> 8) * (1.0 / 16777216.0);
+}
+
+void main()
+{
+  vec4 pos = MCDCMatrix * vec4(vertexMC, 1.0);
+  particleIndex = gl_VertexID;
+  float s = sidePixelsAtUnitW / pos.w;  // projected side in pixels
+  float f = floor(s);
+  // Side f or f + 1 with E[side²] = s².
+  float p = (s * s - f * f) / (2.0 * f + 1.0);
+  float n = f + ((uniformHash(gl_VertexID) < p) ? 1.0 : 0.0);
+  if (roundUp == 1) n = max(n, 1.0);
+  if (n < 0.5 || pos.w <= 0.0)
+  {
+    gl_Position = vec4(2.0, 2.0, 2.0, 1.0); // outside the clip volume
+    gl_PointSize = 1.0;
+    particleColor = vec4(0.0);
+    return;
+  }
+  gl_Position = pos;
+  gl_PointSize = min(n, maxPointSize);
+  vec3 c = colorIn.rgb;
+  if (shading == 1 && mode == 0)
+  {
+    vec3 nVC = normalMatrix * normalMC;
+    float len = length(nVC);
+    float lambert = 1.0;
+    if (len > 0.0)
+    {
+      vec3 toLight = vec3(0.0, 0.0, 1.0);
+      if (parallelProjection == 0)
+        toLight = -normalize((MCVCMatrix * vec4(vertexMC, 1.0)).xyz);
+      lambert = abs(dot(nVC / len, toLight));
+    }
+    c *= clamp(ambient + diffuse * lambert, 0.0, 1.0);
+  }
+  particleColor = vec4(c, 1.0);
+}
+)GLSL";
+
+static const char* const vtkPBVRParticleFS = R"GLSL(//VTK::System::Dec
+flat in vec4 particleColor;
+flat in int particleIndex;
+uniform sampler2D sceneDepth;
+uniform ivec2 sceneDepthOrigin;
+uniform int useSceneDepth;
+uniform int mode;
+uniform vec3 selectionColor;
+//VTK::Output::Dec
+void main()
+{
+  if (useSceneDepth == 1 &&
+    gl_FragCoord.z >= texelFetch(sceneDepth, ivec2(gl_FragCoord.xy) + sceneDepthOrigin, 0).r)
+    discard;
+  if (mode == 0)
+    gl_FragData[0] = particleColor;
+  else if (mode == 1)
+    gl_FragData[0] = vec4(selectionColor, 1.0);
+  else
+  {
+    int idx = (mode == 2) ? particleIndex : ((particleIndex >> 24) & 0xff);
+    gl_FragData[0] = vec4(float(idx % 256) / 255.0, float((idx / 256) % 256) / 255.0,
+      float((idx / 65536) % 256) / 255.0, 1.0);
+  }
+}
+)GLSL";
+
+// Adds one pass image (rgb · hit, hit) to the accumulation (blending ONE, ONE).
+static const char* const vtkPBVRAccumulateFS = R"GLSL(//VTK::System::Dec
+in vec2 texCoord;
+uniform sampler2D passImage;
+//VTK::Output::Dec
+void main()
+{
+  gl_FragData[0] = texture(passImage, texCoord);
+}
+)GLSL";
+
+// Mean of the passes over the scene: (sum.rgb / R, hits / R) blended with
+// ONE, ONE_MINUS_SRC_ALPHA gives (Σ colour + (R - hits) · scene) / R.
+static const char* const vtkPBVRResolveFS = R"GLSL(//VTK::System::Dec
+in vec2 texCoord;
+uniform sampler2D sumImage;
+uniform float invPasses;
+//VTK::Output::Dec
+void main()
+{
+  gl_FragData[0] = texture(sumImage, texCoord) * invPasses;
+}
+)GLSL";
+
+#endif

@@ -1,0 +1,150 @@
+// Accumulation precision and the averaging formula of vtkPBVRParticleMapper,
+// on particles made here (no sampling): a grid of particles of one colour,
+// one particle per pixel at the pixel centres, covering the view (parallel
+// projection, so every projected side is exactly one pixel).
+//  1. Every one of R = 144 passes covers the square: every pixel inside must
+//     be that colour within 1/255 (the float accumulation).
+//  2. Only the even passes cover it: pixels must be the mean of the colour
+//     and the background, within 1/255.
+//  3. RepeatLevel = 1 draws pass 0 only: the colour again.
+#include "vtkCamera.h"
+#include "vtkDoubleArray.h"
+#include "vtkFieldData.h"
+#include "vtkIdTypeArray.h"
+#include "vtkNew.h"
+#include "vtkPNGWriter.h"
+#include "vtkWindowToImageFilter.h"
+#include "vtkPBVRParticleMapper.h"
+#include "vtkPointData.h"
+#include "vtkPoints.h"
+#include "vtkPolyData.h"
+#include "vtkRenderWindow.h"
+#include "vtkRenderer.h"
+#include "vtkUnsignedCharArray.h"
+#include "vtkVolume.h"
+
+#include <cmath>
+#include <cstdio>
+#include <string>
+#include <vector>
+
+namespace
+{
+const int Size = 256, R = 144;
+const unsigned char Colour[3] = { 200, 120, 37 };
+const double Background[3] = { 0.1, 0.2, 0.3 };
+
+/* An n x n grid of particles of side l in [-1,1]^2 at z = 0, repeated in the
+ * passes where covered(r). */
+vtkNew<vtkPolyData> Particles(bool (*covered)(int))
+{
+  const int n = Size;
+  const double l = 2.0 / n;
+  vtkNew<vtkPolyData> pd;
+  vtkNew<vtkPoints> pts;
+  pts->SetDataTypeToFloat();
+  vtkNew<vtkUnsignedCharArray> rgb;
+  rgb->SetName("Colors");
+  rgb->SetNumberOfComponents(3);
+  vtkNew<vtkIdTypeArray> offsets;
+  offsets->SetName("PBVRPassOffsets");
+  offsets->InsertNextValue(0);
+  for (int r = 0; r < R; r++)
+  {
+    if (covered(r))
+      for (int j = 0; j < n; j++)
+        for (int i = 0; i < n; i++)
+        {
+          pts->InsertNextPoint(-1 + (i + 0.5) * l, -1 + (j + 0.5) * l, 0.0);
+          rgb->InsertNextTypedTuple(Colour);
+        }
+    offsets->InsertNextValue(pts->GetNumberOfPoints());
+  }
+  pd->SetPoints(pts);
+  pd->GetPointData()->AddArray(rgb);
+  pd->GetFieldData()->AddArray(offsets);
+  vtkNew<vtkDoubleArray> side;
+  side->SetName("PBVRParticleSide");
+  side->InsertNextValue(l);
+  pd->GetFieldData()->AddArray(side);
+  return pd;
+}
+
+/* Largest difference, over the central pixels, from the expected colour. */
+double Check(vtkRenderWindow* win, const double expect[3])
+{
+  vtkNew<vtkUnsignedCharArray> pixels;
+  win->GetPixelData(0, 0, Size - 1, Size - 1, 0, pixels, 0);
+  const unsigned char* px = pixels->GetPointer(0);
+  double worst = 0;
+  for (int y = Size / 4; y < 3 * Size / 4; y++)
+    for (int x = Size / 4; x < 3 * Size / 4; x++)
+      for (int c = 0; c < 3; c++)
+        worst = std::fmax(worst, std::fabs(px[3 * (y * Size + x) + c] / 255.0 - expect[c]));
+  return worst;
+}
+}
+
+int TestPBVRAccumulation(int argc, char* argv[])
+{
+  vtkNew<vtkRenderWindow> win;
+  win->SetSize(Size, Size);
+  win->SetOffScreenRendering(1);
+  win->SetMultiSamples(0);
+  vtkNew<vtkRenderer> ren;
+  ren->SetBackground(Background[0], Background[1], Background[2]);
+  win->AddRenderer(ren);
+  vtkNew<vtkPBVRParticleMapper> mapper;
+  vtkNew<vtkVolume> vol;
+  vol->SetMapper(mapper);
+  ren->AddVolume(vol);
+  ren->GetActiveCamera()->ParallelProjectionOn();
+  ren->GetActiveCamera()->SetPosition(0, 0, 5);
+  ren->GetActiveCamera()->SetFocalPoint(0, 0, 0);
+  ren->GetActiveCamera()->SetParallelScale(1.0); // the square fills the view
+  ren->ResetCameraClippingRange(-1, 1, -1, 1, -1, 1);
+
+  int failures = 0;
+  const double colour[3] = { Colour[0] / 255.0, Colour[1] / 255.0, Colour[2] / 255.0 };
+  double half[3];
+  for (int c = 0; c < 3; c++)
+    half[c] = 0.5 * (colour[c] + Background[c]);
+
+  struct Case
+  {
+    const char* name;
+    bool (*covered)(int);
+    int repeat;
+    const double* expect;
+  } cases[] = {
+    { "all 144 passes", [](int) { return true; }, 0, colour },
+    { "even passes", [](int r) { return r % 2 == 0; }, 0, half },
+    { "RepeatLevel 1", [](int r) { return r % 2 == 0; }, 1, colour },
+  };
+  for (auto& c : cases)
+  {
+    mapper->SetInputData(Particles(c.covered));
+    mapper->SetRepeatLevel(c.repeat);
+    win->Render();
+    double worst = Check(win, c.expect);
+    if (argc > 1) // a folder for the images
+    {
+      vtkNew<vtkWindowToImageFilter> grab;
+      grab->SetInput(win);
+      vtkNew<vtkPNGWriter> png;
+      png->SetInputConnection(grab->GetOutputPort());
+      png->SetFileName((std::string(argv[1]) + "/accumulation-" + std::to_string(&c - cases) + ".png").c_str());
+      png->Write();
+    }
+    bool ok = worst <= 1.0 / 255.0 + 1e-9 && mapper->GetLastPassCount() == (c.repeat ? c.repeat : R);
+    std::printf("%s: %d passes, largest difference %.5f (bound 1/255 = %.5f): %s\n", c.name,
+      mapper->GetLastPassCount(), worst, 1.0 / 255.0, ok ? "ok" : "FAILED");
+    failures += !ok;
+  }
+  return failures == 0 ? 0 : 1;
+}
+
+int main(int argc, char* argv[])
+{
+  return TestPBVRAccumulation(argc, argv);
+}
