@@ -434,8 +434,11 @@ void vtkPBVRParticleMapper::Render(vtkRenderer* ren, vtkVolume* vol)
     ostate->vtkglDepthFunc(GL_LEQUAL);
     ostate->vtkglDepthMask(GL_TRUE);
     ostate->vtkglDisable(GL_BLEND);
+    selector->BeginRenderProp();
     for (auto& b : I.Blocks)
     {
+      selector->UpdateMaximumPointId(b->Offsets[passes]);
+      selector->UpdateMaximumCellId(b->Offsets[passes]);
       selector->RenderCompositeIndex(b->FlatIndex);
       prog->SetUniform3f("selectionColor", selector->GetPropColorValue());
       bindBlock(*b);
@@ -443,6 +446,7 @@ void vtkPBVRParticleMapper::Render(vtkRenderer* ren, vtkVolume* vol)
       b->VAO->Release();
       this->LastParticleCount += b->Offsets[passes];
     }
+    selector->EndRenderProp();
     glDisable(GL_PROGRAM_POINT_SIZE);
     this->LastPassCount = passes;
     return;

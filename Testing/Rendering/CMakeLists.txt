@@ -13,3 +13,7 @@ endfunction()
 pbvr_render_executable(TestPBVRAccumulation TestPBVRAccumulation.cxx)
 add_test(NAME render.accumulation COMMAND TestPBVRAccumulation)
 set_tests_properties(render.accumulation PROPERTIES TIMEOUT 120 LABELS render)
+
+pbvr_render_executable(TestPBVRSelection TestPBVRSelection.cxx)
+add_test(NAME render.selection COMMAND TestPBVRSelection)
+set_tests_properties(render.selection PROPERTIES TIMEOUT 120 LABELS render)

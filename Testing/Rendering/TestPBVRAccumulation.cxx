@@ -7,6 +7,8 @@
 //  2. Only the even passes cover it: pixels must be the mean of the colour
 //     and the background, within 1/255.
 //  3. RepeatLevel = 1 draws pass 0 only: the colour again.
+//  4. An interactive frame (DesiredUpdateRate 15) draws R / 16 = 9 passes,
+//     5 of them even: (5 colour + 4 background) / 9.
 #include "vtkCamera.h"
 #include "vtkDoubleArray.h"
 #include "vtkFieldData.h"
@@ -106,25 +108,32 @@ int TestPBVRAccumulation(int argc, char* argv[])
 
   int failures = 0;
   const double colour[3] = { Colour[0] / 255.0, Colour[1] / 255.0, Colour[2] / 255.0 };
-  double half[3];
+  double half[3], fiveNinths[3];
   for (int c = 0; c < 3; c++)
+  {
     half[c] = 0.5 * (colour[c] + Background[c]);
+    fiveNinths[c] = (5 * colour[c] + 4 * Background[c]) / 9;
+  }
 
   struct Case
   {
     const char* name;
     bool (*covered)(int);
     int repeat;
+    double updateRate;
+    int passes;
     const double* expect;
   } cases[] = {
-    { "all 144 passes", [](int) { return true; }, 0, colour },
-    { "even passes", [](int r) { return r % 2 == 0; }, 0, half },
-    { "RepeatLevel 1", [](int r) { return r % 2 == 0; }, 1, colour },
+    { "all 144 passes", [](int) { return true; }, 0, 0.0001, R, colour },
+    { "even passes", [](int r) { return r % 2 == 0; }, 0, 0.0001, R, half },
+    { "RepeatLevel 1", [](int r) { return r % 2 == 0; }, 1, 0.0001, 1, colour },
+    { "interactive", [](int r) { return r % 2 == 0; }, 0, 15.0, R / 16, fiveNinths },
   };
   for (auto& c : cases)
   {
     mapper->SetInputData(Particles(c.covered));
     mapper->SetRepeatLevel(c.repeat);
+    win->SetDesiredUpdateRate(c.updateRate);
     win->Render();
     double worst = Check(win, c.expect);
     if (argc > 1) // a folder for the images
@@ -136,7 +145,7 @@ int TestPBVRAccumulation(int argc, char* argv[])
       png->SetFileName((std::string(argv[1]) + "/accumulation-" + std::to_string(&c - cases) + ".png").c_str());
       png->Write();
     }
-    bool ok = worst <= 1.0 / 255.0 + 1e-9 && mapper->GetLastPassCount() == (c.repeat ? c.repeat : R);
+    bool ok = worst <= 1.0 / 255.0 + 1e-9 && mapper->GetLastPassCount() == c.passes;
     std::printf("%s: %d passes, largest difference %.5f (bound 1/255 = %.5f): %s\n", c.name,
       mapper->GetLastPassCount(), worst, 1.0 / 255.0, ok ? "ok" : "FAILED");
     failures += !ok;
