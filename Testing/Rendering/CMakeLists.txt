@@ -1,7 +1,17 @@
 # Image tests of the particle mapper (VTK C++, under the X display that
 # .ci/run starts) and the rendering benchmark.
+add_library(pbvr_render_scene STATIC pbvr_scene.cxx pbvr_particles.cxx)
+target_link_libraries(pbvr_render_scene PUBLIC PBVR::Rendering PBVR::Filters
+  VTK::RenderingOpenGL2 VTK::RenderingVolumeOpenGL2 VTK::RenderingVolume VTK::IOXML VTK::IOLegacy
+  VTK::IOImage VTK::FiltersGeneral VTK::FiltersCore VTK::CommonColor)
+target_include_directories(pbvr_render_scene PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+vtk_module_autoinit(TARGETS pbvr_render_scene
+  MODULES VTK::RenderingOpenGL2 VTK::RenderingVolumeOpenGL2 VTK::InteractionStyle)
+set(PBVR_DATA ${PROJECT_SOURCE_DIR}/../shared/data)
+
 function(pbvr_render_executable name)
   add_executable(${name} ${ARGN})
+  target_link_libraries(${name} PRIVATE pbvr_render_scene)
   target_link_libraries(${name} PRIVATE PBVR::Rendering PBVR::Filters
     VTK::RenderingOpenGL2 VTK::RenderingVolumeOpenGL2 VTK::RenderingCore VTK::CommonCore
     VTK::IOXML VTK::IOLegacy VTK::IOImage VTK::FiltersCore VTK::FiltersGeneral VTK::FiltersSources
@@ -17,3 +27,14 @@ set_tests_properties(render.accumulation PROPERTIES TIMEOUT 120 LABELS render)
 pbvr_render_executable(TestPBVRSelection TestPBVRSelection.cxx)
 add_test(NAME render.selection COMMAND TestPBVRSelection)
 set_tests_properties(render.selection PROPERTIES TIMEOUT 120 LABELS render)
+
+# Against VTK's ray caster; the bounds on the RMSE at R = 144 are measured
+# values with a margin (README, "Image quality").
+pbvr_render_executable(TestPBVRRayCaster TestPBVRRayCaster.cxx)
+foreach(case_bound IN ITEMS "spx 0.05" "bluntfin 0.05")
+  string(REPLACE " " ";" cb ${case_bound})
+  list(GET cb 0 case)
+  list(GET cb 1 bound)
+  add_test(NAME render.raycaster.${case} COMMAND TestPBVRRayCaster ${PBVR_DATA} ${case} ${bound})
+  set_tests_properties(render.raycaster.${case} PROPERTIES TIMEOUT 300 LABELS render SKIP_RETURN_CODE 77)
+endforeach()

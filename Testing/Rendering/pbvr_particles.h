@@ -1,0 +1,41 @@
+// pbvr_particles: the PBVR side of the image tests and the rendering
+// benchmark: sample a grid with vtkPBVRLayeredSamplingFilter and put the
+// particles in a vtkVolume with vtkPBVRParticleMapper.
+#ifndef pbvr_particles_h
+#define pbvr_particles_h
+
+#include <vtkPolyData.h>
+#include <vtkSmartPointer.h>
+#include <vtkVolume.h>
+
+#include <string>
+
+class vtkColorTransferFunction;
+class vtkPBVRParticleMapper;
+class vtkPiecewiseFunction;
+class vtkUnstructuredGrid;
+
+namespace pbvr_particles
+{
+struct Sampling
+{
+  int method = 1;        // vtkPBVRLayeredSamplingFilter::SamplingMethods (1: EXACT)
+  int repeat = 144;      // R
+  int resolution = 512;  // P: l = D / P
+  int seed = 0;
+  bool normals = false;
+  double unit_distance = 0.0; // 0: the filter's default
+};
+
+// The particles of grid's point array with the TF, as the filter makes them.
+vtkSmartPointer<vtkPolyData> sample(vtkUnstructuredGrid* grid, const std::string& array,
+  vtkColorTransferFunction* ctf, vtkPiecewiseFunction* pwf, const Sampling& how);
+
+// A volume rendering particles with a new vtkPBVRParticleMapper (returned in
+// *mapper_out, owned by the volume), shading off.
+vtkSmartPointer<vtkVolume> make_volume(vtkDataObject* particles, vtkPBVRParticleMapper** mapper_out);
+
+const char* method_name(int method);
+}
+
+#endif
