@@ -38,3 +38,9 @@ foreach(case_bound IN ITEMS "spx 0.05" "bluntfin 0.05")
   add_test(NAME render.raycaster.${case} COMMAND TestPBVRRayCaster ${PBVR_DATA} ${case} ${bound})
   set_tests_properties(render.raycaster.${case} PROPERTIES TIMEOUT 300 LABELS render SKIP_RETURN_CODE 77)
 endforeach()
+
+# The paper's isosurface case: no holes with LAYERED and EXACT, holes with
+# PREVIOUS (the bounds are measured fractions with a margin; README).
+pbvr_render_executable(TestPBVRIsosurface TestPBVRIsosurface.cxx)
+add_test(NAME render.isosurface COMMAND TestPBVRIsosurface 0.98 0.80)
+set_tests_properties(render.isosurface PROPERTIES TIMEOUT 300 LABELS render)
