@@ -44,3 +44,17 @@ endforeach()
 pbvr_render_executable(TestPBVRIsosurface TestPBVRIsosurface.cxx)
 add_test(NAME render.isosurface COMMAND TestPBVRIsosurface 0.98 0.80)
 set_tests_properties(render.isosurface PROPERTIES TIMEOUT 300 LABELS render)
+
+# Baseline images (Testing/Data/Baseline; regenerate with --generate).
+pbvr_render_executable(TestPBVRBaseline TestPBVRBaseline.cxx)
+foreach(case IN ITEMS spx-peak-r64 bluntfin-smooth-r64 bluntfin-smooth-r1 sphere-r64)
+  add_test(NAME render.baseline.${case}
+    COMMAND TestPBVRBaseline ${PBVR_DATA} ${case}
+            ${PROJECT_SOURCE_DIR}/Testing/Data/Baseline/${case}.png ${CMAKE_CURRENT_BINARY_DIR})
+  set_tests_properties(render.baseline.${case} PROPERTIES TIMEOUT 300 LABELS render
+    SKIP_RETURN_CODE 77 FAIL_REGULAR_EXPRESSION "FAILED")
+endforeach()
+
+pbvr_render_executable(TestPBVRConvergence TestPBVRConvergence.cxx)
+add_test(NAME render.convergence COMMAND TestPBVRConvergence 3.3 4.7)
+set_tests_properties(render.convergence PROPERTIES TIMEOUT 300 LABELS render)

@@ -15,12 +15,8 @@
 #include <vtkActor.h>
 #include <vtkColorTransferFunction.h>
 #include <vtkContourFilter.h>
-#include <vtkDataSetTriangleFilter.h>
-#include <vtkFloatArray.h>
-#include <vtkImageData.h>
 #include <vtkNew.h>
 #include <vtkPiecewiseFunction.h>
-#include <vtkPointData.h>
 #include <vtkPolyDataMapper.h>
 #include <vtkRenderWindow.h>
 #include <vtkRenderer.h>
@@ -50,28 +46,11 @@ int main(int argc, char* argv[])
     return 2;
   }
   const double minCovered = std::atof(argv[1]), maxHoled = std::atof(argv[2]);
-  const int n = 32, size = 256;
-  vtkNew<vtkImageData> image;
-  image->SetDimensions(n + 1, n + 1, n + 1);
-  image->SetOrigin(-1, -1, -1);
-  image->SetSpacing(2.0 / n, 2.0 / n, 2.0 / n);
-  vtkNew<vtkFloatArray> distance;
-  distance->SetName("distance");
-  distance->SetNumberOfTuples(image->GetNumberOfPoints());
-  for (vtkIdType i = 0; i < image->GetNumberOfPoints(); i++)
-  {
-    double x[3];
-    image->GetPoint(i, x);
-    distance->SetValue(i, static_cast<float>(std::sqrt(x[0] * x[0] + x[1] * x[1] + x[2] * x[2])));
-  }
-  image->GetPointData()->SetScalars(distance);
-  vtkNew<vtkDataSetTriangleFilter> tets;
-  tets->SetInputData(image);
-  tets->Update();
-  vtkUnstructuredGrid* grid = tets->GetOutput();
+  const int size = 256;
+  pbvr_scene::Dataset data = pbvr_scene::distance_field(32);
+  vtkUnstructuredGrid* grid = data.grid;
 
-  double range[2];
-  distance->GetRange(range);
+  const double* range = data.range;
   vtkNew<vtkColorTransferFunction> ctf;
   vtkNew<vtkPiecewiseFunction> pwf;
   pbvr_scene::make_tf("narrow-peak", range, ctf, pwf);

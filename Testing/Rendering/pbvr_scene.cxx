@@ -6,6 +6,8 @@
 #include <vtkColorTransferFunction.h>
 #include <vtkDataArray.h>
 #include <vtkDataSet.h>
+#include <vtkDataSetTriangleFilter.h>
+#include <vtkFloatArray.h>
 #include <vtkIdList.h>
 #include <vtkImageData.h>
 #include <vtkNew.h>
@@ -157,6 +159,33 @@ bool load_dataset(
   out->array = a->GetName();
   a->GetRange(out->range, 0);
   return true;
+}
+
+Dataset distance_field(int n)
+{
+  vtkNew<vtkImageData> image;
+  image->SetDimensions(n + 1, n + 1, n + 1);
+  image->SetOrigin(-1, -1, -1);
+  image->SetSpacing(2.0 / n, 2.0 / n, 2.0 / n);
+  vtkNew<vtkFloatArray> d;
+  d->SetName("distance");
+  d->SetNumberOfTuples(image->GetNumberOfPoints());
+  for (vtkIdType i = 0; i < image->GetNumberOfPoints(); i++)
+  {
+    double x[3];
+    image->GetPoint(i, x);
+    d->SetValue(i, static_cast<float>(std::sqrt(x[0] * x[0] + x[1] * x[1] + x[2] * x[2])));
+  }
+  image->GetPointData()->SetScalars(d);
+  vtkNew<vtkDataSetTriangleFilter> tets;
+  tets->SetInputData(image);
+  tets->Update();
+  Dataset data;
+  data.grid = tets->GetOutput();
+  data.name = "distance";
+  data.array = "distance";
+  d->GetRange(data.range);
+  return data;
 }
 
 void make_tf(const std::string& preset, const double range[2], vtkColorTransferFunction* ctf,

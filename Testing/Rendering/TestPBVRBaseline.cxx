@@ -1,0 +1,118 @@
+// Baseline-image tests of the PBVR mapper (vtkTesting, 256 x 256, fixed
+// seeds): CASE is one of
+//   spx-peak-r64      SPX, sharp-peak TF, R = 64
+//   bluntfin-smooth-r64, bluntfin-smooth-r1   Blunt Fin, smooth TF, R = 64 and 1
+//   sphere-r64        the distance field of TestPBVRIsosurface with a smooth
+//                     TF and normals (Lambert shading), an opaque sphere
+//                     cutting through the particles, R = 64
+// Usage: TestPBVRBaseline DATA_DIR CASE BASELINE.png TEMP_DIR [--generate]
+// (--generate writes BASELINE.png instead of comparing). Exit 77 (skip)
+// when a dataset is missing.
+#include "pbvr_particles.h"
+#include "pbvr_scene.h"
+#include "vtkPBVRParticleMapper.h"
+
+#include <vtkActor.h>
+#include <vtkColorTransferFunction.h>
+#include <vtkNew.h>
+#include <vtkPNGWriter.h>
+#include <vtkPiecewiseFunction.h>
+#include <vtkPolyDataMapper.h>
+#include <vtkProperty.h>
+#include <vtkRenderWindow.h>
+#include <vtkRenderer.h>
+#include <vtkSphereSource.h>
+#include <vtkTesting.h>
+#include <vtkWindowToImageFilter.h>
+
+#include <cstdio>
+#include <cstring>
+#include <string>
+
+int main(int argc, char* argv[])
+{
+  if (argc < 5)
+  {
+    std::fprintf(stderr, "usage: %s DATA_DIR CASE BASELINE.png TEMP_DIR [--generate]\n", argv[0]);
+    return 2;
+  }
+  const std::string which = argv[2];
+  const bool generate = argc > 5 && std::strcmp(argv[5], "--generate") == 0;
+  pbvr_scene::Dataset data;
+  std::string preset = "smooth";
+  int R = 64;
+  bool sphere = false;
+  if (which == "sphere-r64")
+  {
+    data = pbvr_scene::distance_field(24);
+    sphere = true;
+  }
+  else
+  {
+    std::string name = which.substr(0, which.find('-')), why;
+    if (!pbvr_scene::load_dataset(argv[1], name, &data, &why))
+    {
+      std::printf("SKIP: %s\n", why.c_str());
+      return 77;
+    }
+    preset = which.find("peak") != std::string::npos ? "sharp-peak" : "smooth";
+    R = which.substr(which.size() - 3) == "-r1" ? 1 : 64;
+  }
+  vtkNew<vtkColorTransferFunction> ctf;
+  vtkNew<vtkPiecewiseFunction> pwf;
+  pbvr_scene::make_tf(preset, data.range, ctf, pwf);
+
+  const double background[3] = { 0.1, 0.1, 0.15 };
+  vtkRenderer* ren = nullptr;
+  auto win = pbvr_scene::make_window(256, 256, background, &ren);
+  pbvr_particles::Sampling how;
+  how.repeat = R;
+  how.resolution = sphere ? 128 : 256; // the shaded case needs fewer, bigger particles
+  how.seed = 7;
+  how.normals = sphere;
+  auto particles = pbvr_particles::sample(data.grid, data.array, ctf, pwf, how);
+  vtkPBVRParticleMapper* mapper = nullptr;
+  auto vol = pbvr_particles::make_volume(particles, &mapper);
+  mapper->SetShading(sphere);
+  ren->AddVolume(vol);
+  if (sphere)
+  {
+    vtkNew<vtkSphereSource> ball;
+    ball->SetCenter(0.35, 0.2, 0.3);
+    ball->SetRadius(0.55);
+    ball->SetThetaResolution(48);
+    ball->SetPhiResolution(48);
+    vtkNew<vtkPolyDataMapper> ballMapper;
+    ballMapper->SetInputConnection(ball->GetOutputPort());
+    vtkNew<vtkActor> actor;
+    actor->SetMapper(ballMapper);
+    actor->GetProperty()->SetColor(0.9, 0.8, 0.2);
+    ren->AddActor(actor);
+  }
+  double bounds[6];
+  data.grid->GetBounds(bounds);
+  pbvr_scene::set_camera(ren, bounds);
+  win->Render();
+  std::printf("%s: %lld particles, %d passes\n", which.c_str(),
+    static_cast<long long>(particles->GetNumberOfPoints()), mapper->GetLastPassCount());
+
+  if (generate)
+  {
+    vtkNew<vtkWindowToImageFilter> grab;
+    grab->SetInput(win);
+    vtkNew<vtkPNGWriter> png;
+    png->SetInputConnection(grab->GetOutputPort());
+    png->SetFileName(argv[3]);
+    png->Write();
+    std::printf("wrote %s\n", argv[3]);
+    return 0;
+  }
+  vtkNew<vtkTesting> testing;
+  for (const char* a : { static_cast<const char*>("-V"), static_cast<const char*>(argv[3]),
+         static_cast<const char*>("-T"), static_cast<const char*>(argv[4]) })
+    testing->AddArgument(a);
+  testing->SetRenderWindow(win);
+  int result = testing->RegressionTest(10.0);
+  std::printf("%s\n", result == vtkTesting::PASSED ? "ok" : "FAILED");
+  return result == vtkTesting::PASSED ? 0 : 1;
+}
