@@ -85,6 +85,7 @@ bool vtkPBVRRepresentation::AddToView(vtkView* view)
   if (!rview)
     return false;
   rview->GetRenderer()->AddVolume(this->Volume);
+  rview->RegisterPropForHardwareSelection(this, this->Volume);
   return this->Superclass::AddToView(view);
 }
 
@@ -94,6 +95,7 @@ bool vtkPBVRRepresentation::RemoveFromView(vtkView* view)
   if (!rview)
     return false;
   rview->GetRenderer()->RemoveVolume(this->Volume);
+  rview->UnRegisterPropForHardwareSelection(this, this->Volume);
   return this->Superclass::RemoveFromView(view);
 }
 

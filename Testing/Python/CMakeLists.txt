@@ -11,6 +11,18 @@ foreach(exe IN ITEMS PVPYTHON PVBATCH)
   endif()
 endforeach()
 
+# The PBVR representation from pvpython and pvbatch.
+foreach(exe IN ITEMS PVPYTHON PVBATCH)
+  if(PBVR_${exe})
+    string(TOLOWER ${exe} name)
+    add_test(NAME representation.${name}
+      COMMAND ${PBVR_${exe}} ${CMAKE_CURRENT_SOURCE_DIR}/test_representation.py
+              $<TARGET_FILE:PBVR> ${CMAKE_CURRENT_BINARY_DIR})
+    set_tests_properties(representation.${name} PROPERTIES TIMEOUT 300 LABELS render
+      PASS_REGULAR_EXPRESSION "PBVR_REPRESENTATION_OK" FAIL_REGULAR_EXPRESSION "FAIL ;Traceback")
+  endif()
+endforeach()
+
 if(PBVR_PVPYTHON AND PBVR_PVBATCH)
   add_test(NAME main.picture
     COMMAND ${PBVR_PVPYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/test_picture.py

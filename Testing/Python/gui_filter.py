@@ -3,7 +3,8 @@
 Checks that the plugin's filter is in the Filters menu under "PBVR", applies
 it to a tetrahedralised Wavelet coloured by RTData, with the opacity function
 that the GUI's color map editor edits for RTData, shows the result, edits
-that function and checks the filter re-executes. Prints PBVR_GUI_OK, or
+that function and checks the filter re-executes; shows the particles with
+the PBVR representation. Prints PBVR_GUI_OK, or
 PBVR_GUI_FAIL with the reason (ctest matches the output: paraview exits 0
 either way).
 """
@@ -38,9 +39,16 @@ pbvr.Scalars = ["POINTS", "RTData"]
 pbvr.OpacityFunction = pwf
 pbvr.LookupTable = lut
 pbvr.RepeatLevel = 16
-Show(pbvr, view)
+shown = Show(pbvr, view)
 Hide(tets, view)
+# What the representation combo box does (pqDisplayRepresentationWidget sets
+# the type through vtkSMPVRepresentationProxy::SetRepresentationType).
+if "PBVR" not in shown.GetProperty("Representation").Available:
+    fail("'PBVR' is not in the representation combo box")
+shown.SetRepresentationType("PBVR")
 Render(view)
+if shown.Representation != "PBVR":
+    fail("the PBVR representation was not applied")
 first = pbvr.GetDataInformation().GetNumberOfPoints()
 if first <= 0:
     fail("no particles")
@@ -49,4 +57,4 @@ Render(view)
 second = pbvr.GetDataInformation().GetNumberOfPoints()
 if not second > 2 * first:
     fail("editing the opacity function did not re-execute the filter (%d then %d)" % (first, second))
-print("PBVR_GUI_OK %d then %d particles" % (first, second))
+print("PBVR_GUI_OK %d then %d particles, shown as %s" % (first, second, shown.Representation))
