@@ -58,3 +58,6 @@ endforeach()
 pbvr_render_executable(TestPBVRConvergence TestPBVRConvergence.cxx)
 add_test(NAME render.convergence COMMAND TestPBVRConvergence 3.3 4.7)
 set_tests_properties(render.convergence PROPERTIES TIMEOUT 300 LABELS render)
+
+# The rendering benchmark (README, "Rendering benchmark"); not a test.
+pbvr_render_executable(pbvr-render-bench pbvr_render_bench.cxx)

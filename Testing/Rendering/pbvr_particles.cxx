@@ -24,6 +24,8 @@ vtkSmartPointer<vtkPolyData> sample(vtkUnstructuredGrid* grid, const std::string
   filter->SetSeed(how.seed);
   filter->SetComputeNormals(how.normals);
   filter->SetScalarOpacityUnitDistance(how.unit_distance);
+  if (how.pregenerated > 0)
+    filter->SetPregeneratedParticles(how.pregenerated);
   filter->Update();
   return vtkPolyData::SafeDownCast(filter->GetOutputDataObject(0));
 }

@@ -25,6 +25,7 @@ struct Sampling
   int seed = 0;
   bool normals = false;
   double unit_distance = 0.0; // 0: the filter's default
+  int pregenerated = 0;       // LAYERED's N; 0: the filter's default
 };
 
 // The particles of grid's point array with the TF, as the filter makes them.
