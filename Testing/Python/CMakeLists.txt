@@ -40,3 +40,16 @@ if(PBVR_PARAVIEW)
     PASS_REGULAR_EXPRESSION "PBVR_GUI_OK"
     FAIL_REGULAR_EXPRESSION "PBVR_GUI_FAIL;Traceback")
 endif()
+
+# The representation combo box, by XML playback of the GUI (--dr: no welcome
+# dialog, which would block the playback).
+if(PBVR_PARAVIEW)
+  configure_file(gui_representation.xml.in gui_representation.xml @ONLY)
+  add_test(NAME gui.representation
+    COMMAND ${PBVR_PARAVIEW} --dr --plugin-search-paths=$<TARGET_FILE_DIR:PBVR> --plugins=PBVR
+            --script=${CMAKE_CURRENT_SOURCE_DIR}/gui_representation_setup.py
+            --test-script=${CMAKE_CURRENT_BINARY_DIR}/gui_representation.xml --exit)
+  set_tests_properties(gui.representation PROPERTIES TIMEOUT 300 LABELS gui
+    PASS_REGULAR_EXPRESSION "PBVR_GUI_REPRESENTATION_OK"
+    FAIL_REGULAR_EXPRESSION "PBVR_GUI_FAIL;Traceback;Success =  false")
+endif()
