@@ -72,7 +72,7 @@ struct vtkPBVRParticleMapper::Internals
   std::vector<std::unique_ptr<Block>> Blocks;
   vtkMTimeType BlocksTime = 0;
   vtkDataObject* BlocksInput = nullptr;
-  bool WarnedNoColors = false, WarnedPointSize = false;
+  bool WarnedNoColors = false;
   // Frame-sized GPU images: a copy of the scene's depth (when it cannot be
   // sampled where it is), one pass (colour + depth) and the running sum.
   int Width = 0, Height = 0;
@@ -372,7 +372,7 @@ void vtkPBVRParticleMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   vtkMatrix3x3::Multiply3x3(m3, wcvcNormals, normals);
 
   /* The particle program. */
-  if (!I.Particles || I.MaxPointSize <= 0.f)
+  if (I.MaxPointSize <= 0.f)
   {
     float range[2] = { 1.f, 1.f };
     glGetFloatv(GL_ALIASED_POINT_SIZE_RANGE, range);
@@ -479,8 +479,8 @@ void vtkPBVRParticleMapper::Render(vtkRenderer* ren, vtkVolume* vol)
 
   /* The scene's depth: sampled where VTK keeps it (the window's render
    * framebuffer), otherwise copied from the frame being drawn. */
-  unsigned int frameFBO = 0, frameBuffer = 0;
-  ostate->GetCurrentDrawFramebufferState(frameFBO, frameBuffer);
+  unsigned int frameFBO = 0, frameDrawBuffer = 0;
+  ostate->GetCurrentDrawFramebufferState(frameFBO, frameDrawBuffer);
   vtkTextureObject* sceneDepth = nullptr;
   int depthOrigin[2] = { 0, 0 };
   vtkOpenGLFramebufferObject* rfb = win->GetRenderFramebuffer();

@@ -9,10 +9,14 @@
 //  3. RepeatLevel = 1 draws pass 0 only: the colour again.
 //  4. An interactive frame (DesiredUpdateRate 15) draws R / 16 = 9 passes,
 //     5 of them even: (5 colour + 4 background) / 9.
+//  5. A multiblock of two blocks, one covering the even passes and one the
+//     odd: every pass is covered, so the colour (both blocks are drawn, each
+//     in its own passes).
 #include "vtkCamera.h"
 #include "vtkDoubleArray.h"
 #include "vtkFieldData.h"
 #include "vtkIdTypeArray.h"
+#include "vtkMultiBlockDataSet.h"
 #include "vtkNew.h"
 #include "vtkPNGWriter.h"
 #include "vtkWindowToImageFilter.h"
@@ -128,10 +132,19 @@ int TestPBVRAccumulation(int argc, char* argv[])
     { "even passes", [](int r) { return r % 2 == 0; }, 0, 0.0001, R, half },
     { "RepeatLevel 1", [](int r) { return r % 2 == 0; }, 1, 0.0001, 1, colour },
     { "interactive", [](int r) { return r % 2 == 0; }, 0, 15.0, R / 16, fiveNinths },
+    { "two blocks", nullptr, 0, 0.0001, R, colour },
   };
   for (auto& c : cases)
   {
-    mapper->SetInputData(Particles(c.covered));
+    if (c.covered)
+      mapper->SetInputData(Particles(c.covered));
+    else
+    {
+      vtkNew<vtkMultiBlockDataSet> blocks;
+      blocks->SetBlock(0, Particles([](int r) { return r % 2 == 0; }));
+      blocks->SetBlock(1, Particles([](int r) { return r % 2 == 1; }));
+      mapper->SetInputData(blocks);
+    }
     mapper->SetRepeatLevel(c.repeat);
     win->SetDesiredUpdateRate(c.updateRate);
     win->Render();
