@@ -12,17 +12,14 @@
 //  5. A multiblock of two blocks, one covering the even passes and one the
 //     odd: every pass is covered, so the colour (both blocks are drawn, each
 //     in its own passes).
+#include "pbvr_particles.h"
+#include "pbvr_scene.h"
 #include "vtkCamera.h"
-#include "vtkDoubleArray.h"
-#include "vtkFieldData.h"
-#include "vtkIdTypeArray.h"
 #include "vtkMultiBlockDataSet.h"
 #include "vtkNew.h"
 #include "vtkPNGWriter.h"
 #include "vtkWindowToImageFilter.h"
 #include "vtkPBVRParticleMapper.h"
-#include "vtkPointData.h"
-#include "vtkPoints.h"
 #include "vtkPolyData.h"
 #include "vtkRenderWindow.h"
 #include "vtkRenderer.h"
@@ -42,38 +39,21 @@ const double Background[3] = { 0.1, 0.2, 0.3 };
 
 /* An n x n grid of particles of side l in [-1,1]^2 at z = 0, repeated in the
  * passes where covered(r). */
-vtkNew<vtkPolyData> Particles(bool (*covered)(int))
+vtkSmartPointer<vtkPolyData> Particles(bool (*covered)(int))
 {
   const int n = Size;
   const double l = 2.0 / n;
-  vtkNew<vtkPolyData> pd;
-  vtkNew<vtkPoints> pts;
-  pts->SetDataTypeToFloat();
-  vtkNew<vtkUnsignedCharArray> rgb;
-  rgb->SetName("Colors");
-  rgb->SetNumberOfComponents(3);
-  vtkNew<vtkIdTypeArray> offsets;
-  offsets->SetName("PBVRPassOffsets");
-  offsets->InsertNextValue(0);
+  std::vector<float> xyz;
+  std::vector<vtkIdType> offsets = { 0 };
   for (int r = 0; r < R; r++)
   {
     if (covered(r))
       for (int j = 0; j < n; j++)
         for (int i = 0; i < n; i++)
-        {
-          pts->InsertNextPoint(-1 + (i + 0.5) * l, -1 + (j + 0.5) * l, 0.0);
-          rgb->InsertNextTypedTuple(Colour);
-        }
-    offsets->InsertNextValue(pts->GetNumberOfPoints());
+          xyz.insert(xyz.end(), { float(-1 + (i + 0.5) * l), float(-1 + (j + 0.5) * l), 0.f });
+    offsets.push_back(static_cast<vtkIdType>(xyz.size() / 3));
   }
-  pd->SetPoints(pts);
-  pd->GetPointData()->AddArray(rgb);
-  pd->GetFieldData()->AddArray(offsets);
-  vtkNew<vtkDoubleArray> side;
-  side->SetName("PBVRParticleSide");
-  side->InsertNextValue(l);
-  pd->GetFieldData()->AddArray(side);
-  return pd;
+  return pbvr_particles::by_hand(xyz, Colour, offsets, l);
 }
 
 /* Largest difference, over the central pixels, from the expected colour. */
@@ -93,13 +73,8 @@ double Check(vtkRenderWindow* win, const double expect[3])
 
 int TestPBVRAccumulation(int argc, char* argv[])
 {
-  vtkNew<vtkRenderWindow> win;
-  win->SetSize(Size, Size);
-  win->SetOffScreenRendering(1);
-  win->SetMultiSamples(0);
-  vtkNew<vtkRenderer> ren;
-  ren->SetBackground(Background[0], Background[1], Background[2]);
-  win->AddRenderer(ren);
+  vtkRenderer* ren = nullptr;
+  auto win = pbvr_scene::make_window(Size, Size, Background, &ren);
   vtkNew<vtkPBVRParticleMapper> mapper;
   vtkNew<vtkVolume> vol;
   vol->SetMapper(mapper);

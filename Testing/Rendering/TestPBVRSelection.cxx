@@ -1,61 +1,38 @@
 // Hardware selection through vtkPBVRParticleMapper: a rectangle over the
 // particles selects the volume, as points, with particle ids in range, and a
 // rectangle over the background selects nothing.
+#include "pbvr_particles.h"
+#include "pbvr_scene.h"
 #include "vtkCamera.h"
-#include "vtkDoubleArray.h"
-#include "vtkFieldData.h"
 #include "vtkHardwareSelector.h"
 #include "vtkIdTypeArray.h"
 #include "vtkInformation.h"
 #include "vtkNew.h"
 #include "vtkPBVRParticleMapper.h"
-#include "vtkPointData.h"
-#include "vtkPoints.h"
 #include "vtkPolyData.h"
 #include "vtkRenderWindow.h"
 #include "vtkRenderer.h"
 #include "vtkSelection.h"
 #include "vtkSelectionNode.h"
-#include "vtkUnsignedCharArray.h"
 #include "vtkVolume.h"
 
 #include <cstdio>
+#include <vector>
 
 int main()
 {
   // 1000 particles on a 10 x 10 x 10 lattice in [-0.5, 0.5]^3, 4 passes.
-  vtkNew<vtkPolyData> pd;
-  vtkNew<vtkPoints> pts;
-  pts->SetDataTypeToFloat();
-  vtkNew<vtkUnsignedCharArray> rgb;
-  rgb->SetName("Colors");
-  rgb->SetNumberOfComponents(3);
-  const unsigned char white[3] = { 255, 255, 255 };
+  std::vector<float> xyz;
   for (int k = 0; k < 10; k++)
     for (int j = 0; j < 10; j++)
       for (int i = 0; i < 10; i++)
-      {
-        pts->InsertNextPoint(-0.45 + 0.1 * i, -0.45 + 0.1 * j, -0.45 + 0.1 * k);
-        rgb->InsertNextTypedTuple(white);
-      }
-  pd->SetPoints(pts);
-  pd->GetPointData()->AddArray(rgb);
-  vtkNew<vtkIdTypeArray> offsets;
-  offsets->SetName("PBVRPassOffsets");
-  for (vtkIdType o : { 0, 250, 500, 750, 1000 })
-    offsets->InsertNextValue(o);
-  pd->GetFieldData()->AddArray(offsets);
-  vtkNew<vtkDoubleArray> side;
-  side->SetName("PBVRParticleSide");
-  side->InsertNextValue(0.05);
-  pd->GetFieldData()->AddArray(side);
+        xyz.insert(xyz.end(), { -0.45f + 0.1f * i, -0.45f + 0.1f * j, -0.45f + 0.1f * k });
+  const unsigned char white[3] = { 255, 255, 255 };
+  auto pd = pbvr_particles::by_hand(xyz, white, { 0, 250, 500, 750, 1000 }, 0.05);
 
-  vtkNew<vtkRenderWindow> win;
-  win->SetSize(200, 200);
-  win->SetOffScreenRendering(1);
-  win->SetMultiSamples(0);
-  vtkNew<vtkRenderer> ren;
-  win->AddRenderer(ren);
+  const double black[3] = { 0, 0, 0 };
+  vtkRenderer* ren = nullptr;
+  auto win = pbvr_scene::make_window(200, 200, black, &ren);
   vtkNew<vtkPBVRParticleMapper> mapper;
   mapper->SetInputData(pd);
   vtkNew<vtkVolume> vol;

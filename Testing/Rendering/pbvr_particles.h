@@ -9,6 +9,7 @@
 #include <vtkVolume.h>
 
 #include <string>
+#include <vector>
 
 class vtkColorTransferFunction;
 class vtkPBVRParticleMapper;
@@ -35,6 +36,12 @@ vtkSmartPointer<vtkPolyData> sample(vtkUnstructuredGrid* grid, const std::string
 // A volume rendering particles with a new vtkPBVRParticleMapper (returned in
 // *mapper_out, owned by the volume), shading off.
 vtkSmartPointer<vtkVolume> make_volume(vtkDataObject* particles, vtkPBVRParticleMapper** mapper_out);
+
+// Particles made by hand, laid out as the filter lays them out: points
+// (x, y, z per particle) sorted by pass, one colour for all, the pass offsets
+// (R + 1) and the side l in field data.
+vtkSmartPointer<vtkPolyData> by_hand(const std::vector<float>& xyz, const unsigned char rgb[3],
+  const std::vector<vtkIdType>& offsets, double side);
 
 const char* method_name(int method);
 }
