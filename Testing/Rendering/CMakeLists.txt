@@ -61,3 +61,7 @@ set_tests_properties(render.convergence PROPERTIES TIMEOUT 300 LABELS render)
 
 # The rendering benchmark (README, "Rendering benchmark"); not a test.
 pbvr_render_executable(pbvr-render-bench pbvr_render_bench.cxx)
+
+pbvr_render_executable(TestPBVRInput TestPBVRInput.cxx)
+add_test(NAME render.input COMMAND TestPBVRInput)
+set_tests_properties(render.input PROPERTIES TIMEOUT 120 LABELS render)
