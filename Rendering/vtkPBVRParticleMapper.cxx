@@ -76,8 +76,11 @@ struct vtkPBVRParticleMapper::Internals
   // Frame-sized GPU images: a copy of the scene's depth (when it cannot be
   // sampled where it is), one pass (colour + depth) and the running sum.
   int Width = 0, Height = 0;
-  vtkSmartPointer<vtkTextureObject> SceneDepth, PassColor, PassDepth, Sum;
-  vtkNew<vtkOpenGLFramebufferObject> PassFBO, SumFBO;
+  // The pass images are a ring of Slots: pass r is added to the sum while
+  // pass r + 1 is drawn, so the rasteriser is not waited for at every pass.
+  static constexpr int Slots = 2;
+  vtkSmartPointer<vtkTextureObject> SceneDepth, Sum, PassColor[Slots], PassDepth[Slots];
+  vtkNew<vtkOpenGLFramebufferObject> PassFBO[Slots], SumFBO;
   std::unique_ptr<vtkOpenGLQuadHelper> Accumulate, Resolve;
   vtkShaderProgram* Particles = nullptr;
   float MaxPointSize = 0.f;
@@ -94,13 +97,22 @@ struct vtkPBVRParticleMapper::Internals
     this->Blocks.clear();
     this->BlocksTime = 0;
     this->BlocksInput = nullptr;
-    for (auto* t : { this->SceneDepth.Get(), this->PassColor.Get(), this->PassDepth.Get(),
-           this->Sum.Get() })
-      if (t)
-        t->ReleaseGraphicsResources(win);
-    this->SceneDepth = this->PassColor = this->PassDepth = this->Sum = nullptr;
-    for (auto* f : { this->PassFBO.Get(), this->SumFBO.Get() })
-      f->ReleaseGraphicsResources(win);
+    for (int k = 0; k < Slots; k++)
+      for (auto* t : { &this->PassColor[k], &this->PassDepth[k] })
+      {
+        if (*t)
+          (*t)->ReleaseGraphicsResources(win);
+        *t = nullptr;
+      }
+    for (auto* t : { &this->SceneDepth, &this->Sum })
+    {
+      if (*t)
+        (*t)->ReleaseGraphicsResources(win);
+      *t = nullptr;
+    }
+    for (int k = 0; k < Slots; k++)
+      this->PassFBO[k]->ReleaseGraphicsResources(win);
+    this->SumFBO->ReleaseGraphicsResources(win);
     if (this->Accumulate)
       this->Accumulate->ReleaseGraphicsResources(win);
     if (this->Resolve)
@@ -453,19 +465,25 @@ void vtkPBVRParticleMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   }
 
   /* Frame-sized images. */
-  Size(I.PassColor, win, w, h, false);
-  Size(I.PassDepth, win, w, h, true);
+  for (int k = 0; k < Internals::Slots; k++)
+  {
+    Size(I.PassColor[k], win, w, h, false);
+    Size(I.PassDepth[k], win, w, h, true);
+  }
   Size(I.Sum, win, w, h, false);
   if (I.Width != w || I.Height != h)
   {
     I.Width = w;
     I.Height = h;
     ostate->PushFramebufferBindings();
-    I.PassFBO->SetContext(win);
-    I.PassFBO->Bind();
-    I.PassFBO->AddColorAttachment(0, I.PassColor);
-    I.PassFBO->AddDepthAttachment(I.PassDepth);
-    I.PassFBO->ActivateDrawBuffers(1);
+    for (int k = 0; k < Internals::Slots; k++)
+    {
+      I.PassFBO[k]->SetContext(win);
+      I.PassFBO[k]->Bind();
+      I.PassFBO[k]->AddColorAttachment(0, I.PassColor[k]);
+      I.PassFBO[k]->AddDepthAttachment(I.PassDepth[k]);
+      I.PassFBO[k]->ActivateDrawBuffers(1);
+    }
     I.SumFBO->SetContext(win);
     I.SumFBO->Bind();
     I.SumFBO->AddColorAttachment(0, I.Sum);
@@ -515,9 +533,22 @@ void vtkPBVRParticleMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   ostate->vtkglClear(GL_COLOR_BUFFER_BIT);
   if (sceneDepth)
     sceneDepth->Activate();
+  auto accumulate = [&](int slot) {
+    I.SumFBO->Bind(GL_DRAW_FRAMEBUFFER);
+    ostate->vtkglDisable(GL_DEPTH_TEST);
+    ostate->vtkglDepthMask(GL_FALSE);
+    ostate->vtkglEnable(GL_BLEND);
+    ostate->vtkglBlendFuncSeparate(GL_ONE, GL_ONE, GL_ONE, GL_ONE);
+    win->GetShaderCache()->ReadyShaderProgram(I.Accumulate->Program);
+    I.PassColor[slot]->Activate();
+    I.Accumulate->Program->SetUniformi("passImage", I.PassColor[slot]->GetTextureUnit());
+    I.Accumulate->Render();
+    I.PassColor[slot]->Deactivate();
+  };
+  const int lag = Internals::Slots - 1;
   for (int r = 0; r < passes; r++)
   {
-    I.PassFBO->Bind(GL_DRAW_FRAMEBUFFER);
+    I.PassFBO[r % Internals::Slots]->Bind(GL_DRAW_FRAMEBUFFER);
     ostate->vtkglEnable(GL_DEPTH_TEST);
     ostate->vtkglDepthFunc(GL_LESS);
     ostate->vtkglDepthMask(GL_TRUE);
@@ -541,17 +572,11 @@ void vtkPBVRParticleMapper::Render(vtkRenderer* ren, vtkVolume* vol)
       b->VAO->Release();
       this->LastParticleCount += count;
     }
-    I.SumFBO->Bind(GL_DRAW_FRAMEBUFFER);
-    ostate->vtkglDisable(GL_DEPTH_TEST);
-    ostate->vtkglDepthMask(GL_FALSE);
-    ostate->vtkglEnable(GL_BLEND);
-    ostate->vtkglBlendFuncSeparate(GL_ONE, GL_ONE, GL_ONE, GL_ONE);
-    win->GetShaderCache()->ReadyShaderProgram(I.Accumulate->Program);
-    I.PassColor->Activate();
-    I.Accumulate->Program->SetUniformi("passImage", I.PassColor->GetTextureUnit());
-    I.Accumulate->Render();
-    I.PassColor->Deactivate();
+    if (r >= lag)
+      accumulate((r - lag) % Internals::Slots);
   }
+  for (int r = std::max(0, passes - lag); r < passes; r++)
+    accumulate(r % Internals::Slots);
   if (sceneDepth)
     sceneDepth->Deactivate();
   glDisable(GL_PROGRAM_POINT_SIZE);
