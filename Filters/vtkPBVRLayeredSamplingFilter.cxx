@@ -17,6 +17,8 @@
 #include "vtkInformationVector.h"
 #include "vtkIntArray.h"
 #include "vtkNew.h"
+#include "vtkCommunicator.h"
+#include "vtkMultiProcessController.h"
 #include "vtkObjectFactory.h"
 #include "vtkPiecewiseFunction.h"
 #include "vtkPointData.h"
@@ -88,13 +90,17 @@ vtkPBVRLayeredSamplingFilter::vtkPBVRLayeredSamplingFilter()
 {
   this->SetInputArrayToProcess(
     0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, vtkDataSetAttributes::SCALARS);
+  this->SetController(vtkMultiProcessController::GetGlobalController());
 }
 
 vtkPBVRLayeredSamplingFilter::~vtkPBVRLayeredSamplingFilter()
 {
   this->SetOpacityFunction(nullptr);
   this->SetLookupTable(nullptr);
+  this->SetController(nullptr);
 }
+
+vtkCxxSetObjectMacro(vtkPBVRLayeredSamplingFilter, Controller, vtkMultiProcessController);
 
 vtkMTimeType vtkPBVRLayeredSamplingFilter::GetMTime()
 {
@@ -561,10 +567,11 @@ int vtkPBVRLayeredSamplingFilter::RequestData(
     return 0;
   }
 
-  /* Scene size: the diagonal of all blocks' bounds, and their cells. */
-  double bounds[6] = { VTK_DOUBLE_MAX, -VTK_DOUBLE_MAX, VTK_DOUBLE_MAX, -VTK_DOUBLE_MAX,
-    VTK_DOUBLE_MAX, -VTK_DOUBLE_MAX };
-  vtkIdType cells = 0;
+  /* Scene size: the diagonal of all blocks' bounds, and their cells, over
+   * every process (each samples the pieces it holds; the scene is the same). */
+  double lo[3] = { VTK_DOUBLE_MAX, VTK_DOUBLE_MAX, VTK_DOUBLE_MAX };
+  double hi[3] = { -VTK_DOUBLE_MAX, -VTK_DOUBLE_MAX, -VTK_DOUBLE_MAX };
+  vtkIdType localCells = 0;
   for (vtkUnstructuredGrid* g : grids)
   {
     if (!g || g->GetNumberOfPoints() == 0)
@@ -573,16 +580,47 @@ int vtkPBVRLayeredSamplingFilter::RequestData(
     g->GetBounds(b);
     for (int k = 0; k < 3; ++k)
     {
-      bounds[2 * k] = std::min(bounds[2 * k], b[2 * k]);
-      bounds[2 * k + 1] = std::max(bounds[2 * k + 1], b[2 * k + 1]);
+      lo[k] = std::min(lo[k], b[2 * k]);
+      hi[k] = std::max(hi[k], b[2 * k + 1]);
     }
-    cells += g->GetNumberOfCells();
+    localCells += g->GetNumberOfCells();
   }
-  if (cells == 0)
-    return 1; /* nothing to sample: empty output */
-  const double D = std::sqrt((bounds[1] - bounds[0]) * (bounds[1] - bounds[0]) +
-    (bounds[3] - bounds[2]) * (bounds[3] - bounds[2]) +
-    (bounds[5] - bounds[4]) * (bounds[5] - bounds[4]));
+  /* The array's range, for the default opacity ramp. */
+  const bool defaultOpacity = !this->OpacityFunction || this->OpacityFunction->GetSize() == 0;
+  double arrayRange[2] = { VTK_DOUBLE_MAX, -VTK_DOUBLE_MAX };
+  if (defaultOpacity)
+    for (vtkUnstructuredGrid* g : grids)
+    {
+      int association;
+      vtkDataArray* arr = g ? this->GetInputArrayToProcess(0, g, association) : nullptr;
+      if (!arr || arr->GetNumberOfTuples() == 0)
+        continue;
+      double r[2];
+      arr->GetRange(r, arr->GetNumberOfComponents() == 1 ? 0 : this->VectorComponent);
+      arrayRange[0] = std::min(arrayRange[0], r[0]);
+      arrayRange[1] = std::max(arrayRange[1], r[1]);
+    }
+  vtkIdType cells = localCells;
+  if (this->Controller && this->Controller->GetNumberOfProcesses() > 1)
+  {
+    /* Minima of (lo, -hi, range min, -range max) and the sum of the cells:
+     * every process makes these two calls, whatever it holds. */
+    double mins[8] = { lo[0], lo[1], lo[2], -hi[0], -hi[1], -hi[2], arrayRange[0], -arrayRange[1] };
+    double globalMins[8];
+    this->Controller->AllReduce(mins, globalMins, 8, vtkCommunicator::MIN_OP);
+    for (int k = 0; k < 3; ++k)
+    {
+      lo[k] = globalMins[k];
+      hi[k] = -globalMins[3 + k];
+    }
+    arrayRange[0] = globalMins[6];
+    arrayRange[1] = -globalMins[7];
+    this->Controller->AllReduce(&localCells, &cells, 1, vtkCommunicator::SUM_OP);
+  }
+  if (cells == 0 || localCells == 0)
+    return 1; /* nothing to sample here: empty output */
+  const double D = std::sqrt((hi[0] - lo[0]) * (hi[0] - lo[0]) + (hi[1] - lo[1]) * (hi[1] - lo[1]) +
+    (hi[2] - lo[2]) * (hi[2] - lo[2]));
   if (!(D > 0.0))
   {
     vtkErrorMacro("The input's bounds have zero size: there is no volume to sample.");
@@ -595,22 +633,11 @@ int vtkPBVRLayeredSamplingFilter::RequestData(
     ? this->ScalarOpacityUnitDistance
     : D / std::cbrt(static_cast<double>(cells));
   /* Without an opacity function: ParaView's default, a ramp from 0 to 1
-   * over the array's range (over all blocks). */
+   * over the array's range (over all blocks and processes). */
   vtkSmartPointer<vtkPiecewiseFunction> opacity = this->OpacityFunction;
-  if (!opacity || opacity->GetSize() == 0)
+  if (defaultOpacity)
   {
-    double lo = VTK_DOUBLE_MAX, hi = -VTK_DOUBLE_MAX;
-    for (vtkUnstructuredGrid* g : grids)
-    {
-      int association;
-      vtkDataArray* arr = g ? this->GetInputArrayToProcess(0, g, association) : nullptr;
-      if (!arr || arr->GetNumberOfTuples() == 0)
-        continue;
-      double r[2];
-      arr->GetRange(r, arr->GetNumberOfComponents() == 1 ? 0 : this->VectorComponent);
-      lo = std::min(lo, r[0]);
-      hi = std::max(hi, r[1]);
-    }
+    const double lo = arrayRange[0], hi = arrayRange[1];
     if (!(hi > lo))
     {
       vtkErrorMacro("No OpacityFunction, and the array to sample has no range to put a default "
@@ -690,6 +717,7 @@ void vtkPBVRLayeredSamplingFilter::PrintSelf(ostream& os, vtkIndent indent)
   this->Superclass::PrintSelf(os, indent);
   os << indent << "SamplingMethod: " << MethodNames[this->SamplingMethod] << "\n";
   os << indent << "OpacityFunction: " << this->OpacityFunction << "\n";
+  os << indent << "Controller: " << this->Controller << "\n";
   os << indent << "LookupTable: " << this->LookupTable << "\n";
   os << indent << "ScalarOpacityUnitDistance: " << this->ScalarOpacityUnitDistance << "\n";
   os << indent << "ImageResolution: " << this->ImageResolution << "\n";

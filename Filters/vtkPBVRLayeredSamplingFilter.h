@@ -40,6 +40,7 @@ class vtkPiecewiseFunction;
 class vtkScalarsToColors;
 class vtkUnstructuredGrid;
 class vtkPolyData;
+class vtkMultiProcessController;
 
 class PBVRFILTERS_EXPORT vtkPBVRLayeredSamplingFilter : public vtkDataObjectAlgorithm
 {
@@ -145,6 +146,16 @@ public:
   vtkGetMacro(VectorComponent, int);
   ///@}
 
+  ///@{
+  /// The processes that share the scene (default: the global controller,
+  /// ParaView's MPI processes under pvbatch or pvserver). Each samples the
+  /// pieces it holds; the bounds, cell count and array range that set l, u
+  /// and the default ramp are reduced over all of them, so the particles do
+  /// not depend on the partition. Every process must execute the filter.
+  void SetController(vtkMultiProcessController*);
+  vtkGetObjectMacro(Controller, vtkMultiProcessController);
+  ///@}
+
   /// Includes the transfer functions, so editing them re-executes the filter.
   vtkMTimeType GetMTime() override;
 
@@ -167,6 +178,7 @@ private:
   int SamplingMethod = LAYERED;
   vtkPiecewiseFunction* OpacityFunction = nullptr;
   vtkScalarsToColors* LookupTable = nullptr;
+  vtkMultiProcessController* Controller = nullptr;
   double ScalarOpacityUnitDistance = 0.0;
   int ImageResolution = 512;
   int RepeatLevel = 144;

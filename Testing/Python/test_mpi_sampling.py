@@ -1,0 +1,71 @@
+"""Distributed sampling gives the same particles whatever the partition.
+
+  pvpython test_mpi_sampling.py PLUGIN MPIEXEC PVBATCH DATA_DIR OUT_DIR
+
+Writes SPX in 4 pieces and Blunt Fin in 3 (.pvtu, cells split by
+vtkExtractUnstructuredGridPiece), runs mpi_sample.py under
+`mpiexec -np N pvbatch` for N = 1, 2 and 4 (--oversubscribe on 2 cores) and
+checks that the sorted particle positions of EXACT and LAYERED are identical
+for every N, and that every rank holding pieces made particles. Exits 77
+(skip) without the datasets.
+"""
+import os
+import subprocess
+import sys
+
+import numpy as np
+from vtkmodules.vtkFiltersParallel import vtkExtractUnstructuredGridPiece
+from vtkmodules.vtkIOParallelXML import vtkXMLPUnstructuredGridWriter
+from vtkmodules.vtkIOXML import vtkXMLUnstructuredGridReader
+
+plugin, mpiexec, pvbatch, data, out = sys.argv[1:6]
+sets = [("spx.vtu", "density", 4), ("bluntfin_tets.vtu", "Density", 3)]
+if not all(os.path.exists(os.path.join(data, f)) for f, _, _ in sets):
+    print("SKIP: %s has no spx.vtu / bluntfin_tets.vtu" % data)
+    sys.exit(77)
+for old in os.listdir(out):  # results of an earlier run must not pass for this one's
+    if old.endswith(".npy"):
+        os.remove(os.path.join(out, old))
+cases = []
+for f, array, pieces in sets:
+    reader = vtkXMLUnstructuredGridReader()
+    reader.SetFileName(os.path.join(data, f))
+    split = vtkExtractUnstructuredGridPiece()
+    split.SetInputConnection(reader.GetOutputPort())
+    writer = vtkXMLPUnstructuredGridWriter()
+    writer.SetInputConnection(split.GetOutputPort())
+    path = os.path.join(out, f.replace(".vtu", ".pvtu"))
+    writer.SetFileName(path)
+    writer.SetNumberOfPieces(pieces)
+    writer.SetStartPiece(0)
+    writer.SetEndPiece(pieces - 1)
+    writer.Write()
+    cases += [path, array]
+script = os.path.join(os.path.dirname(os.path.abspath(__file__)), "mpi_sample.py")
+# pvpython initialised MPI itself: its Open MPI variables must not reach mpiexec.
+env = {k: v for k, v in os.environ.items() if not k.startswith(("OMPI_", "PMIX_", "OPAL_"))}
+failures = []
+for n in (1, 2, 4):
+    run = subprocess.run([mpiexec, "--allow-run-as-root", "--oversubscribe", "-np", str(n), pvbatch,
+                          script, plugin, out] + cases, capture_output=True, text=True, timeout=600, env=env)
+    lines = [l for l in run.stdout.splitlines() if "made on ranks" in l]
+    print("\n".join(lines))
+    if run.returncode != 0:
+        print(run.stdout[-2000:], run.stderr[-2000:])
+        failures.append("mpiexec -np %d exited %d" % (n, run.returncode))
+    for l in lines:
+        makers = l.split("made on ranks")[1].split()
+        if len(makers) != min(n, 3 if "bluntfin" in l else 4):
+            failures.append("with %d ranks, not every rank that holds pieces sampled: %s" % (n, l))
+for f, _, _ in sets:
+    name = f.replace(".vtu", "")
+    for method in ("Exact", "Layered"):
+        sets_ = {n: np.load("%s/%s-%s-np%d.npy" % (out, name, method, n)) for n in (1, 2, 4)
+                 if os.path.exists("%s/%s-%s-np%d.npy" % (out, name, method, n))}
+        same = len(sets_) == 3 and all(np.array_equal(sets_[1], sets_[n]) for n in (2, 4))
+        print("%s %s: %s particles for 1, 2, 4 ranks: %s" % (
+            name, method, [len(v) for v in sets_.values()], "identical" if same else "DIFFERENT"))
+        if not same:
+            failures.append("%s %s differs between rank counts" % (name, method))
+print("FAIL " + "; ".join(failures) if failures else "PBVR_MPI_OK")
+sys.exit(1 if failures else 0)
