@@ -30,6 +30,7 @@
 #include "vtkStringArray.h"
 #include "vtkTypeInt64Array.h"
 #include "vtkUnsignedCharArray.h"
+#include "vtkUnsignedShortArray.h"
 #include "vtkUnstructuredGrid.h"
 
 extern "C"
@@ -76,6 +77,7 @@ struct vtkPBVRLayeredSamplingFilter::Context
   pbvr_density_table Table{};
   pbvr_pregen Pregen{};
   double ParticleSide = 0.0, UnitDistance = 0.0;
+  bool Distributed = false; // several processes share the scene
   std::vector<unsigned char> Colors; /* ColorTableSize RGB entries */
   double ColorRange[2] = { 0.0, 1.0 };
   vtkIdType Skipped = 0;
@@ -460,6 +462,19 @@ int vtkPBVRLayeredSamplingFilter::SampleBlock(
     std::copy(&ctx.Colors[3 * k], &ctx.Colors[3 * k] + 3, C + 3 * j);
   }
   pbvr_particles_free(&parts);
+  /* With several processes ParaView appends the ranks' outputs before it
+   * renders them, which breaks the pass order: each particle then carries
+   * its pass (2 bytes more per particle, only then). */
+  vtkSmartPointer<vtkUnsignedShortArray> passOfParticle;
+  if (ctx.Distributed)
+  {
+    passOfParticle = vtkSmartPointer<vtkUnsignedShortArray>::New();
+    passOfParticle->SetName("PBVRPass");
+    passOfParticle->SetNumberOfTuples(static_cast<vtkIdType>(n));
+    for (int r = 0; r < R; ++r)
+      std::fill(passOfParticle->GetPointer(offsets[r]), passOfParticle->GetPointer(offsets[r + 1]),
+        static_cast<unsigned short>(r));
+  }
   const double seconds[3] = { T1 - T0, T2 - T1, Now() - T2 };
 
   vtkNew<vtkPoints> points;
@@ -467,6 +482,8 @@ int vtkPBVRLayeredSamplingFilter::SampleBlock(
   output->SetPoints(points);
   output->GetPointData()->AddArray(rgb);
   output->GetPointData()->SetActiveScalars("Colors");
+  if (passOfParticle)
+    output->GetPointData()->AddArray(passOfParticle);
   if (normals)
     output->GetPointData()->SetNormals(normals);
 
@@ -628,6 +645,7 @@ int vtkPBVRLayeredSamplingFilter::RequestData(
   }
 
   Context ctx;
+  ctx.Distributed = this->Controller && this->Controller->GetNumberOfProcesses() > 1;
   ctx.ParticleSide = D / this->ImageResolution;
   ctx.UnitDistance = this->ScalarOpacityUnitDistance > 0.0
     ? this->ScalarOpacityUnitDistance

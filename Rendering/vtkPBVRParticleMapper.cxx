@@ -31,6 +31,7 @@
 #include "vtkTextureObject.h"
 #include "vtkTimerLog.h"
 #include "vtkUnsignedCharArray.h"
+#include "vtkUnsignedShortArray.h"
 #include "vtkVolume.h"
 #include "vtk_glew.h"
 
@@ -79,9 +80,9 @@ struct vtkPBVRParticleMapper::Internals
   // The pass images are a ring of Slots: pass r is added to the sum while
   // pass r + 1 is drawn, so the rasteriser is not waited for at every pass.
   static constexpr int Slots = 2;
-  vtkSmartPointer<vtkTextureObject> SceneDepth, Sum, PassColor[Slots], PassDepth[Slots];
+  vtkSmartPointer<vtkTextureObject> SceneDepth, Sum, DepthSum, PassColor[Slots], PassDepth[Slots];
   vtkNew<vtkOpenGLFramebufferObject> PassFBO[Slots], SumFBO;
-  std::unique_ptr<vtkOpenGLQuadHelper> Accumulate, Resolve;
+  std::unique_ptr<vtkOpenGLQuadHelper> Accumulate, Resolve, Depth;
   vtkShaderProgram* Particles = nullptr;
   float MaxPointSize = 0.f;
 
@@ -104,7 +105,7 @@ struct vtkPBVRParticleMapper::Internals
           (*t)->ReleaseGraphicsResources(win);
         *t = nullptr;
       }
-    for (auto* t : { &this->SceneDepth, &this->Sum })
+    for (auto* t : { &this->SceneDepth, &this->Sum, &this->DepthSum })
     {
       if (*t)
         (*t)->ReleaseGraphicsResources(win);
@@ -117,6 +118,9 @@ struct vtkPBVRParticleMapper::Internals
       this->Accumulate->ReleaseGraphicsResources(win);
     if (this->Resolve)
       this->Resolve->ReleaseGraphicsResources(win);
+    if (this->Depth)
+      this->Depth->ReleaseGraphicsResources(win);
+    this->Depth.reset();
     this->Accumulate.reset();
     this->Resolve.reset();
     this->Particles = nullptr;
@@ -215,18 +219,48 @@ double* vtkPBVRParticleMapper::GetBounds()
 
 namespace
 {
-/* Uploads one block's points, colours (RGBA8) and normals. */
+/* The order that sorts the particles by pass, when they are not (ParaView
+ * appended several ranks' outputs) but carry their pass ("PBVRPass"): a
+ * counting sort; offsets become the sorted pass offsets. Empty: in order. */
+std::vector<vtkIdType> PassOrder(vtkPolyData* pd, std::vector<vtkIdType>& offsets)
+{
+  auto pass = vtkUnsignedShortArray::SafeDownCast(pd->GetPointData()->GetArray("PBVRPass"));
+  vtkIdType n = pd->GetNumberOfPoints();
+  if (!pass || pass->GetNumberOfTuples() != n)
+    return {};
+  auto repeat = vtkDataArray::SafeDownCast(pd->GetFieldData()->GetAbstractArray("PBVRRepeatLevel"));
+  int R = repeat && repeat->GetNumberOfTuples() > 0 ? static_cast<int>(repeat->GetTuple1(0)) : 0;
+  const unsigned short* p = pass->GetPointer(0);
+  for (vtkIdType i = 0; i < n; i++)
+    R = std::max(R, p[i] + 1);
+  offsets.assign(R + 1, 0);
+  for (vtkIdType i = 0; i < n; i++)
+    offsets[p[i] + 1]++;
+  for (int r = 0; r < R; r++)
+    offsets[r + 1] += offsets[r];
+  std::vector<vtkIdType> cursor(offsets.begin(), offsets.end() - 1), order(n);
+  for (vtkIdType i = 0; i < n; i++)
+    order[cursor[p[i]]++] = i;
+  return order;
+}
+
+/* Uploads one block's points, colours (RGBA8) and normals, in pass order. */
 bool Upload(Block& b, vtkPolyData* pd, bool& warnedNoColors, vtkObject* self)
 {
   vtkIdType n = pd->GetNumberOfPoints();
+  b.Offsets = PassOffsets(pd);
+  std::vector<vtkIdType> order;
+  if (b.Offsets.size() == 2)
+    order = PassOrder(pd, b.Offsets);
+  auto at = [&](vtkIdType i) { return order.empty() ? i : order[i]; };
   std::vector<float> xyz(3 * n);
   vtkDataArray* pts = pd->GetPoints()->GetData();
-  if (pts->GetDataType() == VTK_FLOAT)
+  if (pts->GetDataType() == VTK_FLOAT && order.empty())
     std::copy_n(static_cast<float*>(pts->GetVoidPointer(0)), 3 * n, xyz.data());
   else
     for (vtkIdType i = 0; i < n; i++)
       for (int c = 0; c < 3; c++)
-        xyz[3 * i + c] = static_cast<float>(pts->GetComponent(i, c));
+        xyz[3 * i + c] = static_cast<float>(pts->GetComponent(at(i), c));
   if (!b.Points->Upload(xyz, vtkOpenGLBufferObject::ArrayBuffer))
     return false;
 
@@ -238,7 +272,7 @@ bool Upload(Block& b, vtkPolyData* pd, bool& warnedNoColors, vtkObject* self)
     const unsigned char* c = colors->GetPointer(0);
     for (vtkIdType i = 0; i < n; i++)
       for (int k = 0; k < 3; k++)
-        rgba[4 * i + k] = c[nc * i + k];
+        rgba[4 * i + k] = c[nc * at(i) + k];
   }
   else if (!warnedNoColors)
   {
@@ -255,11 +289,10 @@ bool Upload(Block& b, vtkPolyData* pd, bool& warnedNoColors, vtkObject* self)
     std::vector<float> nrm(3 * n);
     for (vtkIdType i = 0; i < n; i++)
       for (int c = 0; c < 3; c++)
-        nrm[3 * i + c] = static_cast<float>(normals->GetComponent(i, c));
+        nrm[3 * i + c] = static_cast<float>(normals->GetComponent(at(i), c));
     if (!b.Normals->Upload(nrm, vtkOpenGLBufferObject::ArrayBuffer))
       return false;
   }
-  b.Offsets = PassOffsets(pd);
   vtkDataArray* side = vtkDataArray::SafeDownCast(
     pd->GetFieldData()->GetAbstractArray("PBVRParticleSide"));
   b.Side = side && side->GetNumberOfTuples() > 0 ? side->GetTuple1(0) : 0.0;
@@ -415,7 +448,6 @@ void vtkPBVRParticleMapper::Render(vtkRenderer* ren, vtkVolume* vol)
       b.VAO->AddAttributeArray(
         prog, b.Normals, "normalMC", 0, 3 * sizeof(float), VTK_FLOAT, 3, false);
     prog->SetUniformf("sidePixelsAtUnitW", static_cast<float>(b.Side * pixelsAtUnitW));
-    prog->SetUniformi("blockSeed", static_cast<int>(b.FlatIndex));
     prog->SetUniformi("shading", this->Shading && b.HasNormals ? 1 : 0);
   };
 
@@ -471,6 +503,7 @@ void vtkPBVRParticleMapper::Render(vtkRenderer* ren, vtkVolume* vol)
     Size(I.PassDepth[k], win, w, h, true);
   }
   Size(I.Sum, win, w, h, false);
+  Size(I.DepthSum, win, w, h, false);
   if (I.Width != w || I.Height != h)
   {
     I.Width = w;
@@ -487,13 +520,16 @@ void vtkPBVRParticleMapper::Render(vtkRenderer* ren, vtkVolume* vol)
     I.SumFBO->SetContext(win);
     I.SumFBO->Bind();
     I.SumFBO->AddColorAttachment(0, I.Sum);
-    I.SumFBO->ActivateDrawBuffers(1);
+    I.SumFBO->AddColorAttachment(1, I.DepthSum);
+    I.SumFBO->ActivateDrawBuffers(2);
     ostate->PopFramebufferBindings();
   }
   if (!I.Accumulate)
     I.Accumulate.reset(new vtkOpenGLQuadHelper(win, nullptr, vtkPBVRAccumulateFS, ""));
   if (!I.Resolve)
     I.Resolve.reset(new vtkOpenGLQuadHelper(win, nullptr, vtkPBVRResolveFS, ""));
+  if (!I.Depth)
+    I.Depth.reset(new vtkOpenGLQuadHelper(win, nullptr, vtkPBVRDepthFS, ""));
 
   /* The scene's depth: sampled where VTK keeps it (the window's render
    * framebuffer), otherwise copied from the frame being drawn. */
@@ -541,8 +577,11 @@ void vtkPBVRParticleMapper::Render(vtkRenderer* ren, vtkVolume* vol)
     ostate->vtkglBlendFuncSeparate(GL_ONE, GL_ONE, GL_ONE, GL_ONE);
     win->GetShaderCache()->ReadyShaderProgram(I.Accumulate->Program);
     I.PassColor[slot]->Activate();
+    I.PassDepth[slot]->Activate();
     I.Accumulate->Program->SetUniformi("passImage", I.PassColor[slot]->GetTextureUnit());
+    I.Accumulate->Program->SetUniformi("passDepth", I.PassDepth[slot]->GetTextureUnit());
     I.Accumulate->Render();
+    I.PassDepth[slot]->Deactivate();
     I.PassColor[slot]->Deactivate();
   };
   const int lag = Internals::Slots - 1;
@@ -593,6 +632,22 @@ void vtkPBVRParticleMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   I.Resolve->Program->SetUniformi("sumImage", I.Sum->GetTextureUnit());
   I.Resolve->Program->SetUniformf("invPasses", 1.f / passes);
   I.Resolve->Render();
+  /* The depth where the passes hit, and alpha 1 there (the colour stays):
+   * opaque to the compositing of parallel images, as opaque geometry is. */
+  ostate->vtkglDisable(GL_BLEND);
+  ostate->vtkglEnable(GL_DEPTH_TEST);
+  ostate->vtkglDepthFunc(GL_LESS);
+  ostate->vtkglDepthMask(GL_TRUE);
+  {
+    vtkOpenGLState::ScopedglColorMask colorMaskSaver(ostate);
+    ostate->vtkglColorMask(GL_FALSE, GL_FALSE, GL_FALSE, GL_TRUE);
+    win->GetShaderCache()->ReadyShaderProgram(I.Depth->Program);
+    I.DepthSum->Activate();
+    I.Depth->Program->SetUniformi("sumImage", I.Sum->GetTextureUnit());
+    I.Depth->Program->SetUniformi("depthSum", I.DepthSum->GetTextureUnit());
+    I.Depth->Render();
+    I.DepthSum->Deactivate();
+  }
   I.Sum->Deactivate();
   vtkOpenGLCheckErrorMacro("failed after rendering PBVR particles");
 

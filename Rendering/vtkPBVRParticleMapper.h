@@ -13,7 +13,8 @@
  * particles of pass r as opaque squares of object-space side l, depth-tested
  * against the scene's depth and each other, into a float image; a square
  * whose projected side s (in pixels) is not an integer gets the side
- * floor(s) or floor(s) + 1 at random (a hash of the particle's index), with
+ * floor(s) or floor(s) + 1 at random (a hash of the particle's position and
+ * Seed, so the image does not depend on the particles' order), with
  * the probability that makes its expected area exactly s² pixels. Colours
  * are Lambert-shaded (two-sided, headlight) with the particles' normals when
  * they have them and Shading is on. The pass images are summed in 32-bit
@@ -23,9 +24,11 @@
  *
  *   frame = (Σ_r colour_r + (R - hits) · scene) / R.
  *
- * Depth: the frame's depth buffer is left as the scene left it (the
- * particles write none), as VTK's volume mappers do; props rendered after
- * the volume see the scene's depth.
+ * Depth and alpha: where at least one pass hit, the mean depth of the hits
+ * is written (with the depth test LESS: a nearer scene depth stays) and
+ * alpha is set to 1; elsewhere the frame's depth and alpha are the scene's.
+ * Depth compositing of several processes' images (ParaView's IceT) then
+ * keeps the particles as it keeps opaque geometry.
  *
  * RepeatLevel (0, the default, means the particles' R) caps the passes;
  * while the render window asks for an interactive frame rate

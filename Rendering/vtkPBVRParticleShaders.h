@@ -6,6 +6,7 @@
 // Particles as squares (GL points). Mode 0: shaded colour (ensemble pass);
 // 1: the selector's colour; 2 and 3: the particle index, low and high 24 bits.
 static const char* const vtkPBVRParticleVS = R"GLSL(//VTK::System::Dec
+#extension GL_ARB_shader_bit_encoding : enable
 in vec3 vertexMC;
 in vec4 colorIn;
 in vec3 normalMC;
@@ -14,7 +15,6 @@ uniform mat4 MCVCMatrix;
 uniform mat3 normalMatrix;
 uniform float sidePixelsAtUnitW; // l (world) * VCDC[1][1] * viewport height / 2
 uniform int seed;
-uniform int blockSeed;
 uniform int shading;   // 1: Lambert with normalMC
 uniform int parallelProjection;
 uniform float ambient;
@@ -25,13 +25,26 @@ uniform int roundUp;   // selection: every particle at least one pixel
 flat out vec4 particleColor;
 flat out int particleIndex;
 
-float uniformHash(int index)
+uint mix32(uint h)
 {
-  // A 32-bit integer mix (lowbias32) of the particle index and the seeds.
-  uint h = uint(index) ^ (uint(seed) * 0x9E3779B9u) ^ (uint(blockSeed) * 0x85EBCA6Bu);
+  // lowbias32
   h ^= h >> 16; h *= 0x7FEB352Du;
   h ^= h >> 15; h *= 0x846CA68Bu;
   h ^= h >> 16;
+  return h;
+}
+
+// A uniform number in [0, 1) of the particle itself (its position's bits and
+// the seed), so the image does not depend on the particles' order, which
+// differs when ParaView gathers several ranks' particles.
+float uniformHash()
+{
+#ifdef GL_ARB_shader_bit_encoding
+  uvec3 b = floatBitsToUint(vertexMC);
+  uint h = mix32(b.x ^ mix32(b.y ^ mix32(b.z ^ (uint(seed) * 0x9E3779B9u))));
+#else
+  uint h = mix32(uint(gl_VertexID) ^ (uint(seed) * 0x9E3779B9u));
+#endif
   return float(h >> 8) * (1.0 / 16777216.0);
 }
 
@@ -43,7 +56,7 @@ void main()
   float f = floor(s);
   // Side f or f + 1 with E[side²] = s².
   float p = (s * s - f * f) / (2.0 * f + 1.0);
-  float n = f + ((uniformHash(gl_VertexID) < p) ? 1.0 : 0.0);
+  float n = f + ((uniformHash() < p) ? 1.0 : 0.0);
   if (roundUp == 1) n = max(n, 1.0);
   if (n < 0.5 || pos.w <= 0.0)
   {
@@ -100,14 +113,18 @@ void main()
 }
 )GLSL";
 
-// Adds one pass image (rgb · hit, hit) to the accumulation (blending ONE, ONE).
+// Adds one pass image (rgb · hit, hit) to the sum, and the pass's depth
+// where it hit to the depth sum (blending ONE, ONE).
 static const char* const vtkPBVRAccumulateFS = R"GLSL(//VTK::System::Dec
 in vec2 texCoord;
 uniform sampler2D passImage;
+uniform sampler2D passDepth;
 //VTK::Output::Dec
 void main()
 {
-  gl_FragData[0] = texture(passImage, texCoord);
+  vec4 c = texture(passImage, texCoord);
+  gl_FragData[0] = c;
+  gl_FragData[1] = vec4(c.a * texture(passDepth, texCoord).r, 0.0, 0.0, 0.0);
 }
 )GLSL";
 
@@ -121,6 +138,25 @@ uniform float invPasses;
 void main()
 {
   gl_FragData[0] = texture(sumImage, texCoord) * invPasses;
+}
+)GLSL";
+
+// Where the passes hit: their mean depth (written with the depth test LESS,
+// so a nearer scene depth stays) and alpha 1, so that the depth compositing
+// of several ranks' images (IceT) keeps the particles as it keeps opaque
+// geometry.
+static const char* const vtkPBVRDepthFS = R"GLSL(//VTK::System::Dec
+in vec2 texCoord;
+uniform sampler2D sumImage;
+uniform sampler2D depthSum;
+//VTK::Output::Dec
+void main()
+{
+  float hits = texture(sumImage, texCoord).a;
+  if (hits < 0.5)
+    discard;
+  gl_FragDepth = texture(depthSum, texCoord).r / hits;
+  gl_FragData[0] = vec4(0.0, 0.0, 0.0, 1.0); // only alpha is written
 }
 )GLSL";
 

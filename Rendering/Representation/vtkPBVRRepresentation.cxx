@@ -65,6 +65,11 @@ int vtkPBVRRepresentation::ProcessViewRequest(
   if (request_type == vtkPVView::REQUEST_UPDATE())
   {
     vtkPVRenderView::SetPiece(inInfo, this, this->Particles);
+    // Every rendering rank gets every particle: each then averages the same
+    // passes, depth-tested against its own opaque geometry, and leaves the
+    // scene's depth; depth compositing of those images is exact (averaging
+    // each rank's own particles and then compositing is not).
+    vtkPVRenderView::SetDeliverToAllProcesses(inInfo, this, true);
     vtkPVRenderView::SetGeometryBounds(inInfo, this, this->DataBounds, this->Volume->GetMatrix());
   }
   else if (request_type == vtkPVView::REQUEST_RENDER())

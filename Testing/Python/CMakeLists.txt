@@ -54,13 +54,13 @@ if(PBVR_PARAVIEW)
     FAIL_REGULAR_EXPRESSION "PBVR_GUI_FAIL;Traceback;Success =  false")
 endif()
 
-# Distributed sampling under ParaView's MPI (pvbatch), 1, 2 and 4 ranks.
+# Distributed sampling and rendering under ParaView's MPI (pvbatch), 1, 2 and 4 ranks.
 find_program(PBVR_MPIEXEC mpiexec)
 if(PBVR_PVPYTHON AND PBVR_PVBATCH AND PBVR_MPIEXEC)
-  add_test(NAME mpi.sampling
-    COMMAND ${PBVR_PVPYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/test_mpi_sampling.py
+  add_test(NAME mpi.pvbatch
+    COMMAND ${PBVR_PVPYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/test_mpi.py
             $<TARGET_FILE:PBVR> ${PBVR_MPIEXEC} ${PBVR_PVBATCH} ${PROJECT_SOURCE_DIR}/../shared/data
             ${CMAKE_CURRENT_BINARY_DIR})
-  set_tests_properties(mpi.sampling PROPERTIES TIMEOUT 600 LABELS mpi SKIP_RETURN_CODE 77
+  set_tests_properties(mpi.pvbatch PROPERTIES TIMEOUT 600 LABELS mpi SKIP_RETURN_CODE 77
     PASS_REGULAR_EXPRESSION "PBVR_MPI_OK" FAIL_REGULAR_EXPRESSION "FAIL ;Traceback")
 endif()

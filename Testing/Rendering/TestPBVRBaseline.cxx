@@ -5,9 +5,10 @@
 //   sphere-r64        the distance field of TestPBVRIsosurface with a smooth
 //                     TF and normals (Lambert shading), an opaque sphere
 //                     cutting through the particles, R = 64
-// Usage: TestPBVRBaseline DATA_DIR CASE BASELINE.png TEMP_DIR [--generate]
-// (--generate writes BASELINE.png instead of comparing). Exit 77 (skip)
-// when a dataset is missing.
+// Usage: TestPBVRBaseline DATA_DIR CASE BASELINE.png TEMP_DIR [RMSE_BOUND | --generate]
+// (--generate writes BASELINE.png instead of comparing; RMSE_BOUND, default
+// 0.004, bounds the RMSE against the baseline beside vtkTesting's own
+// comparison). Exit 77 (skip) when a dataset is missing.
 #include "pbvr_particles.h"
 #include "pbvr_scene.h"
 #include "vtkPBVRParticleMapper.h"
@@ -15,6 +16,8 @@
 #include <vtkActor.h>
 #include <vtkColorTransferFunction.h>
 #include <vtkNew.h>
+#include <vtkImageData.h>
+#include <vtkPNGReader.h>
 #include <vtkPNGWriter.h>
 #include <vtkPiecewiseFunction.h>
 #include <vtkPolyDataMapper.h>
@@ -25,7 +28,9 @@
 #include <vtkTesting.h>
 #include <vtkWindowToImageFilter.h>
 
+#include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <string>
 
@@ -38,6 +43,7 @@ int main(int argc, char* argv[])
   }
   const std::string which = argv[2];
   const bool generate = argc > 5 && std::strcmp(argv[5], "--generate") == 0;
+  const double rmseBound = argc > 5 && !generate ? std::atof(argv[5]) : 0.004;
   pbvr_scene::Dataset data;
   std::string preset = "smooth";
   int R = 64;
@@ -112,7 +118,34 @@ int main(int argc, char* argv[])
          static_cast<const char*>("-T"), static_cast<const char*>(argv[4]) })
     testing->AddArgument(a);
   testing->SetRenderWindow(win);
-  int result = testing->RegressionTest(10.0);
-  std::printf("%s\n", result == vtkTesting::PASSED ? "ok" : "FAILED");
-  return result == vtkTesting::PASSED ? 0 : 1;
+  bool ok = testing->RegressionTest(10.0) == vtkTesting::PASSED;
+  // vtkTesting's metric forgives per-pixel noise (an R = 1 image passes
+  // against the R = 64 baseline), so the pixels are compared too: the RMSE
+  // against the baseline must be at most RMSE_BOUND (the images are
+  // reproducible: 0 on this machine).
+  vtkNew<vtkPNGReader> reader;
+  reader->SetFileName(argv[3]);
+  reader->Update();
+  vtkImageData* base = reader->GetOutput();
+  auto img = pbvr_scene::grab(win);
+  int dims[3];
+  base->GetDimensions(dims);
+  double sum = 0;
+  bool sameSize = dims[0] == img.w && dims[1] == img.h;
+  if (sameSize)
+  {
+    int nc = base->GetNumberOfScalarComponents();
+    auto px = static_cast<unsigned char*>(base->GetScalarPointer());
+    for (long p = 0; p < static_cast<long>(img.w) * img.h; p++)
+      for (int c = 0; c < 3; c++)
+      {
+        double d = px[nc * p + c] / 255.0 - img.rgb[3 * p + c];
+        sum += d * d;
+      }
+  }
+  double rmse = sameSize ? std::sqrt(sum / (3.0 * img.w * img.h)) : 1.0;
+  std::printf("RMSE against the baseline %.5f (bound %.4f)\n", rmse, rmseBound);
+  ok = ok && rmse <= rmseBound;
+  std::printf("%s\n", ok ? "ok" : "FAILED");
+  return ok ? 0 : 1;
 }

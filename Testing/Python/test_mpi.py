@@ -1,13 +1,18 @@
-"""Distributed sampling gives the same particles whatever the partition.
+"""Distributed sampling and rendering do not depend on the partition.
 
-  pvpython test_mpi_sampling.py PLUGIN MPIEXEC PVBATCH DATA_DIR OUT_DIR
+  pvpython test_mpi.py PLUGIN MPIEXEC PVBATCH DATA_DIR OUT_DIR
 
 Writes SPX in 4 pieces and Blunt Fin in 3 (.pvtu, cells split by
 vtkExtractUnstructuredGridPiece), runs mpi_sample.py under
 `mpiexec -np N pvbatch` for N = 1, 2 and 4 (--oversubscribe on 2 cores) and
 checks that the sorted particle positions of EXACT and LAYERED are identical
-for every N, and that every rank holding pieces made particles. Exits 77
-(skip) without the datasets.
+for every N, and that every rank holding pieces made particles. Then renders
+SPX's pieces with the PBVR representation (mpi_render.py) on 1, 2 and 4
+ranks: the 2- and 4-rank images must be identical, and their RMSE against
+the 1-rank image at most 0.45 of the RMSE between two 1-rank images of
+independent seeds (the ensemble noise). Measured: 0.0294 against a noise of
+0.0771 (0.38); averaging each rank's own particles and compositing gives
+0.040 (0.52) and fails, dropping the particles fails by far. Exits 77 (skip) without the datasets.
 """
 import os
 import subprocess
@@ -67,5 +72,45 @@ for f, _, _ in sets:
             name, method, [len(v) for v in sets_.values()], "identical" if same else "DIFFERENT"))
         if not same:
             failures.append("%s %s differs between rank counts" % (name, method))
+
+# Rendering.
+from vtkmodules.vtkIOImage import vtkPNGReader
+from vtkmodules.util.numpy_support import vtk_to_numpy
+
+
+def image(png):
+    r = vtkPNGReader()
+    r.SetFileName(png)
+    r.Update()
+    return vtk_to_numpy(r.GetOutput().GetPointData().GetScalars())[:, :3].astype(float) / 255
+
+
+def rmse(a, b):
+    covered = (a.max(axis=1) > 0) | (b.max(axis=1) > 0)
+    return float(np.sqrt(((a - b)[covered] ** 2).mean())) if covered.any() else 1.0
+
+
+render = os.path.join(os.path.dirname(os.path.abspath(__file__)), "mpi_render.py")
+pngs = {}
+for n, seed in ((1, 1), (1, 2), (2, 1), (4, 1)):
+    png = os.path.join(out, "mpi-render-np%d-seed%d.png" % (n, seed))
+    if os.path.exists(png):
+        os.remove(png)
+    run = subprocess.run([mpiexec, "--allow-run-as-root", "--oversubscribe", "-np", str(n), pvbatch,
+                          render, plugin, cases[0], cases[1], str(seed), png],
+                         capture_output=True, text=True, timeout=600, env=env)
+    if run.returncode != 0 or not os.path.exists(png):
+        print(run.stdout[-2000:], run.stderr[-2000:])
+        failures.append("rendering on %d ranks failed" % n)
+    else:
+        pngs[(n, seed)] = image(png)
+if len(pngs) == 4:
+    noise = rmse(pngs[(1, 1)], pngs[(1, 2)])
+    e2, e4 = rmse(pngs[(1, 1)], pngs[(2, 1)]), rmse(pngs[(1, 1)], pngs[(4, 1)])
+    same = np.array_equal(pngs[(2, 1)], pngs[(4, 1)])
+    print("images: RMSE 1 vs 2 ranks %.4f, 1 vs 4 ranks %.4f, two seeds on 1 rank %.4f; "
+          "2 and 4 ranks %s" % (e2, e4, noise, "identical" if same else "DIFFERENT"))
+    if not (same and e2 <= 0.45 * noise and e4 <= 0.45 * noise):
+        failures.append("the images depend on the number of ranks")
 print("FAIL " + "; ".join(failures) if failures else "PBVR_MPI_OK")
 sys.exit(1 if failures else 0)
