@@ -27,8 +27,11 @@
  * PBVRDensityValues (the table ρ(s), s normalised), PBVRExpectedCount,
  * PBVRGeneratedCount, PBVRPassOffsets (R + 1 offsets: the particles of
  * pass r are [offsets[r], offsets[r+1]) ), and PBVRSeconds (the wall time of
- * the block's conversion to the core, of the sampling, and of the packing). There are no vertex cells: 15
- * bytes per particle without normals, 27 with.
+ * the block's conversion to the core, of the sampling, and of the packing).
+ * There are no vertex cells: 15 bytes per particle without normals, 27
+ * with. With several processes (Controller) each particle also carries its
+ * pass in a uint16 "PBVRPass" array, as ParaView appends the processes'
+ * outputs before rendering them.
  */
 #ifndef vtkPBVRLayeredSamplingFilter_h
 #define vtkPBVRLayeredSamplingFilter_h

@@ -1,5 +1,5 @@
 """Run under `mpiexec -np N pvbatch mpi_sample.py PLUGIN OUT_DIR FILE.pvtu ARRAY [FILE ARRAY ...]`
-by test_mpi_sampling.py: each rank reads its pieces of every .pvtu and samples
+by test_mpi.py: each rank reads its pieces of every .pvtu and samples
 them with the PBVR filter (EXACT and LAYERED, R = 16); rank 0 fetches the
 particles of all ranks and writes, per file and method, their sorted
 positions to OUT_DIR/<name>-<method>-np<N>.npy, and prints which ranks made
