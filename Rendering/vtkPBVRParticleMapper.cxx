@@ -137,9 +137,10 @@ vtkPBVRParticleMapper::~vtkPBVRParticleMapper() = default;
 
 int vtkPBVRParticleMapper::FillInputPortInformation(int, vtkInformation* info)
 {
-  info->Remove(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE());
-  info->Append(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkPolyData");
-  info->Append(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkCompositeDataSet");
+  // vtkPolyData or a composite dataset of them; any other data object (the
+  // empty placeholder a ParaView client holds while the server renders) is
+  // drawn as no particles.
+  info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkDataObject");
   return 1;
 }
 

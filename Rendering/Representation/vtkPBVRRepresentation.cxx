@@ -5,6 +5,7 @@
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
 #include "vtkMath.h"
+#include "vtkMultiBlockDataSet.h"
 #include "vtkObjectFactory.h"
 #include "vtkPBVRParticleMapper.h"
 #include "vtkPVRenderView.h"
@@ -40,20 +41,26 @@ int vtkPBVRRepresentation::RequestData(
   vtkInformation* request, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
   vtkMath::UninitializeBounds(this->DataBounds);
-  this->Particles = nullptr;
-  if (inputVector[0]->GetNumberOfInformationObjects() == 1)
+  // The view moves a multiblock on every process, whatever this one holds
+  // (a ParaView client holds no data, the server ranks hold the particles):
+  // the data type must agree everywhere, or client and server disagree on
+  // what is delivered.
+  auto particles = vtkSmartPointer<vtkMultiBlockDataSet>::New();
+  vtkDataObject* input = inputVector[0]->GetNumberOfInformationObjects() == 1
+    ? vtkDataObject::GetData(inputVector[0], 0)
+    : nullptr;
+  if (vtkDataSet::SafeDownCast(input) || vtkCompositeDataSet::SafeDownCast(input))
   {
-    vtkDataObject* input = vtkDataObject::GetData(inputVector[0], 0);
-    if (input)
-    {
-      this->Particles.TakeReference(input->NewInstance());
-      this->Particles->ShallowCopy(input);
-      if (auto ds = vtkDataSet::SafeDownCast(input))
-        ds->GetBounds(this->DataBounds);
-      else if (auto cd = vtkCompositeDataSet::SafeDownCast(input))
-        cd->GetBounds(this->DataBounds);
-    }
+    vtkSmartPointer<vtkDataObject> copy;
+    copy.TakeReference(input->NewInstance());
+    copy->ShallowCopy(input);
+    particles->SetBlock(0, copy);
+    if (auto ds = vtkDataSet::SafeDownCast(input))
+      ds->GetBounds(this->DataBounds);
+    else
+      vtkCompositeDataSet::SafeDownCast(input)->GetBounds(this->DataBounds);
   }
+  this->Particles = particles;
   return this->Superclass::RequestData(request, inputVector, outputVector);
 }
 

@@ -1,0 +1,109 @@
+"""The filter in a pvserver session with 2 ranks, driven from pvpython.
+
+  pvpython test_pvserver.py PLUGIN MPIEXEC PVSERVER DATA_DIR OUT_DIR
+
+Writes SPX in 4 pieces (.pvtu), starts `mpiexec -np 2 pvserver` on a free
+port, connects, loads the plugin on the server, samples the pieces (EXACT,
+R = 16, P = 256) and checks that the particle count equals the builtin
+session's on the same file, and that the PBVR representation's screenshot
+shows the particles (more than 5 % of the pixels differ from the
+background). Exits 77 (skip) without SPX.
+"""
+import os
+import socket
+import subprocess
+import sys
+import time
+
+from vtkmodules.vtkFiltersParallel import vtkExtractUnstructuredGridPiece
+from vtkmodules.vtkIOParallelXML import vtkXMLPUnstructuredGridWriter
+from vtkmodules.vtkIOXML import vtkXMLUnstructuredGridReader
+
+plugin, mpiexec, pvserver, data, out = sys.argv[1:6]
+spx = os.path.join(data, "spx.vtu")
+if not os.path.exists(spx):
+    print("SKIP: %s has no spx.vtu" % data)
+    sys.exit(77)
+reader = vtkXMLUnstructuredGridReader()
+reader.SetFileName(spx)
+split = vtkExtractUnstructuredGridPiece()
+split.SetInputConnection(reader.GetOutputPort())
+writer = vtkXMLPUnstructuredGridWriter()
+writer.SetInputConnection(split.GetOutputPort())
+pvtu = os.path.join(out, "spx-server.pvtu")
+writer.SetFileName(pvtu)
+writer.SetNumberOfPieces(4)
+writer.SetStartPiece(0)
+writer.SetEndPiece(3)
+writer.Write()
+
+from paraview.simple import *  # noqa: E402
+
+
+def sample():
+    reader = XMLPartitionedUnstructuredGridReader(FileName=[pvtu])
+    pbvr = PBVRLayeredSampling(Input=reader)
+    pbvr.Scalars = ["POINTS", "density"]
+    pbvr.SamplingMethod = "Exact"
+    pbvr.RepeatLevel = 16
+    pbvr.ImageResolution = 256
+    pbvr.UpdatePipeline()
+    return pbvr, pbvr.GetDataInformation().GetNumberOfPoints()
+
+
+LoadPlugin(plugin, remote=False, ns=globals())
+_, builtin = sample()
+print("builtin session: %d particles" % builtin)
+ResetSession()
+
+with socket.socket() as s:  # a free port
+    s.bind(("localhost", 0))
+    port = s.getsockname()[1]
+env = {k: v for k, v in os.environ.items() if not k.startswith(("OMPI_", "PMIX_", "OPAL_"))}
+server = subprocess.Popen([mpiexec, "--allow-run-as-root", "--oversubscribe", "-np", "2", pvserver,
+                           "--server-port=%d" % port], env=env, stdout=subprocess.PIPE,
+                          stderr=subprocess.STDOUT, text=True)
+failures = []
+try:
+    for _ in range(120):  # wait for the server to listen
+        line = server.stdout.readline()
+        if "Accepting connection" in line or not line:
+            break
+    Connect("localhost", port)
+    ranks = servermanager.ActiveConnection.GetNumberOfDataPartitions()
+    LoadPlugin(plugin, remote=True, ns=globals())
+    pbvr, served = sample()
+    print("pvserver with %d ranks: %d particles" % (ranks, served))
+    if ranks != 2 or served != builtin:
+        failures.append("the server made %d particles on %d ranks, the builtin session %d"
+                        % (served, ranks, builtin))
+    view = CreateRenderView()
+    view.ViewSize = [128, 128]
+    display = Show(pbvr, view)
+    display.SetRepresentationType("PBVR")
+    view.ResetCamera()
+    png = os.path.join(out, "pvserver.png")
+    SaveScreenshot(png, view, ImageResolution=[128, 128])
+    if not os.path.exists(png):
+        failures.append("no screenshot from the server session")
+    else:
+        from vtkmodules.vtkIOImage import vtkPNGReader
+        from vtkmodules.util.numpy_support import vtk_to_numpy
+        r = vtkPNGReader()
+        r.SetFileName(png)
+        r.Update()
+        px = vtk_to_numpy(r.GetOutput().GetPointData().GetScalars())[:, :3].astype(int)
+        drawn = (abs(px - px[0]).max(axis=1) > 8).mean()  # px[0]: a corner, the background
+        print("the PBVR representation covers %.1f %% of the server's picture" % (100 * drawn))
+        if not drawn > 0.05:
+            failures.append("the server's picture shows no particles")
+    Delete(view)
+    Disconnect()
+finally:
+    server.terminate()
+    try:
+        server.wait(timeout=30)
+    except subprocess.TimeoutExpired:
+        server.kill()
+print("FAIL " + "; ".join(failures) if failures else "PBVR_PVSERVER_OK")
+sys.exit(1 if failures else 0)
