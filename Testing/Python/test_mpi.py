@@ -19,9 +19,7 @@ import subprocess
 import sys
 
 import numpy as np
-from vtkmodules.vtkFiltersParallel import vtkExtractUnstructuredGridPiece
-from vtkmodules.vtkIOParallelXML import vtkXMLPUnstructuredGridWriter
-from vtkmodules.vtkIOXML import vtkXMLUnstructuredGridReader
+from pbvr_pieces import write_pieces
 
 plugin, mpiexec, pvbatch, data, out = sys.argv[1:6]
 sets = [("spx.vtu", "density", 4), ("bluntfin_tets.vtu", "Density", 3)]
@@ -33,19 +31,8 @@ for old in os.listdir(out):  # results of an earlier run must not pass for this 
         os.remove(os.path.join(out, old))
 cases = []
 for f, array, pieces in sets:
-    reader = vtkXMLUnstructuredGridReader()
-    reader.SetFileName(os.path.join(data, f))
-    split = vtkExtractUnstructuredGridPiece()
-    split.SetInputConnection(reader.GetOutputPort())
-    writer = vtkXMLPUnstructuredGridWriter()
-    writer.SetInputConnection(split.GetOutputPort())
-    path = os.path.join(out, f.replace(".vtu", ".pvtu"))
-    writer.SetFileName(path)
-    writer.SetNumberOfPieces(pieces)
-    writer.SetStartPiece(0)
-    writer.SetEndPiece(pieces - 1)
-    writer.Write()
-    cases += [path, array]
+    cases += [write_pieces(os.path.join(data, f), os.path.join(out, f.replace(".vtu", ".pvtu")), pieces),
+              array]
 script = os.path.join(os.path.dirname(os.path.abspath(__file__)), "mpi_sample.py")
 # pvpython initialised MPI itself: its Open MPI variables must not reach mpiexec.
 env = {k: v for k, v in os.environ.items() if not k.startswith(("OMPI_", "PMIX_", "OPAL_"))}

@@ -15,27 +15,14 @@ import subprocess
 import sys
 import time
 
-from vtkmodules.vtkFiltersParallel import vtkExtractUnstructuredGridPiece
-from vtkmodules.vtkIOParallelXML import vtkXMLPUnstructuredGridWriter
-from vtkmodules.vtkIOXML import vtkXMLUnstructuredGridReader
+from pbvr_pieces import write_pieces
 
 plugin, mpiexec, pvserver, data, out = sys.argv[1:6]
 spx = os.path.join(data, "spx.vtu")
 if not os.path.exists(spx):
     print("SKIP: %s has no spx.vtu" % data)
     sys.exit(77)
-reader = vtkXMLUnstructuredGridReader()
-reader.SetFileName(spx)
-split = vtkExtractUnstructuredGridPiece()
-split.SetInputConnection(reader.GetOutputPort())
-writer = vtkXMLPUnstructuredGridWriter()
-writer.SetInputConnection(split.GetOutputPort())
-pvtu = os.path.join(out, "spx-server.pvtu")
-writer.SetFileName(pvtu)
-writer.SetNumberOfPieces(4)
-writer.SetStartPiece(0)
-writer.SetEndPiece(3)
-writer.Write()
+pvtu = write_pieces(spx, os.path.join(out, "spx-server.pvtu"), 4)
 
 from paraview.simple import *  # noqa: E402
 
