@@ -223,3 +223,18 @@ double pbvr_density_max(const pbvr_density_table* t, double a, double b)
       r = t->rho[k];
   return r;
 }
+
+int pbvr_density_support(const pbvr_density_table* t, double* lo, double* hi)
+{
+  int first = 0, last = t->n - 1;
+  while (first < t->n && !(t->rho[first] > 0.0))
+    ++first;
+  while (last >= 0 && !(t->rho[last] > 0.0))
+    --last;
+  if (first > last)
+    return 0;
+  /* ρ is linear between knots: zero at the knots either side of the run. */
+  *lo = first > 0 ? t->s[first - 1] : -INFINITY;
+  *hi = last < t->n - 1 ? t->s[last + 1] : INFINITY;
+  return 1;
+}

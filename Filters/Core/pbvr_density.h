@@ -66,4 +66,9 @@ double pbvr_density_eval(const pbvr_density_table* table, double s);
 /* max ρ over [a, b]. */
 double pbvr_density_max(const pbvr_density_table* table, double a, double b);
 
+/* The support: ρ(s) > 0 only for s in the open interval (*lo, *hi), which
+ * may reach -INFINITY or INFINITY (ρ is constant beyond [0, 1]). Returns 0
+ * for a table that is zero everywhere (or empty), 1 otherwise. */
+int pbvr_density_support(const pbvr_density_table* table, double* lo, double* hi);
+
 #endif

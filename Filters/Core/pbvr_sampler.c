@@ -114,6 +114,11 @@ typedef struct run_context
   const pbvr_density_table* table;
   const pbvr_params* params;
   double inv_width;
+  /* The TF's support: rho > 0 only for normalised s in (support_lo,
+   * support_hi); cells whose four values all lie outside make nothing and
+   * are culled from their values alone (cull = 0: an empty table). */
+  int cull;
+  double support_lo, support_hi;
   atomic_int error; /* first error seen by any thread */
   atomic_int abort;
 } run_context;
@@ -172,6 +177,26 @@ int pbvr_mesh_cell(const pbvr_mesh* m, size_t c, double v[4][3], double S[4])
     S[i] = read_value(m->scalars, m->scalars_type, (size_t)id);
   }
   return 1;
+}
+
+/* 1 when cell c's values all lie outside the TF's support (so it makes no
+ * particle whatever its shape); 0 otherwise, or when a point id is out of
+ * range (load_cell reports that). */
+static int culled(const run_context* ctx, size_t c)
+{
+  const pbvr_mesh* m = ctx->mesh;
+  double lo = INFINITY, hi = -INFINITY;
+  for (int i = 0; i < 4; ++i)
+  {
+    int64_t id = m->tets[4 * c + (size_t)i];
+    if (id < 0 || (uint64_t)id >= m->npoints)
+      return 0;
+    double S = (read_value(m->scalars, m->scalars_type, (size_t)id) - ctx->table->range_min) *
+      ctx->inv_width;
+    lo = S < lo ? S : lo;
+    hi = S > hi ? S : hi;
+  }
+  return hi <= ctx->support_lo || lo >= ctx->support_hi; /* false for NaN */
 }
 
 /* Loads cell c; returns 0 when a point id is out of range. */
@@ -478,7 +503,7 @@ static void set_error(run_context* ctx, int code)
 typedef struct block_sums
 {
   double estimate;
-  size_t particles, flat, zero_volume, invalid, delta, shortage, fallbacks;
+  size_t particles, flat, zero_volume, invalid, delta, shortage, fallbacks, culled;
 } block_sums;
 
 static int validate(const pbvr_mesh* mesh, const pbvr_density_table* table, const pbvr_params* p)
@@ -522,6 +547,15 @@ static int counting_pass(
       size_t end = (b + 1) * PBVR_BLOCK < ncells ? (b + 1) * PBVR_BLOCK : ncells;
       for (size_t c = b * PBVR_BLOCK; c < end; ++c)
       {
+        if (ctx->cull && culled(ctx, c))
+        {
+          sum.culled++;
+          if (n_in)
+            n_in[c] = 0;
+          if (counts)
+            counts[c] = 0;
+          continue;
+        }
         pbvr_tet tet;
         uint64_t key;
         if (!load_cell(ctx, c, &tet, &key))
@@ -578,6 +612,7 @@ static void add_sums(pbvr_stats* st, const block_sums* blocks, size_t nblocks)
     st->cells_zero_volume += blocks[b].zero_volume;
     st->cells_invalid += blocks[b].invalid;
     st->cells_delta += blocks[b].delta;
+    st->cells_culled += blocks[b].culled;
   }
 }
 
@@ -599,6 +634,11 @@ static int run(const pbvr_mesh* mesh, const pbvr_density_table* table, const pbv
   atomic_init(&ctx.abort, 0);
   if (table->range_max > table->range_min) /* also for an empty table: cells are classified */
     ctx.inv_width = 1.0 / (table->range_max - table->range_min);
+  ctx.cull = 0;
+  ctx.support_lo = -INFINITY;
+  ctx.support_hi = INFINITY;
+  if (ctx.inv_width > 0.0)
+    ctx.cull = pbvr_density_support(table, &ctx.support_lo, &ctx.support_hi);
   size_t ncells = mesh->ncells;
   size_t nblocks = (ncells + PBVR_BLOCK - 1) / PBVR_BLOCK;
   block_sums* blocks = calloc(nblocks ? nblocks : 1, sizeof(block_sums));

@@ -96,7 +96,9 @@ typedef struct pbvr_stats
 {
   double estimate;    /* Σ R n over cells, before rounding (EXACT: the analytic integral) */
   size_t particles;   /* the integer total (also set when over max_particles) */
-  size_t cells_flat, cells_zero_volume, cells_invalid; /* pbvr_tet.h */
+  size_t cells_culled; /* cells whose values all lie outside the TF's support: no particle,
+                          skipped before their geometry is read */
+  size_t cells_flat, cells_zero_volume, cells_invalid; /* pbvr_tet.h, of the cells not culled */
   size_t cells_delta;          /* LAYERED: single-point cells, S_max - S_min < δ or flat */
   size_t cells_shortage;       /* LAYERED: cells with a pass short of pre-generated particles */
   size_t rejection_fallbacks;  /* rejection draws that gave up and drew exactly */

@@ -9,13 +9,15 @@ set(pbvr_core_tests
   test_layered_sampling
   test_threads
   test_previous_montecarlo
-  test_degenerate)
+  test_degenerate
+  test_culling)
 
 # Which tests need the synthetic meshes.
 set(pbvr_synthetic_tests
   test_exact_distribution
   test_layered_sampling
-  test_threads)
+  test_threads
+  test_culling)
 
 foreach(name IN LISTS pbvr_core_tests)
   add_executable(${name} ${name}.c)

@@ -143,10 +143,15 @@ static summary check_run(const pbvr_mesh* mesh, const pbvr_density_table* table,
     int thin = !(tet.d[3] >= delta);
     size_t N_in = 0;
     pbvr_layered_cell cell;
+    /* Cells whose values all lie outside the TF's support are culled before
+     * they are classified: they make nothing and are not counted as thin. */
+    double sup_lo, sup_hi;
+    int outside = pbvr_density_support(table, &sup_lo, &sup_hi) &&
+      (tet.t0 + tet.d[3] <= sup_lo || tet.t0 >= sup_hi);
     /* The expected count of the cell, by the paper's rule. */
     if (thin)
     {
-      ++sm.delta_cells;
+      sm.delta_cells += (size_t)!outside;
       CHECK_DBL(est[c], pbvr_previous_count(table, &tet) * R);
     }
     else
