@@ -1,7 +1,9 @@
-"""Run under `mpiexec -np N pvbatch mpi_render.py PLUGIN FILE.pvtu ARRAY SEED OUT.png`
+"""Run under `mpiexec -np N pvbatch mpi_render.py PLUGIN FILE.pvtu ARRAY SEED OUT.png [sphere]`
 by test_mpi.py: samples the pieces of each rank (EXACT, R = 32, P = 256,
 an opacity ramp from 0 to 0.3), shows them with the PBVR representation
-(shading off) and saves a 256 x 256 screenshot over black."""
+(shading off) and saves a 256 x 256 screenshot over black. With "sphere",
+an opaque sphere at the centre of the data (a Sphere source: its geometry
+is made on rank 0 only) cuts through the particles."""
 import sys
 
 from paraview.simple import *
@@ -29,6 +31,12 @@ view.Background = [0, 0, 0]
 display = Show(pbvr, view)
 display.SetRepresentationType("PBVR")
 display.Shading = 0
+if len(sys.argv) > 6 and sys.argv[6] == "sphere":
+    b = reader.GetDataInformation().GetBounds()
+    ball = Sphere(Center=[(b[0] + b[1]) / 2, (b[2] + b[3]) / 2, (b[4] + b[5]) / 2],
+                  Radius=0.15 * (b[1] - b[0]), ThetaResolution=32, PhiResolution=32)
+    ball_display = Show(ball, view)
+    ball_display.AmbientColor = ball_display.DiffuseColor = [0.2, 0.9, 0.3]
 view.ResetCamera()
 SaveScreenshot(png, view, ImageResolution=[256, 256])
 Delete(view)

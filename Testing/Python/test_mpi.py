@@ -10,9 +10,11 @@ for every N, and that every rank holding pieces made particles. Then renders
 SPX's pieces with the PBVR representation (mpi_render.py) on 1, 2 and 4
 ranks: the 2- and 4-rank images must be identical, and their RMSE against
 the 1-rank image at most 0.45 of the RMSE between two 1-rank images of
-independent seeds (the ensemble noise). Measured: 0.0294 against a noise of
-0.0771 (0.38); averaging each rank's own particles and compositing gives
-0.040 (0.52) and fails, dropping the particles fails by far. Exits 77 (skip) without the datasets.
+independent seeds (the ensemble noise), and so must the RMSE between 1 and
+2 ranks with an opaque sphere (made on rank 0) cutting through the
+particles. Measured: 0.0294 (0.0282 with the sphere) against a noise of
+0.0771; averaging each rank's own particles and compositing gives 0.040
+(0.52 of the noise) and fails, dropping the particles fails by far. Exits 77 (skip) without the datasets.
 """
 import os
 import subprocess
@@ -79,25 +81,29 @@ def rmse(a, b):
 
 render = os.path.join(os.path.dirname(os.path.abspath(__file__)), "mpi_render.py")
 pngs = {}
-for n, seed in ((1, 1), (1, 2), (2, 1), (4, 1)):
-    png = os.path.join(out, "mpi-render-np%d-seed%d.png" % (n, seed))
+for n, seed, extra in ((1, 1, ""), (1, 2, ""), (2, 1, ""), (4, 1, ""), (1, 1, "sphere"),
+                       (2, 1, "sphere")):
+    png = os.path.join(out, "mpi-render-np%d-seed%d%s.png" % (n, seed, extra))
     if os.path.exists(png):
         os.remove(png)
     run = subprocess.run([mpiexec, "--allow-run-as-root", "--oversubscribe", "-np", str(n), pvbatch,
-                          render, plugin, cases[0], cases[1], str(seed), png],
+                          render, plugin, cases[0], cases[1], str(seed), png]
+                         + ([extra] if extra else []),  # pvbatch fails on an empty argument
                          capture_output=True, text=True, timeout=600, env=env)
     if run.returncode != 0 or not os.path.exists(png):
         print(run.stdout[-2000:], run.stderr[-2000:])
         failures.append("rendering on %d ranks failed" % n)
     else:
-        pngs[(n, seed)] = image(png)
-if len(pngs) == 4:
-    noise = rmse(pngs[(1, 1)], pngs[(1, 2)])
-    e2, e4 = rmse(pngs[(1, 1)], pngs[(2, 1)]), rmse(pngs[(1, 1)], pngs[(4, 1)])
-    same = np.array_equal(pngs[(2, 1)], pngs[(4, 1)])
-    print("images: RMSE 1 vs 2 ranks %.4f, 1 vs 4 ranks %.4f, two seeds on 1 rank %.4f; "
-          "2 and 4 ranks %s" % (e2, e4, noise, "identical" if same else "DIFFERENT"))
-    if not (same and e2 <= 0.45 * noise and e4 <= 0.45 * noise):
+        pngs[(n, seed, extra)] = image(png)
+if len(pngs) == 6:
+    noise = rmse(pngs[(1, 1, "")], pngs[(1, 2, "")])
+    e2, e4 = rmse(pngs[(1, 1, "")], pngs[(2, 1, "")]), rmse(pngs[(1, 1, "")], pngs[(4, 1, "")])
+    es = rmse(pngs[(1, 1, "sphere")], pngs[(2, 1, "sphere")])
+    same = np.array_equal(pngs[(2, 1, "")], pngs[(4, 1, "")])
+    print("images: RMSE 1 vs 2 ranks %.4f, 1 vs 4 ranks %.4f, with the sphere 1 vs 2 ranks %.4f, "
+          "two seeds on 1 rank %.4f; 2 and 4 ranks %s"
+          % (e2, e4, es, noise, "identical" if same else "DIFFERENT"))
+    if not (same and max(e2, e4, es) <= 0.45 * noise):
         failures.append("the images depend on the number of ranks")
 print("FAIL " + "; ".join(failures) if failures else "PBVR_MPI_OK")
 sys.exit(1 if failures else 0)
