@@ -83,10 +83,10 @@ struct vtkPBVRParticleMapper::Internals
   vtkSmartPointer<vtkTextureObject> SceneDepth, Sum, DepthSum, PassColor[Slots], PassDepth[Slots];
   vtkNew<vtkOpenGLFramebufferObject> PassFBO[Slots], SumFBO;
   std::unique_ptr<vtkOpenGLQuadHelper> Accumulate, Resolve, Depth;
-  vtkShaderProgram* Particles = nullptr;
   float MaxPointSize = 0.f;
 
-  void Release(vtkWindow* win)
+  /* The particles' buffers (the input changed). */
+  void ReleaseBlocks()
   {
     for (auto& b : this->Blocks)
     {
@@ -98,6 +98,12 @@ struct vtkPBVRParticleMapper::Internals
     this->Blocks.clear();
     this->BlocksTime = 0;
     this->BlocksInput = nullptr;
+  }
+
+  /* Everything on the GPU (the window goes). */
+  void Release(vtkWindow* win)
+  {
+    this->ReleaseBlocks();
     for (int k = 0; k < Slots; k++)
       for (auto* t : { &this->PassColor[k], &this->PassDepth[k] })
       {
@@ -123,7 +129,6 @@ struct vtkPBVRParticleMapper::Internals
     this->Depth.reset();
     this->Accumulate.reset();
     this->Resolve.reset();
-    this->Particles = nullptr;
     this->Width = this->Height = 0;
   }
 };
@@ -183,19 +188,6 @@ static vtkDataObject* UpdatedInput(vtkAlgorithm* mapper)
     return nullptr;
   mapper->GetInputAlgorithm(0, 0)->Update(mapper->GetInputConnection(0, 0)->GetIndex());
   return mapper->GetInputDataObject(0, 0);
-}
-
-int vtkPBVRParticleMapper::GetInputRepeatLevel()
-{
-  int R = 0;
-  for (auto& leaf : Leaves(UpdatedInput(this)))
-  {
-    if (leaf.first->GetNumberOfPoints() == 0)
-      continue;
-    int r = static_cast<int>(PassOffsets(leaf.first).size()) - 1;
-    R = R == 0 ? r : std::min(R, r);
-  }
-  return R;
 }
 
 double* vtkPBVRParticleMapper::GetBounds()
@@ -345,8 +337,7 @@ void vtkPBVRParticleMapper::Render(vtkRenderer* ren, vtkVolume* vol)
       leaves[i].first->GetMTime() <= I.Blocks[i]->UploadTime;
   if (!same)
   {
-    vtkWindow* w = win;
-    I.Release(w);
+    I.ReleaseBlocks();
     for (auto& leaf : leaves)
     {
       if (leaf.first->GetNumberOfPoints() == 0)
@@ -358,14 +349,14 @@ void vtkPBVRParticleMapper::Render(vtkRenderer* ren, vtkVolume* vol)
       {
         vtkErrorMacro("Could not upload " << leaf.first->GetNumberOfPoints()
                                           << " particles to the GPU.");
-        I.Release(w);
+        I.ReleaseBlocks();
         return;
       }
       if (b->Side <= 0.0)
       {
         vtkErrorMacro("Particles without PBVRParticleSide field data: not made by the PBVR "
                       "Layered Sampling filter?");
-        I.Release(w);
+        I.ReleaseBlocks();
         return;
       }
       I.Blocks.push_back(std::move(b));
@@ -424,13 +415,13 @@ void vtkPBVRParticleMapper::Render(vtkRenderer* ren, vtkVolume* vol)
     glGetFloatv(GL_ALIASED_POINT_SIZE_RANGE, range);
     I.MaxPointSize = range[1];
   }
-  I.Particles = win->GetShaderCache()->ReadyShaderProgram(vtkPBVRParticleVS, vtkPBVRParticleFS, "");
-  if (!I.Particles)
+  vtkShaderProgram* prog =
+    win->GetShaderCache()->ReadyShaderProgram(vtkPBVRParticleVS, vtkPBVRParticleFS, "");
+  if (!prog)
   {
     vtkErrorMacro("The particle shader did not compile.");
     return;
   }
-  vtkShaderProgram* prog = I.Particles;
   prog->SetUniformMatrix("MCDCMatrix", mcdc);
   prog->SetUniformMatrix("MCVCMatrix", mcvc);
   prog->SetUniformMatrix("normalMatrix", normals);

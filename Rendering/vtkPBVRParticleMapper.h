@@ -98,10 +98,6 @@ public:
   vtkGetMacro(LastParticleCount, vtkIdType);
   vtkGetMacro(LastRenderSeconds, double);
 
-  /// The repeat level of the input (the smallest over its blocks; 0 without
-  /// particles). Updates the input.
-  int GetInputRepeatLevel();
-
   /// The particles (vtkPolyData or a composite dataset of them).
   void SetInputData(vtkDataObject* particles) { this->SetInputDataInternal(0, particles); }
 
