@@ -10,9 +10,6 @@
 #include "pbvr_scene.h"
 #include "vtkPBVRParticleMapper.h"
 
-#include <vtkColorTransferFunction.h>
-#include <vtkNew.h>
-#include <vtkPiecewiseFunction.h>
 #include <vtkRenderWindow.h>
 #include <vtkRenderer.h>
 
@@ -29,30 +26,20 @@ int main(int argc, char* argv[])
   }
   const std::string name = argv[2];
   const double bound = std::atof(argv[3]);
-  pbvr_scene::Dataset data;
+  pbvr_scene::Scene scene;
   std::string why;
-  if (!pbvr_scene::load_dataset(argv[1], name, &data, &why))
+  if (!pbvr_scene::make_scene(argv[1], name, 512, &scene, &why))
   {
     std::printf("SKIP: %s\n", why.c_str());
     return 77;
   }
-  vtkNew<vtkColorTransferFunction> ctf;
-  vtkNew<vtkPiecewiseFunction> pwf;
-  pbvr_scene::make_tf(name == "spx" ? "sharp-peak" : "smooth", data.range, ctf, pwf);
-  const double u = pbvr_scene::default_unit_distance(data.grid);
-  const double black[3] = { 0, 0, 0 };
-  vtkRenderer* ren = nullptr;
-  auto win = pbvr_scene::make_window(512, 512, black, &ren);
-  double bounds[6];
-  data.grid->GetBounds(bounds);
-
+  const double* black = scene.background;
   auto reference = [&](pbvr_scene::Reference which) {
-    auto vol = pbvr_scene::make_reference_volume(which, data.grid, data.array, ctf, pwf, u);
-    ren->AddVolume(vol);
-    pbvr_scene::set_camera(ren, bounds);
-    win->Render();
-    auto img = pbvr_scene::grab(win);
-    ren->RemoveVolume(vol);
+    auto vol = pbvr_scene::make_reference_volume(
+      which, scene.data.grid, scene.data.array, scene.ctf, scene.pwf, scene.unit_distance);
+    scene.ren->AddVolume(vol);
+    auto img = scene.frame();
+    scene.ren->RemoveVolume(vol);
     return img;
   };
   auto ray = reference(pbvr_scene::Reference::RayCast);
@@ -61,19 +48,18 @@ int main(int argc, char* argv[])
   std::printf("%s: projected tetrahedra RMSE %.4f\n", name.c_str(), ptError);
 
   pbvr_particles::Sampling how;
-  how.unit_distance = u;
-  auto particles = pbvr_particles::sample(data.grid, data.array, ctf, pwf, how);
+  how.unit_distance = scene.unit_distance;
+  auto particles =
+    pbvr_particles::sample(scene.data.grid, scene.data.array, scene.ctf, scene.pwf, how);
   vtkPBVRParticleMapper* mapper = nullptr;
   auto vol = pbvr_particles::make_volume(particles, &mapper);
-  ren->AddVolume(vol);
-  pbvr_scene::set_camera(ren, bounds);
+  scene.ren->AddVolume(vol);
   int failures = 0;
   double previous = 1e9;
   for (int R : { 1, 4, 16, 64, 144 })
   {
     mapper->SetRepeatLevel(R);
-    win->Render();
-    auto img = pbvr_scene::grab(win);
+    auto img = scene.frame();
     double covered = 0;
     double e = pbvr_scene::rmse_covered(img, ray, black, &covered, nullptr);
     bool ok = e < previous && (R != 144 || e <= bound);

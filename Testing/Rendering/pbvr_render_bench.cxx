@@ -13,9 +13,6 @@
 #include "vtkPBVRLayeredSamplingFilter.h"
 #include "vtkPBVRParticleMapper.h"
 
-#include <vtkColorTransferFunction.h>
-#include <vtkNew.h>
-#include <vtkPiecewiseFunction.h>
 #include <vtkRenderWindow.h>
 #include <vtkRenderer.h>
 
@@ -39,22 +36,15 @@ int main(int argc, char* argv[])
   std::printf("dataset,renderer,method,R,particles,sample_s,frame_s,rmse,covered\n");
   for (std::string name; std::getline(names, name, ',');)
   {
-    pbvr_scene::Dataset data;
+    pbvr_scene::Scene scene;
     std::string why;
-    if (!pbvr_scene::load_dataset(argv[1], name, &data, &why))
+    if (!pbvr_scene::make_scene(argv[1], name, size, &scene, &why))
     {
       std::fprintf(stderr, "skipping %s: %s\n", name.c_str(), why.c_str());
       continue;
     }
-    vtkNew<vtkColorTransferFunction> ctf;
-    vtkNew<vtkPiecewiseFunction> pwf;
-    pbvr_scene::make_tf(name == "spx" ? "sharp-peak" : "smooth", data.range, ctf, pwf);
-    const double u = pbvr_scene::default_unit_distance(data.grid);
-    const double black[3] = { 0, 0, 0 };
-    vtkRenderer* ren = nullptr;
-    auto win = pbvr_scene::make_window(size, size, black, &ren);
-    double bounds[6];
-    data.grid->GetBounds(bounds);
+    const pbvr_scene::Dataset& data = scene.data;
+    const double* black = scene.background;
     pbvr_scene::Image ray;
     for (auto which : { pbvr_scene::Reference::RayCast, pbvr_scene::Reference::ProjectedTetrahedra,
            pbvr_scene::Reference::ZSweep })
@@ -65,18 +55,18 @@ int main(int argc, char* argv[])
           static_cast<long long>(data.grid->GetNumberOfCells()), zsweepMax);
         continue;
       }
-      auto vol = pbvr_scene::make_reference_volume(which, data.grid, data.array, ctf, pwf, u);
-      ren->AddVolume(vol);
-      pbvr_scene::set_camera(ren, bounds);
-      double t = pbvr_scene::time_render(win);
-      auto img = pbvr_scene::grab(win);
+      auto vol = pbvr_scene::make_reference_volume(
+        which, data.grid, data.array, scene.ctf, scene.pwf, scene.unit_distance);
+      scene.ren->AddVolume(vol);
+      double t;
+      auto img = scene.frame(&t);
       if (which == pbvr_scene::Reference::RayCast)
         ray = img;
       double covered = 0, e = pbvr_scene::rmse_covered(img, ray, black, &covered, nullptr);
       std::printf("%s,%s,,,,,%.4f,%.5f,%.4f\n", name.c_str(), pbvr_scene::reference_name(which), t,
         e, covered);
       std::fflush(stdout);
-      ren->RemoveVolume(vol);
+      scene.ren->RemoveVolume(vol);
     }
     for (int method : { vtkPBVRLayeredSamplingFilter::EXACT, vtkPBVRLayeredSamplingFilter::LAYERED,
            vtkPBVRLayeredSamplingFilter::PREVIOUS, vtkPBVRLayeredSamplingFilter::METROPOLIS })
@@ -84,27 +74,26 @@ int main(int argc, char* argv[])
       pbvr_particles::Sampling how;
       how.method = method;
       how.resolution = size;
-      how.unit_distance = u;
+      how.unit_distance = scene.unit_distance;
       how.pregenerated = pregenerated;
       auto t0 = std::chrono::steady_clock::now();
-      auto particles = pbvr_particles::sample(data.grid, data.array, ctf, pwf, how);
+      auto particles = pbvr_particles::sample(data.grid, data.array, scene.ctf, scene.pwf, how);
       double sampling = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
       vtkPBVRParticleMapper* mapper = nullptr;
       auto vol = pbvr_particles::make_volume(particles, &mapper);
-      ren->AddVolume(vol);
-      pbvr_scene::set_camera(ren, bounds);
+      scene.ren->AddVolume(vol);
       for (int R : { 1, 16, 64, 144 })
       {
         mapper->SetRepeatLevel(R);
-        double t = pbvr_scene::time_render(win);
-        auto img = pbvr_scene::grab(win);
+        double t;
+        auto img = scene.frame(&t);
         double covered = 0, e = pbvr_scene::rmse_covered(img, ray, black, &covered, nullptr);
         std::printf("%s,pbvr,%s,%d,%lld,%.4f,%.4f,%.5f,%.4f\n", name.c_str(),
           pbvr_particles::method_name(method), R,
           static_cast<long long>(particles->GetNumberOfPoints()), sampling, t, e, covered);
         std::fflush(stdout);
       }
-      ren->RemoveVolume(vol);
+      scene.ren->RemoveVolume(vol);
     }
   }
   return 0;

@@ -396,4 +396,26 @@ double time_render(vtkRenderWindow* win)
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
 
+Image Scene::frame(double* seconds)
+{
+  set_camera(this->ren, this->bounds);
+  if (seconds)
+    *seconds = time_render(this->win);
+  else
+    this->win->Render();
+  return grab(this->win);
+}
+
+bool make_scene(const std::string& data_dir, const std::string& name, int size, Scene* out,
+  std::string* why)
+{
+  if (!load_dataset(data_dir, name, &out->data, why))
+    return false;
+  make_tf(name == "spx" ? "sharp-peak" : "smooth", out->data.range, out->ctf, out->pwf);
+  out->unit_distance = default_unit_distance(out->data.grid);
+  out->data.grid->GetBounds(out->bounds);
+  out->win = make_window(size, size, out->background, &out->ren);
+  return true;
+}
+
 } // namespace pbvr_scene

@@ -9,6 +9,10 @@
 #ifndef pbvr_scene_h
 #define pbvr_scene_h
 
+#include <vtkColorTransferFunction.h>
+#include <vtkNew.h>
+#include <vtkPiecewiseFunction.h>
+#include <vtkRenderWindow.h>
 #include <vtkSmartPointer.h>
 #include <vtkUnstructuredGrid.h>
 #include <vtkVolume.h>
@@ -16,10 +20,7 @@
 #include <string>
 #include <vector>
 
-class vtkColorTransferFunction;
 class vtkDataSet;
-class vtkPiecewiseFunction;
-class vtkRenderWindow;
 class vtkRenderer;
 
 namespace pbvr_scene
@@ -127,6 +128,29 @@ vtkSmartPointer<vtkRenderWindow> make_window(int w, int h, const double bg[3],
 // Renders once (warm-up), then returns the wall-clock seconds of a second
 // Render() including WaitForCompletion (glFinish).
 double time_render(vtkRenderWindow* win);
+
+// A dataset as the ray-caster test and the rendering benchmark show it: the
+// TF they give it (SPX: "sharp-peak"; the others: "smooth"), its default unit
+// distance, its bounds, and a size x size off-screen window over black.
+struct Scene
+{
+  Dataset data;
+  vtkNew<vtkColorTransferFunction> ctf;
+  vtkNew<vtkPiecewiseFunction> pwf;
+  double unit_distance = 1.0;
+  double bounds[6] = { 0, 0, 0, 0, 0, 0 };
+  double background[3] = { 0, 0, 0 };
+  vtkSmartPointer<vtkRenderWindow> win;
+  vtkRenderer* ren = nullptr; // owned by win
+
+  // A frame of what the renderer holds, with the fixed camera (set_camera);
+  // with seconds, the time of a second render (time_render).
+  Image frame(double* seconds = nullptr);
+};
+
+// Fills *out for load_dataset's name; false with *why as load_dataset.
+bool make_scene(const std::string& data_dir, const std::string& name, int size, Scene* out,
+  std::string* why);
 
 } // namespace pbvr_scene
 
