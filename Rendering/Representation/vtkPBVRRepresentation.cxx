@@ -73,9 +73,10 @@ int vtkPBVRRepresentation::ProcessViewRequest(
   {
     vtkPVRenderView::SetPiece(inInfo, this, this->Particles);
     // Every rendering rank gets every particle: each then averages the same
-    // passes, depth-tested against its own opaque geometry, and leaves the
-    // scene's depth; depth compositing of those images is exact (averaging
-    // each rank's own particles and then compositing is not).
+    // passes, depth-tested against its own opaque geometry, and writes the
+    // hits' mean depth, so depth compositing keeps the rank with the nearest
+    // surface (averaging each rank's own particles and then compositing is
+    // wrong; the README says where ties remain).
     vtkPVRenderView::SetDeliverToAllProcesses(inInfo, this, true);
     vtkPVRenderView::SetGeometryBounds(inInfo, this, this->DataBounds, this->Volume->GetMatrix());
   }
