@@ -61,16 +61,32 @@ const char* const MethodNames[] = { "Layered", "Exact", "Previous", "Metropolis"
 const pbvr_method CoreMethods[] = { PBVR_LAYERED, PBVR_EXACT, PBVR_PREVIOUS, PBVR_METROPOLIS };
 constexpr int ColorTableSize = 4096;
 
-/* One block, as the core reads it. Arrays are borrowed from VTK where their
- * layout allows it, else converted into the vectors here. */
-struct CoreMesh
+}
+
+/* One block, as the core reads it, with its index (pbvr_mesh.h). Arrays are
+ * borrowed from VTK where their layout allows it (and held, so they stay
+ * valid), else converted into the vectors here. Kept between executions:
+ * what it was made from is remembered, and a re-execution on the same grid
+ * and array (a transfer-function edit) reuses it. */
+struct vtkPBVRLayeredSamplingFilter::CoreMesh
 {
   pbvr_mesh Mesh{};
+  pbvr_mesh_index Index{};
   std::vector<double> Points, Scalars;
   std::vector<int64_t> Tets;
-  vtkIdType Skipped = 0; /* 0D, 1D and 2D cells */
+  vtkSmartPointer<vtkDataArray> Borrowed[3]; /* points, scalars, connectivity */
+  vtkIdType Skipped = 0;                     /* 0D, 1D and 2D cells */
+  /* What it was made from. */
+  const void* Grid = nullptr;
+  const void* Array = nullptr;
+  vtkMTimeType GridTime = 0, ArrayTime = 0;
+  int Component = 0;
+  bool CellScalars = false;
+  CoreMesh() = default;
+  CoreMesh(const CoreMesh&) = delete;
+  CoreMesh& operator=(const CoreMesh&) = delete;
+  ~CoreMesh() { pbvr_mesh_index_free(&this->Index); }
 };
-}
 
 struct vtkPBVRLayeredSamplingFilter::Context
 {
@@ -288,8 +304,141 @@ void LinearTets(vtkUnstructuredGrid* grid, std::vector<int64_t>& tets, std::vect
 }
 }
 
-int vtkPBVRLayeredSamplingFilter::SampleBlock(
-  vtkUnstructuredGrid* input, vtkPolyData* output, Context& ctx, double p0, double p1)
+/* The block's mesh as the core reads it: the one kept from the last
+ * execution when it was made from this grid and array, unchanged since. */
+vtkPBVRLayeredSamplingFilter::CoreMesh* vtkPBVRLayeredSamplingFilter::MeshFor(size_t block,
+  vtkUnstructuredGrid* input, vtkDataArray* array, bool cellScalars, bool& reused)
+{
+  if (this->Meshes.size() <= block)
+    this->Meshes.resize(block + 1);
+  std::unique_ptr<CoreMesh>& slot = this->Meshes[block];
+  const int component = array->GetNumberOfComponents() == 1 ? 0 : this->VectorComponent;
+  /* What the conversion reads: the points, the cells and their types (the
+   * grid's own MTime moves on without them changing, under ParaView). */
+  vtkMTimeType gridTime = input->GetPoints() ? input->GetPoints()->GetMTime() : 0;
+  gridTime = std::max(gridTime, input->GetPoints() ? input->GetPoints()->GetData()->GetMTime() : 0);
+  gridTime = std::max(gridTime, input->GetCells() ? input->GetCells()->GetMTime() : 0);
+  gridTime = std::max(gridTime, input->GetCellTypesArray() ? input->GetCellTypesArray()->GetMTime() : 0);
+  reused = slot && slot->Grid == input && slot->GridTime == gridTime &&
+    slot->Array == array && slot->ArrayTime == array->GetMTime() &&
+    slot->Component == component && slot->CellScalars == cellScalars;
+  if (reused)
+    return slot.get();
+  slot.reset(); /* its memory first */
+  auto made = std::unique_ptr<CoreMesh>(new CoreMesh);
+  CoreMesh* m = made.get();
+  m->Grid = input;
+  m->GridTime = gridTime;
+  m->Array = array;
+  m->ArrayTime = array->GetMTime();
+  m->Component = component;
+  m->CellScalars = cellScalars;
+  std::vector<vtkIdType> source; /* the input cell of each tet */
+  size_t ntets = 0;
+  vtkTypeInt64Array* conn = vtkTypeInt64Array::SafeDownCast(
+    input->GetCells() ? input->GetCells()->GetConnectivityArray() : nullptr);
+  if (!cellScalars && conn && AllTets(input))
+  {
+    /* The connectivity is the core's tet list as it stands: borrowed. */
+    m->Borrowed[2] = conn;
+    m->Mesh.tets = reinterpret_cast<const int64_t*>(conn->GetPointer(0)); /* both 64-bit */
+    ntets = static_cast<size_t>(input->GetNumberOfCells());
+  }
+  else
+  {
+    LinearTets(input, m->Tets, cellScalars ? &source : nullptr, m->Skipped);
+    ntets = m->Tets.size() / 4;
+  }
+
+  if (cellScalars)
+  {
+    std::vector<double> values;
+    ScalarValues(array, this->VectorComponent, values);
+    /* Constant per cell: each tet gets four points of its own, all with the
+     * cell's value. */
+    m->Points.resize(12 * ntets);
+    m->Scalars.resize(4 * ntets);
+    std::vector<int64_t> own(4 * ntets);
+    for (size_t t = 0; t < ntets; ++t)
+      for (int k = 0; k < 4; ++k)
+      {
+        double x[3];
+        input->GetPoint(m->Tets[4 * t + k], x);
+        std::copy(x, x + 3, &m->Points[3 * (4 * t + k)]);
+        m->Scalars[4 * t + k] = values[source[t]];
+        own[4 * t + k] = static_cast<int64_t>(4 * t + k);
+      }
+    m->Tets.swap(own);
+    m->Mesh.npoints = 4 * ntets;
+    m->Mesh.points = m->Points.data();
+    m->Mesh.points_type = PBVR_FLOAT64;
+  }
+  else
+  {
+    vtkDataArray* pts = input->GetPoints()->GetData();
+    m->Mesh.npoints = static_cast<size_t>(input->GetNumberOfPoints());
+    m->Borrowed[0] = pts;
+    if (auto f = vtkFloatArray::SafeDownCast(pts))
+    {
+      m->Mesh.points = f->GetPointer(0);
+      m->Mesh.points_type = PBVR_FLOAT32;
+    }
+    else if (auto d = vtkDoubleArray::SafeDownCast(pts))
+    {
+      m->Mesh.points = d->GetPointer(0);
+      m->Mesh.points_type = PBVR_FLOAT64;
+    }
+    else
+    {
+      m->Points.resize(3 * m->Mesh.npoints);
+      for (vtkIdType i = 0; i < input->GetNumberOfPoints(); ++i)
+        input->GetPoint(i, &m->Points[3 * i]);
+      m->Mesh.points = m->Points.data();
+      m->Mesh.points_type = PBVR_FLOAT64;
+    }
+  }
+  m->Mesh.ncells = ntets;
+  if (!m->Scalars.empty())
+  {
+    m->Mesh.scalars = m->Scalars.data();
+    m->Mesh.scalars_type = PBVR_FLOAT64;
+  }
+  else if (array->GetNumberOfComponents() == 1 && vtkFloatArray::SafeDownCast(array))
+  {
+    m->Borrowed[1] = array;
+    m->Mesh.scalars = vtkFloatArray::SafeDownCast(array)->GetPointer(0);
+    m->Mesh.scalars_type = PBVR_FLOAT32;
+  }
+  else if (array->GetNumberOfComponents() == 1 && vtkDoubleArray::SafeDownCast(array))
+  {
+    m->Borrowed[1] = array;
+    m->Mesh.scalars = vtkDoubleArray::SafeDownCast(array)->GetPointer(0);
+    m->Mesh.scalars_type = PBVR_FLOAT64;
+  }
+  else
+  {
+    ScalarValues(array, this->VectorComponent, m->Scalars);
+    m->Mesh.scalars = m->Scalars.data();
+    m->Mesh.scalars_type = PBVR_FLOAT64;
+  }
+  if (!m->Borrowed[2])
+    m->Mesh.tets = m->Tets.data();
+  m->Mesh.cell_keys = nullptr; /* keys from point coordinates: partition-independent */
+
+
+  const int err = pbvr_mesh_index_build(&m->Index, &m->Mesh, this->NumberOfThreads);
+  if (err != PBVR_OK)
+  {
+    vtkErrorMacro("Sampling failed: " << pbvr_strerror(err));
+    return nullptr;
+  }
+  m->Mesh.index = &m->Index;
+  slot = std::move(made);
+  return m;
+}
+
+int vtkPBVRLayeredSamplingFilter::SampleBlock(size_t block, vtkUnstructuredGrid* input,
+  vtkPolyData* output, Context& ctx, double p0, double p1)
 {
   output->Initialize();
   if (!input || input->GetNumberOfCells() == 0)
@@ -304,82 +453,11 @@ int vtkPBVRLayeredSamplingFilter::SampleBlock(
   const bool cellScalars = association == vtkDataObject::FIELD_ASSOCIATION_CELLS;
 
   const double T0 = Now(); /* conversion, sampling and packing are timed */
-  CoreMesh m;
-  std::vector<vtkIdType> source; /* the input cell of each tet */
-  LinearTets(input, m.Tets, cellScalars ? &source : nullptr, m.Skipped);
-  ctx.Skipped += m.Skipped;
-  const size_t ntets = m.Tets.size() / 4;
-
-  if (cellScalars)
-  {
-    std::vector<double> values;
-    ScalarValues(array, this->VectorComponent, values);
-    /* Constant per cell: each tet gets four points of its own, all with the
-     * cell's value. */
-    m.Points.resize(12 * ntets);
-    m.Scalars.resize(4 * ntets);
-    std::vector<int64_t> own(4 * ntets);
-    for (size_t t = 0; t < ntets; ++t)
-      for (int k = 0; k < 4; ++k)
-      {
-        double x[3];
-        input->GetPoint(m.Tets[4 * t + k], x);
-        std::copy(x, x + 3, &m.Points[3 * (4 * t + k)]);
-        m.Scalars[4 * t + k] = values[source[t]];
-        own[4 * t + k] = static_cast<int64_t>(4 * t + k);
-      }
-    m.Tets.swap(own);
-    m.Mesh.npoints = 4 * ntets;
-    m.Mesh.points = m.Points.data();
-    m.Mesh.points_type = PBVR_FLOAT64;
-  }
-  else
-  {
-    vtkDataArray* pts = input->GetPoints()->GetData();
-    m.Mesh.npoints = static_cast<size_t>(input->GetNumberOfPoints());
-    if (auto f = vtkFloatArray::SafeDownCast(pts))
-    {
-      m.Mesh.points = f->GetPointer(0);
-      m.Mesh.points_type = PBVR_FLOAT32;
-    }
-    else if (auto d = vtkDoubleArray::SafeDownCast(pts))
-    {
-      m.Mesh.points = d->GetPointer(0);
-      m.Mesh.points_type = PBVR_FLOAT64;
-    }
-    else
-    {
-      m.Points.resize(3 * m.Mesh.npoints);
-      for (vtkIdType i = 0; i < input->GetNumberOfPoints(); ++i)
-        input->GetPoint(i, &m.Points[3 * i]);
-      m.Mesh.points = m.Points.data();
-      m.Mesh.points_type = PBVR_FLOAT64;
-    }
-  }
-  m.Mesh.ncells = ntets;
-  if (!m.Scalars.empty())
-  {
-    m.Mesh.scalars = m.Scalars.data();
-    m.Mesh.scalars_type = PBVR_FLOAT64;
-  }
-  else if (array->GetNumberOfComponents() == 1 && vtkFloatArray::SafeDownCast(array))
-  {
-    m.Mesh.scalars = vtkFloatArray::SafeDownCast(array)->GetPointer(0);
-    m.Mesh.scalars_type = PBVR_FLOAT32;
-  }
-  else if (array->GetNumberOfComponents() == 1 && vtkDoubleArray::SafeDownCast(array))
-  {
-    m.Mesh.scalars = vtkDoubleArray::SafeDownCast(array)->GetPointer(0);
-    m.Mesh.scalars_type = PBVR_FLOAT64;
-  }
-  else
-  {
-    ScalarValues(array, this->VectorComponent, m.Scalars);
-    m.Mesh.scalars = m.Scalars.data();
-    m.Mesh.scalars_type = PBVR_FLOAT64;
-  }
-  m.Mesh.tets = m.Tets.data();
-  m.Mesh.cell_keys = nullptr; /* keys from point coordinates: partition-independent */
+  bool reused = false;
+  CoreMesh* m = this->MeshFor(block, input, array, cellScalars, reused);
+  if (!m)
+    return 0;
+  ctx.Skipped += m->Skipped;
 
   pbvr_params p;
   pbvr_params_default(&p);
@@ -401,7 +479,7 @@ int vtkPBVRLayeredSamplingFilter::SampleBlock(
   pbvr_particles parts;
   pbvr_stats stats;
   const double T1 = Now();
-  int err = pbvr_sample(&m.Mesh, &ctx.Table, &p, &parts, &stats);
+  int err = pbvr_sample(&m->Mesh, &ctx.Table, &p, &parts, &stats);
   const double T2 = Now();
   if (err == PBVR_ERR_TOO_MANY)
   {
@@ -515,6 +593,10 @@ int vtkPBVRLayeredSamplingFilter::SampleBlock(
   ints->SetName("PBVRRepeatLevel");
   ints->InsertNextValue(R);
   fd->AddArray(ints);
+  vtkNew<vtkIntArray> meshReused;
+  meshReused->SetName("PBVRMeshReused"); /* 1: the mesh as converted by the last execution */
+  meshReused->InsertNextValue(reused ? 1 : 0);
+  fd->AddArray(meshReused);
   vtkNew<vtkIntArray> seed;
   seed->SetName("PBVRSeed");
   seed->InsertNextValue(this->Seed);
@@ -708,6 +790,7 @@ int vtkPBVRLayeredSamplingFilter::RequestData(
         ctx.Colors[3 * k + c] = mapped->GetValue(k * nc + std::min(c, nc - 1));
   }
 
+  this->Meshes.resize(grids.size()); /* blocks no longer there are released */
   /* Each block, with its share of the progress bar by cells. */
   vtkIdType done = 0;
   for (size_t b = 0; b < grids.size(); ++b)
@@ -715,7 +798,7 @@ int vtkPBVRLayeredSamplingFilter::RequestData(
     const vtkIdType nb = grids[b] ? grids[b]->GetNumberOfCells() : 0;
     const double p0 = static_cast<double>(done) / cells;
     const double p1 = static_cast<double>(done + nb) / cells;
-    if (!this->SampleBlock(grids[b], outs[b], ctx, p0, p1))
+    if (!this->SampleBlock(b, grids[b], outs[b], ctx, p0, p1))
     {
       for (auto& pd : outs) /* nothing partial is presented as complete */
         pd->Initialize();

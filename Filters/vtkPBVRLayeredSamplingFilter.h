@@ -39,8 +39,12 @@
 #include "PBVRFiltersModule.h"
 #include "vtkDataObjectAlgorithm.h"
 
+#include <memory>
+#include <vector>
+
 class vtkPiecewiseFunction;
 class vtkScalarsToColors;
+class vtkDataArray;
 class vtkUnstructuredGrid;
 class vtkPolyData;
 class vtkMultiProcessController;
@@ -176,7 +180,13 @@ private:
   void operator=(const vtkPBVRLayeredSamplingFilter&) = delete;
 
   struct Context;
-  int SampleBlock(vtkUnstructuredGrid* input, vtkPolyData* output, Context& ctx, double progressStart, double progressEnd);
+  struct CoreMesh;
+  int SampleBlock(size_t block, vtkUnstructuredGrid* input, vtkPolyData* output, Context& ctx,
+    double progressStart, double progressEnd);
+  CoreMesh* MeshFor(size_t block, vtkUnstructuredGrid* input, vtkDataArray* array, bool cellScalars,
+    bool& reused);
+  /* Per block: the mesh as the core read it last, kept for the next execution. */
+  std::vector<std::unique_ptr<CoreMesh>> Meshes;
 
   int SamplingMethod = LAYERED;
   vtkPiecewiseFunction* OpacityFunction = nullptr;

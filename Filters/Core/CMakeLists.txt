@@ -4,6 +4,7 @@ add_library(pbvr_core STATIC
   pbvr_error.c
   pbvr_exact.c
   pbvr_layered.c
+  pbvr_mesh.c
   pbvr_montecarlo.c
   pbvr_previous.c
   pbvr_rejection.c

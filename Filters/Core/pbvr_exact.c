@@ -130,8 +130,40 @@ size_t pbvr_exact_pieces(const pbvr_density_table* t, const pbvr_tet* tet, pbvr_
   return np;
 }
 
+/* Where ρ is linear over the cell's whole range [t0, t3], ∫ ρ M ds is ρ at
+ * the mean of M, and M is the density of the scalar at a uniform point of
+ * the cell, whose mean is the mean of the four vertex values: n = V ρ(t̄)
+ * with no pieces to build. Returns 0 when ρ is not one linear piece there
+ * (or the piece has zero width). */
+static int count_on_one_piece(const pbvr_density_table* t, const pbvr_tet* tet, double* n)
+{
+  double a = tet->t0, b = tet->t0 + tet->d[3];
+  double mean = tet->t0 + 0.25 * (tet->d[1] + tet->d[2] + tet->d[3]);
+  double r;
+  if (b <= t->s[0])
+    r = t->rho[0];
+  else if (a >= t->s[t->n - 1])
+    r = t->rho[t->n - 1];
+  else
+  {
+    if (a < t->s[0])
+      return 0;
+    int k = pbvr_density_interval(t, a);
+    double w = t->s[k + 1] - t->s[k];
+    if (!(b <= t->s[k + 1]) || !(w > 0.0))
+      return 0;
+    r = t->rho[k] + (mean - t->s[k]) / w * (t->rho[k + 1] - t->rho[k]);
+    r = r > 0.0 ? r : 0.0; /* rounding past a knot where ρ falls to 0 */
+  }
+  *n = tet->volume * r;
+  return 1;
+}
+
 double pbvr_exact_count(const pbvr_density_table* t, const pbvr_tet* tet, pbvr_exact_piece* scratch)
 {
+  double n;
+  if (t->n > 0 && tet->status == PBVR_TET_OK && count_on_one_piece(t, tet, &n))
+    return n;
   size_t np = pbvr_exact_pieces(t, tet, scratch);
   return np ? tet->volume * scratch[np - 1].cum : 0.0;
 }

@@ -22,6 +22,7 @@
 /* Cells per block: the unit of scheduling, of progress and of the ordered
  * partial sums. Fixed, so sums do not depend on the thread count. */
 #define PBVR_BLOCK 2048
+_Static_assert(PBVR_BLOCK % PBVR_CHUNK == 0, "blocks are whole chunks");
 
 static const char* const method_names[] = { "exact", "layered", "previous", "metropolis",
   "montecarlo" };
@@ -49,7 +50,7 @@ void pbvr_params_default(pbvr_params* p)
   p->samples = 64;
 }
 
-/* Output arrays: hundreds of megabytes written once. On Linux they are
+/* Output arrays (and the per-cell counts): hundreds of megabytes written once. On Linux they are
  * asked for transparent huge pages, which cuts the first-touch page faults
  * (a quarter of the filling time on a virtual machine) by 512 times. The
  * memory is released with free(). */
@@ -77,35 +78,6 @@ void pbvr_particles_free(pbvr_particles* p)
   memset(p, 0, sizeof(*p));
 }
 
-uint64_t pbvr_cell_key_from_points(const double v[4][3])
-{
-  uint64_t h[4];
-  for (int i = 0; i < 4; ++i)
-  {
-    uint64_t k = UINT64_C(0x243F6A8885A308D3);
-    for (int c = 0; c < 3; ++c)
-    {
-      double x = v[i][c] == 0.0 ? 0.0 : v[i][c]; /* -0 and +0 hash alike */
-      uint64_t bits;
-      memcpy(&bits, &x, sizeof(bits));
-      k = pbvr_mix64(k ^ bits);
-    }
-    h[i] = k;
-  }
-  /* Order-independent: sort the four point hashes, then chain them. */
-  for (int i = 1; i < 4; ++i)
-    for (int j = i; j > 0 && h[j] < h[j - 1]; --j)
-    {
-      uint64_t t = h[j];
-      h[j] = h[j - 1];
-      h[j - 1] = t;
-    }
-  uint64_t key = 0;
-  for (int i = 0; i < 4; ++i)
-    key = pbvr_mix64(key ^ h[i]);
-  return key;
-}
-
 /* ---- one cell ------------------------------------------------------------ */
 
 typedef struct run_context
@@ -119,6 +91,9 @@ typedef struct run_context
    * are culled from their values alone (cull = 0: an empty table). */
   int cull;
   double support_lo, support_hi;
+  /* With an index: a cell or chunk whose float range ends below surely_lo
+   * or starts above surely_hi (data units) is culled without the exact test. */
+  float surely_lo, surely_hi;
   atomic_int error; /* first error seen by any thread */
   atomic_int abort;
 } run_context;
@@ -165,20 +140,6 @@ static double read_value(const void* data, pbvr_type type, size_t i)
   return type == PBVR_FLOAT64 ? ((const double*)data)[i] : (double)((const float*)data)[i];
 }
 
-int pbvr_mesh_cell(const pbvr_mesh* m, size_t c, double v[4][3], double S[4])
-{
-  for (int i = 0; i < 4; ++i)
-  {
-    int64_t id = m->tets[4 * c + (size_t)i];
-    if (id < 0 || (uint64_t)id >= m->npoints)
-      return 0;
-    for (int k = 0; k < 3; ++k)
-      v[i][k] = read_value(m->points, m->points_type, 3 * (size_t)id + (size_t)k);
-    S[i] = read_value(m->scalars, m->scalars_type, (size_t)id);
-  }
-  return 1;
-}
-
 /* 1 when cell c's values all lie outside the TF's support (so it makes no
  * particle whatever its shape); 0 otherwise, or when a point id is out of
  * range (load_cell reports that). */
@@ -193,10 +154,40 @@ static int culled(const run_context* ctx, size_t c)
       return 0;
     double S = (read_value(m->scalars, m->scalars_type, (size_t)id) - ctx->table->range_min) *
       ctx->inv_width;
+    if (isnan(S))
+      return 0; /* an invalid cell, counted as such */
     lo = S < lo ? S : lo;
     hi = S > hi ? S : hi;
   }
-  return hi <= ctx->support_lo || lo >= ctx->support_hi; /* false for NaN */
+  return hi <= ctx->support_lo || lo >= ctx->support_hi;
+}
+
+/* 1 when the index says the range [lo, hi] lies surely outside the support. */
+static int surely_culled(const run_context* ctx, const float* range)
+{
+  return range[1] < ctx->surely_lo || range[0] > ctx->surely_hi;
+}
+
+/* The culling thresholds of the index in data units: the support's ends
+ * moved outward by far more than the rounding of the normalisation, so a
+ * cell the index culls is one the exact test culls too. */
+static void set_surely(run_context* ctx)
+{
+  const pbvr_density_table* t = ctx->table;
+  double width = t->range_max - t->range_min;
+  double lo = t->range_min + ctx->support_lo * width;
+  double hi = t->range_min + ctx->support_hi * width;
+  double margin_lo = 1e-6 * width + 1e-9 * (fabs(t->range_min) + fabs(lo));
+  double margin_hi = 1e-6 * width + 1e-9 * (fabs(t->range_min) + fabs(hi));
+  /* A float at or beyond the double threshold, then one float step more. */
+  float flo = (float)(lo - margin_lo), fhi = (float)(hi + margin_hi);
+  ctx->surely_lo = isinf(lo) ? -INFINITY : nextafterf(flo, -INFINITY);
+  ctx->surely_hi = isinf(hi) ? INFINITY : nextafterf(fhi, INFINITY);
+  if (!ctx->cull)
+  {
+    ctx->surely_lo = -INFINITY;
+    ctx->surely_hi = INFINITY;
+  }
 }
 
 /* Loads cell c; returns 0 when a point id is out of range. */
@@ -207,7 +198,18 @@ static int load_cell(const run_context* ctx, size_t c, pbvr_tet* tet, uint64_t* 
   if (!pbvr_mesh_cell(ctx->mesh, c, v, S))
     return 0;
   pbvr_tet_setup(tet, v, S, ctx->table->range_min, ctx->inv_width);
-  *key = ctx->mesh->cell_keys ? ctx->mesh->cell_keys[c] : pbvr_cell_key_from_points(v);
+  const pbvr_mesh* m = ctx->mesh;
+  if (m->cell_keys)
+    *key = m->cell_keys[c];
+  else if (m->index)
+  {
+    const int64_t* ids = m->tets + 4 * c;
+    const uint64_t h[4] = { m->index->point_keys[ids[0]], m->index->point_keys[ids[1]],
+      m->index->point_keys[ids[2]], m->index->point_keys[ids[3]] };
+    *key = pbvr_cell_key(h);
+  }
+  else
+    *key = pbvr_cell_key_from_points(v);
   return 1;
 }
 
@@ -545,9 +547,22 @@ static int counting_pass(
       block_sums sum;
       memset(&sum, 0, sizeof(sum));
       size_t end = (b + 1) * PBVR_BLOCK < ncells ? (b + 1) * PBVR_BLOCK : ncells;
+      const pbvr_mesh_index* ix = ctx->mesh->index;
       for (size_t c = b * PBVR_BLOCK; c < end; ++c)
       {
-        if (ctx->cull && culled(ctx, c))
+        if (ix && c % PBVR_CHUNK == 0 && surely_culled(ctx, ix->chunk_range + 2 * (c / PBVR_CHUNK)))
+        {
+          /* A whole chunk (PBVR_BLOCK is a multiple of PBVR_CHUNK). */
+          size_t n = end - c < PBVR_CHUNK ? end - c : PBVR_CHUNK;
+          sum.culled += n;
+          if (n_in)
+            memset(n_in + c, 0, sizeof(uint32_t) * n);
+          if (counts)
+            memset(counts + c, 0, sizeof(uint32_t) * n);
+          c += n - 1;
+          continue;
+        }
+        if (ctx->cull && ((ix && surely_culled(ctx, ix->cell_range + 2 * c)) || culled(ctx, c)))
         {
           sum.culled++;
           if (n_in)
@@ -640,11 +655,14 @@ static int run(const pbvr_mesh* mesh, const pbvr_density_table* table, const pbv
   if (ctx.inv_width > 0.0)
     ctx.cull = pbvr_density_support(table, &ctx.support_lo, &ctx.support_hi);
   size_t ncells = mesh->ncells;
+  set_surely(&ctx);
+  if (mesh->index && (mesh->index->ncells != mesh->ncells || mesh->index->npoints != mesh->npoints))
+    return PBVR_ERR_ARGUMENT;
   size_t nblocks = (ncells + PBVR_BLOCK - 1) / PBVR_BLOCK;
   block_sums* blocks = calloc(nblocks ? nblocks : 1, sizeof(block_sums));
-  uint32_t* counts = out ? malloc(sizeof(uint32_t) * (ncells ? ncells : 1)) : NULL;
+  uint32_t* counts = out ? alloc_output(sizeof(uint32_t) * (ncells ? ncells : 1)) : NULL;
   uint32_t* n_in = out && p->method == PBVR_LAYERED
-    ? malloc(sizeof(uint32_t) * (ncells ? ncells : 1)) : NULL;
+    ? alloc_output(sizeof(uint32_t) * (ncells ? ncells : 1)) : NULL;
   size_t* offsets = out ? malloc(sizeof(size_t) * (nblocks + 1)) : NULL;
   if (!blocks || (out && (!counts || !offsets || (p->method == PBVR_LAYERED && !n_in))))
   {
@@ -712,6 +730,8 @@ static int run(const pbvr_mesh* mesh, const pbvr_density_table* table, const pbv
         { 0.0f, 0.0f, 0.0f } };
       cell_tallies tally = { 0, 0 };
       size_t end = (b + 1) * PBVR_BLOCK < ncells ? (b + 1) * PBVR_BLOCK : ncells;
+      if (blocks[b].particles == 0) /* nothing to write: skip its cells */
+        end = b * PBVR_BLOCK;
       for (size_t c = b * PBVR_BLOCK; c < end; ++c)
       {
         if (counts[c] == 0)

@@ -19,15 +19,15 @@
  * within each pass, as the paper does for one set, and so writes a cell's
  * particles in pass order; the other methods write them as drawn.
  *
- * Cell keys: a global cell id where the caller has one, otherwise
- * pbvr_cell_key_from_points, a hash of the cell's four points that does not
- * depend on their order in the cell, nor on the partition of the mesh.
+ * Cell keys, and the index that lets a run skip the cells outside the TF's
+ * support without reading their points: pbvr_mesh.h.
  */
 #ifndef PBVR_SAMPLER_H
 #define PBVR_SAMPLER_H
 
 #include "pbvr_density.h"
 #include "pbvr_layered.h"
+#include "pbvr_mesh.h"
 
 #include <stddef.h>
 #include <stdint.h>
@@ -44,23 +44,6 @@ typedef enum pbvr_method
 const char* pbvr_method_name(pbvr_method method);
 /* Returns -1 for an unknown name. */
 int pbvr_method_from_name(const char* name);
-
-typedef enum pbvr_type
-{
-  PBVR_FLOAT32 = 0,
-  PBVR_FLOAT64 = 1
-} pbvr_type;
-
-typedef struct pbvr_mesh
-{
-  size_t npoints, ncells;
-  const void* points;       /* 3 per point */
-  pbvr_type points_type;
-  const void* scalars;      /* 1 per point, data units */
-  pbvr_type scalars_type;
-  const int64_t* tets;      /* 4 point ids per cell */
-  const uint64_t* cell_keys; /* NULL: pbvr_cell_key_from_points */
-} pbvr_mesh;
 
 typedef struct pbvr_params
 {
@@ -118,11 +101,5 @@ int pbvr_sample(const pbvr_mesh* mesh, const pbvr_density_table* table,
 /* The counting pass alone: fills stats (estimate, particles, cell classes). */
 int pbvr_count(const pbvr_mesh* mesh, const pbvr_density_table* table,
   const pbvr_params* params, pbvr_stats* stats);
-
-uint64_t pbvr_cell_key_from_points(const double v[4][3]);
-
-/* The four vertices and data values of cell c, as the sampler reads them;
- * returns 0 when a point id is out of range. */
-int pbvr_mesh_cell(const pbvr_mesh* mesh, size_t c, double v[4][3], double S[4]);
 
 #endif

@@ -20,3 +20,10 @@ if(ParaView_FOUND)
             ${PROJECT_SOURCE_DIR}/../shared/data)
   set_tests_properties(bench.datasets PROPERTIES SKIP_RETURN_CODE 77)
 endif()
+
+# pbvr-make-mesh: the synthetic mesh as a .pvtu in pieces, for the big-mesh
+# benchmark (big_mesh_bench.py).
+if(ParaView_FOUND)
+  add_executable(pbvr-make-mesh pbvr_make_mesh.cxx)
+  target_link_libraries(pbvr-make-mesh PRIVATE pbvr_synthetic VTK::CommonCore VTK::CommonDataModel VTK::IOXML)
+endif()

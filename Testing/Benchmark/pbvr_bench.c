@@ -33,7 +33,8 @@ static void usage(FILE* f)
     "                  [--pregen N[,N...]] [--samples K[,K...]] [--delta D] [--threads T[,T...]]\n"
     "                  [--seed S] [--trials T] [--repeat R] [--resolution P] [--unit-distance U]\n"
     "                  [--tf FILE.json] [--peak-width W] [--field marschner-lobb|distance]\n"
-    "                  [--table-resolution T] [--count-only] [--no-header] [--dataset NAME]\n"
+    "                  [--table-resolution T] [--count-only] [--no-index] [--no-header]\n"
+    "                  [--dataset NAME]\n"
     "\n"
     "  --input FILE       a .vtu (or legacy .vtk) unstructured grid; its linear tets are sampled\n"
     "  --array NAME       the point array to sample (default: the active scalars; vectors by magnitude)\n"
@@ -56,6 +57,8 @@ static void usage(FILE* f)
     "                     and full width W of the data range at its centre (default 0.01)\n"
     "  --table-resolution T  uniform intervals of the density table (default 256)\n"
     "  --count-only       the counting pass alone (no particles): integration time and accuracy\n"
+    "  --no-index         sample without the mesh's index (pbvr_mesh.h): every cell's values are\n"
+    "                     read to cull it, and cell keys hash the points each time\n"
     "  --reference R      the exact column: quadrature (independent long-double quadrature, about\n"
     "                     8 us per cell per core) or exact (EXACT's own integral); default\n"
     "                     quadrature up to 2,000,000 cells, exact above\n"
@@ -63,7 +66,9 @@ static void usage(FILE* f)
     "\n"
     "columns: dataset,cells,method,pregen,samples,threads,seconds,pregen_seconds,particles,\n"
     "         estimate,exact,rel_error,seed,repeat,resolution,delta,cells_delta,cells_shortage,\n"
-    "         rejection_fallbacks,reference\n");
+    "         rejection_fallbacks,reference,index_seconds,cells_culled\n"
+    "  index_seconds: building the mesh's index (point keys, cell ranges), once per mesh,\n"
+    "                 outside `seconds`; 0 with --no-index\n");
 }
 
 static int parse_list(const char* arg, double* out)
@@ -130,7 +135,7 @@ int main(int argc, char** argv)
   const char* tf_path = NULL;
   const char* dataset = NULL;
   int synthetic = 0, single_tet = 0, trials = 1, repeat = 144, table_resolution = 256;
-  int count_only = 0, header = 1;
+  int count_only = 0, header = 1, use_index = 1;
   const char* reference = NULL;
   pbvr_field field = PBVR_FIELD_MARSCHNER_LOBB;
   double methods[MAX_LIST], pregens[MAX_LIST] = { 100000 }, samples[MAX_LIST] = { 64 },
@@ -278,6 +283,8 @@ int main(int argc, char** argv)
     }
     else if (!strcmp(a, "--count-only"))
       count_only = 1;
+    else if (!strcmp(a, "--no-index"))
+      use_index = 0;
     else if (!strcmp(a, "--no-header"))
       header = 0;
     else
@@ -312,7 +319,7 @@ int main(int argc, char** argv)
       return 1;
     }
     d.mesh = (pbvr_mesh){ d.synthetic.npoints, d.synthetic.ncells, d.synthetic.points,
-      PBVR_FLOAT32, d.synthetic.scalars, PBVR_FLOAT32, d.synthetic.tets, NULL };
+      PBVR_FLOAT32, d.synthetic.scalars, PBVR_FLOAT32, d.synthetic.tets, NULL, NULL };
     snprintf(d.name, sizeof(d.name), "synthetic-%s-%d",
       field == PBVR_FIELD_DISTANCE ? "distance" : "ml", synthetic);
   }
@@ -325,7 +332,7 @@ int main(int argc, char** argv)
     for (int k = 0; k < 4; ++k)
       d.tet_ids[k] = k;
     d.mesh = (pbvr_mesh){ 4, 1, d.tet_points, PBVR_FLOAT64, d.tet_values, PBVR_FLOAT64,
-      d.tet_ids, NULL };
+      d.tet_ids, NULL, NULL };
     snprintf(d.name, sizeof(d.name), "tet");
   }
   else
@@ -341,7 +348,7 @@ int main(int argc, char** argv)
       fprintf(stderr, "pbvr-bench: %s: %zu cells that are not linear tetrahedra skipped\n", input,
         d.file.skipped);
     d.mesh = (pbvr_mesh){ d.file.npoints, d.file.ncells, d.file.points, PBVR_FLOAT64,
-      d.file.scalars, PBVR_FLOAT64, d.file.tets, NULL };
+      d.file.scalars, PBVR_FLOAT64, d.file.tets, NULL, NULL };
     snprintf(d.name, sizeof(d.name), "%s", base_name(input));
 #else
     fprintf(stderr, "pbvr-bench: built without ParaView's VTK: --input is not available\n");
@@ -417,10 +424,26 @@ int main(int argc, char** argv)
     exact = ref_stats.estimate;
   }
 
+  /* The mesh's index, built once as the filter keeps it between runs. */
+  pbvr_mesh_index index;
+  double index_seconds = 0.0;
+  if (use_index)
+  {
+    double t0 = omp_get_wtime();
+    err = pbvr_mesh_index_build(&index, &d.mesh, 0);
+    index_seconds = omp_get_wtime() - t0;
+    if (err != PBVR_OK)
+    {
+      fprintf(stderr, "pbvr-bench: the mesh's index: %s\n", pbvr_strerror(err));
+      return 1;
+    }
+    d.mesh.index = &index;
+  }
+
   if (header)
     printf("dataset,cells,method,pregen,samples,threads,seconds,pregen_seconds,particles,"
            "estimate,exact,rel_error,seed,repeat,resolution,delta,cells_delta,cells_shortage,"
-           "rejection_fallbacks,reference\n");
+           "rejection_fallbacks,reference,index_seconds,cells_culled\n");
   for (int mi = 0; mi < nmethods; ++mi)
   {
     pbvr_method method = (pbvr_method)methods[mi];
@@ -472,15 +495,17 @@ int main(int argc, char** argv)
               pbvr_particles_free(&out);
             int used_threads = p.threads > 0 ? p.threads : omp_get_max_threads();
             double rel = exact > 0.0 ? fabs(st.estimate - exact) / exact : 0.0;
-            printf("%s,%zu,%s,%zu,%d,%d,%.6g,%.6g,%zu,%.10g,%.10g,%.6g,%llu,%d,%g,%g,%zu,%zu,%zu,%s\n",
+            printf("%s,%zu,%s,%zu,%d,%d,%.6g,%.6g,%zu,%.10g,%.10g,%.6g,%llu,%d,%g,%g,%zu,%zu,%zu,%s,%.6g,%zu\n",
               d.name, d.mesh.ncells, pbvr_method_name(method), N, K, used_threads, seconds,
               pregen_seconds, st.particles, st.estimate, exact, rel, s, repeat, resolution,
               method == PBVR_LAYERED ? delta : 0.0, st.cells_delta, st.cells_shortage,
-              st.rejection_fallbacks, reference);
+              st.rejection_fallbacks, reference, index_seconds, st.cells_culled);
             fflush(stdout);
             pbvr_pregen_free(&pre);
           }
   }
+  if (use_index)
+    pbvr_mesh_index_free(&index);
   pbvr_density_free(&table);
   free(tf_x);
   free(tf_a);

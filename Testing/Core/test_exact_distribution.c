@@ -231,7 +231,7 @@ int main(void)
   pbvr_synthetic syn;
   CHECK_INT(pbvr_synthetic_make(&syn, 6, PBVR_FIELD_MARSCHNER_LOBB), 0);
   pbvr_mesh mesh = { syn.npoints, syn.ncells, syn.points, PBVR_FLOAT32, syn.scalars,
-    PBVR_FLOAT32, syn.tets, NULL };
+    PBVR_FLOAT32, syn.tets, NULL, NULL };
   /* A peak at 0.3 (width 0.06) and a ramp from 0.6 to 1. */
   const double x[] = { 0.0, 0.27, 0.3, 0.33, 0.6, 1.0 };
   const double a[] = { 0.0, 0.0, 0.8, 0.0, 0.0, 0.3 };

@@ -18,6 +18,7 @@ import tempfile
 
 from paraview.simple import *
 from paraview import servermanager as sm
+from vtkmodules.util.numpy_support import vtk_to_numpy
 from vtkmodules.vtkCommonCore import vtkOutputWindow, vtkStringOutputWindow
 
 plugin, bench, data = sys.argv[1], sys.argv[2], sys.argv[3]
@@ -185,14 +186,31 @@ check(normals is not None and abs(math.sqrt(sum(normals.GetComponent(0, c) ** 2 
       "unit Normals by default")
 n_exact = d.GetNumberOfPoints()
 
-# Editing the transfer function re-executes the filter.
+# Editing the transfer function re-executes the filter on the mesh it kept
+# (PBVRMeshReused): the same particles as a fresh filter's.
+check(field(d, "PBVRMeshReused") == 0, "the first execution converts the mesh")
+first_xyz = vtk_to_numpy(d.GetPoints().GetData()).copy()
 pwf.Points = peak_points(lo, hi, width=0.04)
 f.UpdatePipeline()
-n_wider = sm.Fetch(f).GetNumberOfPoints()
+wider = sm.Fetch(f)
+n_wider = wider.GetNumberOfPoints()
 check(n_wider > 1.5 * n_exact, "a wider opacity peak (TF edit) re-executes: %d -> %d particles" % (n_exact, n_wider))
+check(field(wider, "PBVRMeshReused") == 1, "a TF edit reuses the converted mesh and its index")
 pwf.Points = pts
 f.UpdatePipeline()
-check(sm.Fetch(f).GetNumberOfPoints() == n_exact, "restoring the TF restores the particles")
+back = sm.Fetch(f)
+check(back.GetNumberOfPoints() == n_exact and field(back, "PBVRMeshReused") == 1 and
+      (vtk_to_numpy(back.GetPoints().GetData()) == first_xyz).all(),
+      "restoring the TF restores the particles, bit for bit, from the kept mesh")
+# A change of the data converts again.
+wavelet.Maximum = 300.0
+f.UpdatePipeline()
+changed = sm.Fetch(f)
+check(field(changed, "PBVRMeshReused") == 0, "new data: the mesh is converted again")
+wavelet.Maximum = 255.0
+f.UpdatePipeline()
+check(field(sm.Fetch(f), "PBVRMeshReused") == 0 and sm.Fetch(f).GetNumberOfPoints() == n_exact,
+      "the data restored: converted again, the same particles")
 
 # Same count as the core run directly, for every method.
 tmp = tempfile.mkdtemp()

@@ -16,12 +16,17 @@ double pbvr_synthetic_field(pbvr_field field, double x, double y, double z)
 
 int pbvr_synthetic_make(pbvr_synthetic* m, int n, pbvr_field field)
 {
+  return pbvr_synthetic_make_slab(m, n, 0, n, field);
+}
+
+int pbvr_synthetic_make_slab(pbvr_synthetic* m, int n, int k0, int k1, pbvr_field field)
+{
   memset(m, 0, sizeof(*m));
-  if (n < 1)
+  if (n < 1 || k0 < 0 || k1 > n || k1 <= k0)
     return -1;
-  size_t np1 = (size_t)n + 1;
-  m->npoints = np1 * np1 * np1;
-  m->ncells = 6 * (size_t)n * (size_t)n * (size_t)n;
+  size_t np1 = (size_t)n + 1, nk = (size_t)(k1 - k0);
+  m->npoints = (nk + 1) * np1 * np1;
+  m->ncells = 6 * nk * (size_t)n * (size_t)n;
   m->points = malloc(sizeof(float) * 3 * m->npoints);
   m->scalars = malloc(sizeof(float) * m->npoints);
   m->tets = malloc(sizeof(int64_t) * 4 * m->ncells);
@@ -31,13 +36,13 @@ int pbvr_synthetic_make(pbvr_synthetic* m, int n, pbvr_field field)
     return -1;
   }
 #pragma omp parallel for schedule(static)
-  for (size_t k = 0; k < np1; ++k)
+  for (size_t k = 0; k <= nk; ++k)
     for (size_t j = 0; j < np1; ++j)
       for (size_t i = 0; i < np1; ++i)
       {
         size_t id = (k * np1 + j) * np1 + i;
         double x = -1.0 + 2.0 * (double)i / n, y = -1.0 + 2.0 * (double)j / n,
-               z = -1.0 + 2.0 * (double)k / n;
+               z = -1.0 + 2.0 * (double)(k + (size_t)k0) / n;
         m->points[3 * id + 0] = (float)x;
         m->points[3 * id + 1] = (float)y;
         m->points[3 * id + 2] = (float)z;
@@ -48,7 +53,7 @@ int pbvr_synthetic_make(pbvr_synthetic* m, int n, pbvr_field field)
     { 0, 2, 6, 7 }, { 0, 4, 5, 7 }, { 0, 4, 6, 7 } };
   size_t nn = (size_t)n;
 #pragma omp parallel for schedule(static)
-  for (size_t k = 0; k < nn; ++k)
+  for (size_t k = 0; k < nk; ++k)
     for (size_t j = 0; j < nn; ++j)
       for (size_t i = 0; i < nn; ++i)
       {

@@ -25,6 +25,10 @@ typedef struct pbvr_synthetic
 
 /* Returns 0, or -1 when out of memory or n < 1. */
 int pbvr_synthetic_make(pbvr_synthetic* mesh, int n, pbvr_field field);
+/* The cubes of layers k0 <= k < k1 (in z) of the same mesh, with their own
+ * (k1 - k0 + 1)(n + 1)^2 points: a piece of it; the pieces of a partition of
+ * [0, n) hold every cell once, and the points on their common faces twice. */
+int pbvr_synthetic_make_slab(pbvr_synthetic* mesh, int n, int k0, int k1, pbvr_field field);
 void pbvr_synthetic_free(pbvr_synthetic* mesh);
 double pbvr_synthetic_field(pbvr_field field, double x, double y, double z);
 

@@ -1,0 +1,157 @@
+#include "pbvr_mesh.h"
+
+#include "pbvr_error.h"
+#include "pbvr_rng.h"
+
+#include <math.h>
+#include <stdatomic.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include <omp.h>
+
+uint64_t pbvr_point_key(const double x[3])
+{
+  uint64_t k = UINT64_C(0x243F6A8885A308D3);
+  for (int c = 0; c < 3; ++c)
+  {
+    double v = x[c] == 0.0 ? 0.0 : x[c]; /* -0 and +0 hash alike */
+    uint64_t bits;
+    memcpy(&bits, &v, sizeof(bits));
+    k = pbvr_mix64(k ^ bits);
+  }
+  return k;
+}
+
+uint64_t pbvr_cell_key(const uint64_t point_keys[4])
+{
+  /* Order-independent: sort the four point hashes, then chain them. */
+  uint64_t h[4] = { point_keys[0], point_keys[1], point_keys[2], point_keys[3] };
+  for (int i = 1; i < 4; ++i)
+    for (int j = i; j > 0 && h[j] < h[j - 1]; --j)
+    {
+      uint64_t t = h[j];
+      h[j] = h[j - 1];
+      h[j - 1] = t;
+    }
+  uint64_t key = 0;
+  for (int i = 0; i < 4; ++i)
+    key = pbvr_mix64(key ^ h[i]);
+  return key;
+}
+
+uint64_t pbvr_cell_key_from_points(const double v[4][3])
+{
+  uint64_t h[4];
+  for (int i = 0; i < 4; ++i)
+    h[i] = pbvr_point_key(v[i]);
+  return pbvr_cell_key(h);
+}
+
+static double read_value(const void* data, pbvr_type type, size_t i)
+{
+  return type == PBVR_FLOAT64 ? ((const double*)data)[i] : (double)((const float*)data)[i];
+}
+
+int pbvr_mesh_cell(const pbvr_mesh* m, size_t c, double v[4][3], double S[4])
+{
+  for (int i = 0; i < 4; ++i)
+  {
+    int64_t id = m->tets[4 * c + (size_t)i];
+    if (id < 0 || (uint64_t)id >= m->npoints)
+      return 0;
+    for (int k = 0; k < 3; ++k)
+      v[i][k] = read_value(m->points, m->points_type, 3 * (size_t)id + (size_t)k);
+    S[i] = read_value(m->scalars, m->scalars_type, (size_t)id);
+  }
+  return 1;
+}
+
+void pbvr_mesh_index_free(pbvr_mesh_index* index)
+{
+  free(index->point_keys);
+  free(index->cell_range);
+  free(index->chunk_range);
+  memset(index, 0, sizeof(*index));
+}
+
+static float float_below(double v)
+{
+  float f = (float)v;
+  return (double)f > v ? nextafterf(f, -INFINITY) : f;
+}
+
+static float float_above(double v)
+{
+  float f = (float)v;
+  return (double)f < v ? nextafterf(f, INFINITY) : f;
+}
+
+int pbvr_mesh_index_build(pbvr_mesh_index* ix, const pbvr_mesh* m, int threads)
+{
+  memset(ix, 0, sizeof(*ix));
+  size_t nchunks = (m->ncells + PBVR_CHUNK - 1) / PBVR_CHUNK;
+  ix->npoints = m->npoints;
+  ix->ncells = m->ncells;
+  ix->point_keys = malloc(sizeof(uint64_t) * (m->npoints ? m->npoints : 1));
+  ix->cell_range = malloc(sizeof(float) * 2 * (m->ncells ? m->ncells : 1));
+  ix->chunk_range = malloc(sizeof(float) * 2 * (nchunks ? nchunks : 1));
+  if (!ix->point_keys || !ix->cell_range || !ix->chunk_range)
+  {
+    pbvr_mesh_index_free(ix);
+    return PBVR_ERR_MEMORY;
+  }
+  atomic_int bad;
+  atomic_init(&bad, 0);
+  int nthreads = threads > 0 ? threads : omp_get_max_threads();
+#pragma omp parallel num_threads(nthreads)
+  {
+#pragma omp for schedule(static)
+    for (size_t i = 0; i < m->npoints; ++i)
+    {
+      double x[3];
+      for (int k = 0; k < 3; ++k)
+        x[k] = read_value(m->points, m->points_type, 3 * i + (size_t)k);
+      ix->point_keys[i] = pbvr_point_key(x);
+    }
+#pragma omp for schedule(static)
+    for (size_t b = 0; b < nchunks; ++b)
+    {
+      float blo = INFINITY, bhi = -INFINITY;
+      size_t end = (b + 1) * PBVR_CHUNK < m->ncells ? (b + 1) * PBVR_CHUNK : m->ncells;
+      for (size_t c = b * PBVR_CHUNK; c < end; ++c)
+      {
+        double lo = INFINITY, hi = -INFINITY;
+        int nan = 0;
+        for (int i = 0; i < 4; ++i)
+        {
+          int64_t id = m->tets[4 * c + (size_t)i];
+          if (id < 0 || (uint64_t)id >= m->npoints)
+          {
+            atomic_store(&bad, 1);
+            nan = 1;
+            break;
+          }
+          double S = read_value(m->scalars, m->scalars_type, (size_t)id);
+          nan |= isnan(S);
+          lo = S < lo ? S : lo;
+          hi = S > hi ? S : hi;
+        }
+        float flo = nan ? -INFINITY : float_below(lo);
+        float fhi = nan ? INFINITY : float_above(hi);
+        ix->cell_range[2 * c] = flo;
+        ix->cell_range[2 * c + 1] = fhi;
+        blo = flo < blo ? flo : blo;
+        bhi = fhi > bhi ? fhi : bhi;
+      }
+      ix->chunk_range[2 * b] = blo;
+      ix->chunk_range[2 * b + 1] = bhi;
+    }
+  }
+  if (atomic_load(&bad))
+  {
+    pbvr_mesh_index_free(ix);
+    return PBVR_ERR_MESH;
+  }
+  return PBVR_OK;
+}

@@ -1,0 +1,70 @@
+/* The tetrahedral mesh as the sampler reads it, the cell keys, and the
+ * mesh's index: what the sampler can keep between runs on the same mesh.
+ *
+ * Cell keys: a global cell id where the caller has one, otherwise a hash of
+ * the cell's four points (pbvr_cell_key_from_points) that does not depend
+ * on their order in the cell, nor on the partition of the mesh.
+ *
+ * The index (optional) holds what depends on the mesh and its data values
+ * but not on the transfer function, so a run after a TF edit reads less:
+ *  - each point's hash, from which a cell key is four lookups and a sort;
+ *  - each cell's range of data values [min, max] as floats rounded outward;
+ *  - the range of each chunk of PBVR_CHUNK consecutive cells.
+ * With an index, a chunk or a cell whose range lies surely outside the TF's
+ * support is skipped without reading its points; "surely" allows for the
+ * rounding of the floats and of the normalisation, and a cell near the edge
+ * goes through the exact test of its four values, so the particles and the
+ * statistics are those of a run without the index, bit for bit.
+ * Memory: 8 bytes per point and 8 per cell (plus 8 per chunk).
+ */
+#ifndef PBVR_MESH_H
+#define PBVR_MESH_H
+
+#include <stddef.h>
+#include <stdint.h>
+
+#define PBVR_CHUNK 64
+
+typedef enum pbvr_type
+{
+  PBVR_FLOAT32 = 0,
+  PBVR_FLOAT64 = 1
+} pbvr_type;
+
+typedef struct pbvr_mesh_index
+{
+  size_t npoints, ncells;
+  uint64_t* point_keys; /* 1 per point */
+  float* cell_range;    /* 2 per cell: min, max (NaN in a value: -inf, inf) */
+  float* chunk_range;   /* 2 per chunk of PBVR_CHUNK cells */
+} pbvr_mesh_index;
+
+typedef struct pbvr_mesh
+{
+  size_t npoints, ncells;
+  const void* points;       /* 3 per point */
+  pbvr_type points_type;
+  const void* scalars;      /* 1 per point, data units */
+  pbvr_type scalars_type;
+  const int64_t* tets;      /* 4 point ids per cell */
+  const uint64_t* cell_keys; /* NULL: keys from the points */
+  const pbvr_mesh_index* index; /* NULL: none; else built for this mesh by pbvr_mesh_index_build */
+} pbvr_mesh;
+
+/* Hash of one point's coordinates (-0 and +0 alike). */
+uint64_t pbvr_point_key(const double x[3]);
+/* The key of a cell from its points' hashes, in any order. */
+uint64_t pbvr_cell_key(const uint64_t point_keys[4]);
+uint64_t pbvr_cell_key_from_points(const double v[4][3]);
+
+/* The four vertices and data values of cell c, as the sampler reads them;
+ * returns 0 when a point id is out of range. */
+int pbvr_mesh_cell(const pbvr_mesh* mesh, size_t c, double v[4][3], double S[4]);
+
+/* Builds the index of `mesh` (ignores mesh->index) with `threads` OpenMP
+ * threads (0: the default). Returns PBVR_OK, PBVR_ERR_MEMORY, or
+ * PBVR_ERR_MESH for a point id out of range (then the index is empty). */
+int pbvr_mesh_index_build(pbvr_mesh_index* index, const pbvr_mesh* mesh, int threads);
+void pbvr_mesh_index_free(pbvr_mesh_index* index);
+
+#endif
