@@ -14,6 +14,8 @@
 #include "vtkIdList.h"
 #include "vtkIdTypeArray.h"
 #include "vtkInformation.h"
+#include "vtkInformationDoubleVectorKey.h"
+#include "vtkInformationInformationVectorKey.h"
 #include "vtkInformationVector.h"
 #include "vtkIntArray.h"
 #include "vtkNew.h"
@@ -35,6 +37,7 @@
 
 extern "C"
 {
+#include "pbvr_colors.h"
 #include "pbvr_error.h"
 #include "pbvr_layered.h"
 #include "pbvr_sampler.h"
@@ -200,6 +203,31 @@ int ReportProgress(void* user, double fraction)
   auto* self = static_cast<std::pair<vtkAlgorithm*, double[2]>*>(user);
   self->first->UpdateProgress(self->second[0] + fraction * (self->second[1] - self->second[0]));
   return self->first->GetAbortExecute();
+}
+
+/* Tells a finished array its value ranges the way vtkDataArray caches them
+ * (per component, finite or not, and of the tuples' lengths if it has
+ * several components): GetRange and ParaView's data information then read
+ * them instead of scanning the array. Any later change of the array drops
+ * them (vtkDataArray::Modified). */
+void SetKnownRanges(vtkDataArray* a, const double* range, const double* norm)
+{
+  vtkInformation* info = a->GetInformation();
+  const int nc = a->GetNumberOfComponents();
+  for (vtkInformationInformationVectorKey* key :
+    { vtkAbstractArray::PER_COMPONENT(), vtkAbstractArray::PER_FINITE_COMPONENT() })
+  {
+    vtkNew<vtkInformationVector> perComponent;
+    perComponent->SetNumberOfInformationObjects(nc);
+    for (int c = 0; c < nc; ++c)
+      perComponent->GetInformationObject(c)->Set(vtkDataArray::COMPONENT_RANGE(), range + 2 * c, 2);
+    info->Set(key, perComponent);
+  }
+  if (norm && nc > 1)
+  {
+    info->Set(vtkDataArray::L2_NORM_RANGE(), norm, 2);
+    info->Set(vtkDataArray::L2_NORM_FINITE_RANGE(), norm, 2);
+  }
 }
 
 /* The scalar to sample at each point (or cell) of `array`. */
@@ -498,48 +526,48 @@ int vtkPBVRLayeredSamplingFilter::SampleBlock(size_t block, vtkUnstructuredGrid*
     return 0;
   }
 
-  /* Pack: particles sorted by pass (a stable counting sort), RGB colours. */
+  /* Pack: the core's arrays, in pass order already, become the output's
+   * (no copy); the colours are mapped in parallel. Every array's value ranges
+   * are set as ParaView's data information reads them, so that it does not
+   * scan the particles again (5 s per 10 million particles on this build). */
   const int R = this->RepeatLevel;
   const size_t n = parts.count;
   std::vector<vtkIdType> offsets(static_cast<size_t>(R) + 1, 0);
-  for (size_t i = 0; i < n; ++i)
-    ++offsets[parts.pass[i] + 1];
-  for (int r = 0; r < R; ++r)
-    offsets[r + 1] += offsets[r];
-  std::vector<vtkIdType> cursor(offsets.begin(), offsets.end() - 1);
-
+  for (int r = 0; r <= R; ++r)
+    offsets[r] = static_cast<vtkIdType>(parts.pass_offsets[r]);
+  /* Each array's ranges, set once it is in the output (attaching may rename it). */
+  struct Known
+  {
+    vtkDataArray* Array;
+    double Range[6], Norm[2];
+  };
+  std::vector<Known> known;
+  double range[6], norm[2];
   vtkNew<vtkFloatArray> xyz;
   xyz->SetNumberOfComponents(3);
-  xyz->SetNumberOfTuples(static_cast<vtkIdType>(n));
+  pbvr_vec3_ranges(parts.xyz, n, this->NumberOfThreads, range, norm);
+  xyz->SetArray(parts.xyz, static_cast<vtkIdType>(3 * n), 0, vtkAbstractArray::VTK_DATA_ARRAY_FREE);
+  parts.xyz = nullptr;
+  known.push_back({ xyz, { range[0], range[1], range[2], range[3], range[4], range[5] }, { norm[0], norm[1] } });
   vtkNew<vtkUnsignedCharArray> rgb;
   rgb->SetName("Colors");
   rgb->SetNumberOfComponents(3);
   rgb->SetNumberOfTuples(static_cast<vtkIdType>(n));
+  pbvr_map_colors(parts.scalar, n, ctx.Colors.data(), ColorTableSize, ctx.ColorRange[0],
+    ctx.ColorRange[1], rgb->GetPointer(0), this->NumberOfThreads, range, norm);
+  known.push_back({ rgb, { range[0], range[1], range[2], range[3], range[4], range[5] }, { norm[0], norm[1] } });
   vtkSmartPointer<vtkFloatArray> normals;
   if (parts.normal)
   {
     normals = vtkSmartPointer<vtkFloatArray>::New();
     normals->SetName("Normals");
     normals->SetNumberOfComponents(3);
-    normals->SetNumberOfTuples(static_cast<vtkIdType>(n));
+    pbvr_vec3_ranges(parts.normal, n, this->NumberOfThreads, range, norm);
+    normals->SetArray(
+      parts.normal, static_cast<vtkIdType>(3 * n), 0, vtkAbstractArray::VTK_DATA_ARRAY_FREE);
+    parts.normal = nullptr;
+    known.push_back({ normals, { range[0], range[1], range[2], range[3], range[4], range[5] }, { norm[0], norm[1] } });
   }
-  float* X = xyz->GetPointer(0);
-  unsigned char* C = rgb->GetPointer(0);
-  float* N = normals ? normals->GetPointer(0) : nullptr;
-  const double c0 = ctx.ColorRange[0];
-  const double cscale =
-    ctx.ColorRange[1] > c0 ? (ColorTableSize - 1) / (ctx.ColorRange[1] - c0) : 0.0;
-  for (size_t i = 0; i < n; ++i)
-  {
-    const vtkIdType j = cursor[parts.pass[i]]++;
-    std::copy(parts.xyz + 3 * i, parts.xyz + 3 * i + 3, X + 3 * j);
-    if (N)
-      std::copy(parts.normal + 3 * i, parts.normal + 3 * i + 3, N + 3 * j);
-    double f = (parts.scalar[i] - c0) * cscale + 0.5;
-    int k = f <= 0.0 ? 0 : (f >= ColorTableSize - 1 ? ColorTableSize - 1 : static_cast<int>(f));
-    std::copy(&ctx.Colors[3 * k], &ctx.Colors[3 * k] + 3, C + 3 * j);
-  }
-  pbvr_particles_free(&parts);
   /* With several processes ParaView appends the ranks' outputs before it
    * renders them, which breaks the pass order: each particle then carries
    * its pass (2 bytes more per particle, only then). */
@@ -548,11 +576,18 @@ int vtkPBVRLayeredSamplingFilter::SampleBlock(size_t block, vtkUnstructuredGrid*
   {
     passOfParticle = vtkSmartPointer<vtkUnsignedShortArray>::New();
     passOfParticle->SetName("PBVRPass");
-    passOfParticle->SetNumberOfTuples(static_cast<vtkIdType>(n));
+    passOfParticle->SetArray(parts.pass, static_cast<vtkIdType>(n), 0, vtkAbstractArray::VTK_DATA_ARRAY_FREE);
+    parts.pass = nullptr;
+    double passRange[2] = { 0.0, 0.0 }; /* the first and last pass with particles */
+    for (int r = R - 1; r >= 0; --r)
+      if (offsets[r + 1] > offsets[r])
+        passRange[0] = r;
     for (int r = 0; r < R; ++r)
-      std::fill(passOfParticle->GetPointer(offsets[r]), passOfParticle->GetPointer(offsets[r + 1]),
-        static_cast<unsigned short>(r));
+      if (offsets[r + 1] > offsets[r])
+        passRange[1] = r;
+    known.push_back({ passOfParticle, { passRange[0], passRange[1] }, { 0.0, 0.0 } });
   }
+  pbvr_particles_free(&parts);
   const double seconds[3] = { T1 - T0, T2 - T1, Now() - T2 };
 
   vtkNew<vtkPoints> points;
@@ -564,6 +599,8 @@ int vtkPBVRLayeredSamplingFilter::SampleBlock(size_t block, vtkUnstructuredGrid*
     output->GetPointData()->AddArray(passOfParticle);
   if (normals)
     output->GetPointData()->SetNormals(normals);
+  for (const Known& k : known)
+    SetKnownRanges(k.Array, k.Range, k.Norm);
 
   vtkFieldData* fd = output->GetFieldData();
   auto addDouble = [fd](const char* name, const double* v, vtkIdType count) {

@@ -1,5 +1,6 @@
 # The sampling core: no VTK types, one file per idea.
 add_library(pbvr_core STATIC
+  pbvr_colors.c
   pbvr_density.c
   pbvr_error.c
   pbvr_exact.c

@@ -19,10 +19,22 @@
 #include <sys/mman.h>
 #endif
 
-/* Cells per block: the unit of scheduling, of progress and of the ordered
- * partial sums. Fixed, so sums do not depend on the thread count. */
+/* Cells per block: the unit of scheduling, of progress, of the ordered
+ * partial sums and of the per-pass histograms that place the output in pass
+ * order. PBVR_BLOCK, doubled while blocks x R would pass PBVR_HIST_MAX
+ * histogram entries: a function of the mesh and R only, so sums do not
+ * depend on the thread count. */
 #define PBVR_BLOCK 2048
+#define PBVR_HIST_MAX ((size_t)1 << 23)
 _Static_assert(PBVR_BLOCK % PBVR_CHUNK == 0, "blocks are whole chunks");
+
+static size_t block_cells(size_t ncells, int R)
+{
+  size_t block = PBVR_BLOCK;
+  while ((ncells + block - 1) / block * (size_t)R > PBVR_HIST_MAX)
+    block *= 2;
+  return block;
+}
 
 static const char* const method_names[] = { "exact", "layered", "previous", "metropolis",
   "montecarlo" };
@@ -75,6 +87,7 @@ void pbvr_particles_free(pbvr_particles* p)
   free(p->scalar);
   free(p->normal);
   free(p->pass);
+  free(p->pass_offsets);
   memset(p, 0, sizeof(*p));
 }
 
@@ -94,6 +107,8 @@ typedef struct run_context
   /* With an index: a cell or chunk whose float range ends below surely_lo
    * or starts above surely_hi (data units) is culled without the exact test. */
   float surely_lo, surely_hi;
+  size_t block;   /* cells per block (block_cells) */
+  size_t buckets; /* output buckets: R in pass order, 1 in cell order */
   atomic_int error; /* first error seen by any thread */
   atomic_int abort;
 } run_context;
@@ -289,7 +304,8 @@ typedef struct cell_tallies
 typedef struct writer
 {
   pbvr_particles* out;
-  size_t next;
+  size_t* next; /* per bucket (a pass, or one for cell order): where the next particle goes */
+  int by_pass;
   const pbvr_tet* tet;
   double range_min, width;
   float normal[3];
@@ -297,7 +313,7 @@ typedef struct writer
 
 static void emit(writer* w, const double x[3], double s, uint16_t pass)
 {
-  size_t i = w->next++;
+  size_t i = w->next[w->by_pass ? pass : 0]++;
   for (int c = 0; c < 3; ++c)
     w->out->xyz[3 * i + (size_t)c] = (float)(w->tet->v0[c] + x[c]);
   w->out->scalar[i] = (float)(w->range_min + s * w->width);
@@ -370,6 +386,13 @@ static void layered_select(const pbvr_params* p, const pbvr_layered_cell* cell, 
   }
 }
 
+/* A particle's pass: the first draws of the cell's placement stream, one per
+ * particle, made again by the counting pass to place the output by pass. */
+static uint16_t draw_pass(pbvr_rng* place, int R)
+{
+  return (uint16_t)pbvr_rng_below(place, (uint32_t)R);
+}
+
 static int fill_cell(const run_context* ctx, const pbvr_tet* tet, uint64_t key, size_t count,
   size_t N_in, writer* w, scratch* s, cell_tallies* tally)
 {
@@ -387,7 +410,7 @@ static int fill_cell(const run_context* ctx, const pbvr_tet* tet, uint64_t key, 
     s->passes_cap = cap;
   }
   for (size_t j = 0; j < count; ++j)
-    s->passes[j] = (uint16_t)pbvr_rng_below(&rng, (uint32_t)R);
+    s->passes[j] = draw_pass(&rng, R);
   if (p->method == PBVR_LAYERED) /* selection is per pass: group the passes */
     sort_passes(s->passes, count, s->pass_count, R);
 
@@ -512,7 +535,8 @@ static int validate(const pbvr_mesh* mesh, const pbvr_density_table* table, cons
 {
   if (!mesh || !table || !p || p->repeat_level < 1 || p->repeat_level > 65535 ||
     !(p->delta >= 0.0) || p->method < PBVR_EXACT || p->method > PBVR_MONTECARLO ||
-    (p->method == PBVR_MONTECARLO && p->samples < 1) || p->threads < 0)
+    (p->method == PBVR_MONTECARLO && p->samples < 1) || p->threads < 0 ||
+    (p->order != PBVR_ORDER_PASS && p->order != PBVR_ORDER_CELL))
     return PBVR_ERR_ARGUMENT;
   if (mesh->ncells > 0 && (!mesh->tets || !mesh->points || !mesh->scalars))
     return PBVR_ERR_ARGUMENT;
@@ -524,10 +548,12 @@ static int validate(const pbvr_mesh* mesh, const pbvr_density_table* table, cons
   return PBVR_OK;
 }
 
-/* Counting pass: counts[c] (if not NULL) and per-block sums. */
-static int counting_pass(
-  run_context* ctx, uint32_t* counts, uint32_t* n_in, block_sums* blocks, size_t nblocks)
+/* Counting pass: counts[c] (if not NULL), per-block sums, and (if not NULL)
+ * hist[b R + r], the particles of block b in pass r. */
+static int counting_pass(run_context* ctx, uint32_t* counts, uint32_t* n_in, size_t* hist,
+  block_sums* blocks, size_t nblocks)
 {
+  const size_t B = ctx->block;
   const pbvr_params* p = ctx->params;
   size_t ncells = ctx->mesh->ncells;
   size_t done = 0;
@@ -546,13 +572,16 @@ static int counting_pass(
         continue;
       block_sums sum;
       memset(&sum, 0, sizeof(sum));
-      size_t end = (b + 1) * PBVR_BLOCK < ncells ? (b + 1) * PBVR_BLOCK : ncells;
+      size_t end = (b + 1) * B < ncells ? (b + 1) * B : ncells;
       const pbvr_mesh_index* ix = ctx->mesh->index;
-      for (size_t c = b * PBVR_BLOCK; c < end; ++c)
+      size_t* h = hist ? hist + b * ctx->buckets : NULL;
+      if (h)
+        memset(h, 0, sizeof(size_t) * ctx->buckets);
+      for (size_t c = b * B; c < end; ++c)
       {
         if (ix && c % PBVR_CHUNK == 0 && surely_culled(ctx, ix->chunk_range + 2 * (c / PBVR_CHUNK)))
         {
-          /* A whole chunk (PBVR_BLOCK is a multiple of PBVR_CHUNK). */
+          /* A whole chunk (blocks are whole chunks). */
           size_t n = end - c < PBVR_CHUNK ? end - c : PBVR_CHUNK;
           sum.culled += n;
           if (n_in)
@@ -597,6 +626,14 @@ static int counting_pass(
         }
         uint64_t k = round_count(total, &rng);
         sum.particles += k;
+        if (h && k > 0 && ctx->buckets == 1)
+          h[0] += k;
+        else if (h && k > 0)
+        {
+          pbvr_rng place = pbvr_rng_make(p->seed, key, PBVR_STREAM_PLACE);
+          for (uint64_t j = 0; j < k; ++j)
+            ++h[draw_pass(&place, p->repeat_level)];
+        }
         if (counts)
           counts[c] = (uint32_t)k;
       }
@@ -658,59 +695,68 @@ static int run(const pbvr_mesh* mesh, const pbvr_density_table* table, const pbv
   set_surely(&ctx);
   if (mesh->index && (mesh->index->ncells != mesh->ncells || mesh->index->npoints != mesh->npoints))
     return PBVR_ERR_ARGUMENT;
-  size_t nblocks = (ncells + PBVR_BLOCK - 1) / PBVR_BLOCK;
+  const int R = p->repeat_level;
+  const int by_pass = p->order == PBVR_ORDER_PASS;
+  ctx.buckets = by_pass ? (size_t)R : 1;
+  ctx.block = block_cells(ncells, (int)ctx.buckets);
+  const size_t B = ctx.block;
+  size_t nblocks = (ncells + B - 1) / B;
   block_sums* blocks = calloc(nblocks ? nblocks : 1, sizeof(block_sums));
   uint32_t* counts = out ? alloc_output(sizeof(uint32_t) * (ncells ? ncells : 1)) : NULL;
   uint32_t* n_in = out && p->method == PBVR_LAYERED
     ? alloc_output(sizeof(uint32_t) * (ncells ? ncells : 1)) : NULL;
-  size_t* offsets = out ? malloc(sizeof(size_t) * (nblocks + 1)) : NULL;
-  if (!blocks || (out && (!counts || !offsets || (p->method == PBVR_LAYERED && !n_in))))
+  /* hist[b buckets + r]: block b's particles in bucket r; then where they start. */
+  size_t* hist = out ? malloc(sizeof(size_t) * (nblocks ? nblocks : 1) * ctx.buckets) : NULL;
+  if (!blocks || (out && (!counts || !hist || (p->method == PBVR_LAYERED && !n_in))))
   {
-    free(blocks);
-    free(counts);
-    free(n_in);
-    free(offsets);
-    return PBVR_ERR_MEMORY;
+    err = PBVR_ERR_MEMORY;
+    goto done;
   }
 
   double t0 = omp_get_wtime();
-  err = counting_pass(&ctx, counts, n_in, blocks, nblocks);
+  err = counting_pass(&ctx, counts, n_in, hist, blocks, nblocks);
   add_sums(st, blocks, nblocks);
   st->count_seconds = omp_get_wtime() - t0;
   if (err == PBVR_OK && out && p->max_particles > 0 && st->particles > p->max_particles)
     err = PBVR_ERR_TOO_MANY;
   if (err != PBVR_OK || !out)
-  {
-    free(blocks);
-    free(counts);
-    free(n_in);
-    free(offsets);
-    return err;
-  }
+    goto done;
 
-  /* The prefix sum, per block; cells within a block are summed in the fill. */
-  offsets[0] = 0;
-  for (size_t b = 0; b < nblocks; ++b)
-    offsets[b + 1] = offsets[b] + blocks[b].particles;
+  /* The output is in pass order, and within a pass in block order: each
+   * block's particles of pass r start after all earlier passes' and after
+   * the earlier blocks' of pass r (an exclusive scan, pass by pass). */
   size_t n = st->particles;
   size_t alloc = n ? n : 1;
   out->xyz = alloc_output(sizeof(float) * 3 * alloc);
   out->scalar = alloc_output(sizeof(float) * alloc);
   out->pass = alloc_output(sizeof(uint16_t) * alloc);
   out->normal = p->compute_normals ? alloc_output(sizeof(float) * 3 * alloc) : NULL;
-  if (!out->xyz || !out->scalar || !out->pass || (p->compute_normals && !out->normal))
+  out->pass_offsets = by_pass ? malloc(sizeof(size_t) * ((size_t)R + 1)) : NULL;
+  if (!out->xyz || !out->scalar || !out->pass || (by_pass && !out->pass_offsets) ||
+    (p->compute_normals && !out->normal))
   {
     pbvr_particles_free(out);
-    free(blocks);
-    free(counts);
-    free(n_in);
-    free(offsets);
-    return PBVR_ERR_MEMORY;
+    err = PBVR_ERR_MEMORY;
+    goto done;
   }
   out->count = n;
+  size_t start = 0;
+  for (size_t r = 0; r < ctx.buckets; ++r)
+  {
+    if (by_pass)
+      out->pass_offsets[r] = start;
+    for (size_t b = 0; b < nblocks; ++b)
+    {
+      size_t k = hist[b * ctx.buckets + r];
+      hist[b * ctx.buckets + r] = start;
+      start += k;
+    }
+  }
+  if (by_pass)
+    out->pass_offsets[R] = start;
 
   double t1 = omp_get_wtime();
-  size_t done = 0;
+  size_t finished_blocks = 0;
   size_t shortage = 0, fallbacks = 0;
   int threads = p->threads;
 #pragma omp parallel num_threads(threads > 0 ? threads : omp_get_max_threads()) \
@@ -726,13 +772,13 @@ static int run(const pbvr_mesh* mesh, const pbvr_density_table* table, const pbv
     {
       if (stopped(&ctx))
         continue;
-      writer w = { out, offsets[b], NULL, table->range_min, table->range_max - table->range_min,
-        { 0.0f, 0.0f, 0.0f } };
+      writer w = { out, hist + b * ctx.buckets, by_pass, NULL, table->range_min,
+        table->range_max - table->range_min, { 0.0f, 0.0f, 0.0f } };
       cell_tallies tally = { 0, 0 };
-      size_t end = (b + 1) * PBVR_BLOCK < ncells ? (b + 1) * PBVR_BLOCK : ncells;
+      size_t end = (b + 1) * B < ncells ? (b + 1) * B : ncells;
       if (blocks[b].particles == 0) /* nothing to write: skip its cells */
-        end = b * PBVR_BLOCK;
-      for (size_t c = b * PBVR_BLOCK; c < end; ++c)
+        end = b * B;
+      for (size_t c = b * B; c < end; ++c)
       {
         if (counts[c] == 0)
           continue;
@@ -750,7 +796,7 @@ static int run(const pbvr_mesh* mesh, const pbvr_density_table* table, const pbv
       fallbacks += tally.fallbacks;
       size_t finished;
 #pragma omp atomic capture
-      finished = ++done;
+      finished = ++finished_blocks;
       if (omp_get_thread_num() == 0 &&
         report(&ctx, 0.5 + 0.5 * (double)finished / (double)nblocks))
         request_abort(&ctx);
@@ -762,13 +808,14 @@ static int run(const pbvr_mesh* mesh, const pbvr_density_table* table, const pbv
   st->cells_shortage = shortage;
   st->rejection_fallbacks = fallbacks;
   st->fill_seconds = omp_get_wtime() - t1;
-  free(blocks);
-  free(counts);
-  free(n_in);
-  free(offsets);
   err = atomic_load(&ctx.abort) ? PBVR_ERR_ABORTED : atomic_load(&ctx.error);
   if (err != PBVR_OK)
     pbvr_particles_free(out);
+done:
+  free(blocks);
+  free(counts);
+  free(n_in);
+  free(hist);
   return err;
 }
 

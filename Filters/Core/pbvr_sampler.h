@@ -4,8 +4,12 @@
  *  1. count: each cell's expected count per pass n (by the chosen method),
  *     and its integer total for R passes: floor(R n) plus one with
  *     probability equal to the fraction (the same rounding for every
- *     method); then an exclusive prefix sum gives each cell its slice;
- *  2. fill: each cell writes its particles into its own slice.
+ *     method); and each particle's pass (the first draws of the cell's
+ *     placement stream), tallied per block and pass; an exclusive scan of
+ *     the tallies, pass by pass, gives each (block, pass) its slice;
+ *  2. fill: each block writes its particles into its slices.
+ * The output is in pass order (pass_offsets), ready to draw pass by pass;
+ * or, with PBVR_ORDER_CELL, in cell order (one slice per cell, no tally).
  * No locks and nothing to merge. Every random draw of a cell comes from
  * streams keyed by (seed, cell key) (pbvr_rng.h), so the particles, and
  * their order, are byte-identical for any thread count, and a cell's
@@ -16,8 +20,7 @@
  * Repeat level R: R independent sets of density ρ, one per ensemble pass;
  * equivalently one set of density R ρ whose particles each get a uniformly
  * random pass, which is what is drawn. LAYERED selects without replacement
- * within each pass, as the paper does for one set, and so writes a cell's
- * particles in pass order; the other methods write them as drawn.
+ * within each pass, as the paper does for one set.
  *
  * Cell keys, and the index that lets a run skip the cells outside the TF's
  * support without reading their points: pbvr_mesh.h.
@@ -45,6 +48,12 @@ const char* pbvr_method_name(pbvr_method method);
 /* Returns -1 for an unknown name. */
 int pbvr_method_from_name(const char* name);
 
+typedef enum pbvr_order
+{
+  PBVR_ORDER_PASS = 0, /* by pass, then by cell: pass_offsets gives each pass */
+  PBVR_ORDER_CELL = 1  /* by cell: each cell's particles together (pass_offsets NULL) */
+} pbvr_order;
+
 typedef struct pbvr_params
 {
   pbvr_method method;
@@ -56,6 +65,7 @@ typedef struct pbvr_params
   int threads;               /* 0: OpenMP's default */
   int compute_normals;
   size_t max_particles;      /* 0: no limit */
+  pbvr_order order;          /* the output's order (default PBVR_ORDER_PASS) */
   /* Called now and then from one thread with the fraction done; a non-zero
    * return aborts the run (PBVR_ERR_ABORTED, no particles). */
   int (*progress)(void* user, double fraction);
@@ -71,6 +81,7 @@ typedef struct pbvr_particles
   float* scalar;   /* data units */
   float* normal;   /* 3 per particle, -g/|g| (zero in flat cells); NULL unless asked */
   uint16_t* pass;  /* 0 .. R-1 */
+  size_t* pass_offsets; /* PBVR_ORDER_PASS: R + 1, pass r is [pass_offsets[r], pass_offsets[r+1]) */
 } pbvr_particles;
 
 void pbvr_particles_free(pbvr_particles* particles);

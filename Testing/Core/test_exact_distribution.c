@@ -240,6 +240,7 @@ int main(void)
   const int R = 16;
   pbvr_params p;
   pbvr_params_default(&p);
+  p.order = PBVR_ORDER_CELL; /* each cell's particles in one slice */
   p.method = PBVR_EXACT;
   p.repeat_level = R;
   p.seed = 20240601;

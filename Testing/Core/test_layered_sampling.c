@@ -108,6 +108,7 @@ static summary check_run(const pbvr_mesh* mesh, const pbvr_density_table* table,
   memset(&sm, 0, sizeof(sm));
   pbvr_params p;
   pbvr_params_default(&p);
+  p.order = PBVR_ORDER_CELL; /* each cell's particles in one slice */
   p.method = PBVR_LAYERED;
   p.pregen = pre;
   p.repeat_level = R;
@@ -286,6 +287,7 @@ int main(void)
   /* Against EXACT's total. */
   pbvr_params p;
   pbvr_params_default(&p);
+  p.order = PBVR_ORDER_CELL; /* each cell's particles in one slice */
   p.method = PBVR_EXACT;
   p.repeat_level = 4;
   p.threads = 2;

@@ -41,6 +41,27 @@ static int same_slice(const pbvr_particles* a, size_t ia, const pbvr_particles* 
     memcmp(a->normal + 3 * ia, b->normal + 3 * ib, sizeof(float) * 3 * n) == 0;
 }
 
+/* The pass-ordered output `a` is the cell-ordered output `c` sorted by pass,
+ * stably (within a pass: cell order, then draw order), and its pass offsets
+ * bound each pass's slice. */
+static int pass_order_of(const pbvr_particles* a, const pbvr_particles* c, int R)
+{
+  if (a->count != c->count || !a->pass_offsets || a->pass_offsets[0] != 0 ||
+    a->pass_offsets[R] != a->count)
+    return 0;
+  size_t* next = malloc(sizeof(size_t) * (size_t)R);
+  int same = 1;
+  for (int r = 0; r < R; ++r)
+    next[r] = a->pass_offsets[r];
+  for (size_t i = 0; i < c->count && same; ++i)
+  {
+    size_t j = next[c->pass[i]]++;
+    same = j < a->pass_offsets[c->pass[i] + 1] && same_slice(a, j, c, i, 1);
+  }
+  free(next);
+  return same;
+}
+
 /* pbvr_cell_key_from_points: the same for the four points in any order,
  * alike for -0 and +0, different for different cells. */
 static void test_keys(void)
@@ -159,6 +180,16 @@ int main(void)
     CHECK(!same_particles(&o1, &o3));
     pbvr_particles_free(&o3);
     p.seed = 4242;
+
+    /* Pass order (the default) is cell order sorted by pass. */
+    p.order = PBVR_ORDER_CELL;
+    p.threads = 2;
+    CHECK_INT(pbvr_sample(&mesh, &table, &p, &o3, &s3), PBVR_OK);
+    CHECK(o3.pass_offsets == NULL);
+    CHECK_MSG(pass_order_of(&o1, &o3, p.repeat_level), "%s: pass order is not cell order sorted by pass",
+      pbvr_method_name(p.method));
+    pbvr_particles_free(&o1);
+    o1 = o3; /* the permutations below compare cells' slices */
 
     /* Cell order: keys from the points. */
     p.threads = 1;

@@ -185,6 +185,21 @@ normals = d.GetPointData().GetNormals()
 check(normals is not None and abs(math.sqrt(sum(normals.GetComponent(0, c) ** 2 for c in range(3))) - 1) < 1e-5,
       "unit Normals by default")
 n_exact = d.GetNumberOfPoints()
+# The ranges ParaView shows (set by the filter, not scanned) are the arrays' own.
+import numpy as np
+for name in ("Colors", "Normals"):
+    values = vtk_to_numpy(d.GetPointData().GetArray(name)).astype(np.float64)
+    info = f.PointData[name]
+    shown = [info.GetRange(c) for c in range(3)] + [info.GetRange(-1)]
+    want = [(values[:, c].min(), values[:, c].max()) for c in range(3)]
+    norms = np.sqrt((values ** 2).sum(axis=1))
+    want.append((norms.min(), norms.max()))
+    check(all(abs(a - b) <= 1e-6 * max(1.0, abs(b)) for r, w in zip(shown, want) for a, b in zip(r, w)),
+          "%s: the ranges in the data information are the array's (%s, want %s)" % (name, shown, want))
+xyz = vtk_to_numpy(d.GetPoints().GetData())
+bounds_shown = f.GetDataInformation().GetBounds()
+check(all(abs(bounds_shown[2 * c] - xyz[:, c].min()) < 1e-6 and abs(bounds_shown[2 * c + 1] - xyz[:, c].max()) < 1e-6
+          for c in range(3)), "the bounds in the data information are the particles'")
 
 # Editing the transfer function re-executes the filter on the mesh it kept
 # (PBVRMeshReused): the same particles as a fresh filter's.
