@@ -161,6 +161,21 @@ int pbvr_density_build(pbvr_density_table* t, const double* x, const double* alp
       t->rho_max = t->rho[k];
   }
   t->M = t->cum[m - 1];
+
+  t->nbuckets = 2 * m;
+  t->bucket = malloc(sizeof(int) * (size_t)t->nbuckets);
+  if (!t->bucket)
+  {
+    pbvr_density_free(t);
+    return PBVR_ERR_MEMORY;
+  }
+  for (int j = 0, k = 0; j < t->nbuckets; ++j)
+  {
+    double at = (double)j / t->nbuckets;
+    while (k + 1 < m - 1 && t->s[k + 1] <= at)
+      ++k;
+    t->bucket[j] = k;
+  }
   return PBVR_OK;
 }
 
@@ -169,7 +184,10 @@ void pbvr_density_free(pbvr_density_table* t)
   free(t->s);
   free(t->rho);
   free(t->cum);
+  free(t->bucket);
   t->s = t->rho = t->cum = NULL;
+  t->bucket = NULL;
+  t->nbuckets = 0;
   t->n = 0;
   t->M = 0.0;
   t->rho_max = 0.0;
@@ -182,6 +200,18 @@ int pbvr_density_interval(const pbvr_density_table* t, double s)
     return 0;
   if (s >= t->s[hi])
     return hi - 1;
+  if (t->bucket)
+  {
+    /* The largest k <= n - 2 with s[k] <= s, as the search below finds. */
+    double f = s * t->nbuckets;
+    int j = f < t->nbuckets ? (int)f : t->nbuckets - 1;
+    int k = t->bucket[j];
+    while (k > 0 && t->s[k] > s) /* f rounded up across a bucket's edge */
+      --k;
+    while (k + 1 < hi && t->s[k + 1] <= s)
+      ++k;
+    return k;
+  }
   while (hi - lo > 1) /* s[lo] <= s < s[hi] */
   {
     int mid = (lo + hi) / 2;

@@ -41,6 +41,10 @@ typedef struct pbvr_density_table
   double range_min, range_max; /* the TF's scalar range, data units */
   double unit_distance;        /* u */
   double particle_side;        /* l */
+  /* For pbvr_density_interval in O(1): bucket[j] is the interval that holds
+   * j / nbuckets (NULL: a binary search). */
+  int* bucket;
+  int nbuckets;
 } pbvr_density_table;
 
 /* Opacity control points (x[i] in data units, increasing; alpha[i] in [0, 1]),

@@ -75,6 +75,13 @@ size_t pbvr_exact_pieces(const pbvr_density_table* t, const pbvr_tet* tet, pbvr_
   double cum = 0.0;
   double xa = 0.0;
   int section = 0;
+  /* ρ and M at the current piece's start, carried over from the end of the
+   * last piece (both are continuous); t0 + xa can land one rounding step
+   * past a knot where ρ falls to 0: the linear extrapolation is then slightly
+   * negative, and clamped. */
+  double ra = rho_between(t, k, t0);
+  ra = ra > 0.0 ? ra : 0.0;
+  double m0 = 0.0; /* M(0) = 0 */
   while (section < 3)
   {
     double xb = bounds[section];
@@ -84,7 +91,9 @@ size_t pbvr_exact_pieces(const pbvr_density_table* t, const pbvr_tet* tet, pbvr_
       double xk = t->s[k] - t0;
       if (xk <= xa)
       {
-        ++k;
+        ++k; /* a knot at or below the start; where knots repeat (a step), ρ jumps there */
+        ra = rho_between(t, k, t0 + xa);
+        ra = ra > 0.0 ? ra : 0.0;
         continue;
       }
       if (xk < xb)
@@ -96,11 +105,8 @@ size_t pbvr_exact_pieces(const pbvr_density_table* t, const pbvr_tet* tet, pbvr_
     double h = xb - xa;
     if (h > 0.0)
     {
-      /* t0 + xa can land one rounding step past a knot where ρ falls to 0:
-       * the linear extrapolation is then slightly negative. */
-      double ra = fmax(rho_between(t, k, t0 + xa), 0.0);
-      double rb = fmax(rho_between(t, k, t0 + xb), 0.0);
-      double m0 = bspline_eval(&m, section, xa);
+      double rb = at_knot ? t->rho[k] : rho_between(t, k, t0 + xb);
+      rb = rb > 0.0 ? rb : 0.0;
       double m2 = bspline_eval(&m, section, xb);
       double m1 = 2.0 * bspline_eval(&m, section, 0.5 * (xa + xb)) - 0.5 * (m0 + m2);
       if (m1 < 0.0) /* rounding only: the exact coefficient is >= 0 */
@@ -120,12 +126,20 @@ size_t pbvr_exact_pieces(const pbvr_density_table* t, const pbvr_tet* tet, pbvr_
         p->section = section;
         ++np;
       }
+      ra = rb;
+      m0 = m2;
     }
     xa = xb;
     if (at_knot)
       ++k;
     else
+    {
       ++section;
+      /* M at a section's start from that section's own formula (the same
+       * value up to rounding, but the formula the piece uses). */
+      if (section < 3)
+        m0 = bspline_eval(&m, section, xa);
+    }
   }
   return np;
 }

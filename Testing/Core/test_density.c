@@ -344,8 +344,42 @@ static void test_step(void)
   }
 }
 
+/* pbvr_density_interval's buckets give what its binary search gives, on a
+ * table with uniform knots, control points between them and a step (two
+ * knots at one s), at random values, at every knot and one ulp either side. */
+static void test_interval_buckets(void)
+{
+  const double x[] = { 0.0, 0.1234, 0.3, 0.3, 0.5, 0.50001, 0.9, 1.0 };
+  const double a[] = { 0.1, 0.2, 0.2, 0.7, 0.4, 0.0, 0.6, 0.6 };
+  pbvr_density_table t;
+  CHECK_INT(pbvr_density_build(&t, x, a, 8, 0.0, 1.0, 0.1, 0.01, 37), PBVR_OK);
+  CHECK(t.bucket != NULL && t.nbuckets > 0);
+  pbvr_density_table plain = t;
+  plain.bucket = NULL; /* the binary search */
+  size_t differ = 0, tried = 0;
+  uint64_t state = 12345;
+  for (int i = 0; i < 200000; ++i)
+  {
+    state = state * 6364136223846793005ULL + 1442695040888963407ULL;
+    double u = (double)(state >> 11) * 0x1.0p-53 * 1.2 - 0.1;
+    differ += pbvr_density_interval(&t, u) != pbvr_density_interval(&plain, u);
+    ++tried;
+  }
+  for (int k = 0; k < t.n; ++k)
+    for (int d = -1; d <= 1; ++d)
+    {
+      double u = d < 0 ? nextafter(t.s[k], -1.0) : (d > 0 ? nextafter(t.s[k], 2.0) : t.s[k]);
+      differ += pbvr_density_interval(&t, u) != pbvr_density_interval(&plain, u);
+      ++tried;
+    }
+  printf("interval buckets: %zu of %zu lookups differ from the binary search\n", differ, tried);
+  CHECK_INT(differ, 0);
+  pbvr_density_free(&t);
+}
+
 int main(void)
 {
+  test_interval_buckets();
   test_known_values();
   test_M_converges();
   test_spike();
