@@ -27,3 +27,11 @@ if(ParaView_FOUND)
   add_executable(pbvr-make-mesh pbvr_make_mesh.cxx)
   target_link_libraries(pbvr-make-mesh PRIVATE pbvr_synthetic VTK::CommonCore VTK::CommonDataModel VTK::IOXML)
 endif()
+if(ParaView_FOUND)
+  find_program(PBVR_BIG_MESH_PVBATCH pvbatch)
+  if(PBVR_BIG_MESH_PVBATCH)
+    add_test(NAME bench.big_mesh
+      COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_big_mesh.py $<TARGET_FILE:pbvr-make-mesh>
+              ${PBVR_BIG_MESH_PVBATCH} $<TARGET_FILE:PBVR> $<TARGET_FILE:pbvr-bench> ${CMAKE_CURRENT_SOURCE_DIR})
+  endif()
+endif()
