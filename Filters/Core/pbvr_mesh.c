@@ -48,11 +48,6 @@ uint64_t pbvr_cell_key_from_points(const double v[4][3])
   return pbvr_cell_key(h);
 }
 
-static double read_value(const void* data, pbvr_type type, size_t i)
-{
-  return type == PBVR_FLOAT64 ? ((const double*)data)[i] : (double)((const float*)data)[i];
-}
-
 int pbvr_mesh_cell(const pbvr_mesh* m, size_t c, double v[4][3], double S[4])
 {
   for (int i = 0; i < 4; ++i)
@@ -61,8 +56,8 @@ int pbvr_mesh_cell(const pbvr_mesh* m, size_t c, double v[4][3], double S[4])
     if (id < 0 || (uint64_t)id >= m->npoints)
       return 0;
     for (int k = 0; k < 3; ++k)
-      v[i][k] = read_value(m->points, m->points_type, 3 * (size_t)id + (size_t)k);
-    S[i] = read_value(m->scalars, m->scalars_type, (size_t)id);
+      v[i][k] = pbvr_read_value(m->points, m->points_type, 3 * (size_t)id + (size_t)k);
+    S[i] = pbvr_read_value(m->scalars, m->scalars_type, (size_t)id);
   }
   return 1;
 }
@@ -111,7 +106,7 @@ int pbvr_mesh_index_build(pbvr_mesh_index* ix, const pbvr_mesh* m, int threads)
     {
       double x[3];
       for (int k = 0; k < 3; ++k)
-        x[k] = read_value(m->points, m->points_type, 3 * i + (size_t)k);
+        x[k] = pbvr_read_value(m->points, m->points_type, 3 * i + (size_t)k);
       ix->point_keys[i] = pbvr_point_key(x);
     }
 #pragma omp for schedule(static)
@@ -132,7 +127,7 @@ int pbvr_mesh_index_build(pbvr_mesh_index* ix, const pbvr_mesh* m, int threads)
             nan = 1;
             break;
           }
-          double S = read_value(m->scalars, m->scalars_type, (size_t)id);
+          double S = pbvr_read_value(m->scalars, m->scalars_type, (size_t)id);
           nan |= isnan(S);
           lo = S < lo ? S : lo;
           hi = S > hi ? S : hi;

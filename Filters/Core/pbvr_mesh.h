@@ -51,6 +51,12 @@ typedef struct pbvr_mesh
   const pbvr_mesh_index* index; /* NULL: none; else built for this mesh by pbvr_mesh_index_build */
 } pbvr_mesh;
 
+/* Element i of an array of the given type, as a double. */
+static inline double pbvr_read_value(const void* data, pbvr_type type, size_t i)
+{
+  return type == PBVR_FLOAT64 ? ((const double*)data)[i] : (double)((const float*)data)[i];
+}
+
 /* Hash of one point's coordinates (-0 and +0 alike). */
 uint64_t pbvr_point_key(const double x[3]);
 /* The key of a cell from its points' hashes, in any order. */

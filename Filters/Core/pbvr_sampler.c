@@ -150,11 +150,6 @@ static void scratch_free(scratch* s)
   free(s->pass_count);
 }
 
-static double read_value(const void* data, pbvr_type type, size_t i)
-{
-  return type == PBVR_FLOAT64 ? ((const double*)data)[i] : (double)((const float*)data)[i];
-}
-
 /* 1 when cell c's values all lie outside the TF's support (so it makes no
  * particle whatever its shape); 0 otherwise, or when a point id is out of
  * range (load_cell reports that). */
@@ -167,7 +162,7 @@ static int culled(const run_context* ctx, size_t c)
     int64_t id = m->tets[4 * c + (size_t)i];
     if (id < 0 || (uint64_t)id >= m->npoints)
       return 0;
-    double S = (read_value(m->scalars, m->scalars_type, (size_t)id) - ctx->table->range_min) *
+    double S = (pbvr_read_value(m->scalars, m->scalars_type, (size_t)id) - ctx->table->range_min) *
       ctx->inv_width;
     if (isnan(S))
       return 0; /* an invalid cell, counted as such */
