@@ -16,6 +16,7 @@
 #include "vtkSmartPointer.h"
 
 class vtkPBVRParticleMapper;
+class vtkPolyData;
 class vtkVolume;
 
 class PBVRREPRESENTATION_EXPORT vtkPBVRRepresentation : public vtkPVDataRepresentation
@@ -49,6 +50,7 @@ protected:
   vtkPBVRParticleMapper* Mapper;
   vtkVolume* Volume;
   vtkSmartPointer<vtkDataObject> Particles;
+  vtkSmartPointer<vtkPolyData> Gathered; /* every rank's particles, with several ranks */
   double DataBounds[6];
 
 private:
