@@ -20,6 +20,7 @@
 #include "vtkIntArray.h"
 #include "vtkNew.h"
 #include "vtkCommunicator.h"
+#include "vtkCompositeDataSet.h"
 #include "vtkMultiProcessController.h"
 #include "vtkObjectFactory.h"
 #include "vtkPiecewiseFunction.h"
@@ -273,7 +274,7 @@ bool AllTets(vtkUnstructuredGrid* grid)
 
 /* The block's cells as linear tets (point ids), 0D/1D/2D cells counted;
  * `source` (if not null) gets the input cell of each tet, for cell data. */
-void LinearTets(vtkUnstructuredGrid* grid, std::vector<int64_t>& tets, std::vector<vtkIdType>* source,
+bool LinearTets(vtkUnstructuredGrid* grid, std::vector<int64_t>& tets, std::vector<vtkIdType>* source,
   vtkIdType& skipped)
 {
   const vtkIdType ncells = grid->GetNumberOfCells();
@@ -292,7 +293,7 @@ void LinearTets(vtkUnstructuredGrid* grid, std::vector<int64_t>& tets, std::vect
       for (vtkIdType c = 0; c < ncells; ++c)
         (*source)[c] = c;
     }
-    return;
+    return true;
   }
   tets.reserve(4 * static_cast<size_t>(ncells));
   vtkNew<vtkGenericCell> cell;
@@ -314,6 +315,11 @@ void LinearTets(vtkUnstructuredGrid* grid, std::vector<int64_t>& tets, std::vect
     }
     if (type == VTK_EMPTY_CELL)
       continue;
+    vtkIdType n;
+    const vtkIdType* p;
+    grid->GetCellPoints(c, n, p);
+    if (std::any_of(p, p + n, [grid](vtkIdType id) { return id < 0 || id >= grid->GetNumberOfPoints(); }))
+      return false; /* VTK's cell would read past the points */
     grid->GetCell(c, cell);
     if (cell->GetCellDimension() != 3)
     {
@@ -329,13 +335,15 @@ void LinearTets(vtkUnstructuredGrid* grid, std::vector<int64_t>& tets, std::vect
         source->push_back(c);
     }
   }
+  return true;
 }
 }
 
 /* The block's mesh as the core reads it: the one kept from the last
  * execution when it was made from this grid and array, unchanged since. */
 vtkPBVRLayeredSamplingFilter::CoreMesh* vtkPBVRLayeredSamplingFilter::MeshFor(size_t block,
-  vtkUnstructuredGrid* input, vtkDataArray* array, bool cellScalars, bool& reused)
+  const std::string& where, vtkUnstructuredGrid* input, vtkDataArray* array, bool cellScalars,
+  bool& reused)
 {
   if (this->Meshes.size() <= block)
     this->Meshes.resize(block + 1);
@@ -374,7 +382,14 @@ vtkPBVRLayeredSamplingFilter::CoreMesh* vtkPBVRLayeredSamplingFilter::MeshFor(si
   }
   else
   {
-    LinearTets(input, m->Tets, cellScalars ? &source : nullptr, m->Skipped);
+    const vtkIdType npoints = input->GetNumberOfPoints();
+    if (!LinearTets(input, m->Tets, cellScalars ? &source : nullptr, m->Skipped) ||
+      std::any_of(m->Tets.begin(), m->Tets.end(), [npoints](int64_t id) { return id < 0 || id >= npoints; }))
+    {
+      vtkErrorMacro(<< where << "a cell refers to a point that does not exist (the ids must lie in [0, "
+                    << npoints << ")): not sampled.");
+      return nullptr;
+    }
     ntets = m->Tets.size() / 4;
   }
 
@@ -455,9 +470,15 @@ vtkPBVRLayeredSamplingFilter::CoreMesh* vtkPBVRLayeredSamplingFilter::MeshFor(si
 
 
   const int err = pbvr_mesh_index_build(&m->Index, &m->Mesh, this->NumberOfThreads);
+  if (err == PBVR_ERR_MESH)
+  {
+    vtkErrorMacro(<< where << "a cell refers to a point that does not exist (the ids must lie in [0, "
+                  << m->Mesh.npoints << ")): not sampled.");
+    return nullptr;
+  }
   if (err != PBVR_OK)
   {
-    vtkErrorMacro("Sampling failed: " << pbvr_strerror(err));
+    vtkErrorMacro(<< where << "sampling failed: " << pbvr_strerror(err));
     return nullptr;
   }
   m->Mesh.index = &m->Index;
@@ -465,8 +486,8 @@ vtkPBVRLayeredSamplingFilter::CoreMesh* vtkPBVRLayeredSamplingFilter::MeshFor(si
   return m;
 }
 
-int vtkPBVRLayeredSamplingFilter::SampleBlock(size_t block, vtkUnstructuredGrid* input,
-  vtkPolyData* output, Context& ctx, double p0, double p1)
+int vtkPBVRLayeredSamplingFilter::SampleBlock(size_t block, const std::string& where,
+  vtkUnstructuredGrid* input, vtkPolyData* output, Context& ctx, double p0, double p1)
 {
   output->Initialize();
   if (!input || input->GetNumberOfCells() == 0)
@@ -475,14 +496,23 @@ int vtkPBVRLayeredSamplingFilter::SampleBlock(size_t block, vtkUnstructuredGrid*
   vtkDataArray* array = this->GetInputArrayToProcess(0, input, association);
   if (!array)
   {
-    vtkErrorMacro("The input has no array to sample: choose one with Scalars (SetInputArrayToProcess).");
+    vtkInformation* chosen = this->GetInputArrayInformation(0);
+    const char* name = chosen && chosen->Has(vtkDataObject::FIELD_NAME())
+      ? chosen->Get(vtkDataObject::FIELD_NAME())
+      : nullptr;
+    if (name && *name)
+      vtkErrorMacro(<< where << "the array '" << name
+                    << "' is not in the input's point or cell data: choose another with Scalars.");
+    else
+      vtkErrorMacro(<< where << "the input has no array to sample: choose one with Scalars "
+                                "(SetInputArrayToProcess).");
     return 0;
   }
   const bool cellScalars = association == vtkDataObject::FIELD_ASSOCIATION_CELLS;
 
   const double T0 = Now(); /* conversion, sampling and packing are timed */
   bool reused = false;
-  CoreMesh* m = this->MeshFor(block, input, array, cellScalars, reused);
+  CoreMesh* m = this->MeshFor(block, where, input, array, cellScalars, reused);
   if (!m)
     return 0;
   ctx.Skipped += m->Skipped;
@@ -511,7 +541,7 @@ int vtkPBVRLayeredSamplingFilter::SampleBlock(size_t block, vtkUnstructuredGrid*
   const double T2 = Now();
   if (err == PBVR_ERR_TOO_MANY)
   {
-    vtkErrorMacro("Sampling would make " << stats.particles
+    vtkErrorMacro(<< where << "sampling would make " << stats.particles
                                          << " particles, above MaximumNumberOfParticles = "
                                          << this->MaximumNumberOfParticles
                                          << ". Lower ImageResolution (the count grows with its "
@@ -522,9 +552,12 @@ int vtkPBVRLayeredSamplingFilter::SampleBlock(size_t block, vtkUnstructuredGrid*
     return 0;
   if (err != PBVR_OK)
   {
-    vtkErrorMacro("Sampling failed: " << pbvr_strerror(err));
+    vtkErrorMacro(<< where << "sampling failed: " << pbvr_strerror(err));
     return 0;
   }
+  if (stats.cells_invalid > 0)
+    vtkWarningMacro(<< where << stats.cells_invalid
+                    << " cells have a NaN or infinite value or coordinate: they make no particles.");
 
   /* Pack: the core's arrays, in pass order already, become the output's
    * (no copy); the colours are mapped in parallel. Every array's value ranges
@@ -659,6 +692,7 @@ int vtkPBVRLayeredSamplingFilter::RequestData(
   /* The blocks: one grid, or every leaf of a tree. */
   std::vector<vtkUnstructuredGrid*> grids;
   std::vector<vtkSmartPointer<vtkPolyData>> outs;
+  std::vector<std::string> labels; /* how errors name each block */
   auto tree = vtkDataObjectTree::SafeDownCast(input);
   auto outTree = vtkDataObjectTree::SafeDownCast(output);
   if (tree && outTree)
@@ -679,12 +713,17 @@ int vtkPBVRLayeredSamplingFilter::RequestData(
       outTree->SetDataSet(it, pd);
       grids.push_back(grid);
       outs.push_back(pd);
+      std::string label = "Block " + std::to_string(it->GetCurrentFlatIndex());
+      if (it->HasCurrentMetaData() && it->GetCurrentMetaData()->Has(vtkCompositeDataSet::NAME()))
+        label += std::string(" '") + it->GetCurrentMetaData()->Get(vtkCompositeDataSet::NAME()) + "'";
+      labels.push_back(label + ": ");
     }
   }
   else
   {
     grids.push_back(vtkUnstructuredGrid::SafeDownCast(input));
     outs.push_back(vtkPolyData::SafeDownCast(output));
+    labels.push_back("Input: ");
     if (!grids[0] || !outs[0])
     {
       vtkErrorMacro("Input must be a vtkUnstructuredGrid or a composite dataset of them.");
@@ -753,10 +792,21 @@ int vtkPBVRLayeredSamplingFilter::RequestData(
     arrayRange[1] = -globalMins[7];
     this->Controller->AllReduce(&localCells, &cells, 1, vtkCommunicator::SUM_OP);
   }
-  if (cells == 0 || localCells == 0)
-    return 1; /* nothing to sample here: empty output */
+  if (cells == 0)
+  {
+    vtkWarningMacro("The input has no cells: there is nothing to sample.");
+    return 1;
+  }
+  if (localCells == 0)
+    return 1; /* nothing to sample on this process: empty output */
   const double D = std::sqrt((hi[0] - lo[0]) * (hi[0] - lo[0]) + (hi[1] - lo[1]) * (hi[1] - lo[1]) +
     (hi[2] - lo[2]) * (hi[2] - lo[2]));
+  if (!std::isfinite(D))
+  {
+    vtkErrorMacro("The input's bounds are not finite (an infinite coordinate): the particle size "
+                  "cannot be set. Remove the points with infinite coordinates.");
+    return 0;
+  }
   if (!(D > 0.0))
   {
     vtkErrorMacro("The input's bounds have zero size: there is no volume to sample.");
@@ -830,20 +880,34 @@ int vtkPBVRLayeredSamplingFilter::RequestData(
   this->Meshes.resize(grids.size()); /* blocks no longer there are released */
   /* Each block, with its share of the progress bar by cells. */
   vtkIdType done = 0;
+  std::vector<std::string> failed;
   for (size_t b = 0; b < grids.size(); ++b)
   {
     const vtkIdType nb = grids[b] ? grids[b]->GetNumberOfCells() : 0;
     const double p0 = static_cast<double>(done) / cells;
     const double p1 = static_cast<double>(done + nb) / cells;
-    if (!this->SampleBlock(b, grids[b], outs[b], ctx, p0, p1))
+    if (!this->SampleBlock(b, labels[b], grids[b], outs[b], ctx, p0, p1))
     {
-      for (auto& pd : outs) /* nothing partial is presented as complete */
-        pd->Initialize();
-      if (grids.size() > 1)
-        vtkErrorMacro("Block " << b << " of " << grids.size() << " failed; no output.");
-      return 0;
+      if (this->GetAbortExecute() || grids.size() == 1)
+      {
+        for (auto& pd : outs) /* an abort, or the only block: no output */
+          pd->Initialize();
+        return 0;
+      }
+      failed.push_back(labels[b].substr(0, labels[b].size() - 2));
     }
     done += nb;
+  }
+  if (!failed.empty())
+  {
+    /* The failed blocks' outputs are empty, the others are complete. */
+    std::string names;
+    for (const std::string& f : failed)
+      names += (names.empty() ? "" : ", ") + f;
+    vtkErrorMacro(<< failed.size() << " of " << grids.size() << " blocks failed (" << names
+                  << "; see above): their outputs are empty, the other blocks were sampled.");
+    if (failed.size() == grids.size())
+      return 0;
   }
   if (ctx.Skipped > 0)
     vtkWarningMacro(<< ctx.Skipped << " cells that are not 3D (vertices, lines, polygons) were skipped.");

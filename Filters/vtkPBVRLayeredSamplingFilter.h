@@ -40,6 +40,7 @@
 #include "vtkDataObjectAlgorithm.h"
 
 #include <memory>
+#include <string>
 #include <vector>
 
 class vtkPiecewiseFunction;
@@ -181,10 +182,11 @@ private:
 
   struct Context;
   struct CoreMesh;
-  int SampleBlock(size_t block, vtkUnstructuredGrid* input, vtkPolyData* output, Context& ctx,
-    double progressStart, double progressEnd);
-  CoreMesh* MeshFor(size_t block, vtkUnstructuredGrid* input, vtkDataArray* array, bool cellScalars,
-    bool& reused);
+  /* `where` starts every message about the block ("Block 3 'wall': ", or "Input: "). */
+  int SampleBlock(size_t block, const std::string& where, vtkUnstructuredGrid* input,
+    vtkPolyData* output, Context& ctx, double progressStart, double progressEnd);
+  CoreMesh* MeshFor(size_t block, const std::string& where, vtkUnstructuredGrid* input,
+    vtkDataArray* array, bool cellScalars, bool& reused);
   /* Per block: the mesh as the core read it last, kept for the next execution. */
   std::vector<std::unique_ptr<CoreMesh>> Meshes;
 

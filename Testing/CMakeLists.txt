@@ -1,6 +1,7 @@
 add_subdirectory(Synthetic)
 add_subdirectory(Reference)
 add_subdirectory(Core)
+add_subdirectory(Fuzz)
 add_subdirectory(Benchmark)
 if(ParaView_FOUND)
   add_subdirectory(Python)

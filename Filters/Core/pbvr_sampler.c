@@ -8,6 +8,7 @@
 #include "pbvr_rng.h"
 #include "pbvr_tet.h"
 
+#include <float.h>
 #include <math.h>
 #include <stdatomic.h>
 #include <stdlib.h>
@@ -311,7 +312,9 @@ static void emit(writer* w, const double x[3], double s, uint16_t pass)
   size_t i = w->next[w->by_pass ? pass : 0]++;
   for (int c = 0; c < 3; ++c)
     w->out->xyz[3 * i + (size_t)c] = (float)(w->tet->v0[c] + x[c]);
-  w->out->scalar[i] = (float)(w->range_min + s * w->width);
+  /* Data values beyond float32's range are written as its largest. */
+  double value = w->range_min + s * w->width;
+  w->out->scalar[i] = (float)(value > FLT_MAX ? FLT_MAX : (value < -FLT_MAX ? -FLT_MAX : value));
   w->out->pass[i] = pass;
   if (w->out->normal)
     for (int c = 0; c < 3; ++c)

@@ -78,7 +78,7 @@ typedef struct pbvr_particles
 {
   size_t count;
   float* xyz;      /* 3 per particle, object space */
-  float* scalar;   /* data units */
+  float* scalar;   /* data units (clamped to float32's range) */
   float* normal;   /* 3 per particle, -g/|g| (zero in flat cells); NULL unless asked */
   uint16_t* pass;  /* 0 .. R-1 */
   size_t* pass_offsets; /* PBVR_ORDER_PASS: R + 1, pass r is [pass_offsets[r], pass_offsets[r+1]) */

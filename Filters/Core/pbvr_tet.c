@@ -27,8 +27,8 @@ void pbvr_tet_setup(
   for (int i = 0; i < 4; ++i)
   {
     finite &= isfinite(S[i]) != 0;
-    for (int c = 0; c < 3; ++c)
-      finite &= isfinite(v[i][c]) != 0;
+    for (int c = 0; c < 3; ++c) /* particles are float32: a position beyond its range is lost */
+      finite &= fabs(v[i][c]) <= FLT_MAX;
   }
   for (int c = 0; c < 3; ++c)
     tet->v0[c] = v[0][c];

@@ -11,7 +11,9 @@
  * By Cramer's rule g = (Δs1 e2×e3 + Δs2 e3×e1 + Δs3 e1×e2) / det E.
  *
  * Degenerate cells (status):
- * - PBVR_TET_INVALID: a coordinate or scalar is NaN or infinite. No particles.
+ * - PBVR_TET_INVALID: a coordinate or scalar is NaN or infinite, or a
+ *   coordinate lies beyond float32's range (particle positions are float32).
+ *   No particles.
  * - PBVR_TET_ZERO_VOLUME: |det E| <= 16 ε |e1||e2||e3|, i.e. the volume is
  *   below the rounding error of the determinant itself (ε = DBL_EPSILON), so
  *   neither volume nor gradient means anything. The integral of any density

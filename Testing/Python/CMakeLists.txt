@@ -75,3 +75,10 @@ if(PBVR_PVPYTHON AND PBVR_PVSERVER AND PBVR_MPIEXEC)
   set_tests_properties(mpi.pvserver PROPERTIES TIMEOUT 300 LABELS mpi SKIP_RETURN_CODE 77
     PASS_REGULAR_EXPRESSION "PBVR_PVSERVER_OK" FAIL_REGULAR_EXPRESSION "FAIL ;Traceback")
 endif()
+
+# Bad input: the errors and warnings a user gets, asserted by their text.
+if(PBVR_PVPYTHON)
+  add_test(NAME filter.bad_input
+    COMMAND ${PBVR_PVPYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/test_bad_input.py $<TARGET_FILE:PBVR>)
+  set_tests_properties(filter.bad_input PROPERTIES TIMEOUT 300 LABELS filter)
+endif()
