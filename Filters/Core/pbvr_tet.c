@@ -59,6 +59,10 @@ void pbvr_tet_setup(
   tet->t0 = tet->t[o[0]];
   for (int k = 0; k < 4; ++k)
     tet->d[k] = (S[o[k]] - S[o[0]]) * inv_width;
+  /* Values so far outside the TF's range that normalising them overflows. */
+  for (int i = 0; i < 4; ++i)
+    finite &= isfinite(tet->t[i]) != 0;
+  finite &= isfinite(tet->d[3]) != 0;
 
   const double* e1 = tet->p[1];
   const double* e2 = tet->p[2];
@@ -102,6 +106,13 @@ void pbvr_tet_setup(
     tet->g[c] = ds1 * tet->inv_e[0][c] + ds2 * tet->inv_e[1][c] + ds3 * tet->inv_e[2][c];
   tet->gnorm = norm(tet->g);
   tet->status = (tet->d[3] == 0.0) ? PBVR_TET_FLAT : PBVR_TET_OK;
+  if (!isfinite(tet->gnorm)) /* a gradient beyond double's range: nothing finite to place */
+  {
+    tet->status = PBVR_TET_INVALID;
+    tet->volume = 0.0;
+    tet->gnorm = 0.0;
+    tet->g[0] = tet->g[1] = tet->g[2] = 0.0;
+  }
 }
 
 void pbvr_tet_barycentric(const pbvr_tet* tet, const double x[3], double b[3])

@@ -12,7 +12,8 @@
  *
  * Degenerate cells (status):
  * - PBVR_TET_INVALID: a coordinate or scalar is NaN or infinite, or a
- *   coordinate lies beyond float32's range (particle positions are float32).
+ *   coordinate lies beyond float32's range (particle positions are float32),
+ *   or the values normalised by the TF's range, or the gradient, overflow.
  *   No particles.
  * - PBVR_TET_ZERO_VOLUME: |det E| <= 16 ε |e1||e2||e3|, i.e. the volume is
  *   below the rounding error of the determinant itself (ε = DBL_EPSILON), so

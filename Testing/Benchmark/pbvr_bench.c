@@ -41,6 +41,8 @@ static void usage(FILE* f)
     "  --synthetic N      N^3 cubes over [-1,1]^3, 6 tets each (6 N^3 cells), analytic field\n"
     "  --field F          the synthetic field: marschner-lobb (default) or distance\n"
     "  --tet              one fixed tetrahedron with values 0, 0.35, 0.8, 1 (the paper's figure 2)\n"
+    "  --tet-points X0,Y0,Z0,...,Z3  the single tetrahedron's 4 vertices instead (implies --tet)\n"
+    "  --tet-values S0,S1,S2,S3      its 4 values instead (implies --tet)\n"
     "  --method M,...     samplers to run, one row each\n"
     "  --pregen N,...     LAYERED: pre-generated particles (default 100000)\n"
     "  --samples K,...    MONTECARLO: points per cell (default 64)\n"
@@ -135,6 +137,8 @@ int main(int argc, char** argv)
   const char* tf_path = NULL;
   const char* dataset = NULL;
   int synthetic = 0, single_tet = 0, trials = 1, repeat = 144, table_resolution = 256;
+  double tet_points[MAX_LIST], tet_values[MAX_LIST];
+  int have_tet_points = 0, have_tet_values = 0;
   int count_only = 0, header = 1, use_index = 1;
   const char* reference = NULL;
   pbvr_field field = PBVR_FIELD_MARSCHNER_LOBB;
@@ -177,6 +181,28 @@ int main(int argc, char** argv)
     }
     else if (!strcmp(a, "--tet"))
       single_tet = 1;
+    else if (!strcmp(a, "--tet-points") && v)
+    {
+      single_tet = 1;
+      if (parse_list(v, tet_points) != 12)
+      {
+        fprintf(stderr, "pbvr-bench: --tet-points needs 12 numbers\n");
+        return 2;
+      }
+      have_tet_points = 1;
+      ++i;
+    }
+    else if (!strcmp(a, "--tet-values") && v)
+    {
+      single_tet = 1;
+      if (parse_list(v, tet_values) != 4)
+      {
+        fprintf(stderr, "pbvr-bench: --tet-values needs 4 numbers\n");
+        return 2;
+      }
+      have_tet_values = 1;
+      ++i;
+    }
     else if (!strcmp(a, "--field"))
     {
       NEED_VALUE;
@@ -327,8 +353,8 @@ int main(int argc, char** argv)
   {
     const double p[12] = { 0, 0, 0, 1, 0.1, 0, 0.2, 1, 0.1, 0.1, 0.3, 1 };
     const double s[4] = { 0.0, 0.35, 0.8, 1.0 };
-    memcpy(d.tet_points, p, sizeof(p));
-    memcpy(d.tet_values, s, sizeof(s));
+    memcpy(d.tet_points, have_tet_points ? tet_points : p, sizeof(p));
+    memcpy(d.tet_values, have_tet_values ? tet_values : s, sizeof(s));
     for (int k = 0; k < 4; ++k)
       d.tet_ids[k] = k;
     d.mesh = (pbvr_mesh){ 4, 1, d.tet_points, PBVR_FLOAT64, d.tet_values, PBVR_FLOAT64,

@@ -229,6 +229,12 @@ int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size)
     /* Keep the work bounded: the counting pass alone first. */
     pbvr_stats st;
     int err = pbvr_count(&mesh, &table, &p, &st);
+    if (!(p.delta >= 0.0)) /* a raw NaN or negative δ: refused, and nothing else */
+    {
+      if (err != PBVR_ERR_ARGUMENT)
+        FUZZ_FAIL("δ = %g was not refused (%d)", p.delta, err);
+      break;
+    }
     if (err == PBVR_ERR_TOO_MANY || (err == PBVR_OK && st.particles > p.max_particles))
       continue;
     if (err != PBVR_OK)
