@@ -763,7 +763,7 @@ int vtkPBVRLayeredSamplingFilter::RequestData(
   /* The array's range, for the default opacity ramp. */
   const bool defaultOpacity = !this->OpacityFunction || this->OpacityFunction->GetSize() == 0;
   double arrayRange[2] = { VTK_DOUBLE_MAX, -VTK_DOUBLE_MAX };
-  if (defaultOpacity)
+  if (defaultOpacity || this->SamplingMethod == LAYERED) /* LAYERED: see the warning below */
     for (vtkUnstructuredGrid* g : grids)
     {
       int association;
@@ -856,6 +856,17 @@ int vtkPBVRLayeredSamplingFilter::RequestData(
       vtkErrorMacro("Pre-generation failed: " << pbvr_strerror(err));
       return 0;
     }
+    /* Beyond the TF's range ρ keeps its end value; the pre-generated
+     * particles cover the range only (the failure-mode study: 60 % too few
+     * where most of a cell lies beyond a narrow TF range). */
+    const pbvr_density_table& t = ctx.Table;
+    if (t.n > 0 && ((arrayRange[0] < t.range_min && t.rho[0] > 0.0) ||
+                     (arrayRange[1] > t.range_max && t.rho[t.n - 1] > 0.0)))
+      vtkWarningMacro("The data reach beyond the opacity function's range ["
+        << t.range_min << ", " << t.range_max << "], where its end opacity is not zero: "
+        << "LAYERED's pre-generated particles cover that range only, so cells beyond it get too "
+           "few particles. Widen the opacity function's range to the data's ["
+        << arrayRange[0] << ", " << arrayRange[1] << "], or use Exact.");
   }
 
   /* Colours: the lookup table sampled at ColorTableSize values over its range. */
