@@ -6,13 +6,12 @@ and its good blocks are sampled in full).
 
   pvpython test_bad_input.py PLUGIN.so
 """
-import math
 import sys
 
 from paraview.simple import *
 from paraview import servermanager as sm
-from vtkmodules.vtkCommonCore import (vtkFloatArray, vtkOutputWindow, vtkPoints,
-                                      vtkStringOutputWindow)
+from pbvr_messages import messages
+from vtkmodules.vtkCommonCore import vtkFloatArray, vtkPoints
 from vtkmodules.vtkCommonDataModel import (VTK_TETRA, vtkCompositeDataSet, vtkMultiBlockDataSet,
                                            vtkUnstructuredGrid)
 
@@ -24,17 +23,6 @@ def check(cond, what):
     print(("ok   " if cond else "FAIL ") + what)
     if not cond:
         failures.append(what)
-
-
-def messages(update):
-    original = vtkOutputWindow.GetInstance()
-    log = vtkStringOutputWindow()
-    vtkOutputWindow.SetInstance(log)
-    try:
-        update()
-    finally:
-        vtkOutputWindow.SetInstance(original)
-    return log.GetOutput()
 
 
 def tets(n=3, value=lambda x, y, z: x + y + z, bad_id=False, nan_at=None, inf_at=None):

@@ -18,26 +18,13 @@ import tempfile
 
 from paraview.simple import *
 from paraview import servermanager as sm
+from pbvr_messages import messages
 from vtkmodules.util.numpy_support import vtk_to_numpy
-from vtkmodules.vtkCommonCore import vtkOutputWindow, vtkStringOutputWindow
 
 plugin, bench, data = sys.argv[1], sys.argv[2], sys.argv[3]
 LoadPlugin(plugin, remote=False, ns=globals())
 
 failures = []
-
-
-def messages(update):
-    """What update() writes to VTK's output window (errors and warnings).
-    pvpython prints through that window too, so it is swapped only here."""
-    original = vtkOutputWindow.GetInstance()
-    log = vtkStringOutputWindow()
-    vtkOutputWindow.SetInstance(log)
-    try:
-        update()
-    finally:
-        vtkOutputWindow.SetInstance(original)
-    return log.GetOutput()
 
 
 def check(cond, what):
