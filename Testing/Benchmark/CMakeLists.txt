@@ -35,3 +35,7 @@ if(ParaView_FOUND)
               ${PBVR_BIG_MESH_PVBATCH} $<TARGET_FILE:PBVR> $<TARGET_FILE:pbvr-bench> ${CMAKE_CURRENT_SOURCE_DIR})
   endif()
 endif()
+
+# The failure-mode study's stated findings, on a few of its cases.
+add_test(NAME bench.failure_study
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_failure_study.py $<TARGET_FILE:pbvr-bench>)
