@@ -161,6 +161,11 @@ int pbvr_density_build(pbvr_density_table* t, const double* x, const double* alp
       t->rho_max = t->rho[k];
   }
   t->M = t->cum[m - 1];
+  if (!isfinite(t->M)) /* l² u so small that ρ overflows: no table can be made */
+  {
+    pbvr_density_free(t);
+    return PBVR_ERR_ARGUMENT;
+  }
 
   t->nbuckets = 2 * m;
   t->bucket = malloc(sizeof(int) * (size_t)t->nbuckets);

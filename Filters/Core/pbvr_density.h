@@ -50,7 +50,7 @@ typedef struct pbvr_density_table
 /* Opacity control points (x[i] in data units, increasing; alpha[i] in [0, 1]),
  * piecewise linear between them and clamped beyond, as vtkPiecewiseFunction.
  * Returns 0, or a negative pbvr error code (bad range, u or l <= 0, NaN, x
- * not sorted, no points). */
+ * not sorted, no points, or u and l so small that ρ overflows). */
 int pbvr_density_build(pbvr_density_table* table, const double* x, const double* alpha,
   int npoints, double range_min, double range_max, double unit_distance,
   double particle_side, int resolution);

@@ -377,9 +377,23 @@ static void test_interval_buckets(void)
   pbvr_density_free(&t);
 }
 
+/* A particle size and unit distance so small that ρ overflows: refused
+ * (the fuzzer found the NaN it gave the pre-generation). */
+static void test_overflow(void)
+{
+  const double x[] = { 0.0, 1.0 };
+  const double a[] = { 0.5, 0.5 };
+  pbvr_density_table t;
+  CHECK_INT(pbvr_density_build(&t, x, a, 2, 0.0, 1.0, 1e-200, 1e-200, 8), PBVR_ERR_ARGUMENT);
+  CHECK(t.n == 0 && t.s == NULL);
+  CHECK_INT(pbvr_density_build(&t, x, a, 2, 0.0, 1.0, 1e-20, 1e-20, 8), PBVR_OK); /* ρ ~ 7e59: fine */
+  pbvr_density_free(&t);
+}
+
 int main(void)
 {
   test_interval_buckets();
+  test_overflow();
   test_known_values();
   test_M_converges();
   test_spike();
