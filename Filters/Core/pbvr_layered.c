@@ -50,6 +50,8 @@ int pbvr_pregen_make(pbvr_pregen* pre, const pbvr_density_table* t, size_t N, ui
   {
     double m = 0.5 * (t->rho[i] + t->rho[i + 1]) * (t->s[i + 1] - t->s[i]);
     double share = (double)N * m / t->M;
+    if (!isfinite(share)) /* N m overflows where ρ is near double's largest */
+      share = (double)N * (m / t->M);
     count[i] = (size_t)floor(share);
     remainder[i] = share - (double)count[i];
     total += count[i];
