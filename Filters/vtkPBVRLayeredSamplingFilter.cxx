@@ -575,31 +575,31 @@ int vtkPBVRLayeredSamplingFilter::SampleBlock(size_t block, const std::string& w
     double Range[6], Norm[2];
   };
   std::vector<Known> known;
-  double range[6], norm[2];
   vtkNew<vtkFloatArray> xyz;
   xyz->SetNumberOfComponents(3);
-  pbvr_vec3_ranges(parts.xyz, n, this->NumberOfThreads, range, norm);
+  known.push_back({ xyz, {}, {} });
+  pbvr_vec3_ranges(parts.xyz, n, this->NumberOfThreads, known.back().Range, known.back().Norm);
   xyz->SetArray(parts.xyz, static_cast<vtkIdType>(3 * n), 0, vtkAbstractArray::VTK_DATA_ARRAY_FREE);
   parts.xyz = nullptr;
-  known.push_back({ xyz, { range[0], range[1], range[2], range[3], range[4], range[5] }, { norm[0], norm[1] } });
   vtkNew<vtkUnsignedCharArray> rgb;
   rgb->SetName("Colors");
   rgb->SetNumberOfComponents(3);
   rgb->SetNumberOfTuples(static_cast<vtkIdType>(n));
+  known.push_back({ rgb, {}, {} });
   pbvr_map_colors(parts.scalar, n, ctx.Colors.data(), ColorTableSize, ctx.ColorRange[0],
-    ctx.ColorRange[1], rgb->GetPointer(0), this->NumberOfThreads, range, norm);
-  known.push_back({ rgb, { range[0], range[1], range[2], range[3], range[4], range[5] }, { norm[0], norm[1] } });
+    ctx.ColorRange[1], rgb->GetPointer(0), this->NumberOfThreads, known.back().Range,
+    known.back().Norm);
   vtkSmartPointer<vtkFloatArray> normals;
   if (parts.normal)
   {
     normals = vtkSmartPointer<vtkFloatArray>::New();
     normals->SetName("Normals");
     normals->SetNumberOfComponents(3);
-    pbvr_vec3_ranges(parts.normal, n, this->NumberOfThreads, range, norm);
+    known.push_back({ normals, {}, {} });
+    pbvr_vec3_ranges(parts.normal, n, this->NumberOfThreads, known.back().Range, known.back().Norm);
     normals->SetArray(
       parts.normal, static_cast<vtkIdType>(3 * n), 0, vtkAbstractArray::VTK_DATA_ARRAY_FREE);
     parts.normal = nullptr;
-    known.push_back({ normals, { range[0], range[1], range[2], range[3], range[4], range[5] }, { norm[0], norm[1] } });
   }
   /* With several processes ParaView appends the ranks' outputs before it
    * renders them, which breaks the pass order: each particle then carries
