@@ -101,6 +101,9 @@ struct vtkPBVRLayeredSamplingFilter::Context
   std::vector<unsigned char> Colors; /* ColorTableSize RGB entries */
   double ColorRange[2] = { 0.0, 1.0 };
   vtkIdType Skipped = 0;
+  int RepeatLevel = 0;       /* R used: RepeatLevel, or lower to fit ParticleBudget */
+  std::vector<int> Reused;   /* per block: -1 not converted yet, else whether the kept mesh served */
+  std::string ArrayName;     /* the sampled array's, for the particles' scalar */
   ~Context()
   {
     pbvr_density_free(&this->Table);
@@ -486,15 +489,12 @@ vtkPBVRLayeredSamplingFilter::CoreMesh* vtkPBVRLayeredSamplingFilter::MeshFor(si
   return m;
 }
 
-int vtkPBVRLayeredSamplingFilter::SampleBlock(size_t block, const std::string& where,
-  vtkUnstructuredGrid* input, vtkPolyData* output, Context& ctx, double p0, double p1)
+vtkPBVRLayeredSamplingFilter::CoreMesh* vtkPBVRLayeredSamplingFilter::BlockMesh(size_t block,
+  const std::string& where, vtkUnstructuredGrid* input, Context& ctx, vtkDataArray** array)
 {
-  output->Initialize();
-  if (!input || input->GetNumberOfCells() == 0)
-    return 1;
   int association = vtkDataObject::FIELD_ASSOCIATION_POINTS;
-  vtkDataArray* array = this->GetInputArrayToProcess(0, input, association);
-  if (!array)
+  *array = this->GetInputArrayToProcess(0, input, association);
+  if (!*array)
   {
     vtkInformation* chosen = this->GetInputArrayInformation(0);
     const char* name = chosen && chosen->Has(vtkDataObject::FIELD_NAME())
@@ -504,23 +504,98 @@ int vtkPBVRLayeredSamplingFilter::SampleBlock(size_t block, const std::string& w
       vtkErrorMacro(<< where << "the array '" << name
                     << "' is not in the input's point or cell data: choose another with Scalars.");
     else
-      vtkErrorMacro(<< where << "the input has no array to sample: choose one with Scalars "
+      vtkErrorMacro(<< where << "no array is chosen to sample: choose one with Scalars "
                                 "(SetInputArrayToProcess).");
-    return 0;
+    return nullptr;
   }
-  const bool cellScalars = association == vtkDataObject::FIELD_ASSOCIATION_CELLS;
-
-  const double T0 = Now(); /* conversion, sampling and packing are timed */
+  if (ctx.Reused.size() <= block)
+    ctx.Reused.resize(block + 1, -1);
   bool reused = false;
-  CoreMesh* m = this->MeshFor(block, where, input, array, cellScalars, reused);
+  CoreMesh* m = this->MeshFor(block, where, input, *array,
+    association == vtkDataObject::FIELD_ASSOCIATION_CELLS, reused);
+  if (m && ctx.Reused[block] < 0)
+    ctx.Reused[block] = reused ? 1 : 0;
+  return m;
+}
+
+/* Why no block has the array to sample, as a user reads it. */
+std::string vtkPBVRLayeredSamplingFilter::NoArrayMessage(
+  const std::vector<vtkUnstructuredGrid*>& grids)
+{
+  vtkInformation* chosen = this->GetInputArrayInformation(0);
+  const char* name =
+    chosen && chosen->Has(vtkDataObject::FIELD_NAME()) ? chosen->Get(vtkDataObject::FIELD_NAME()) : nullptr;
+  if (name && *name)
+    return std::string("The array '") + name +
+      "' is not in the input's point or cell data: choose another with Scalars.";
+  for (vtkUnstructuredGrid* g : grids)
+    if (g && (g->GetPointData()->GetNumberOfArrays() > 0 || g->GetCellData()->GetNumberOfArrays() > 0))
+      return "No array is chosen to sample, and the input has no active scalars: choose a point "
+             "or cell array with Scalars.";
+  return "The input has no point or cell array: there is nothing to sample.";
+}
+
+/* EXACT's expected count per pass over every block and process (a counting
+ * pass, no placement), and the largest R <= RepeatLevel whose count fits the
+ * budget. Every process calls it (one all-reduce). */
+int vtkPBVRLayeredSamplingFilter::FitRepeatLevel(
+  const std::vector<vtkUnstructuredGrid*>& grids, Context& ctx)
+{
+  double perPass = 0.0;
+  for (size_t b = 0; b < grids.size(); ++b)
+  {
+    if (!grids[b] || grids[b]->GetNumberOfCells() == 0)
+      continue;
+    vtkDataArray* array = nullptr;
+    CoreMesh* m = this->BlockMesh(b, "", grids[b], ctx, &array);
+    if (!m)
+      continue; /* SampleBlock reports it */
+    pbvr_params p;
+    pbvr_params_default(&p);
+    p.method = PBVR_EXACT;
+    p.repeat_level = 1;
+    p.threads = this->NumberOfThreads;
+    pbvr_stats stats;
+    if (pbvr_count(&m->Mesh, &ctx.Table, &p, &stats) == PBVR_OK)
+      perPass += stats.estimate;
+  }
+  if (this->Controller && this->Controller->GetNumberOfProcesses() > 1)
+  {
+    double all = 0.0;
+    this->Controller->AllReduce(&perPass, &all, 1, vtkCommunicator::SUM_OP);
+    perPass = all;
+  }
+  int R = this->RepeatLevel;
+  if (perPass * R > static_cast<double>(this->ParticleBudget))
+    R = static_cast<int>(std::max(1.0, std::floor(this->ParticleBudget / perPass)));
+  if (R < this->RepeatLevel && R != this->LastFittedRepeatLevel)
+    vtkWarningMacro("About " << static_cast<vtkIdType>(perPass * this->RepeatLevel)
+                             << " particles at RepeatLevel " << this->RepeatLevel
+                             << " are above the ParticleBudget of " << this->ParticleBudget
+                             << ": sampled with RepeatLevel " << R
+                             << " (noisier). Raise the budget, or lower ImageResolution.");
+  this->LastFittedRepeatLevel = R;
+  return R;
+}
+
+int vtkPBVRLayeredSamplingFilter::SampleBlock(size_t block, const std::string& where,
+  vtkUnstructuredGrid* input, vtkPolyData* output, Context& ctx, double p0, double p1)
+{
+  output->Initialize();
+  if (!input || input->GetNumberOfCells() == 0)
+    return 1;
+  const double T0 = Now(); /* conversion, sampling and packing are timed */
+  vtkDataArray* array = nullptr;
+  CoreMesh* m = this->BlockMesh(block, where, input, ctx, &array);
   if (!m)
     return 0;
+  const bool reused = ctx.Reused[block] == 1;
   ctx.Skipped += m->Skipped;
 
   pbvr_params p;
   pbvr_params_default(&p);
   p.method = CoreMethods[this->SamplingMethod];
-  p.repeat_level = this->RepeatLevel;
+  p.repeat_level = ctx.RepeatLevel;
   p.seed = static_cast<uint64_t>(static_cast<uint32_t>(this->Seed));
   p.delta = this->Delta;
   p.pregen = &ctx.Pregen;
@@ -563,7 +638,7 @@ int vtkPBVRLayeredSamplingFilter::SampleBlock(size_t block, const std::string& w
    * (no copy); the colours are mapped in parallel. Every array's value ranges
    * are set as ParaView's data information reads them, so that it does not
    * scan the particles again (5 s per 10 million particles on this build). */
-  const int R = this->RepeatLevel;
+  const int R = ctx.RepeatLevel;
   const size_t n = parts.count;
   std::vector<vtkIdType> offsets(static_cast<size_t>(R) + 1, 0);
   for (int r = 0; r <= R; ++r)
@@ -581,14 +656,24 @@ int vtkPBVRLayeredSamplingFilter::SampleBlock(size_t block, const std::string& w
   pbvr_vec3_ranges(parts.xyz, n, this->NumberOfThreads, known.back().Range, known.back().Norm);
   xyz->SetArray(parts.xyz, static_cast<vtkIdType>(3 * n), 0, vtkAbstractArray::VTK_DATA_ARRAY_FREE);
   parts.xyz = nullptr;
-  vtkNew<vtkUnsignedCharArray> rgb;
-  rgb->SetName("Colors");
-  rgb->SetNumberOfComponents(3);
-  rgb->SetNumberOfTuples(static_cast<vtkIdType>(n));
-  known.push_back({ rgb, {}, {} });
-  pbvr_map_colors(parts.scalar, n, ctx.Colors.data(), ColorTableSize, ctx.ColorRange[0],
-    ctx.ColorRange[1], rgb->GetPointer(0), this->NumberOfThreads, known.back().Range,
-    known.back().Norm);
+  vtkNew<vtkFloatArray> scalar; /* each particle's value, for colouring at draw time */
+  scalar->SetName(ctx.ArrayName.c_str());
+  known.push_back({ scalar, {}, {} });
+  pbvr_scalar_range(parts.scalar, n, this->NumberOfThreads, known.back().Range);
+  scalar->SetArray(parts.scalar, static_cast<vtkIdType>(n), 0, vtkAbstractArray::VTK_DATA_ARRAY_FREE);
+  parts.scalar = nullptr;
+  vtkSmartPointer<vtkUnsignedCharArray> rgb;
+  if (this->MapColors)
+  {
+    rgb = vtkSmartPointer<vtkUnsignedCharArray>::New();
+    rgb->SetName("Colors");
+    rgb->SetNumberOfComponents(3);
+    rgb->SetNumberOfTuples(static_cast<vtkIdType>(n));
+    known.push_back({ rgb, {}, {} });
+    pbvr_map_colors(scalar->GetPointer(0), n, ctx.Colors.data(), ColorTableSize, ctx.ColorRange[0],
+      ctx.ColorRange[1], rgb->GetPointer(0), this->NumberOfThreads, known.back().Range,
+      known.back().Norm);
+  }
   vtkSmartPointer<vtkFloatArray> normals;
   if (parts.normal)
   {
@@ -626,8 +711,9 @@ int vtkPBVRLayeredSamplingFilter::SampleBlock(size_t block, const std::string& w
   vtkNew<vtkPoints> points;
   points->SetData(xyz);
   output->SetPoints(points);
-  output->GetPointData()->AddArray(rgb);
-  output->GetPointData()->SetActiveScalars("Colors");
+  output->GetPointData()->SetScalars(scalar);
+  if (rgb)
+    output->GetPointData()->AddArray(rgb);
   if (passOfParticle)
     output->GetPointData()->AddArray(passOfParticle);
   if (normals)
@@ -663,6 +749,10 @@ int vtkPBVRLayeredSamplingFilter::SampleBlock(size_t block, const std::string& w
   ints->SetName("PBVRRepeatLevel");
   ints->InsertNextValue(R);
   fd->AddArray(ints);
+  vtkNew<vtkIntArray> requested;
+  requested->SetName("PBVRRequestedRepeatLevel");
+  requested->InsertNextValue(this->RepeatLevel);
+  fd->AddArray(requested);
   vtkNew<vtkIntArray> meshReused;
   meshReused->SetName("PBVRMeshReused"); /* 1: the mesh as converted by the last execution */
   meshReused->InsertNextValue(reused ? 1 : 0);
@@ -763,18 +853,23 @@ int vtkPBVRLayeredSamplingFilter::RequestData(
   /* The array's range, for the default opacity ramp. */
   const bool defaultOpacity = !this->OpacityFunction || this->OpacityFunction->GetSize() == 0;
   double arrayRange[2] = { VTK_DOUBLE_MAX, -VTK_DOUBLE_MAX };
-  if (defaultOpacity || this->SamplingMethod == LAYERED) /* LAYERED: see the warning below */
-    for (vtkUnstructuredGrid* g : grids)
+  std::string arrayName;
+  for (vtkUnstructuredGrid* g : grids)
+  {
+    int association;
+    vtkDataArray* arr = g ? this->GetInputArrayToProcess(0, g, association) : nullptr;
+    if (arr && arrayName.empty())
+      arrayName = arr->GetName() && *arr->GetName() ? arr->GetName() : "Scalars";
+    if (!arr || arr->GetNumberOfTuples() == 0)
+      continue;
+    if (defaultOpacity || this->SamplingMethod == LAYERED) /* LAYERED: see the warning below */
     {
-      int association;
-      vtkDataArray* arr = g ? this->GetInputArrayToProcess(0, g, association) : nullptr;
-      if (!arr || arr->GetNumberOfTuples() == 0)
-        continue;
       double r[2];
       arr->GetRange(r, arr->GetNumberOfComponents() == 1 ? 0 : this->VectorComponent);
       arrayRange[0] = std::min(arrayRange[0], r[0]);
       arrayRange[1] = std::max(arrayRange[1], r[1]);
     }
+  }
   vtkIdType cells = localCells;
   if (this->Controller && this->Controller->GetNumberOfProcesses() > 1)
   {
@@ -825,10 +920,16 @@ int vtkPBVRLayeredSamplingFilter::RequestData(
   if (defaultOpacity)
   {
     const double lo = arrayRange[0], hi = arrayRange[1];
+    if (lo == VTK_DOUBLE_MAX) /* no block of any process has the array */
+    {
+      vtkErrorMacro(<< this->NoArrayMessage(grids));
+      return 0;
+    }
     if (!(hi > lo))
     {
-      vtkErrorMacro("No OpacityFunction, and the array to sample has no range to put a default "
-                    "ramp on: give the filter an opacity transfer function.");
+      vtkErrorMacro("No OpacityFunction, and the array to sample has one value only ("
+        << lo << "): there is no range to put a default ramp on. Give the filter an opacity "
+                 "transfer function.");
       return 0;
     }
     opacity = vtkSmartPointer<vtkPiecewiseFunction>::New();
@@ -889,6 +990,8 @@ int vtkPBVRLayeredSamplingFilter::RequestData(
   }
 
   this->Meshes.resize(grids.size()); /* blocks no longer there are released */
+  ctx.ArrayName = arrayName;
+  ctx.RepeatLevel = this->ParticleBudget > 0 ? this->FitRepeatLevel(grids, ctx) : this->RepeatLevel;
   /* Each block, with its share of the progress bar by cells. */
   vtkIdType done = 0;
   std::vector<std::string> failed;

@@ -19,8 +19,10 @@
  * array is sampled by its magnitude, or by one component (VectorMode).
  *
  * Output: vtkPolyData (for a composite input, the same composite structure
- * of vtkPolyData) with float32 points sorted by ensemble pass, uint8 RGB
- * "Colors" from the LookupTable at each particle's scalar, optional float32
+ * of vtkPolyData) with float32 points sorted by ensemble pass, each
+ * particle's float32 scalar under the sampled array's name (the active
+ * scalars, which a renderer maps through its lookup table at draw time),
+ * uint8 RGB "Colors" from the LookupTable (unless MapColors is off), optional float32
  * "Normals" (-gradient), and field data recording how the particles were
  * made: PBVRMethod, PBVRParticleSide (l), PBVRUnitDistance (u),
  * PBVRRepeatLevel (R), PBVRSeed, PBVRScalarRange, PBVRDensityKnots and
@@ -28,8 +30,9 @@
  * PBVRGeneratedCount, PBVRPassOffsets (R + 1 offsets: the particles of
  * pass r are [offsets[r], offsets[r+1]) ), and PBVRSeconds (the wall time of
  * the block's conversion to the core, of the sampling, and of the packing).
- * There are no vertex cells: 15 bytes per particle without normals, 27
- * with. With several processes (Controller) each particle also carries its
+ * PBVRRequestedRepeatLevel (the R asked for; PBVRRepeatLevel is lower
+ * when ParticleBudget lowered it). There are no vertex cells: 19 bytes per
+ * particle without normals, 31 with (4 fewer without Colors). With several processes (Controller) each particle also carries its
  * pass in a uint16 "PBVRPass" array, as ParaView appends the processes'
  * outputs before rendering them.
  */
@@ -149,6 +152,24 @@ public:
   ///@}
 
   ///@{
+  /// Whether to output uint8 "Colors" from the LookupTable (default on).
+  /// Off: the particles carry only their scalar, coloured at draw time.
+  vtkSetMacro(MapColors, bool);
+  vtkGetMacro(MapColors, bool);
+  vtkBooleanMacro(MapColors, bool);
+  ///@}
+
+  ///@{
+  /// A particle budget for the whole scene (all blocks and processes); 0
+  /// (default): none. When the expected count at RepeatLevel is above it,
+  /// R is lowered to fit (at least 1) with a warning, and PBVRRepeatLevel
+  /// records the R used. The expected count is EXACT's analytic one
+  /// whatever the method, made by a counting pass without placing.
+  vtkSetMacro(ParticleBudget, vtkIdType);
+  vtkGetMacro(ParticleBudget, vtkIdType);
+  ///@}
+
+  ///@{
   /// For vector arrays: -1 (default) samples the magnitude, 0, 1, 2 a component.
   vtkSetClampMacro(VectorComponent, int, -1, 2);
   vtkGetMacro(VectorComponent, int);
@@ -185,6 +206,12 @@ private:
   /* `where` starts every message about the block ("Block 3 'wall': ", or "Input: "). */
   int SampleBlock(size_t block, const std::string& where, vtkUnstructuredGrid* input,
     vtkPolyData* output, Context& ctx, double progressStart, double progressEnd);
+  std::string NoArrayMessage(const std::vector<vtkUnstructuredGrid*>& grids);
+  /* The repeat level that keeps the expected count within ParticleBudget. */
+  int FitRepeatLevel(const std::vector<vtkUnstructuredGrid*>& grids, Context& ctx);
+  /* The block's array and its mesh; nullptr (with an error) when it has none. */
+  CoreMesh* BlockMesh(size_t block, const std::string& where, vtkUnstructuredGrid* input,
+    Context& ctx, vtkDataArray** array);
   CoreMesh* MeshFor(size_t block, const std::string& where, vtkUnstructuredGrid* input,
     vtkDataArray* array, bool cellScalars, bool& reused);
   /* Per block: the mesh as the core read it last, kept for the next execution. */
@@ -205,6 +232,9 @@ private:
   bool ComputeNormals = true;
   vtkIdType MaximumNumberOfParticles = 200000000;
   int VectorComponent = -1;
+  bool MapColors = true;
+  vtkIdType ParticleBudget = 0;
+  int LastFittedRepeatLevel = 0; /* warn once per change */
 };
 
 #endif

@@ -5,6 +5,7 @@
 #include "vtkCompositeDataIterator.h"
 #include "vtkCompositeDataSet.h"
 #include "vtkDataArray.h"
+#include "vtkDoubleArray.h"
 #include "vtkFieldData.h"
 #include "vtkHardwareSelector.h"
 #include "vtkIdTypeArray.h"
@@ -26,6 +27,7 @@
 #include "vtkPointData.h"
 #include "vtkPolyData.h"
 #include "vtkRenderer.h"
+#include "vtkScalarsToColors.h"
 #include "vtkShaderProgram.h"
 #include "vtkSmartPointer.h"
 #include "vtkTextureObject.h"
@@ -37,6 +39,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <string>
 #include <vector>
 
 vtkStandardNewMacro(vtkPBVRParticleMapper);
@@ -52,7 +55,9 @@ struct Block
   double Side = 0.0;               // l, object space
   std::vector<vtkIdType> Offsets; // R + 1
   bool HasNormals = false;
-  vtkNew<vtkOpenGLBufferObject> Points, Colors, Normals;
+  bool HasScalars = false;   // the colour array's values, mapped through the lookup table
+  std::string ScalarsName;   // the colour array they came from
+  vtkNew<vtkOpenGLBufferObject> Points, Colors, Normals, Scalars;
   vtkNew<vtkOpenGLVertexArrayObject> VAO;
 };
 
@@ -84,6 +89,14 @@ struct vtkPBVRParticleMapper::Internals
   vtkNew<vtkOpenGLFramebufferObject> PassFBO[Slots], SumFBO;
   std::unique_ptr<vtkOpenGLQuadHelper> Accumulate, Resolve, Depth;
   float MaxPointSize = 0.f;
+  // The lookup table sampled over its range (LutSize RGBA texels), rebuilt
+  // when the table changes: a colour edit costs one frame, no upload.
+  static constexpr int LutSize = 4096;
+  vtkSmartPointer<vtkTextureObject> Lut;
+  vtkMTimeType LutTime = 0;
+  vtkScalarsToColors* LutTable = nullptr;
+  double LutRange[2] = { 0.0, 1.0 };
+  bool LutLog = false;
 
   /* The particles' buffers (the input changed). */
   void ReleaseBlocks()
@@ -93,6 +106,7 @@ struct vtkPBVRParticleMapper::Internals
       b->Points->ReleaseGraphicsResources();
       b->Colors->ReleaseGraphicsResources();
       b->Normals->ReleaseGraphicsResources();
+      b->Scalars->ReleaseGraphicsResources();
       b->VAO->ReleaseGraphicsResources();
     }
     this->Blocks.clear();
@@ -111,7 +125,7 @@ struct vtkPBVRParticleMapper::Internals
           (*t)->ReleaseGraphicsResources(win);
         *t = nullptr;
       }
-    for (auto* t : { &this->SceneDepth, &this->Sum, &this->DepthSum })
+    for (auto* t : { &this->SceneDepth, &this->Sum, &this->DepthSum, &this->Lut })
     {
       if (*t)
         (*t)->ReleaseGraphicsResources(win);
@@ -128,6 +142,7 @@ struct vtkPBVRParticleMapper::Internals
       this->Depth->ReleaseGraphicsResources(win);
     this->Depth.reset();
     this->Accumulate.reset();
+    this->LutTime = 0;
     this->Resolve.reset();
     this->Width = this->Height = 0;
   }
@@ -138,7 +153,13 @@ vtkPBVRParticleMapper::vtkPBVRParticleMapper()
 {
 }
 
-vtkPBVRParticleMapper::~vtkPBVRParticleMapper() = default;
+vtkPBVRParticleMapper::~vtkPBVRParticleMapper()
+{
+  this->SetLookupTable(nullptr);
+  this->SetColorArrayName(nullptr);
+}
+
+vtkCxxSetObjectMacro(vtkPBVRParticleMapper, LookupTable, vtkScalarsToColors);
 
 int vtkPBVRParticleMapper::FillInputPortInformation(int, vtkInformation* info)
 {
@@ -237,8 +258,19 @@ std::vector<vtkIdType> PassOrder(vtkPolyData* pd, std::vector<vtkIdType>& offset
   return order;
 }
 
-/* Uploads one block's points, colours (RGBA8) and normals, in pass order. */
-bool Upload(Block& b, vtkPolyData* pd, bool& warnedNoColors, vtkObject* self)
+/* The array whose values the lookup table colours: the named point array,
+ * or the active scalars when no name is given; single-component only. */
+vtkDataArray* ColorScalars(vtkPolyData* pd, const std::string& name)
+{
+  vtkDataArray* a = name.empty() ? pd->GetPointData()->GetScalars()
+                                 : pd->GetPointData()->GetArray(name.c_str());
+  return a && a->GetNumberOfComponents() == 1 ? a : nullptr;
+}
+
+/* Uploads one block's points, colours (RGBA8, or the scalars when there is
+ * a lookup table) and normals, in pass order. */
+bool Upload(Block& b, vtkPolyData* pd, const std::string& scalarsName, bool mapScalars,
+  bool& warnedNoColors, vtkObject* self)
 {
   vtkIdType n = pd->GetNumberOfPoints();
   b.Offsets = PassOffsets(pd);
@@ -257,9 +289,25 @@ bool Upload(Block& b, vtkPolyData* pd, bool& warnedNoColors, vtkObject* self)
   if (!b.Points->Upload(xyz, vtkOpenGLBufferObject::ArrayBuffer))
     return false;
 
-  std::vector<unsigned char> rgba(4 * n, 255);
+  vtkDataArray* scalars = mapScalars ? ColorScalars(pd, scalarsName) : nullptr;
+  b.HasScalars = scalars != nullptr;
+  b.ScalarsName = scalarsName;
+  if (b.HasScalars)
+  {
+    std::vector<float> v(n);
+    if (scalars->GetDataType() == VTK_FLOAT && order.empty())
+      std::copy_n(static_cast<float*>(scalars->GetVoidPointer(0)), n, v.data());
+    else
+      for (vtkIdType i = 0; i < n; i++)
+        v[i] = static_cast<float>(scalars->GetComponent(at(i), 0));
+    if (!b.Scalars->Upload(v, vtkOpenGLBufferObject::ArrayBuffer))
+      return false;
+  }
+  std::vector<unsigned char> rgba(b.HasScalars ? 4 : 4 * n, 255);
   auto colors = vtkUnsignedCharArray::SafeDownCast(pd->GetPointData()->GetArray("Colors"));
-  if (colors && colors->GetNumberOfComponents() >= 3)
+  if (b.HasScalars)
+    ; /* the colour comes from the lookup table */
+  else if (colors && colors->GetNumberOfComponents() >= 3)
   {
     int nc = colors->GetNumberOfComponents();
     const unsigned char* c = colors->GetPointer(0);
@@ -270,7 +318,8 @@ bool Upload(Block& b, vtkPolyData* pd, bool& warnedNoColors, vtkObject* self)
   else if (!warnedNoColors)
   {
     warnedNoColors = true;
-    vtkWarningWithObjectMacro(self, "Particles without a uint8 \"Colors\" array: drawn white.");
+    vtkWarningWithObjectMacro(self,
+      "Particles without a uint8 \"Colors\" array or a scalar array with a lookup table: drawn white.");
   }
   if (!b.Colors->Upload(rgba, vtkOpenGLBufferObject::ArrayBuffer))
     return false;
@@ -310,6 +359,48 @@ void Size(vtkSmartPointer<vtkTextureObject>& t, vtkOpenGLRenderWindow* win, int 
 }
 }
 
+bool vtkPBVRParticleMapper::UpdateLookupTexture(vtkOpenGLRenderWindow* win)
+{
+  Internals& I = *this->Impl;
+  vtkScalarsToColors* lut = this->LookupTable;
+  if (!lut)
+    return false;
+  if (I.Lut && I.Lut->GetHandle() && I.LutTable == lut && I.LutTime >= lut->GetMTime())
+    return true;
+  const double* range = lut->GetRange();
+  I.LutLog = lut->UsingLogScale() && range[0] > 0.0 && range[1] > 0.0;
+  I.LutRange[0] = range[0];
+  I.LutRange[1] = range[1];
+  /* Texel k is the colour at the middle of the k-th of LutSize equal steps
+   * of the range (in log10 when the table is logarithmic). */
+  vtkNew<vtkDoubleArray> values;
+  values->SetNumberOfTuples(Internals::LutSize);
+  for (int k = 0; k < Internals::LutSize; k++)
+  {
+    const double t = (k + 0.5) / Internals::LutSize;
+    values->SetValue(k, I.LutLog
+        ? std::pow(10.0, std::log10(range[0]) + t * (std::log10(range[1]) - std::log10(range[0])))
+        : range[0] + t * (range[1] - range[0]));
+  }
+  vtkSmartPointer<vtkUnsignedCharArray> rgba =
+    vtk::TakeSmartPointer(lut->MapScalars(values, VTK_COLOR_MODE_MAP_SCALARS, -1, VTK_RGBA));
+  if (!I.Lut)
+  {
+    I.Lut = NewTexture(win);
+    I.Lut->SetMinificationFilter(vtkTextureObject::Linear);
+    I.Lut->SetMagnificationFilter(vtkTextureObject::Linear);
+  }
+  I.Lut->ReleaseGraphicsResources(win);
+  if (!I.Lut->Create2DFromRaw(Internals::LutSize, 1, 4, VTK_UNSIGNED_CHAR, rgba->GetVoidPointer(0)))
+  {
+    vtkErrorMacro("Could not upload the lookup table as a texture.");
+    return false;
+  }
+  I.LutTable = lut;
+  I.LutTime = lut->GetMTime();
+  return true;
+}
+
 void vtkPBVRParticleMapper::ReleaseGraphicsResources(vtkWindow* win)
 {
   this->Impl->Release(win);
@@ -332,9 +423,13 @@ void vtkPBVRParticleMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   auto leaves = Leaves(input);
   bool same = input == I.BlocksInput && input && input->GetMTime() <= I.BlocksTime &&
     leaves.size() == I.Blocks.size();
+  const std::string scalarsName = this->ColorArrayName ? this->ColorArrayName : "";
+  const bool mapScalars = this->LookupTable != nullptr;
   for (size_t i = 0; same && i < leaves.size(); i++)
     same = I.Blocks[i]->Data == leaves[i].first &&
-      leaves[i].first->GetMTime() <= I.Blocks[i]->UploadTime;
+      leaves[i].first->GetMTime() <= I.Blocks[i]->UploadTime &&
+      I.Blocks[i]->ScalarsName == scalarsName &&
+      I.Blocks[i]->HasScalars == (mapScalars && ColorScalars(leaves[i].first, scalarsName));
   if (!same)
   {
     I.ReleaseBlocks();
@@ -345,7 +440,7 @@ void vtkPBVRParticleMapper::Render(vtkRenderer* ren, vtkVolume* vol)
       auto b = std::make_unique<Block>();
       b->Data = leaf.first;
       b->FlatIndex = leaf.second;
-      if (!Upload(*b, leaf.first, I.WarnedNoColors, this))
+      if (!Upload(*b, leaf.first, scalarsName, mapScalars, I.WarnedNoColors, this))
       {
         vtkErrorMacro("Could not upload " << leaf.first->GetNumberOfPoints()
                                           << " particles to the GPU.");
@@ -432,10 +527,35 @@ void vtkPBVRParticleMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   prog->SetUniformf("maxPointSize", I.MaxPointSize);
   double pixelsAtUnitW = vcdc->GetElement(1, 1) * 0.5 * h * modelScale;
 
+  /* The lookup table as a texture, resampled only when it changed. */
+  const bool useLut = this->UpdateLookupTexture(win);
+  if (useLut)
+  {
+    I.Lut->Activate();
+    prog->SetUniformi("lut", I.Lut->GetTextureUnit());
+    const double lo = I.LutLog ? std::log10(I.LutRange[0]) : I.LutRange[0];
+    const double hi = I.LutLog ? std::log10(I.LutRange[1]) : I.LutRange[1];
+    prog->SetUniform2f("lutRange", std::vector<float>{ static_cast<float>(lo), static_cast<float>(hi) }.data());
+    prog->SetUniformi("lutLog", I.LutLog ? 1 : 0);
+  }
+  struct TextureGuard /* frees the texture unit on every way out */
+  {
+    vtkTextureObject* Texture;
+    ~TextureGuard()
+    {
+      if (this->Texture)
+        this->Texture->Deactivate();
+    }
+  } lutGuard{ useLut ? I.Lut.Get() : nullptr };
   auto bindBlock = [&](Block& b) {
     b.VAO->Bind();
     b.VAO->AddAttributeArray(prog, b.Points, "vertexMC", 0, 3 * sizeof(float), VTK_FLOAT, 3, false);
-    b.VAO->AddAttributeArray(prog, b.Colors, "colorIn", 0, 4, VTK_UNSIGNED_CHAR, 4, true);
+    const bool lutBlock = useLut && b.HasScalars;
+    if (lutBlock)
+      b.VAO->AddAttributeArray(prog, b.Scalars, "scalarIn", 0, sizeof(float), VTK_FLOAT, 1, false);
+    else
+      b.VAO->AddAttributeArray(prog, b.Colors, "colorIn", 0, 4, VTK_UNSIGNED_CHAR, 4, true);
+    prog->SetUniformi("useLut", lutBlock ? 1 : 0);
     if (b.HasNormals)
       b.VAO->AddAttributeArray(
         prog, b.Normals, "normalMC", 0, 3 * sizeof(float), VTK_FLOAT, 3, false);

@@ -4,7 +4,8 @@
  *
  * Input: the vtkPolyData made by vtkPBVRLayeredSamplingFilter (or a composite
  * dataset of them, as ParaView delivers it): float points sorted by ensemble
- * pass, uint8 RGB "Colors", optional "Normals", and the field data
+ * pass, their scalar (coloured through LookupTable) or uint8 RGB "Colors",
+ * optional "Normals", and the field data
  * PBVRParticleSide (l) and PBVRPassOffsets (R + 1 offsets).
  *
  * The mapper is a volume mapper: a vtkVolume renders after all opaque (and
@@ -49,6 +50,7 @@
 #include <memory>
 
 class vtkOpenGLRenderWindow;
+class vtkScalarsToColors;
 
 class PBVRRENDERING_EXPORT vtkPBVRParticleMapper : public vtkAbstractVolumeMapper
 {
@@ -92,6 +94,19 @@ public:
   vtkGetMacro(Seed, int);
   ///@}
 
+  ///@{
+  /// Colour through a lookup table at draw time: the particles' scalars (the
+  /// point array ColorArrayName, or the active scalars when it is unset; one
+  /// component) are mapped through LookupTable, sampled into a texture that
+  /// is remade only when the table changes, so a colour-map edit redraws
+  /// without uploading the particles again. Without a table, or without the
+  /// array, the uint8 "Colors" are drawn (white without them).
+  void SetLookupTable(vtkScalarsToColors*);
+  vtkGetObjectMacro(LookupTable, vtkScalarsToColors);
+  vtkSetStringMacro(ColorArrayName);
+  vtkGetStringMacro(ColorArrayName);
+  ///@}
+
   /// Passes drawn in the last frame, particles drawn, and its wall time in
   /// seconds (measured after a glFinish, so the GPU work is included).
   vtkGetMacro(LastPassCount, int);
@@ -117,6 +132,8 @@ protected:
   double Ambient = 0.3;
   double Diffuse = 0.7;
   int Seed = 0;
+  vtkScalarsToColors* LookupTable = nullptr;
+  char* ColorArrayName = nullptr;
   int LastPassCount = 0;
   vtkIdType LastParticleCount = 0;
   double LastRenderSeconds = 0.0;
@@ -127,6 +144,7 @@ private:
 
   struct Internals;
   std::unique_ptr<Internals> Impl;
+  bool UpdateLookupTexture(vtkOpenGLRenderWindow* win);
 };
 
 #endif

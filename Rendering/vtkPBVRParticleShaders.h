@@ -9,7 +9,12 @@ static const char* const vtkPBVRParticleVS = R"GLSL(//VTK::System::Dec
 #extension GL_ARB_shader_bit_encoding : enable
 in vec3 vertexMC;
 in vec4 colorIn;
+in float scalarIn;     // with useLut: the colour array's value
 in vec3 normalMC;
+uniform int useLut;    // 1: colour = lut at scalarIn (lutRange, log10 with lutLog)
+uniform sampler2D lut;
+uniform vec2 lutRange;
+uniform int lutLog;
 uniform mat4 MCDCMatrix;
 uniform mat4 MCVCMatrix;
 uniform mat3 normalMatrix;
@@ -68,6 +73,13 @@ void main()
   gl_Position = pos;
   gl_PointSize = min(n, maxPointSize);
   vec3 c = colorIn.rgb;
+  if (useLut == 1)
+  {
+    float v = lutLog == 1 ? log(max(scalarIn, 1e-38)) * 0.4342944819 : scalarIn;
+    float t = lutRange.y > lutRange.x ? (v - lutRange.x) / (lutRange.y - lutRange.x) : 0.0;
+    // The texels sit at the middles of equal steps: clamp to the end texels.
+    c = textureLod(lut, vec2(clamp(t, 0.5 / 4096.0, 1.0 - 0.5 / 4096.0), 0.5), 0.0).rgb;
+  }
   if (shading == 1 && mode == 0)
   {
     vec3 nVC = normalMatrix * normalMC;

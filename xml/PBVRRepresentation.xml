@@ -2,43 +2,131 @@
   <ProxyGroup name="representations">
     <RepresentationProxy name="PBVRRepresentation" class="vtkPBVRRepresentation"
                          processes="client|renderserver|dataserver">
-      <Documentation short_help="Particle-based volume rendering of the PBVR Layered Sampling filter's particles.">
-        Renders the particles of the PBVR Layered Sampling filter with repeat-level ensemble averaging: each ensemble pass is drawn as opaque squares, depth-tested against the opaque geometry of the view, and the mean of the passes is shown.
+      <Documentation short_help="Particle-based volume rendering of unstructured grids.">
+        Particle-based volume rendering: the grid is sampled into opaque particles whose density follows the opacity function, and the mean of the ensemble passes is shown, with no visibility sorting. Colour edits redraw; opacity edits sample again. On the particles of the PBVR filter it draws them as they are.
       </Documentation>
       <InputProperty name="Input" command="SetInputConnection">
         <DataTypeDomain name="input_type" composite_data_supported="1">
           <DataType value="vtkPolyData"/>
+          <DataType value="vtkUnstructuredGrid"/>
         </DataTypeDomain>
-        <Documentation>The particles.</Documentation>
+        <InputArrayDomain name="input_array_any"/>
+        <Documentation>An unstructured grid to sample, or the particles of the PBVR filter.</Documentation>
       </InputProperty>
       <IntVectorProperty name="Visibility" command="SetVisibility" number_of_elements="1" default_values="1">
         <BooleanDomain name="bool"/>
         <Documentation>Visibility of the particles.</Documentation>
       </IntVectorProperty>
+      <StringVectorProperty name="ColorArrayName" command="SetInputArrayToProcess"
+                            element_types="0 0 0 0 2" number_of_elements="5" no_custom_default="1">
+        <RepresentedArrayListDomain name="array_list" input_domain_name="input_array_any">
+          <RequiredProperties>
+            <Property function="Input" name="Input"/>
+          </RequiredProperties>
+        </RepresentedArrayListDomain>
+        <Documentation>The array the grid is coloured by: PBVR samples it and colours the particles by it.</Documentation>
+      </StringVectorProperty>
+      <ProxyProperty name="LookupTable" command="SetLookupTable">
+        <ProxyGroupDomain name="groups">
+          <Group name="lookup_tables"/>
+        </ProxyGroupDomain>
+        <Documentation>The colour map: applied when the particles are drawn (an edit redraws, it does not sample again).</Documentation>
+      </ProxyProperty>
+      <ProxyProperty name="ScalarOpacityFunction" command="SetScalarOpacityFunction">
+        <ProxyGroupDomain name="groups">
+          <Group name="piecewise_functions"/>
+        </ProxyGroupDomain>
+        <Documentation>The opacity function: it sets the particle density (an edit samples again).</Documentation>
+      </ProxyProperty>
+      <DoubleVectorProperty name="ScalarOpacityUnitDistance" command="SetScalarOpacityUnitDistance"
+                            number_of_elements="1" default_values="0">
+        <Documentation>u: the length of ray whose opacity is the opacity function's value, as for Volume; 0 means D / cbrt(cells).</Documentation>
+      </DoubleVectorProperty>
+      <IntVectorProperty name="SamplingMethod" label="Sampling Method" command="SetSamplingMethod"
+                         number_of_elements="1" default_values="1">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="Layered"/>
+          <Entry value="1" text="Exact"/>
+          <Entry value="2" text="Previous"/>
+          <Entry value="3" text="Metropolis"/>
+        </EnumerationDomain>
+        <Documentation>The sampler: Exact (the analytic count and exact draws: the fastest and most accurate), Layered (the paper's layered sampling), Previous (uniform in the cell, count at the centre), Metropolis.</Documentation>
+      </IntVectorProperty>
       <IntVectorProperty name="RepeatLevel" label="Repeat Level" command="SetRepeatLevel"
+                         number_of_elements="1" default_values="144">
+        <IntRangeDomain name="range" min="1" max="65535"/>
+        <Documentation>R: ensemble passes sampled and averaged (the noise falls as 1 / sqrt(R)). The Particle Budget may lower it.</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="ImageResolution" label="Image Resolution" command="SetImageResolution"
                          number_of_elements="1" default_values="0">
+        <IntRangeDomain name="range" min="0" max="16384"/>
+        <Documentation>P: the particle side is l = D / P (D the diagonal of the bounds). 0 follows the view's height in pixels, sampling again when it changes by more than a quarter.</Documentation>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="ParticleBudget" label="Particle Budget" command="SetParticleBudget"
+                            number_of_elements="1" default_values="10000000">
+        <DoubleRangeDomain name="range" min="0"/>
+        <Documentation>At most about this many particles (all passes, all ranks): when the expected count at the Repeat Level is above it, R is lowered to fit, with a warning. 0: no budget.</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="Delta" label="Delta" command="SetDelta" number_of_elements="1"
+                            default_values="0.0009765625" panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="0" max="1"/>
+        <Documentation>Layered: cells whose values span less than Delta (normalised units) take single-point integration.</Documentation>
+      </DoubleVectorProperty>
+      <IntVectorProperty name="PregeneratedParticles" label="Pregenerated Particles"
+                         command="SetPregeneratedParticles" number_of_elements="1" default_values="100000"
+                         panel_visibility="advanced">
+        <IntRangeDomain name="range" min="1" max="100000000"/>
+        <Documentation>Layered: N, the pre-generated particles.</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="Seed" label="Seed" command="SetSeed" number_of_elements="1"
+                         default_values="1" panel_visibility="advanced">
+        <Documentation>The seed of every random draw: the same seed gives the same particles.</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="StillRepeatLevel" label="Still Repeat Level" command="SetStillRepeatLevel"
+                         number_of_elements="1" default_values="0" panel_visibility="advanced">
         <IntRangeDomain name="range" min="0" max="65535"/>
         <Documentation>Ensemble passes drawn in a still frame, at most the repeat level the particles were sampled with; 0 draws all of them.</Documentation>
       </IntVectorProperty>
       <IntVectorProperty name="InteractiveRepeatLevel" label="Interactive Repeat Level"
-                         command="SetInteractiveRepeatLevel" number_of_elements="1" default_values="0">
+                         command="SetInteractiveRepeatLevel" number_of_elements="1" default_values="0"
+                         panel_visibility="advanced">
         <IntRangeDomain name="range" min="0" max="65535"/>
         <Documentation>Ensemble passes drawn while the camera moves; 0 draws a sixteenth of them (at least one).</Documentation>
       </IntVectorProperty>
       <IntVectorProperty name="Shading" label="Shading" command="SetShading"
                          number_of_elements="1" default_values="1">
         <BooleanDomain name="bool"/>
-        <Documentation>Lambert shading with the particles' normals (the filter's Compute Normals); without normals the colours are drawn unshaded.</Documentation>
+        <Documentation>Lambert shading with the particles' normals (the gradient); without normals the colours are drawn unshaded.</Documentation>
       </IntVectorProperty>
       <DoubleVectorProperty name="LambertAmbient" label="Lambert Ambient" command="SetAmbient"
-                            number_of_elements="1" default_values="0.3">
+                            number_of_elements="1" default_values="0.3" panel_visibility="advanced">
         <DoubleRangeDomain name="range" min="0" max="1"/>
         <Documentation>Ambient coefficient: colour * (ambient + diffuse * |N . L|), with a headlight L.</Documentation>
       </DoubleVectorProperty>
       <DoubleVectorProperty name="LambertDiffuse" label="Lambert Diffuse" command="SetDiffuse"
-                            number_of_elements="1" default_values="0.7">
+                            number_of_elements="1" default_values="0.7" panel_visibility="advanced">
         <DoubleRangeDomain name="range" min="0" max="1"/>
         <Documentation>Diffuse coefficient of the Lambert shading.</Documentation>
+      </DoubleVectorProperty>
+      <IntVectorProperty name="NumberOfSamplings" command="GetNumberOfSamplings" information_only="1">
+        <SimpleIntInformationHelper/>
+        <Documentation>How many times the grid was sampled: a colour edit leaves it, an opacity edit adds one.</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="SampledImageResolution" command="GetSampledImageResolution" information_only="1">
+        <SimpleIntInformationHelper/>
+        <Documentation>P of the last sampling.</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="SampledRepeatLevel" command="GetSampledRepeatLevel" information_only="1">
+        <SimpleIntInformationHelper/>
+        <Documentation>R of the last sampling (lower than Repeat Level when the Particle Budget lowered it).</Documentation>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="LastRenderSeconds" command="GetLastRenderSeconds" information_only="1">
+        <SimpleDoubleInformationHelper/>
+        <Documentation>The wall time of the last frame's particle drawing.</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="LastParticleCount" command="GetLastParticleCount" information_only="1">
+        <SimpleDoubleInformationHelper/>
+        <Documentation>Particles drawn in the last frame.</Documentation>
       </DoubleVectorProperty>
     </RepresentationProxy>
 
@@ -46,14 +134,26 @@
       <RepresentationType subproxy="PBVRRepresentation" text="PBVR"/>
       <SubProxy>
         <Proxy name="PBVRRepresentation" proxygroup="representations" proxyname="PBVRRepresentation"/>
+        <ShareProperties subproxy="SurfaceRepresentation">
+          <Exception name="Input"/>
+          <Exception name="Visibility"/>
+        </ShareProperties>
         <ExposedProperties>
-          <PropertyGroup label="PBVR">
-            <Property name="RepeatLevel"/>
+          <PropertyGroup label="PBVR Drawing">
+            <Property name="StillRepeatLevel"/>
             <Property name="InteractiveRepeatLevel"/>
             <Property name="Shading"/>
             <Property name="LambertAmbient"/>
             <Property name="LambertDiffuse"/>
+            <Hints>
+              <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="Representation" value="PBVR"/>
+            </Hints>
           </PropertyGroup>
+          <Property name="NumberOfSamplings" panel_visibility="never"/>
+          <Property name="SampledImageResolution" panel_visibility="never"/>
+          <Property name="SampledRepeatLevel" panel_visibility="never"/>
+          <Property name="LastRenderSeconds" panel_visibility="never"/>
+          <Property name="LastParticleCount" panel_visibility="never"/>
         </ExposedProperties>
       </SubProxy>
     </Extension>
@@ -62,14 +162,38 @@
       <RepresentationType subproxy="PBVRRepresentation" text="PBVR"/>
       <SubProxy>
         <Proxy name="PBVRRepresentation" proxygroup="representations" proxyname="PBVRRepresentation"/>
+        <ShareProperties subproxy="VolumeRepresentation">
+          <Exception name="Input"/>
+          <Exception name="Visibility"/>
+        </ShareProperties>
         <ExposedProperties>
-          <PropertyGroup label="PBVR">
+          <PropertyGroup label="PBVR Sampling">
+            <Property name="SamplingMethod"/>
             <Property name="RepeatLevel"/>
+            <Property name="ImageResolution"/>
+            <Property name="ParticleBudget"/>
+            <Property name="Delta"/>
+            <Property name="PregeneratedParticles"/>
+            <Property name="Seed"/>
+            <Hints>
+              <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="Representation" value="PBVR"/>
+            </Hints>
+          </PropertyGroup>
+          <PropertyGroup label="PBVR Drawing">
+            <Property name="StillRepeatLevel"/>
             <Property name="InteractiveRepeatLevel"/>
             <Property name="Shading"/>
             <Property name="LambertAmbient"/>
             <Property name="LambertDiffuse"/>
+            <Hints>
+              <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="Representation" value="PBVR"/>
+            </Hints>
           </PropertyGroup>
+          <Property name="NumberOfSamplings" panel_visibility="never"/>
+          <Property name="SampledImageResolution" panel_visibility="never"/>
+          <Property name="SampledRepeatLevel" panel_visibility="never"/>
+          <Property name="LastRenderSeconds" panel_visibility="never"/>
+          <Property name="LastParticleCount" panel_visibility="never"/>
         </ExposedProperties>
       </SubProxy>
     </Extension>

@@ -88,3 +88,17 @@ void pbvr_vec3_ranges(const float* v, size_t n, int threads, double range[6], do
   if (n == 0)
     memset(range, 0, sizeof(double) * 6), norm[0] = norm[1] = 0.0;
 }
+
+void pbvr_scalar_range(const float* v, size_t n, int threads, double range[2])
+{
+  float lo = INFINITY, hi = -INFINITY;
+#pragma omp parallel for schedule(static) num_threads(nthreads(threads)) reduction(min : lo) \
+  reduction(max : hi)
+  for (size_t i = 0; i < n; ++i)
+  {
+    lo = fminf(lo, v[i]);
+    hi = fmaxf(hi, v[i]);
+  }
+  range[0] = n ? lo : 0.0;
+  range[1] = n ? hi : 0.0;
+}

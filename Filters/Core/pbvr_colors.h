@@ -1,6 +1,6 @@
 /* The particles' output arrays as a renderer and ParaView read them: RGB
  * bytes from a colour table, and the value ranges of 3-vectors (positions,
- * normals, colours), computed while the arrays are written or in one
+ * normals, colours) and of the scalars, computed while the arrays are written or in one
  * parallel pass, so that nobody has to scan hundreds of millions of values
  * again to learn them.
  */
@@ -18,5 +18,8 @@ void pbvr_map_colors(const float* scalar, size_t n, const unsigned char* table, 
 
 /* The per-component ranges and the range of the lengths of n 3-vectors. */
 void pbvr_vec3_ranges(const float* v, size_t n, int threads, double range[6], double norm[2]);
+
+/* The smallest and largest of n values ((0, 0) when n == 0). */
+void pbvr_scalar_range(const float* v, size_t n, int threads, double range[2]);
 
 #endif

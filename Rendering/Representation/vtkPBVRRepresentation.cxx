@@ -1,154 +1,57 @@
 #include "vtkPBVRRepresentation.h"
 
-#include "vtkCompositeDataSet.h"
+#include "vtkCallbackCommand.h"
+#include "vtkCommand.h"
 #include "vtkCompositeDataIterator.h"
-#include "vtkDoubleArray.h"
-#include "vtkFieldData.h"
-#include "vtkFloatArray.h"
-#include "vtkIntArray.h"
-#include "vtkMultiProcessController.h"
-#include "vtkNew.h"
-#include "vtkPointData.h"
-#include "vtkPoints.h"
-#include "vtkSmartPointer.h"
-#include "vtkUnsignedCharArray.h"
-#include "vtkUnsignedShortArray.h"
+#include "vtkCompositeDataSet.h"
 #include "vtkDataSet.h"
+#include "vtkDataSetAttributes.h"
+#include "vtkFieldData.h"
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
 #include "vtkMath.h"
 #include "vtkMultiBlockDataSet.h"
+#include "vtkMultiProcessController.h"
 #include "vtkObjectFactory.h"
+#include "vtkPBVRGather.h"
+#include "vtkPBVRLayeredSamplingFilter.h"
 #include "vtkPBVRParticleMapper.h"
 #include "vtkPVRenderView.h"
+#include "vtkPiecewiseFunction.h"
+#include "vtkPointData.h"
+#include "vtkCellData.h"
 #include "vtkPolyData.h"
 #include "vtkRenderer.h"
+#include "vtkScalarsToColors.h"
+#include "vtkUnstructuredGrid.h"
 #include "vtkVolume.h"
 
-#include <vector>
+#include <algorithm>
 
 vtkStandardNewMacro(vtkPBVRRepresentation);
 
 namespace
 {
-/* The particle polydata of a rank's input: itself, or its composite's leaves. */
-std::vector<vtkPolyData*> Leaves(vtkDataObject* input)
+/* The unstructured grids of an input: itself, or its composite's leaves. */
+std::vector<vtkUnstructuredGrid*> Grids(vtkDataObject* input)
 {
-  std::vector<vtkPolyData*> leaves;
-  if (auto pd = vtkPolyData::SafeDownCast(input))
-    leaves.push_back(pd);
+  std::vector<vtkUnstructuredGrid*> grids;
+  if (auto ug = vtkUnstructuredGrid::SafeDownCast(input))
+    grids.push_back(ug);
   else if (auto cd = vtkCompositeDataSet::SafeDownCast(input))
   {
     vtkSmartPointer<vtkCompositeDataIterator> it = vtk::TakeSmartPointer(cd->NewIterator());
     for (it->InitTraversal(); !it->IsDoneWithTraversal(); it->GoToNextItem())
-      if (auto leaf = vtkPolyData::SafeDownCast(it->GetCurrentDataObject()))
-        leaves.push_back(leaf);
+      if (auto ug = vtkUnstructuredGrid::SafeDownCast(it->GetCurrentDataObject()))
+        grids.push_back(ug);
   }
-  return leaves;
+  return grids;
 }
 
-/* Every rank's particles (points, Colors, Normals and PBVRPass where every
- * rank that has particles has them) on every rank, in rank order: raw
- * arrays moved with MPI all-gathers. ParaView's own delivery to all ranks
- * marshals the data through the legacy VTK format and took 12.5 s for
- * 3.4 M particles on 2 ranks here. Collective: every rank calls it. */
-template <typename ArrayT, typename ValueT>
-bool GatherArray(vtkMultiProcessController* c, const std::vector<vtkPolyData*>& leaves,
-  const char* name, int nc, vtkIdType local, const std::vector<vtkIdType>& counts,
-  vtkPolyData* out)
+/* The sampler's progress as this representation's (ParaView's progress bar). */
+void ForwardProgress(vtkObject*, unsigned long, void* self, void* data)
 {
-  /* Does every rank with particles have the array? */
-  int mine = 1;
-  for (vtkPolyData* leaf : leaves)
-  {
-    vtkDataArray* a = name ? leaf->GetPointData()->GetArray(name) : leaf->GetPoints() ? leaf->GetPoints()->GetData() : nullptr;
-    if (leaf->GetNumberOfPoints() > 0 && (!ArrayT::SafeDownCast(a) || a->GetNumberOfComponents() != nc))
-      mine = 0;
-  }
-  int all = 0;
-  c->AllReduce(&mine, &all, 1, vtkCommunicator::MIN_OP);
-  if (!all)
-    return false;
-  std::vector<ValueT> send(static_cast<size_t>(local) * nc);
-  size_t at = 0;
-  for (vtkPolyData* leaf : leaves)
-  {
-    const vtkIdType n = leaf->GetNumberOfPoints();
-    if (n == 0)
-      continue;
-    vtkDataArray* a = name ? leaf->GetPointData()->GetArray(name) : leaf->GetPoints()->GetData();
-    const ValueT* v = ArrayT::SafeDownCast(a)->GetPointer(0);
-    std::copy(v, v + n * nc, send.data() + at);
-    at += static_cast<size_t>(n) * nc;
-  }
-  const int np = c->GetNumberOfProcesses();
-  std::vector<vtkIdType> lengths(np), offsets(np);
-  vtkIdType total = 0;
-  for (int r = 0; r < np; ++r)
-  {
-    lengths[r] = counts[r] * nc;
-    offsets[r] = total;
-    total += lengths[r];
-  }
-  vtkNew<ArrayT> gathered;
-  gathered->SetNumberOfComponents(nc);
-  gathered->SetNumberOfTuples(total / nc);
-  c->AllGatherV(send.data(), gathered->GetPointer(0), local * nc, lengths.data(), offsets.data());
-  if (!name)
-  {
-    vtkNew<vtkPoints> points;
-    points->SetData(gathered);
-    out->SetPoints(points);
-    return true;
-  }
-  gathered->SetName(name);
-  out->GetPointData()->AddArray(gathered);
-  return true;
-}
-
-vtkSmartPointer<vtkPolyData> GatherParticles(vtkMultiProcessController* c, vtkDataObject* input)
-{
-  const std::vector<vtkPolyData*> leaves = Leaves(input);
-  vtkIdType local = 0;
-  for (vtkPolyData* leaf : leaves)
-    local += leaf->GetNumberOfPoints();
-  std::vector<vtkIdType> counts(c->GetNumberOfProcesses());
-  c->AllGather(&local, counts.data(), 1);
-  auto out = vtkSmartPointer<vtkPolyData>::New();
-  if (!GatherArray<vtkFloatArray, float>(c, leaves, nullptr, 3, local, counts, out))
-    return out; /* some rank's particles have no float points: nothing to draw */
-  if (GatherArray<vtkUnsignedCharArray, unsigned char>(c, leaves, "Colors", 3, local, counts, out))
-    out->GetPointData()->SetActiveScalars("Colors");
-  if (GatherArray<vtkFloatArray, float>(c, leaves, "Normals", 3, local, counts, out))
-    out->GetPointData()->SetActiveNormals("Normals");
-  GatherArray<vtkUnsignedShortArray, unsigned short>(c, leaves, "PBVRPass", 1, local, counts, out);
-  /* What the mapper reads of the filter's record: the particle side and R,
-   * the same on every rank that has particles (the largest over ranks). */
-  double mine[2] = { -1.0, -1.0 }, all[2];
-  for (vtkPolyData* leaf : leaves)
-  {
-    auto side = vtkDataArray::SafeDownCast(leaf->GetFieldData()->GetAbstractArray("PBVRParticleSide"));
-    auto R = vtkDataArray::SafeDownCast(leaf->GetFieldData()->GetAbstractArray("PBVRRepeatLevel"));
-    if (leaf->GetNumberOfPoints() > 0 && side && R && side->GetNumberOfTuples() > 0 && R->GetNumberOfTuples() > 0)
-    {
-      mine[0] = side->GetTuple1(0);
-      mine[1] = R->GetTuple1(0);
-      break;
-    }
-  }
-  c->AllReduce(mine, all, 2, vtkCommunicator::MAX_OP);
-  if (all[0] > 0.0 && all[1] >= 1.0)
-  {
-    vtkNew<vtkDoubleArray> side;
-    side->SetName("PBVRParticleSide");
-    side->InsertNextValue(all[0]);
-    out->GetFieldData()->AddArray(side);
-    vtkNew<vtkIntArray> R;
-    R->SetName("PBVRRepeatLevel");
-    R->InsertNextValue(static_cast<int>(all[1]));
-    out->GetFieldData()->AddArray(R);
-  }
-  return out;
+  static_cast<vtkPBVRRepresentation*>(self)->UpdateProgress(*static_cast<double*>(data));
 }
 }
 
@@ -157,6 +60,14 @@ vtkPBVRRepresentation::vtkPBVRRepresentation()
   this->Mapper = vtkPBVRParticleMapper::New();
   this->Volume = vtkVolume::New();
   this->Volume->SetMapper(this->Mapper);
+  this->Sampler = vtkPBVRLayeredSamplingFilter::New();
+  this->Sampler->SetMapColors(false); /* colours come from the lookup table at draw time */
+  this->Sampler->SetSamplingMethod(vtkPBVRLayeredSamplingFilter::EXACT);
+  this->Sampler->SetParticleBudget(10000000);
+  vtkNew<vtkCallbackCommand> progress;
+  progress->SetCallback(ForwardProgress);
+  progress->SetClientData(this);
+  this->Sampler->AddObserver(vtkCommand::ProgressEvent, progress);
   vtkMath::UninitializeBounds(this->DataBounds);
 }
 
@@ -164,11 +75,15 @@ vtkPBVRRepresentation::~vtkPBVRRepresentation()
 {
   this->Volume->Delete();
   this->Mapper->Delete();
+  this->Sampler->Delete();
+  if (this->ScalarOpacityFunction)
+    this->ScalarOpacityFunction->UnRegister(this);
 }
 
 int vtkPBVRRepresentation::FillInputPortInformation(int, vtkInformation* info)
 {
   info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkPolyData");
+  info->Append(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkUnstructuredGrid");
   info->Append(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkCompositeDataSet");
   info->Set(vtkAlgorithm::INPUT_IS_OPTIONAL(), 1);
   return 1;
@@ -186,30 +101,46 @@ int vtkPBVRRepresentation::RequestData(
   vtkDataObject* input = inputVector[0]->GetNumberOfInformationObjects() == 1
     ? vtkDataObject::GetData(inputVector[0], 0)
     : nullptr;
-  if (vtkDataSet::SafeDownCast(input) || vtkCompositeDataSet::SafeDownCast(input))
+  /* A grid is sampled here; particles are shown as they are. */
+  this->SamplesGrid = !Grids(input).empty();
+  vtkDataObject* shown = input;
+  if (this->SamplesGrid)
+    shown = this->Sample(input) ? this->Sampler->GetOutputDataObject(0) : nullptr;
+  if (shown && (vtkDataSet::SafeDownCast(shown) || vtkCompositeDataSet::SafeDownCast(shown)))
   {
     vtkSmartPointer<vtkDataObject> copy;
-    copy.TakeReference(input->NewInstance());
-    copy->ShallowCopy(input);
+    copy.TakeReference(shown->NewInstance());
+    copy->ShallowCopy(shown);
     particles->SetBlock(0, copy);
-    if (auto ds = vtkDataSet::SafeDownCast(input))
-      ds->GetBounds(this->DataBounds);
-    else
-      vtkCompositeDataSet::SafeDownCast(input)->GetBounds(this->DataBounds);
   }
+  if (auto ds = vtkDataSet::SafeDownCast(input))
+    ds->GetBounds(this->DataBounds);
+  else if (auto cd = vtkCompositeDataSet::SafeDownCast(input))
+    cd->GetBounds(this->DataBounds);
   this->Particles = particles;
   /* Several ranks: each gets every particle, to draw with its own opaque
    * geometry (see ProcessViewRequest). */
   vtkMultiProcessController* c = vtkMultiProcessController::GetGlobalController();
   this->Gathered = nullptr;
   if (c && c->GetNumberOfProcesses() > 1)
-    this->Gathered = GatherParticles(c, input);
+    this->Gathered =
+      vtkPBVRGatherParticles(c, shown, this->Mapper->GetColorArrayName());
   return this->Superclass::RequestData(request, inputVector, outputVector);
 }
 
 int vtkPBVRRepresentation::ProcessViewRequest(
   vtkInformationRequestKey* request_type, vtkInformation* inInfo, vtkInformation* outInfo)
 {
+  if (request_type == vtkPVView::REQUEST_UPDATE())
+  {
+    /* The opacity function is a proxy of its own: its edits reach the view,
+     * not this representation's pipeline. They, and a change of the view's
+     * height that P follows, are found here and sample again. */
+    if (auto view = vtkPVView::SafeDownCast(this->GetView()))
+      this->ViewHeight = view->GetSize()[1];
+    if (this->SamplingIsStale())
+      this->MarkModified();
+  }
   if (!this->Superclass::ProcessViewRequest(request_type, inInfo, outInfo))
     return 0;
   if (request_type == vtkPVView::REQUEST_UPDATE())
@@ -265,7 +196,7 @@ void vtkPBVRRepresentation::SetVisibility(bool val)
   this->Volume->SetVisibility(val ? 1 : 0);
 }
 
-void vtkPBVRRepresentation::SetRepeatLevel(int v)
+void vtkPBVRRepresentation::SetStillRepeatLevel(int v)
 {
   this->Mapper->SetRepeatLevel(v);
 }
@@ -290,8 +221,158 @@ void vtkPBVRRepresentation::SetDiffuse(double v)
   this->Mapper->SetDiffuse(v);
 }
 
+int vtkPBVRRepresentation::WantedImageResolution() const
+{
+  if (this->ImageResolution > 0)
+    return this->ImageResolution;
+  return this->ViewHeight > 0 ? this->ViewHeight : 512;
+}
+
+bool vtkPBVRRepresentation::SamplingIsStale() const
+{
+  if (!this->SamplesGrid || this->NumberOfSamplings == 0)
+    return false;
+  if (this->ScalarOpacityFunction &&
+    this->ScalarOpacityFunction->GetMTime() > this->SampledOpacityTime)
+    return true;
+  const double P = this->WantedImageResolution(), sampled = this->SampledImageResolution;
+  return sampled > 0 && std::max(P / sampled, sampled / P) > this->ResampleFactor;
+}
+
+bool vtkPBVRRepresentation::Sample(vtkDataObject* input)
+{
+  const std::vector<vtkUnstructuredGrid*> grids = Grids(input);
+  vtkIdType cells = 0;
+  bool anyArray = false;
+  for (vtkUnstructuredGrid* g : grids)
+  {
+    cells += g->GetNumberOfCells();
+    anyArray = anyArray || g->GetPointData()->GetNumberOfArrays() > 0 ||
+      g->GetCellData()->GetNumberOfArrays() > 0;
+  }
+  vtkMultiProcessController* c = vtkMultiProcessController::GetGlobalController();
+  const bool distributed = c && c->GetNumberOfProcesses() > 1;
+  if (cells == 0 && !distributed)
+    return false; /* a client's empty copy, or an empty grid: nothing to sample */
+  vtkInformation* chosen = this->GetInputArrayInformation(0);
+  const char* name = chosen && chosen->Has(vtkDataObject::FIELD_NAME())
+    ? chosen->Get(vtkDataObject::FIELD_NAME())
+    : nullptr;
+  if (!name || !*name)
+  {
+    if (!this->WarnedNoArray && cells > 0)
+      vtkWarningMacro(<< (anyArray
+          ? "PBVR samples the array the grid is coloured by, and none is chosen: pick a point "
+            "or cell array in the Coloring combo box (it shows Solid Color)."
+          : "The grid has no point or cell array: PBVR has nothing to sample."));
+    this->WarnedNoArray = true;
+    return false;
+  }
+  this->WarnedNoArray = false;
+  const int association = chosen->Has(vtkDataObject::FIELD_ASSOCIATION())
+    ? chosen->Get(vtkDataObject::FIELD_ASSOCIATION())
+    : vtkDataObject::FIELD_ASSOCIATION_POINTS;
+  this->Sampler->SetInputArrayToProcess(0, 0, 0, association, name);
+  this->Sampler->SetInputConnection(this->GetInternalOutputPort());
+  this->Sampler->SetOpacityFunction(this->ScalarOpacityFunction);
+  const int P = this->WantedImageResolution();
+  this->Sampler->SetImageResolution(P);
+  const vtkMTimeType before = this->Sampler->GetOutputDataObject(0)
+    ? this->Sampler->GetOutputDataObject(0)->GetMTime()
+    : 0;
+  this->Sampler->Update();
+  vtkDataObject* out = this->Sampler->GetOutputDataObject(0);
+  if (out && out->GetMTime() != before)
+    this->NumberOfSamplings++;
+  this->SampledImageResolution = P;
+  this->SampledRepeatLevel = 0;
+  if (auto ds = vtkDataObject::SafeDownCast(out))
+  {
+    vtkPolyData* first = vtkPolyData::SafeDownCast(ds);
+    if (auto cd = vtkCompositeDataSet::SafeDownCast(ds))
+    {
+      vtkSmartPointer<vtkCompositeDataIterator> it = vtk::TakeSmartPointer(cd->NewIterator());
+      for (it->InitTraversal(); !first && !it->IsDoneWithTraversal(); it->GoToNextItem())
+        first = vtkPolyData::SafeDownCast(it->GetCurrentDataObject());
+    }
+    vtkDataArray* R = first
+      ? vtkDataArray::SafeDownCast(first->GetFieldData()->GetAbstractArray("PBVRRepeatLevel"))
+      : nullptr;
+    if (R && R->GetNumberOfTuples() > 0)
+      this->SampledRepeatLevel = static_cast<int>(R->GetTuple1(0));
+  }
+  this->SampledOpacityTime =
+    this->ScalarOpacityFunction ? this->ScalarOpacityFunction->GetMTime() : 0;
+  return out != nullptr;
+}
+
+double vtkPBVRRepresentation::GetLastRenderSeconds()
+{
+  return this->Mapper->GetLastRenderSeconds();
+}
+
+double vtkPBVRRepresentation::GetLastParticleCount()
+{
+  return static_cast<double>(this->Mapper->GetLastParticleCount());
+}
+
+void vtkPBVRRepresentation::SetInputArrayToProcess(
+  int idx, int port, int connection, int fieldAssociation, const char* name)
+{
+  this->Superclass::SetInputArrayToProcess(idx, port, connection, fieldAssociation, name);
+  this->Mapper->SetColorArrayName(name && *name ? name : nullptr);
+  this->MarkModified(); /* another array: sample again */
+}
+
+void vtkPBVRRepresentation::SetLookupTable(vtkScalarsToColors* lut)
+{
+  this->Mapper->SetLookupTable(lut); /* a redraw, no sampling */
+}
+
+void vtkPBVRRepresentation::SetScalarOpacityFunction(vtkPiecewiseFunction* pwf)
+{
+  if (pwf == this->ScalarOpacityFunction)
+    return;
+  if (this->ScalarOpacityFunction)
+    this->ScalarOpacityFunction->UnRegister(this);
+  this->ScalarOpacityFunction = pwf;
+  if (pwf)
+    pwf->Register(this);
+  this->MarkModified();
+}
+
+/* The sampling settings: each samples again. */
+#define PBVR_SAMPLER_SETTING(Name, Type)                                                          \
+  void vtkPBVRRepresentation::Set##Name(Type v)                                                    \
+  {                                                                                                \
+    this->Sampler->Set##Name(v);                                                                   \
+    this->MarkModified();                                                                          \
+  }
+PBVR_SAMPLER_SETTING(SamplingMethod, int)
+PBVR_SAMPLER_SETTING(RepeatLevel, int)
+PBVR_SAMPLER_SETTING(ScalarOpacityUnitDistance, double)
+PBVR_SAMPLER_SETTING(Delta, double)
+PBVR_SAMPLER_SETTING(PregeneratedParticles, int)
+PBVR_SAMPLER_SETTING(Seed, int)
+#undef PBVR_SAMPLER_SETTING
+
+void vtkPBVRRepresentation::SetParticleBudget(double v)
+{
+  this->Sampler->SetParticleBudget(static_cast<vtkIdType>(std::max(0.0, v)));
+  this->MarkModified();
+}
+
+void vtkPBVRRepresentation::SetImageResolution(int v)
+{
+  this->ImageResolution = std::max(0, v);
+  this->MarkModified();
+}
+
 void vtkPBVRRepresentation::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
+  os << indent << "ImageResolution: " << this->ImageResolution << "\n";
+  os << indent << "ResampleFactor: " << this->ResampleFactor << "\n";
+  os << indent << "NumberOfSamplings: " << this->NumberOfSamplings << "\n";
   this->Mapper->PrintSelf(os, indent.GetNextIndent());
 }

@@ -1,12 +1,30 @@
 /**
  * @class   vtkPBVRRepresentation
- * @brief   ParaView's "PBVR" representation: the particles of the PBVR
- *          Layered Sampling filter, rendered by vtkPBVRParticleMapper.
+ * @brief   ParaView's "PBVR" representation: particle-based volume
+ *          rendering of an unstructured grid, or of the PBVR filter's
+ *          particles, by vtkPBVRParticleMapper.
  *
- * Takes the filter's output (vtkPolyData, or a composite dataset of them),
- * hands it to the view like a geometry representation, and renders it with
- * a vtkVolume whose mapper averages the particle passes. RepeatLevel,
- * InteractiveRepeatLevel, Shading, Ambient and Diffuse are the mapper's.
+ * On a vtkUnstructuredGrid (or a composite dataset of them) it samples the
+ * grid itself with an internal vtkPBVRLayeredSamplingFilter: the colour
+ * array (ColorArrayName, the Coloring combo box) is the sampled array, the
+ * ScalarOpacityFunction (the array's opacity function, linked by ParaView
+ * as for Volume) sets the particle density, and the sampling settings are
+ * this representation's. The particles carry their scalar, which the mapper
+ * colours through LookupTable at draw time, so that:
+ *  - a colour-map edit (colours, range, preset) redraws without sampling;
+ *  - an opacity edit samples again, with the mesh and its index kept;
+ *  - the particle side follows the view: P (l = D / P) is the view's height
+ *    in pixels unless ImageResolution is set, and the grid is sampled again
+ *    when the height changes by more than ResampleFactor.
+ * A ParticleBudget lowers R when the expected count is above it.
+ *
+ * On particles (vtkPolyData made by the PBVR filter, or a composite of them)
+ * it draws them as they are, coloured through LookupTable when they carry
+ * the colour array, else with their "Colors".
+ *
+ * Under MPI each rank samples its own pieces; every rank then gathers every
+ * particle (vtkPBVRGather.h) and draws them against its own opaque
+ * geometry, and IceT composites the frames by depth.
  */
 #ifndef vtkPBVRRepresentation_h
 #define vtkPBVRRepresentation_h
@@ -15,8 +33,11 @@
 #include "vtkPVDataRepresentation.h"
 #include "vtkSmartPointer.h"
 
+class vtkPBVRLayeredSamplingFilter;
 class vtkPBVRParticleMapper;
+class vtkPiecewiseFunction;
 class vtkPolyData;
+class vtkScalarsToColors;
 class vtkVolume;
 
 class PBVRREPRESENTATION_EXPORT vtkPBVRRepresentation : public vtkPVDataRepresentation
@@ -31,12 +52,56 @@ public:
   void SetVisibility(bool val) override;
   vtkDataObject* GetRenderedDataObject(int port) override;
 
+  ///@{
+  /// Colouring: the array (ParaView's ColorArrayName), its lookup table and
+  /// its opacity function.
+  using Superclass::SetInputArrayToProcess;
+  void SetInputArrayToProcess(
+    int idx, int port, int connection, int fieldAssociation, const char* name) override;
+  void SetLookupTable(vtkScalarsToColors* lut);
+  void SetScalarOpacityFunction(vtkPiecewiseFunction* pwf);
+  ///@}
+
+  ///@{
+  /// Sampling a grid (the filter's settings of the same names). ImageResolution
+  /// 0 (default): the view's height in pixels.
+  void SetSamplingMethod(int);
   void SetRepeatLevel(int);
+  void SetImageResolution(int);
+  void SetScalarOpacityUnitDistance(double);
+  void SetDelta(double);
+  void SetPregeneratedParticles(int);
+  void SetSeed(int);
+  void SetParticleBudget(double);
+  ///@}
+
+  /// The view's height is followed within this factor (default 1.25): a
+  /// height h sampled at P is sampled again when h / P or P / h exceeds it.
+  vtkSetClampMacro(ResampleFactor, double, 1.0, 100.0);
+  vtkGetMacro(ResampleFactor, double);
+
+  ///@{
+  /// Drawing (the mapper's): passes in a still frame (0: all R) and while
+  /// the camera moves (0: R / 16), Lambert shading.
+  void SetStillRepeatLevel(int);
   void SetInteractiveRepeatLevel(int);
   void SetShading(bool);
   void SetAmbient(double);
   void SetDiffuse(double);
+  ///@}
+
+  /// How many times this representation sampled its grid (0 on particles):
+  /// a colour edit leaves it, an opacity edit adds one.
+  vtkGetMacro(NumberOfSamplings, int);
+  /// The image resolution P of the last sampling.
+  vtkGetMacro(SampledImageResolution, int);
+  /// R of the last sampling (lower than RepeatLevel when the budget bit).
+  vtkGetMacro(SampledRepeatLevel, int);
+  /// The mapper's last frame: its wall time and the particles drawn.
+  double GetLastRenderSeconds();
+  double GetLastParticleCount();
   vtkPBVRParticleMapper* GetMapper() { return this->Mapper; }
+  vtkPBVRLayeredSamplingFilter* GetSampler() { return this->Sampler; }
 
 protected:
   vtkPBVRRepresentation();
@@ -47,15 +112,33 @@ protected:
   bool AddToView(vtkView* view) override;
   bool RemoveFromView(vtkView* view) override;
 
-  vtkPBVRParticleMapper* Mapper;
-  vtkVolume* Volume;
-  vtkSmartPointer<vtkDataObject> Particles;
-  vtkSmartPointer<vtkPolyData> Gathered; /* every rank's particles, with several ranks */
-  double DataBounds[6];
-
 private:
   vtkPBVRRepresentation(const vtkPBVRRepresentation&) = delete;
   void operator=(const vtkPBVRRepresentation&) = delete;
+
+  /* Samples the grid input; false with a message when it cannot. */
+  bool Sample(vtkDataObject* input);
+  /* The P a sampling would use now. */
+  int WantedImageResolution() const;
+  /* Whether the opacity function or the view's height moved past what was sampled. */
+  bool SamplingIsStale() const;
+
+  vtkPBVRParticleMapper* Mapper;
+  vtkVolume* Volume;
+  vtkPBVRLayeredSamplingFilter* Sampler;
+  vtkPiecewiseFunction* ScalarOpacityFunction = nullptr;
+  vtkSmartPointer<vtkDataObject> Particles;
+  vtkSmartPointer<vtkPolyData> Gathered; /* every rank's particles, with several ranks */
+  double DataBounds[6];
+  bool SamplesGrid = false;       /* the input is a grid, not particles */
+  int ImageResolution = 0;        /* 0: the view's height */
+  int ViewHeight = 0;             /* the view's height at the last update */
+  int SampledImageResolution = 0; /* P of the last sampling */
+  int SampledRepeatLevel = 0;     /* R of the last sampling */
+  vtkMTimeType SampledOpacityTime = 0;
+  double ResampleFactor = 1.25;
+  int NumberOfSamplings = 0;
+  bool WarnedNoArray = false;
 };
 
 #endif

@@ -89,7 +89,7 @@ int main()
   noColours->GetPointData()->RemoveArray("Colors");
   render(noColours, rgb);
   expect("no Colors: warning, white",
-    messages->Text.find("Particles without a uint8 \"Colors\" array: drawn white.") !=
+    messages->Text.find("Particles without a uint8 \"Colors\" array or a scalar array with a lookup table: drawn white.") !=
         std::string::npos &&
       rgb[0] == 1.f && rgb[1] == 1.f && rgb[2] == 1.f);
 
