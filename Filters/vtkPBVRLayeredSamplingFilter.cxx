@@ -496,16 +496,7 @@ vtkPBVRLayeredSamplingFilter::CoreMesh* vtkPBVRLayeredSamplingFilter::BlockMesh(
   *array = this->GetInputArrayToProcess(0, input, association);
   if (!*array)
   {
-    vtkInformation* chosen = this->GetInputArrayInformation(0);
-    const char* name = chosen && chosen->Has(vtkDataObject::FIELD_NAME())
-      ? chosen->Get(vtkDataObject::FIELD_NAME())
-      : nullptr;
-    if (name && *name)
-      vtkErrorMacro(<< where << "the array '" << name
-                    << "' is not in the input's point or cell data: choose another with Scalars.");
-    else
-      vtkErrorMacro(<< where << "no array is chosen to sample: choose one with Scalars "
-                                "(SetInputArrayToProcess).");
+    vtkErrorMacro(<< where << this->NoArrayMessage({ input }));
     return nullptr;
   }
   if (ctx.Reused.size() <= block)
@@ -526,13 +517,13 @@ std::string vtkPBVRLayeredSamplingFilter::NoArrayMessage(
   const char* name =
     chosen && chosen->Has(vtkDataObject::FIELD_NAME()) ? chosen->Get(vtkDataObject::FIELD_NAME()) : nullptr;
   if (name && *name)
-    return std::string("The array '") + name +
+    return std::string("the array '") + name +
       "' is not in the input's point or cell data: choose another with Scalars.";
   for (vtkUnstructuredGrid* g : grids)
     if (g && (g->GetPointData()->GetNumberOfArrays() > 0 || g->GetCellData()->GetNumberOfArrays() > 0))
-      return "No array is chosen to sample, and the input has no active scalars: choose a point "
+      return "no array is chosen to sample, and the input has no active scalars: choose a point "
              "or cell array with Scalars.";
-  return "The input has no point or cell array: there is nothing to sample.";
+  return "the input has no point or cell array: there is nothing to sample.";
 }
 
 /* EXACT's expected count per pass over every block and process (a counting
@@ -922,7 +913,7 @@ int vtkPBVRLayeredSamplingFilter::RequestData(
     const double lo = arrayRange[0], hi = arrayRange[1];
     if (lo == VTK_DOUBLE_MAX) /* no block of any process has the array */
     {
-      vtkErrorMacro(<< this->NoArrayMessage(grids));
+      vtkErrorMacro(<< "Input: " << this->NoArrayMessage(grids));
       return 0;
     }
     if (!(hi > lo))

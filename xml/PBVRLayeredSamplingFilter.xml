@@ -36,17 +36,31 @@ Particles are opaque squares of side l = D / ImageResolution (D the diagonal of 
         </EnumerationDomain>
         <Documentation>Layered: the paper's layered sampling (pre-generated particles). Exact: the analytic count and exact placement (no misses, fastest). Previous: the count from the density at the cell's mean value, uniform placement (misses narrow opacity peaks). Metropolis: the previous count, Metropolis placement.</Documentation>
       </IntVectorProperty>
-      <ProxyProperty name="OpacityFunction" label="Opacity Function" command="SetOpacityFunction">
-        <ProxyGroupDomain name="groups">
+      <ProxyProperty name="OpacityFunction" label="Opacity Function" command="SetOpacityFunction"
+                     panel_widget="texture_selector" null_on_empty="1">
+        <PBVRTransferFunctionDomain name="groups" function="opacity">
           <Group name="piecewise_functions"/>
-        </ProxyGroupDomain>
-        <Documentation>The opacity transfer function, e.g. GetOpacityTransferFunction('density') (in the GUI, the array's PiecewiseFunction, which the color map editor edits); its range is the scalar range of the transfer function. Editing it re-executes the filter. Unset: ParaView's default, a ramp from 0 to 1 over the array's range.</Documentation>
+          <RequiredProperties>
+            <Property name="SelectInputScalars" function="ArraySelection"/>
+          </RequiredProperties>
+        </PBVRTransferFunctionDomain>
+        <Hints>
+          <TextureSelectorWidget can_load_new="0"/>
+        </Hints>
+        <Documentation>The opacity transfer function; its range is the scalar range of the transfer function. Default: the Scalars array's own, GetOpacityTransferFunction(name), the one the color map editor edits (in the GUI, pick another opacity function, e.g. "density.PiecewiseFunction", from the list). Editing it re-executes the filter. None: ParaView's default, a ramp from 0 to 1 over the array's range.</Documentation>
       </ProxyProperty>
-      <ProxyProperty name="LookupTable" label="Lookup Table" command="SetLookupTable">
-        <ProxyGroupDomain name="groups">
+      <ProxyProperty name="LookupTable" label="Lookup Table" command="SetLookupTable"
+                     panel_widget="texture_selector" null_on_empty="1">
+        <PBVRTransferFunctionDomain name="groups" function="color">
           <Group name="lookup_tables"/>
-        </ProxyGroupDomain>
-        <Documentation>The colour transfer function of the particles' Colors, e.g. GetColorTransferFunction('density'). White when unset.</Documentation>
+          <RequiredProperties>
+            <Property name="SelectInputScalars" function="ArraySelection"/>
+          </RequiredProperties>
+        </PBVRTransferFunctionDomain>
+        <Hints>
+          <TextureSelectorWidget can_load_new="0"/>
+        </Hints>
+        <Documentation>The colour transfer function of the particles' Colors. Default: the Scalars array's own, GetColorTransferFunction(name), the one the color map editor edits (in the GUI, pick another from the list). None: white particles.</Documentation>
       </ProxyProperty>
       <DoubleVectorProperty name="ScalarOpacityUnitDistance" label="Scalar Opacity Unit Distance"
                             command="SetScalarOpacityUnitDistance" number_of_elements="1" default_values="0">
@@ -111,6 +125,8 @@ Particles are opaque squares of side l = D / ImageResolution (D the diagonal of 
       </IntVectorProperty>
       <Hints>
         <ShowInMenu category="PBVR"/>
+        <!-- Shown as PBVR (the representation type of xml/PBVRRepresentation.xml), not Surface. -->
+        <RepresentationType view="RenderView" type="PBVR"/>
       </Hints>
     </SourceProxy>
   </ProxyGroup>

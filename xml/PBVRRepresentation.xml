@@ -63,7 +63,7 @@
         <Documentation>P: the particle side is l = D / P (D the diagonal of the bounds). 0 follows the view's height in pixels, sampling again when it changes by more than a quarter.</Documentation>
       </IntVectorProperty>
       <DoubleVectorProperty name="ParticleBudget" label="Particle Budget" command="SetParticleBudget"
-                            number_of_elements="1" default_values="10000000">
+                            number_of_elements="1" default_values="4000000">
         <DoubleRangeDomain name="range" min="0"/>
         <Documentation>At most about this many particles (all passes, all ranks): when the expected count at the Repeat Level is above it, R is lowered to fit, with a warning. 0: no budget.</Documentation>
       </DoubleVectorProperty>

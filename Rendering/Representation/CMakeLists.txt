@@ -1,6 +1,7 @@
-# The ParaView representation "PBVR" (built by the plugin, Plugin/CMakeLists.txt).
+# The ParaView representation "PBVR", and the domain that defaults the PBVR
+# filter's transfer functions to its array's (built by the plugin, Plugin/CMakeLists.txt).
 vtk_module_add_module(PBVR::Representation
   FORCE_STATIC
-  CLASSES vtkPBVRRepresentation
+  CLASSES vtkPBVRRepresentation vtkSMPBVRTransferFunctionDomain
   SOURCES vtkPBVRGather.cxx
   PRIVATE_HEADERS vtkPBVRGather.h)

@@ -63,7 +63,7 @@ vtkPBVRRepresentation::vtkPBVRRepresentation()
   this->Sampler = vtkPBVRLayeredSamplingFilter::New();
   this->Sampler->SetMapColors(false); /* colours come from the lookup table at draw time */
   this->Sampler->SetSamplingMethod(vtkPBVRLayeredSamplingFilter::EXACT);
-  this->Sampler->SetParticleBudget(10000000);
+  this->Sampler->SetParticleBudget(4000000);
   vtkNew<vtkCallbackCommand> progress;
   progress->SetCallback(ForwardProgress);
   progress->SetClientData(this);

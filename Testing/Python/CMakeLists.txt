@@ -11,6 +11,14 @@ foreach(exe IN ITEMS PVPYTHON PVBATCH)
   endif()
 endforeach()
 
+# The filter's defaults: the array's own transfer functions, shown as PBVR.
+if(PBVR_PVPYTHON)
+  add_test(NAME filter.defaults
+    COMMAND ${PBVR_PVPYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/test_filter_defaults.py $<TARGET_FILE:PBVR>)
+  set_tests_properties(filter.defaults PROPERTIES TIMEOUT 120 LABELS filter
+    PASS_REGULAR_EXPRESSION "PBVR_FILTER_DEFAULTS_OK" FAIL_REGULAR_EXPRESSION "FAIL ;Traceback")
+endif()
+
 # The PBVR representation from pvpython and pvbatch.
 foreach(exe IN ITEMS PVPYTHON PVBATCH)
   if(PBVR_${exe})

@@ -1,16 +1,17 @@
-"""The main job: sample a mesh with the PBVR filter and write a PNG.
+"""The main job: show a mesh with the PBVR representation and write a PNG.
 
   pvbatch pbvr_picture.py PLUGIN.so OUT.png [FILE [ARRAY]] [--method M] [--repeat R] [--resolution P]
 
-Without FILE it samples the embedded default: the Marschner-Lobb function
-(f_M = 6, a = 0.25) on a 48^3 grid over [-1, 1]^3, tetrahedralised. The
-transfer function is a sharp opacity peak (alpha 0.95, 3 % of the range wide)
-at the middle of the array's range, over the Jet colour map.
+Without FILE it shows the embedded default: the Marschner-Lobb function
+(f_M = 6, a = 0.25) on a 48^3 grid over [-1, 1]^3, tetrahedralised.
 
-The particles are shown with the PBVR representation (vtkPBVRParticleMapper:
-the mean of the R passes, accumulated in floating point) over a dark
-background, in a P x P view reset on the data, and saved with
-SaveScreenshot.
+What a user gets with every default: the grid coloured by the array (its
+colour map and opacity function are ParaView's defaults for the array: Cool
+to Warm, and an opacity ramp from 0 to 1 over the array's range), the
+representation set to PBVR, nothing else. --method, --repeat and
+--resolution set the representation's SamplingMethod, RepeatLevel and
+ImageResolution (default: the view's height) when given. The view is 512 x
+512 (or P x P with --resolution).
 """
 import argparse
 import time
@@ -25,9 +26,9 @@ parser.add_argument("plugin")
 parser.add_argument("out")
 parser.add_argument("file", nargs="?")
 parser.add_argument("array", nargs="?")
-parser.add_argument("--method", default="Exact", choices=["Layered", "Exact", "Previous", "Metropolis"])
-parser.add_argument("--repeat", type=int, default=144)
-parser.add_argument("--resolution", type=int, default=512)
+parser.add_argument("--method", choices=["Layered", "Exact", "Previous", "Metropolis"])
+parser.add_argument("--repeat", type=int)
+parser.add_argument("--resolution", type=int)
 args = parser.parse_args()
 LoadPlugin(args.plugin, remote=False, ns=globals())
 
@@ -51,56 +52,62 @@ def marschner_lobb(n=48):
 
 
 if args.file:
-    reader = OpenDataFile(args.file)
-    array = args.array or reader.PointData.keys()[0]
-    source = reader
+    source = OpenDataFile(args.file)
+    if source is None:
+        raise SystemExit("pbvr_picture.py: ParaView has no reader for %s" % args.file)
+    source.UpdatePipeline()
+    arrays = source.PointData.keys() or source.CellData.keys()
+    if not arrays:
+        raise SystemExit("pbvr_picture.py: %s has no point or cell array to show" % args.file)
+    def varies(name):
+        data = source.PointData if name in source.PointData.keys() else source.CellData
+        lo, hi = data[name].GetRange()
+        return hi > lo
+    array = args.array or next((a for a in arrays if varies(a)), arrays[0])
 else:
     source, array = marschner_lobb()
+t_open = time.time()
 source.UpdatePipeline()
-lo, hi = source.PointData[array].GetRange()
-c, w = 0.5 * (lo + hi), 0.03 * (hi - lo)
-pwf = CreatePiecewiseFunction(Points=[lo, 0, 0.5, 0, c - w / 2, 0, 0.5, 0, c, 0.95, 0.5, 0,
-                                      c + w / 2, 0, 0.5, 0, hi, 0, 0.5, 0])
-lut = GetColorTransferFunction(array)
-lut.ApplyPreset("Jet", True)
-lut.RescaleTransferFunction(lo, hi)
+association = "POINTS" if array in source.PointData.keys() else "CELLS"
+if array not in source.PointData.keys() and array not in source.CellData.keys():
+    raise SystemExit("pbvr_picture.py: no array %s (point arrays: %s; cell arrays: %s)"
+                     % (array, ", ".join(source.PointData.keys()), ", ".join(source.CellData.keys())))
+cells = source.GetDataInformation().GetNumberOfCells()
 
-pbvr = PBVRLayeredSampling(Input=source)
-pbvr.Scalars = ["POINTS", array]
-pbvr.OpacityFunction = pwf
-pbvr.LookupTable = lut
-pbvr.SamplingMethod = args.method
-pbvr.RepeatLevel = args.repeat
-pbvr.ImageResolution = args.resolution
-t0 = time.time()
-pbvr.UpdatePipeline()
-sampling = time.time() - t0
-info = pbvr.GetDataInformation()
-count = info.GetNumberOfPoints()
-R = args.repeat
-print("%s: %d cells, %s sampling, R = %d, P = %d: %d particles in %.2f s"
-      % (args.file or "Marschner-Lobb 48^3 (embedded)", source.GetDataInformation().GetNumberOfCells(),
-         args.method, R, args.resolution, count, sampling))
-
-# The PBVR representation averages the R passes.
-P = args.resolution
+P = args.resolution or 512
 view = CreateRenderView()
 view.ViewSize = [P, P]
 view.OrientationAxesVisibility = 0
 if hasattr(view, "UseColorPaletteForBackground"):
     view.UseColorPaletteForBackground = 0
 view.Background = [0.1, 0.1, 0.15]
-display = Show(pbvr, view)
+display = Show(source, view)
+ColorBy(display, (association, array))
+display.RescaleTransferFunctionToDataRange(True)
 display.SetRepresentationType("PBVR")
-view.CameraPosition = [0.6, -1.2, 0.8]
-view.CameraFocalPoint = [0, 0, 0]
+if args.method:
+    display.SamplingMethod = args.method
+if args.repeat:
+    display.RepeatLevel = args.repeat
+if args.resolution:
+    display.ImageResolution = args.resolution
+bounds = source.GetDataInformation().GetBounds()
+centre = [0.5 * (bounds[2 * k] + bounds[2 * k + 1]) for k in range(3)]
+view.CameraFocalPoint = centre
+view.CameraPosition = [centre[0] + 0.6, centre[1] - 1.2, centre[2] + 0.8]
 view.CameraViewUp = [0, 0, 1]
-view.ResetCamera()  # the view is about D high: a pixel is about D / P = l
+view.ResetCamera()
 t0 = time.time()
 Render(view)
 first = time.time() - t0
+display.UpdatePropertyInformation()
+get = lambda name: display.GetProperty(name).GetData()
+print("%s: %d cells, %s by %s, %s sampling, R = %d of %d, P = %d: %d particles; "
+      "sampling and first frame %.2f s (frame %.2f s)"
+      % (args.file or "Marschner-Lobb 48^3 (embedded)", cells, association.lower(), array,
+         display.SamplingMethod, get("SampledRepeatLevel"), display.RepeatLevel,
+         get("SampledImageResolution"), get("LastParticleCount"), first, get("LastRenderSeconds")))
 t0 = time.time()
 SaveScreenshot(args.out, view, ImageResolution=[P, P])
-print("wrote %s (%d x %d, the mean of %d passes; first frame %.2f s, screenshot %.2f s)"
-      % (args.out, P, P, R, first, time.time() - t0))
+print("wrote %s (%d x %d; screenshot %.2f s)" % (args.out, P, P, time.time() - t0))
 Delete(view)

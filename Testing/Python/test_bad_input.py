@@ -70,7 +70,7 @@ def run(data, array="s", **props):
     f.RepeatLevel = 4
     f.ImageResolution = 128
     f.ScalarOpacityUnitDistance = 0.2  # fixed: not from the cell count, which a broken block changes
-    if array:
+    if array is not None:
         f.Scalars = ["POINTS", array]
     f.OpacityFunction = CreatePiecewiseFunction(Points=[0, 0.1, 0.5, 0, 3, 0.6, 0.5, 0])
     for k, v in props.items():
@@ -101,7 +101,18 @@ check("has no cells: there is nothing to sample" in text and points(d) == 0,
 bare = tets()
 bare.GetPointData().RemoveArray("s")
 _, text, d = run(bare, array=None)
-check("no array to sample" in text and points(d) == 0, "no arrays: error, no output: " + text.strip()[-100:])
+check("the input has no point or cell array: there is nothing to sample" in text and points(d) == 0,
+      "no arrays: error, no output: " + text.strip()[-100:])
+
+# An array, but none chosen and no active scalars (as on the combustor mesh),
+# with an opacity function and with the default ramp, which needs a range.
+_, text, d = run(tets(), array="")
+check("no array is chosen to sample, and the input has no active scalars" in text and points(d) == 0,
+      "an array but none chosen: error, no output: " + text.strip()[-100:])
+f = PBVRLayeredSampling(Input=producer(tets()), Scalars=["POINTS", ""], OpacityFunction=None)
+text = messages(f.UpdatePipeline)
+check("no array is chosen to sample" in text and "has no range" not in text,
+      "none chosen, default opacity: says no array is chosen: " + text.strip()[-100:])
 
 _, text, d = run(tets(), array="nosuch")
 check("the array 'nosuch' is not in the input's point or cell data" in text and points(d) == 0,

@@ -253,7 +253,8 @@ total = sum(x.GetNumberOfPoints() for x in blocks)
 check(total == n_exact, "blocks total %d, the merged grid %d" % (total, n_exact))
 
 # No opacity function: ParaView's default ramp over the array's range.
-ramp = PBVRLayeredSampling(Input=tets, Scalars=["POINTS", "RTData"], SamplingMethod="Exact", RepeatLevel=1)
+ramp = PBVRLayeredSampling(Input=tets, Scalars=["POINTS", "RTData"], SamplingMethod="Exact", RepeatLevel=1,
+                           OpacityFunction=None)
 ramp.UpdatePipeline()
 rd = sm.Fetch(ramp)
 rr = [rd.GetFieldData().GetArray("PBVRScalarRange").GetValue(k) for k in range(2)]

@@ -67,7 +67,7 @@ types = display.GetProperty("Representation").Available
 check("PBVR" in types, "'PBVR' is a representation type (%s)" % ", ".join(types))
 display.SetRepresentationType("PBVR")
 check(display.Representation == "PBVR", "SetRepresentationType('PBVR')")
-for name in ("RepeatLevel", "InteractiveRepeatLevel", "Shading", "LambertAmbient", "LambertDiffuse"):
+for name in ("StillRepeatLevel", "InteractiveRepeatLevel", "Shading", "LambertAmbient", "LambertDiffuse"):
     check(display.GetProperty(name) is not None, "property %s" % name)
 view.ResetCamera()
 full = shot(view, "pbvr-full")
@@ -76,12 +76,12 @@ centre = full[96:160, 96:160]
 check(centre.mean() > 10, "the volume is drawn (centre mean %.1f of 255)" % centre.mean())
 check(np.array_equal(full, again), "a second screenshot is identical")
 
-display.RepeatLevel = 1
+display.StillRepeatLevel = 1
 one = shot(view, "pbvr-r1")
 rough = lambda a: np.abs(np.diff(a, axis=1)).mean()
 check(not np.array_equal(one, full) and rough(one) > rough(full),
-      "RepeatLevel 1 is noisier (mean neighbour difference %.2f vs %.2f)" % (rough(one), rough(full)))
-display.RepeatLevel = 0
+      "StillRepeatLevel 1 is noisier (mean neighbour difference %.2f vs %.2f)" % (rough(one), rough(full)))
+display.StillRepeatLevel = 0
 
 # An opaque sphere between the camera and the volume.
 cam = view.GetActiveCamera()
@@ -114,6 +114,91 @@ picked = ExtractSelection(Input=pbvr)
 picked.UpdatePipeline()
 n = picked.GetDataInformation().GetNumberOfPoints()
 check(n > 0, "a point selection over the view picks %d particles" % n)
+
+Hide(pbvr, view)
+
+# The representation on the grid itself: it samples the array it is coloured
+# by with the array's opacity function.
+def info(d, name):
+    d.UpdatePropertyInformation()
+    return d.GetProperty(name).GetData()
+
+
+def rmse(a, b):
+    return float(np.sqrt(((a - b) ** 2).mean())) / 255.0
+
+
+lut.ApplyPreset("Cool to Warm", True)
+grid = Show(tets, view)
+ColorBy(grid, ("POINTS", "RTData"))
+grid.SetRepresentationType("PBVR")
+grid_pwf = GetOpacityTransferFunction("RTData")
+grid_pwf.Points = [lo, 0, 0.5, 0, hi, 0.4, 0.5, 0]
+check(grid.ScalarOpacityFunction.SMProxy is grid_pwf.SMProxy and grid.LookupTable.SMProxy is lut.SMProxy,
+      "the grid's PBVR display has the array's opacity function and colour map")
+check(grid.SamplingMethod == "Exact" and grid.RepeatLevel == 144 and grid.ImageResolution == 0,
+      "defaults: Exact, R = 144, P from the view (%s, %d, %d)" % (grid.SamplingMethod, grid.RepeatLevel,
+                                                                     grid.ImageResolution))
+grid.RepeatLevel = 64
+view.ResetCamera()
+first = shot(view, "grid-first")
+n0 = info(grid, "NumberOfSamplings")
+check(n0 >= 1 and info(grid, "SampledImageResolution") == 256,
+      "the grid is sampled (%d times) at P = the view's height, 256 (%d)"
+      % (n0, info(grid, "SampledImageResolution")))
+check(first[96:160, 96:160].mean() > 10, "the grid's PBVR picture shows the volume (centre mean %.1f)"
+      % first[96:160, 96:160].mean())
+check(rmse(first, full) < 0.03, "it matches the filter's particles shown as PBVR (RMSE %.4f < 0.03)"
+      % rmse(first, full))
+
+# A colour edit: a redraw, no sampling.
+lut.ApplyPreset("Viridis (matplotlib)", True)
+recoloured = shot(view, "grid-viridis")
+check(info(grid, "NumberOfSamplings") == n0 and rmse(recoloured, first) > 0.02,
+      "a colour preset redraws without sampling (samplings %d -> %d, RMSE to before %.3f)"
+      % (n0, info(grid, "NumberOfSamplings"), rmse(recoloured, first)))
+lut.RescaleTransferFunction(lo, 0.5 * (lo + hi))
+rescaled = shot(view, "grid-rescaled")
+check(info(grid, "NumberOfSamplings") == n0 and rmse(rescaled, recoloured) > 0.01,
+      "a colour range change redraws without sampling (RMSE to before %.3f)" % rmse(rescaled, recoloured))
+lut.RescaleTransferFunction(lo, hi)
+
+# An opacity edit: one sampling more, and a different picture.
+grid_pwf.Points = [lo, 0, 0.5, 0, hi, 0.8, 0.5, 0]
+opaque = shot(view, "grid-opaque")
+check(info(grid, "NumberOfSamplings") == n0 + 1 and rmse(opaque, rescaled) > 0.02,
+      "an opacity edit samples once more (%d) and changes the picture (RMSE %.3f)"
+      % (info(grid, "NumberOfSamplings"), rmse(opaque, rescaled)))
+
+# The particle size follows the view's height beyond a factor 1.25.
+n1 = info(grid, "NumberOfSamplings")
+view.ViewSize = [270, 270]
+Render(view)
+check(info(grid, "NumberOfSamplings") == n1, "a 5 %% taller view keeps the particles (P %d)"
+      % info(grid, "SampledImageResolution"))
+view.ViewSize = [400, 400]
+Render(view)
+check(info(grid, "NumberOfSamplings") == n1 + 1 and info(grid, "SampledImageResolution") == 400,
+      "a 1.56 times taller view samples again at P = 400 (%d)" % info(grid, "SampledImageResolution"))
+grid.ImageResolution = 128
+Render(view)
+check(info(grid, "SampledImageResolution") == 128, "an explicit ImageResolution overrides the view")
+view.ViewSize = [256, 256]
+
+# The budget lowers R, and says so in SampledRepeatLevel.
+grid.ParticleBudget = 20000
+Render(view)
+check(0 < info(grid, "SampledRepeatLevel") < 64, "a budget of 20,000 particles lowers R to %d"
+      % info(grid, "SampledRepeatLevel"))
+Hide(tets, view)
+
+# Solid colour: nothing to sample, and a message that says what to do.
+from pbvr_messages import messages
+solid = Show(tets, view)
+ColorBy(solid, None)
+text = messages(lambda: (solid.SetRepresentationType("PBVR"), Render(view)))
+check("none is chosen: pick a point or cell array in the Coloring combo box" in text,
+      "Solid Color: the message says to colour by an array")
 
 # Delete the view before the interpreter exits: without it pvbatch ends with
 # "GLXBadContext" after this sequence of screenshots and selections, with
