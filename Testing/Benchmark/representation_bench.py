@@ -63,9 +63,9 @@ for run in range(runs):
             lut = GetColorTransferFunction(array)
             pwf = GetOpacityTransferFunction(array)
             for case, edit in (("colour_edit", lambda: lut.ApplyPreset("Viridis (matplotlib)", True)),
-                               ("opacity_edit", lambda: pwf.SetPropertyWithName(
-                                   "Points", [pwf.Points[0], 0.0, 0.5, 0.0] + list(pwf.Points[4:8])[:1]
-                                   + [0.5, 0.5, 0.0]))):
+                               ("opacity_edit", lambda: pwf.SetPropertyWithName(  # a new top each run
+                                   "Points", [pwf.Points[0], 0.0, 0.5, 0.0, pwf.Points[-4], 0.5 - 0.1 * run,
+                                              0.5, 0.0]))):
                 n = info(d, "NumberOfSamplings")
                 t0 = time.time()
                 edit()
