@@ -620,17 +620,23 @@ void vtkPBVRParticleMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   {
     I.Width = w;
     I.Height = h;
+    /* The textures were reallocated: attach them again. The framebuffer
+     * skips an attachment of the texture object it already holds, so the
+     * old ones are removed first (otherwise a resized view draws nothing). */
     ostate->PushFramebufferBindings();
     for (int k = 0; k < Internals::Slots; k++)
     {
       I.PassFBO[k]->SetContext(win);
       I.PassFBO[k]->Bind();
+      I.PassFBO[k]->RemoveColorAttachments(1);
+      I.PassFBO[k]->RemoveDepthAttachment();
       I.PassFBO[k]->AddColorAttachment(0, I.PassColor[k]);
       I.PassFBO[k]->AddDepthAttachment(I.PassDepth[k]);
       I.PassFBO[k]->ActivateDrawBuffers(1);
     }
     I.SumFBO->SetContext(win);
     I.SumFBO->Bind();
+    I.SumFBO->RemoveColorAttachments(2);
     I.SumFBO->AddColorAttachment(0, I.Sum);
     I.SumFBO->AddColorAttachment(1, I.DepthSum);
     I.SumFBO->ActivateDrawBuffers(2);

@@ -62,6 +62,22 @@ if(PBVR_PARAVIEW)
     FAIL_REGULAR_EXPRESSION "PBVR_GUI_FAIL;Traceback;Success =  false")
 endif()
 
+# spx.vtu opened, then PBVR picked, a colour-map edit, a preset and a custom
+# rescale (opacity too) done in the GUI by XML playback, each checked from the
+# Python shell (gui_pbvr_check.py): picture, NumberOfSamplings, a baseline.
+if(PBVR_PARAVIEW)
+  configure_file(gui_pbvr.xml.in gui_pbvr.xml @ONLY)
+  add_test(NAME gui.pbvr
+    COMMAND ${PBVR_PARAVIEW} --dr --plugin-search-paths=$<TARGET_FILE_DIR:PBVR> --plugins=PBVR
+            --script=${CMAKE_CURRENT_SOURCE_DIR}/gui_pbvr_setup.py
+            --test-script=${CMAKE_CURRENT_BINARY_DIR}/gui_pbvr.xml --exit)
+  set_tests_properties(gui.pbvr PROPERTIES TIMEOUT 300 LABELS gui
+    ENVIRONMENT "PBVR_GUI_DATA=${PROJECT_SOURCE_DIR}/../shared/data/spx.vtu;PBVR_GUI_DIR=${CMAKE_CURRENT_BINARY_DIR}/gui_pbvr;PBVR_GUI_BASELINE=${PROJECT_SOURCE_DIR}/Testing/Data/Baseline/gui-spx-pbvr.png"
+    PASS_REGULAR_EXPRESSION "PBVR_GUI_PBVR_OK"
+    SKIP_REGULAR_EXPRESSION "PBVR_GUI_SKIP"
+    FAIL_REGULAR_EXPRESSION "PBVR_GUI_FAIL;Traceback;Success =  false;event FAILED;Couldn.t find object")
+endif()
+
 # Distributed sampling and rendering under ParaView's MPI (pvbatch), 1, 2 and 4 ranks.
 find_program(PBVR_MPIEXEC mpiexec)
 if(PBVR_PVPYTHON AND PBVR_PVBATCH AND PBVR_MPIEXEC)

@@ -3,11 +3,17 @@
 //  - no PBVRParticleSide: an error naming it, nothing drawn (the background);
 //  - no "Colors": a warning, the particles drawn white;
 //  - no PBVRPassOffsets: all points are one pass;
-//  - no points: nothing drawn, no message.
+//  - no points: nothing drawn, no message;
+//  - a resized window: the particles still drawn (the frame-sized images
+//    are attached again), and back at the first size;
+//  - a lookup table: the particles' scalar coloured through it at draw
+//    time, and a change of the table changes the colour.
 #include "pbvr_particles.h"
 #include "pbvr_scene.h"
 #include "vtkCamera.h"
+#include "vtkColorTransferFunction.h"
 #include "vtkCommand.h"
+#include "vtkFloatArray.h"
 #include "vtkFieldData.h"
 #include "vtkNew.h"
 #include "vtkPBVRParticleMapper.h"
@@ -17,6 +23,7 @@
 #include "vtkRenderer.h"
 #include "vtkVolume.h"
 
+#include <cmath>
 #include <cstdio>
 #include <string>
 #include <vector>
@@ -104,6 +111,39 @@ int main()
   render(empty, rgb);
   expect("no points: nothing drawn, no message",
     messages->Text.empty() && mapper->GetLastParticleCount() == 0 && rgb[0] == 0.f);
+
+  win->SetSize(96, 80);
+  {
+    messages->Text.clear();
+    mapper->SetInputData(good());
+    win->Render();
+    auto img = pbvr_scene::grab(win);
+    const float* c = &img.rgb[3 * (40 * 96 + 48)];
+    expect("a resized window: the particles drawn", c[0] == 1.f && c[1] == 0.f);
+  }
+  win->SetSize(size, size);
+  render(good(), rgb);
+  expect("back at the first size: the particles drawn", rgb[0] == 1.f && rgb[1] == 0.f);
+
+  auto scalars = good();
+  vtkNew<vtkFloatArray> s;
+  s->SetName("s");
+  s->SetNumberOfTuples(size * size);
+  s->Fill(0.75);
+  scalars->GetPointData()->AddArray(s);
+  vtkNew<vtkColorTransferFunction> ctf;
+  ctf->AddRGBPoint(0.0, 0.0, 0.0, 1.0);
+  ctf->AddRGBPoint(1.0, 0.0, 1.0, 0.0);
+  mapper->SetLookupTable(ctf);
+  mapper->SetColorArrayName("s");
+  render(scalars, rgb);
+  auto near = [](float a, double b) { return std::abs(a - b) <= 2.0 / 255.0; };
+  expect("a lookup table colours the scalar (0, 0.75, 0.25)",
+    messages->Text.empty() && near(rgb[0], 0.0) && near(rgb[1], 0.75) && near(rgb[2], 0.25));
+  ctf->AddRGBPoint(1.0, 1.0, 0.0, 0.0);
+  render(scalars, rgb);
+  expect("a table edit recolours them (0.75, 0, 0.25)",
+    near(rgb[0], 0.75) && near(rgb[1], 0.0) && near(rgb[2], 0.25));
 
   std::printf("%s\n", failures ? "FAILED" : "ok");
   return failures ? 1 : 0;
