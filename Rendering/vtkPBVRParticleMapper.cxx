@@ -258,6 +258,29 @@ std::vector<vtkIdType> PassOrder(vtkPolyData* pd, std::vector<vtkIdType>& offset
   return order;
 }
 
+/* Uploads nc components of n tuples of `a` as float32, in `order` when it is
+ * not empty: a float array in its own order goes up from its own memory
+ * (no copy: 3.2 s for 18 M particles with copies through GetComponent). */
+bool UploadFloats(vtkOpenGLBufferObject* buffer, vtkDataArray* a, int nc, vtkIdType n,
+  const std::vector<vtkIdType>& order)
+{
+  if (a->GetDataType() == VTK_FLOAT && a->GetNumberOfComponents() == nc && order.empty())
+    return buffer->Upload(static_cast<const float*>(a->GetVoidPointer(0)),
+      static_cast<size_t>(nc) * n, vtkOpenGLBufferObject::ArrayBuffer);
+  std::vector<float> v(static_cast<size_t>(nc) * n);
+  if (a->GetDataType() == VTK_FLOAT && a->GetNumberOfComponents() == nc)
+  {
+    const float* src = static_cast<const float*>(a->GetVoidPointer(0));
+    for (vtkIdType i = 0; i < n; i++)
+      std::copy_n(src + nc * order[i], nc, v.data() + nc * i);
+  }
+  else
+    for (vtkIdType i = 0; i < n; i++)
+      for (int c = 0; c < nc; c++)
+        v[nc * i + c] = static_cast<float>(a->GetComponent(order.empty() ? i : order[i], c));
+  return buffer->Upload(v, vtkOpenGLBufferObject::ArrayBuffer);
+}
+
 /* The array whose values the lookup table colours: the named point array,
  * or the active scalars when no name is given; single-component only. */
 vtkDataArray* ColorScalars(vtkPolyData* pd, const std::string& name)
@@ -278,15 +301,7 @@ bool Upload(Block& b, vtkPolyData* pd, const std::string& scalarsName, bool mapS
   if (b.Offsets.size() == 2)
     order = PassOrder(pd, b.Offsets);
   auto at = [&](vtkIdType i) { return order.empty() ? i : order[i]; };
-  std::vector<float> xyz(3 * n);
-  vtkDataArray* pts = pd->GetPoints()->GetData();
-  if (pts->GetDataType() == VTK_FLOAT && order.empty())
-    std::copy_n(static_cast<float*>(pts->GetVoidPointer(0)), 3 * n, xyz.data());
-  else
-    for (vtkIdType i = 0; i < n; i++)
-      for (int c = 0; c < 3; c++)
-        xyz[3 * i + c] = static_cast<float>(pts->GetComponent(at(i), c));
-  if (!b.Points->Upload(xyz, vtkOpenGLBufferObject::ArrayBuffer))
+  if (!UploadFloats(b.Points, pd->GetPoints()->GetData(), 3, n, order))
     return false;
 
   vtkDataArray* scalars = mapScalars ? ColorScalars(pd, scalarsName) : nullptr;
@@ -294,13 +309,7 @@ bool Upload(Block& b, vtkPolyData* pd, const std::string& scalarsName, bool mapS
   b.ScalarsName = scalarsName;
   if (b.HasScalars)
   {
-    std::vector<float> v(n);
-    if (scalars->GetDataType() == VTK_FLOAT && order.empty())
-      std::copy_n(static_cast<float*>(scalars->GetVoidPointer(0)), n, v.data());
-    else
-      for (vtkIdType i = 0; i < n; i++)
-        v[i] = static_cast<float>(scalars->GetComponent(at(i), 0));
-    if (!b.Scalars->Upload(v, vtkOpenGLBufferObject::ArrayBuffer))
+    if (!UploadFloats(b.Scalars, scalars, 1, n, order))
       return false;
   }
   std::vector<unsigned char> rgba(b.HasScalars ? 4 : 4 * n, 255);
@@ -328,11 +337,7 @@ bool Upload(Block& b, vtkPolyData* pd, const std::string& scalarsName, bool mapS
   b.HasNormals = normals && normals->GetNumberOfComponents() == 3;
   if (b.HasNormals)
   {
-    std::vector<float> nrm(3 * n);
-    for (vtkIdType i = 0; i < n; i++)
-      for (int c = 0; c < 3; c++)
-        nrm[3 * i + c] = static_cast<float>(normals->GetComponent(at(i), c));
-    if (!b.Normals->Upload(nrm, vtkOpenGLBufferObject::ArrayBuffer))
+    if (!UploadFloats(b.Normals, normals, 3, n, order))
       return false;
   }
   vtkDataArray* side = vtkDataArray::SafeDownCast(
@@ -430,6 +435,7 @@ void vtkPBVRParticleMapper::Render(vtkRenderer* ren, vtkVolume* vol)
       leaves[i].first->GetMTime() <= I.Blocks[i]->UploadTime &&
       I.Blocks[i]->ScalarsName == scalarsName &&
       I.Blocks[i]->HasScalars == (mapScalars && ColorScalars(leaves[i].first, scalarsName));
+  this->LastUploadSeconds = 0.0;
   if (!same)
   {
     I.ReleaseBlocks();
@@ -458,6 +464,8 @@ void vtkPBVRParticleMapper::Render(vtkRenderer* ren, vtkVolume* vol)
     }
     I.BlocksInput = input;
     I.BlocksTime = input ? input->GetMTime() : 0;
+    timer->StopTimer();
+    this->LastUploadSeconds = timer->GetElapsedTime();
   }
   this->LastPassCount = 0;
   this->LastParticleCount = 0;

@@ -112,6 +112,9 @@ public:
   vtkGetMacro(LastPassCount, int);
   vtkGetMacro(LastParticleCount, vtkIdType);
   vtkGetMacro(LastRenderSeconds, double);
+  /// The part of the last frame's time spent uploading particles (0 when
+  /// the particles on the GPU were current).
+  vtkGetMacro(LastUploadSeconds, double);
 
   /// The particles (vtkPolyData or a composite dataset of them).
   void SetInputData(vtkDataObject* particles) { this->SetInputDataInternal(0, particles); }
@@ -137,6 +140,7 @@ protected:
   int LastPassCount = 0;
   vtkIdType LastParticleCount = 0;
   double LastRenderSeconds = 0.0;
+  double LastUploadSeconds = 0.0;
 
 private:
   vtkPBVRParticleMapper(const vtkPBVRParticleMapper&) = delete;

@@ -124,6 +124,10 @@
         <SimpleDoubleInformationHelper/>
         <Documentation>The wall time of the last frame's particle drawing.</Documentation>
       </DoubleVectorProperty>
+      <DoubleVectorProperty name="LastUploadSeconds" command="GetLastUploadSeconds" information_only="1">
+        <SimpleDoubleInformationHelper/>
+        <Documentation>The part of the last frame spent uploading the particles to the GPU (0 when they were there).</Documentation>
+      </DoubleVectorProperty>
       <DoubleVectorProperty name="LastParticleCount" command="GetLastParticleCount" information_only="1">
         <SimpleDoubleInformationHelper/>
         <Documentation>Particles drawn in the last frame.</Documentation>
@@ -154,6 +158,7 @@
           <Property name="SampledRepeatLevel" panel_visibility="never"/>
           <Property name="LastRenderSeconds" panel_visibility="never"/>
           <Property name="LastParticleCount" panel_visibility="never"/>
+          <Property name="LastUploadSeconds" panel_visibility="never"/>
         </ExposedProperties>
       </SubProxy>
     </Extension>
@@ -194,6 +199,7 @@
           <Property name="SampledRepeatLevel" panel_visibility="never"/>
           <Property name="LastRenderSeconds" panel_visibility="never"/>
           <Property name="LastParticleCount" panel_visibility="never"/>
+          <Property name="LastUploadSeconds" panel_visibility="never"/>
         </ExposedProperties>
       </SubProxy>
     </Extension>

@@ -272,6 +272,26 @@ bool vtkPBVRRepresentation::Sample(vtkDataObject* input)
   const int association = chosen->Has(vtkDataObject::FIELD_ASSOCIATION())
     ? chosen->Get(vtkDataObject::FIELD_ASSOCIATION())
     : vtkDataObject::FIELD_ASSOCIATION_POINTS;
+  /* A constant array has nothing to show: say so once. */
+  double lo = VTK_DOUBLE_MAX, hi = -VTK_DOUBLE_MAX;
+  for (vtkUnstructuredGrid* g : grids)
+  {
+    vtkDataSetAttributes* attributes = association == vtkDataObject::FIELD_ASSOCIATION_CELLS
+      ? static_cast<vtkDataSetAttributes*>(g->GetCellData())
+      : static_cast<vtkDataSetAttributes*>(g->GetPointData());
+    vtkDataArray* a = attributes->GetArray(name);
+    if (!a || a->GetNumberOfTuples() == 0)
+      continue;
+    double r[2];
+    a->GetRange(r, a->GetNumberOfComponents() == 1 ? 0 : -1);
+    lo = std::min(lo, r[0]);
+    hi = std::max(hi, r[1]);
+  }
+  if (lo == hi && this->WarnedConstant != name)
+    vtkWarningMacro("The array '" << name << "' has one value (" << lo
+                                  << ") on this grid: PBVR has nothing to show by it. Colour by "
+                                     "another array.");
+  this->WarnedConstant = lo == hi ? name : "";
   this->Sampler->SetInputArrayToProcess(0, 0, 0, association, name);
   this->Sampler->SetInputConnection(this->GetInternalOutputPort());
   this->Sampler->SetOpacityFunction(this->ScalarOpacityFunction);
@@ -309,6 +329,11 @@ bool vtkPBVRRepresentation::Sample(vtkDataObject* input)
 double vtkPBVRRepresentation::GetLastRenderSeconds()
 {
   return this->Mapper->GetLastRenderSeconds();
+}
+
+double vtkPBVRRepresentation::GetLastUploadSeconds()
+{
+  return this->Mapper->GetLastUploadSeconds();
 }
 
 double vtkPBVRRepresentation::GetLastParticleCount()

@@ -33,6 +33,8 @@
 #include "vtkPVDataRepresentation.h"
 #include "vtkSmartPointer.h"
 
+#include <string>
+
 class vtkPBVRLayeredSamplingFilter;
 class vtkPBVRParticleMapper;
 class vtkPiecewiseFunction;
@@ -100,6 +102,7 @@ public:
   /// The mapper's last frame: its wall time and the particles drawn.
   double GetLastRenderSeconds();
   double GetLastParticleCount();
+  double GetLastUploadSeconds();
   vtkPBVRParticleMapper* GetMapper() { return this->Mapper; }
   vtkPBVRLayeredSamplingFilter* GetSampler() { return this->Sampler; }
 
@@ -139,6 +142,7 @@ private:
   double ResampleFactor = 1.25;
   int NumberOfSamplings = 0;
   bool WarnedNoArray = false;
+  std::string WarnedConstant; /* the constant array last warned about */
 };
 
 #endif

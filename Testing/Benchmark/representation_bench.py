@@ -36,7 +36,7 @@ def view512():
     return v
 
 
-print("case,dataset,run,seconds,frame_seconds,sampled,R,P,particles")
+print("case,dataset,run,seconds,frame_seconds,upload_seconds,sampled,R,P,particles")
 for run in range(runs):
     for name, fname, array in datasets:
         path = os.path.join(data, fname)
@@ -49,9 +49,11 @@ for run in range(runs):
         ColorBy(d, ("POINTS", array))
         d.RescaleTransferFunctionToDataRange(True)
         d.SetRepresentationType("PBVR")
+        view.ResetCamera()  # paraview.simple resets the camera on a session's first render only
         Render(view)
         t = time.time() - t0
-        print("first_picture,%s,%d,%.3f,%.3f,%d,%d,%d,%d" % (name, run, t, info(d, "LastRenderSeconds"),
+        print("first_picture,%s,%d,%.3f,%.3f,%.3f,%d,%d,%d,%d" % (name, run, t, info(d, "LastRenderSeconds"),
+              info(d, "LastUploadSeconds"),
               info(d, "NumberOfSamplings"), info(d, "SampledRepeatLevel"), info(d, "SampledImageResolution"),
               info(d, "LastParticleCount")))
         sys.stdout.flush()
@@ -71,7 +73,8 @@ for run in range(runs):
                 edit()
                 Render(view)
                 t = time.time() - t0
-                print("%s,%s,%d,%.3f,%.3f,%d,%d,%d,%d" % (case, name, run, t, info(d, "LastRenderSeconds"),
+                print("%s,%s,%d,%.3f,%.3f,%.3f,%d,%d,%d,%d" % (case, name, run, t, info(d, "LastRenderSeconds"),
+                      info(d, "LastUploadSeconds"),
                       info(d, "NumberOfSamplings") - n, info(d, "SampledRepeatLevel"),
                       info(d, "SampledImageResolution"), info(d, "LastParticleCount")))
                 sys.stdout.flush()

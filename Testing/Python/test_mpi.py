@@ -14,7 +14,10 @@ independent seeds (the ensemble noise), and so must the RMSE between 1 and
 2 ranks with an opaque sphere (made on rank 0) cutting through the
 particles. Measured: 0.0294 (0.0282 with the sphere) against a noise of
 0.0771; averaging each rank's own particles and compositing gives 0.040
-(0.52 of the noise) and fails, dropping the particles fails by far. Exits 77 (skip) without the datasets.
+(0.52 of the noise) and fails, dropping the particles fails by far. The
+same bound holds between 1 and 2 ranks for the PBVR representation on the
+grid itself (mpi_render.py's "grid" mode: each rank samples its pieces inside
+the representation). Exits 77 (skip) without the datasets.
 """
 import os
 import subprocess
@@ -82,7 +85,7 @@ def rmse(a, b):
 render = os.path.join(os.path.dirname(os.path.abspath(__file__)), "mpi_render.py")
 pngs = {}
 for n, seed, extra in ((1, 1, ""), (1, 2, ""), (2, 1, ""), (4, 1, ""), (1, 1, "sphere"),
-                       (2, 1, "sphere")):
+                       (2, 1, "sphere"), (1, 1, "grid"), (1, 2, "grid"), (2, 1, "grid")):
     png = os.path.join(out, "mpi-render-np%d-seed%d%s.png" % (n, seed, extra))
     if os.path.exists(png):
         os.remove(png)
@@ -95,7 +98,7 @@ for n, seed, extra in ((1, 1, ""), (1, 2, ""), (2, 1, ""), (4, 1, ""), (1, 1, "s
         failures.append("rendering on %d ranks failed" % n)
     else:
         pngs[(n, seed, extra)] = image(png)
-if len(pngs) == 6:
+if len(pngs) == 9:
     noise = rmse(pngs[(1, 1, "")], pngs[(1, 2, "")])
     e2, e4 = rmse(pngs[(1, 1, "")], pngs[(2, 1, "")]), rmse(pngs[(1, 1, "")], pngs[(4, 1, "")])
     es = rmse(pngs[(1, 1, "sphere")], pngs[(2, 1, "sphere")])
@@ -105,5 +108,10 @@ if len(pngs) == 6:
           % (e2, e4, es, noise, "identical" if same else "DIFFERENT"))
     if not (same and max(e2, e4, es) <= 0.45 * noise):
         failures.append("the images depend on the number of ranks")
+    grid_noise = rmse(pngs[(1, 1, "grid")], pngs[(1, 2, "grid")])
+    eg = rmse(pngs[(1, 1, "grid")], pngs[(2, 1, "grid")])
+    print("the representation on the grid: RMSE 1 vs 2 ranks %.4f, two seeds on 1 rank %.4f" % (eg, grid_noise))
+    if not (grid_noise > 0 and eg <= 0.45 * grid_noise):
+        failures.append("the grid's PBVR picture depends on the number of ranks")
 print("FAIL " + "; ".join(failures) if failures else "PBVR_MPI_OK")
 sys.exit(1 if failures else 0)

@@ -200,6 +200,33 @@ text = messages(lambda: (solid.SetRepresentationType("PBVR"), Render(view)))
 check("none is chosen: pick a point or cell array in the Coloring combo box" in text,
       "Solid Color: the message says to colour by an array")
 
+Hide(tets, view)
+
+# A multiblock of grids: PBVR is offered and samples every block.
+shifted = Transform(Input=tets)
+shifted.Transform.Translate = [25, 0, 0]
+group = GroupDatasets(Input=[tets, shifted])
+gdisp = Show(group, view)
+ColorBy(gdisp, ("POINTS", "RTData"))
+check("PBVR" in gdisp.GetProperty("Representation").Available, "a multiblock of grids offers PBVR")
+gdisp.SetRepresentationType("PBVR")
+gdisp.RepeatLevel = 16
+view.ResetCamera()
+both = shot(view, "multiblock")
+left, right = both[:, :128], both[:, 128:]
+check(info(gdisp, "NumberOfSamplings") >= 1 and left.mean() > 5 and right.mean() > 5,
+      "both blocks are sampled and drawn (left mean %.1f, right mean %.1f)" % (left.mean(), right.mean()))
+Hide(group, view)
+
+# A constant array: nothing to show, and a message that says so.
+const = Calculator(Input=tets, Function="1", ResultArrayName="one")
+cdisp = Show(const, view)
+ColorBy(cdisp, ("POINTS", "one"))
+text = messages(lambda: (cdisp.SetRepresentationType("PBVR"), Render(view)))
+check("The array 'one' has one value (1) on this grid: PBVR has nothing to show by it" in text,
+      "a constant array: the message says so")
+Hide(const, view)
+
 # Delete the view before the interpreter exits: without it pvbatch ends with
 # "GLXBadContext" after this sequence of screenshots and selections, with
 # ParaView's own representations too (checked with "Points").
