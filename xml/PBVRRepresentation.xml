@@ -124,6 +124,10 @@
         <SimpleDoubleInformationHelper/>
         <Documentation>The wall time of the last frame's particle drawing.</Documentation>
       </DoubleVectorProperty>
+      <DoubleVectorProperty name="LastSamplingSeconds" command="GetLastSamplingSeconds" information_only="1">
+        <SimpleDoubleInformationHelper/>
+        <Documentation>The wall time of the last sampling of the grid.</Documentation>
+      </DoubleVectorProperty>
       <DoubleVectorProperty name="LastUploadSeconds" command="GetLastUploadSeconds" information_only="1">
         <SimpleDoubleInformationHelper/>
         <Documentation>The part of the last frame spent uploading the particles to the GPU (0 when they were there).</Documentation>
@@ -159,6 +163,7 @@
           <Property name="LastRenderSeconds" panel_visibility="never"/>
           <Property name="LastParticleCount" panel_visibility="never"/>
           <Property name="LastUploadSeconds" panel_visibility="never"/>
+          <Property name="LastSamplingSeconds" panel_visibility="never"/>
         </ExposedProperties>
       </SubProxy>
     </Extension>
@@ -200,6 +205,7 @@
           <Property name="LastRenderSeconds" panel_visibility="never"/>
           <Property name="LastParticleCount" panel_visibility="never"/>
           <Property name="LastUploadSeconds" panel_visibility="never"/>
+          <Property name="LastSamplingSeconds" panel_visibility="never"/>
         </ExposedProperties>
       </SubProxy>
     </Extension>

@@ -71,15 +71,17 @@ void pbvr_vec3_ranges(const float* v, size_t n, int threads, double range[6], do
   for (size_t i = 0; i < n; ++i)
   {
     float x = v[3 * i], y = v[3 * i + 1], z = v[3 * i + 2];
-    lo0 = fminf(lo0, x);
-    hi0 = fmaxf(hi0, x);
-    lo1 = fminf(lo1, y);
-    hi1 = fmaxf(hi1, y);
-    lo2 = fminf(lo2, z);
-    hi2 = fmaxf(hi2, z);
+    /* Comparisons, not fminf: the particles are finite, and fminf is a
+     * libm call here (half the time of this pass). */
+    lo0 = x < lo0 ? x : lo0;
+    hi0 = x > hi0 ? x : hi0;
+    lo1 = y < lo1 ? y : lo1;
+    hi1 = y > hi1 ? y : hi1;
+    lo2 = z < lo2 ? z : lo2;
+    hi2 = z > hi2 ? z : hi2;
     double len2 = (double)x * x + (double)y * y + (double)z * z;
-    len2_lo = fmin(len2_lo, len2);
-    len2_hi = fmax(len2_hi, len2);
+    len2_lo = len2 < len2_lo ? len2 : len2_lo;
+    len2_hi = len2 > len2_hi ? len2 : len2_hi;
   }
   const double r[6] = { lo0, hi0, lo1, hi1, lo2, hi2 };
   memcpy(range, r, sizeof(r));
@@ -96,8 +98,8 @@ void pbvr_scalar_range(const float* v, size_t n, int threads, double range[2])
   reduction(max : hi)
   for (size_t i = 0; i < n; ++i)
   {
-    lo = fminf(lo, v[i]);
-    hi = fmaxf(hi, v[i]);
+    lo = v[i] < lo ? v[i] : lo;
+    hi = v[i] > hi ? v[i] : hi;
   }
   range[0] = n ? lo : 0.0;
   range[1] = n ? hi : 0.0;

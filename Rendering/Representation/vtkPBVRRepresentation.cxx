@@ -27,6 +27,7 @@
 #include "vtkVolume.h"
 
 #include <algorithm>
+#include <chrono>
 
 vtkStandardNewMacro(vtkPBVRRepresentation);
 
@@ -300,7 +301,10 @@ bool vtkPBVRRepresentation::Sample(vtkDataObject* input)
   const vtkMTimeType before = this->Sampler->GetOutputDataObject(0)
     ? this->Sampler->GetOutputDataObject(0)->GetMTime()
     : 0;
+  const auto T0 = std::chrono::steady_clock::now();
   this->Sampler->Update();
+  this->LastSamplingSeconds =
+    std::chrono::duration<double>(std::chrono::steady_clock::now() - T0).count();
   vtkDataObject* out = this->Sampler->GetOutputDataObject(0);
   if (out && out->GetMTime() != before)
     this->NumberOfSamplings++;

@@ -97,6 +97,8 @@ public:
   vtkGetMacro(NumberOfSamplings, int);
   /// The image resolution P of the last sampling.
   vtkGetMacro(SampledImageResolution, int);
+  /// The wall time of the last sampling (the internal filter's update).
+  vtkGetMacro(LastSamplingSeconds, double);
   /// R of the last sampling (lower than RepeatLevel when the budget bit).
   vtkGetMacro(SampledRepeatLevel, int);
   /// The mapper's last frame: its wall time and the particles drawn.
@@ -138,6 +140,7 @@ private:
   int ViewHeight = 0;             /* the view's height at the last update */
   int SampledImageResolution = 0; /* P of the last sampling */
   int SampledRepeatLevel = 0;     /* R of the last sampling */
+  double LastSamplingSeconds = 0.0;
   vtkMTimeType SampledOpacityTime = 0;
   double ResampleFactor = 1.25;
   int NumberOfSamplings = 0;

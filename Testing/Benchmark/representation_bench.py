@@ -8,7 +8,9 @@ default, render (512 x 512): the time from opening to the first complete
 picture, and what the defaults gave (R, P, particles). Then on Blunt Fin
 with Exact, R = 144 and no budget: a colour-map edit (a preset) and an
 opacity edit (one point moved), each to the next still picture, with the
-frame time and whether it sampled. RUNS repeats (default 3).
+frame time (with the particles' upload), the sampling time and whether it
+sampled; both edits start from the same functions in every run. RUNS
+repeats (default 3).
 """
 import os
 import sys
@@ -36,7 +38,7 @@ def view512():
     return v
 
 
-print("case,dataset,run,seconds,frame_seconds,upload_seconds,sampled,R,P,particles")
+print("case,dataset,run,seconds,sampling_seconds,frame_seconds,upload_seconds,sampled,R,P,particles")
 for run in range(runs):
     for name, fname, array in datasets:
         path = os.path.join(data, fname)
@@ -52,7 +54,8 @@ for run in range(runs):
         view.ResetCamera()  # paraview.simple resets the camera on a session's first render only
         Render(view)
         t = time.time() - t0
-        print("first_picture,%s,%d,%.3f,%.3f,%.3f,%d,%d,%d,%d" % (name, run, t, info(d, "LastRenderSeconds"),
+        print("first_picture,%s,%d,%.3f,%.3f,%.3f,%.3f,%d,%d,%d,%d" % (name, run, t,
+              info(d, "LastSamplingSeconds"), info(d, "LastRenderSeconds"),
               info(d, "LastUploadSeconds"),
               info(d, "NumberOfSamplings"), info(d, "SampledRepeatLevel"), info(d, "SampledImageResolution"),
               info(d, "LastParticleCount")))
@@ -61,19 +64,23 @@ for run in range(runs):
             d.SamplingMethod = "Exact"
             d.RepeatLevel = 144
             d.ParticleBudget = 0
-            Render(view)
             lut = GetColorTransferFunction(array)
             pwf = GetOpacityTransferFunction(array)
+            lo, hi = reader.PointData[array].GetRange()
+            lut.ApplyPreset("Cool to Warm", True)  # the same start in every run
+            pwf.Points = [lo, 0.0, 0.5, 0.0, hi, 0.5, 0.5, 0.0]
+            Render(view)
             for case, edit in (("colour_edit", lambda: lut.ApplyPreset("Viridis (matplotlib)", True)),
-                               ("opacity_edit", lambda: pwf.SetPropertyWithName(  # a new top each run
-                                   "Points", [pwf.Points[0], 0.0, 0.5, 0.0, pwf.Points[-4], 0.5 - 0.1 * run,
-                                              0.5, 0.0]))):
+                               ("opacity_edit", lambda: pwf.SetPropertyWithName(
+                                   "Points", [lo, 0.0, 0.5, 0.0, hi, 0.4, 0.5, 0.0]))):
                 n = info(d, "NumberOfSamplings")
                 t0 = time.time()
                 edit()
                 Render(view)
                 t = time.time() - t0
-                print("%s,%s,%d,%.3f,%.3f,%.3f,%d,%d,%d,%d" % (case, name, run, t, info(d, "LastRenderSeconds"),
+                print("%s,%s,%d,%.3f,%.3f,%.3f,%.3f,%d,%d,%d,%d" % (case, name, run, t,
+                      info(d, "LastSamplingSeconds") if case == "opacity_edit" else 0.0,
+                      info(d, "LastRenderSeconds"),
                       info(d, "LastUploadSeconds"),
                       info(d, "NumberOfSamplings") - n, info(d, "SampledRepeatLevel"),
                       info(d, "SampledImageResolution"), info(d, "LastParticleCount")))
