@@ -23,6 +23,11 @@ from vtkmodules.util.numpy_support import vtk_to_numpy
 plugin, out = sys.argv[1], sys.argv[2]
 LoadPlugin(plugin, remote=False, ns=globals())
 failures = []
+# PBVR against the ray caster, RMSE of 4 x 4 pixel means (the ray caster
+# draws thin lines along some of the Wavelet's tet faces, and PBVR has its
+# ensemble noise; both average out in the blocks): measured 0.028 here
+# (0.048 pixel by pixel).
+RAYCAST_BOUND = 0.035
 
 
 def check(ok, what):
@@ -200,6 +205,32 @@ text = messages(lambda: (solid.SetRepresentationType("PBVR"), Render(view)))
 check("none is chosen: pick a point or cell array in the Coloring combo box" in text,
       "Solid Color: the message says to colour by an array")
 
+Hide(tets, view)
+
+# Against ParaView's own Volume representation with VTK's ray caster (Bunyk,
+# the most faithful of VTK's unstructured volume mappers): the same grid,
+# opacity function, colour map, unit distance and camera, shading off.
+lut.ApplyPreset("Cool to Warm", True)
+lut.RescaleTransferFunction(lo, hi)
+grid_pwf.Points = [lo, 0, 0.5, 0, hi, 0.4, 0.5, 0]
+grid.ImageResolution = 0
+grid.ParticleBudget = 0
+grid.RepeatLevel = 144
+grid.Shading = 0
+grid.ScalarOpacityUnitDistance = 1.0
+Show(tets, view)
+ColorBy(grid, ("POINTS", "RTData"))  # the Solid Color case above left it uncoloured
+grid.SetRepresentationType("PBVR")
+view.ResetCamera()
+pbvr_picture = shot(view, "grid-vs-raycast-pbvr")
+grid.SetRepresentationType("Volume")
+grid.SelectMapper = "Bunyk ray cast"
+raycast = shot(view, "grid-vs-raycast-volume")
+blocks = lambda a: a.reshape(64, 4, 64, 4, 3).mean(axis=(1, 3))
+e = rmse(blocks(pbvr_picture), blocks(raycast))
+check(e < RAYCAST_BOUND, "the grid's PBVR picture against the ray caster's: RMSE of 4 x 4 means %.4f < %.3f "
+      "(pixel by pixel %.4f)" % (e, RAYCAST_BOUND, rmse(pbvr_picture, raycast)))
+grid.SetRepresentationType("PBVR")
 Hide(tets, view)
 
 # A multiblock of grids: PBVR is offered and samples every block.

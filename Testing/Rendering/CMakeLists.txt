@@ -29,7 +29,7 @@ add_test(NAME render.selection COMMAND TestPBVRSelection)
 set_tests_properties(render.selection PROPERTIES TIMEOUT 120 LABELS render)
 
 # Against VTK's ray caster; the bounds on the RMSE at R = 144 are measured
-# values with a margin (README, "Image quality").
+# values with a margin (docs/image-quality.md).
 pbvr_render_executable(TestPBVRRayCaster TestPBVRRayCaster.cxx)
 foreach(case_bound IN ITEMS "spx 0.05" "bluntfin 0.05")
   string(REPLACE " " ";" cb ${case_bound})
@@ -40,7 +40,7 @@ foreach(case_bound IN ITEMS "spx 0.05" "bluntfin 0.05")
 endforeach()
 
 # The paper's isosurface case: no holes with LAYERED and EXACT, holes with
-# PREVIOUS (the bounds are measured fractions with a margin; README).
+# PREVIOUS (the bounds are measured fractions with a margin; docs/image-quality.md).
 pbvr_render_executable(TestPBVRIsosurface TestPBVRIsosurface.cxx)
 add_test(NAME render.isosurface COMMAND TestPBVRIsosurface 0.98 0.80)
 set_tests_properties(render.isosurface PROPERTIES TIMEOUT 300 LABELS render)
@@ -59,7 +59,7 @@ pbvr_render_executable(TestPBVRConvergence TestPBVRConvergence.cxx)
 add_test(NAME render.convergence COMMAND TestPBVRConvergence 3.3 4.7)
 set_tests_properties(render.convergence PROPERTIES TIMEOUT 300 LABELS render)
 
-# The rendering benchmark (README, "Rendering benchmark"); not a test.
+# The rendering benchmark (docs/rendering.md); not a test.
 pbvr_render_executable(pbvr-render-bench pbvr_render_bench.cxx)
 
 pbvr_render_executable(TestPBVRInput TestPBVRInput.cxx)
