@@ -4,4 +4,4 @@ vtk_module_add_module(PBVR::Representation
   FORCE_STATIC
   CLASSES vtkPBVRRepresentation vtkSMPBVRTransferFunctionDomain
   SOURCES vtkPBVRGather.cxx
-  PRIVATE_HEADERS vtkPBVRGather.h)
+  PRIVATE_HEADERS vtkPBVRGather.h vtkPBVRLeaves.h)

@@ -1,4 +1,5 @@
 #include "vtkPBVRGather.h"
+#include "vtkPBVRLeaves.h"
 
 #include "vtkCompositeDataIterator.h"
 #include "vtkCompositeDataSet.h"
@@ -19,22 +20,6 @@
 
 namespace
 {
-/* The particle polydata of a rank's input: itself, or its composite's leaves. */
-std::vector<vtkPolyData*> Leaves(vtkDataObject* input)
-{
-  std::vector<vtkPolyData*> leaves;
-  if (auto pd = vtkPolyData::SafeDownCast(input))
-    leaves.push_back(pd);
-  else if (auto cd = vtkCompositeDataSet::SafeDownCast(input))
-  {
-    vtkSmartPointer<vtkCompositeDataIterator> it = vtk::TakeSmartPointer(cd->NewIterator());
-    for (it->InitTraversal(); !it->IsDoneWithTraversal(); it->GoToNextItem())
-      if (auto leaf = vtkPolyData::SafeDownCast(it->GetCurrentDataObject()))
-        leaves.push_back(leaf);
-  }
-  return leaves;
-}
-
 /* Every rank's particles (points, the scalars, Colors, Normals and PBVRPass where every
  * rank that has particles has them) on every rank, in rank order: raw
  * arrays moved with MPI all-gathers. ParaView's own delivery to all ranks
@@ -99,7 +84,7 @@ bool GatherArray(vtkMultiProcessController* c, const std::vector<vtkPolyData*>& 
 vtkSmartPointer<vtkPolyData> vtkPBVRGatherParticles(
   vtkMultiProcessController* c, vtkDataObject* input, const char* scalars)
 {
-  const std::vector<vtkPolyData*> leaves = Leaves(input);
+  const std::vector<vtkPolyData*> leaves = vtkPBVRLeaves<vtkPolyData>(input);
   vtkIdType local = 0;
   for (vtkPolyData* leaf : leaves)
     local += leaf->GetNumberOfPoints();

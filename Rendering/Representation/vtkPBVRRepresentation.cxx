@@ -14,6 +14,7 @@
 #include "vtkMultiProcessController.h"
 #include "vtkObjectFactory.h"
 #include "vtkPBVRGather.h"
+#include "vtkPBVRLeaves.h"
 #include "vtkPBVRLayeredSamplingFilter.h"
 #include "vtkPBVRParticleMapper.h"
 #include "vtkPVRenderView.h"
@@ -33,22 +34,6 @@ vtkStandardNewMacro(vtkPBVRRepresentation);
 
 namespace
 {
-/* The unstructured grids of an input: itself, or its composite's leaves. */
-std::vector<vtkUnstructuredGrid*> Grids(vtkDataObject* input)
-{
-  std::vector<vtkUnstructuredGrid*> grids;
-  if (auto ug = vtkUnstructuredGrid::SafeDownCast(input))
-    grids.push_back(ug);
-  else if (auto cd = vtkCompositeDataSet::SafeDownCast(input))
-  {
-    vtkSmartPointer<vtkCompositeDataIterator> it = vtk::TakeSmartPointer(cd->NewIterator());
-    for (it->InitTraversal(); !it->IsDoneWithTraversal(); it->GoToNextItem())
-      if (auto ug = vtkUnstructuredGrid::SafeDownCast(it->GetCurrentDataObject()))
-        grids.push_back(ug);
-  }
-  return grids;
-}
-
 /* The sampler's progress as this representation's (ParaView's progress bar). */
 void ForwardProgress(vtkObject*, unsigned long, void* self, void* data)
 {
@@ -103,7 +88,7 @@ int vtkPBVRRepresentation::RequestData(
     ? vtkDataObject::GetData(inputVector[0], 0)
     : nullptr;
   /* A grid is sampled here; particles are shown as they are. */
-  this->SamplesGrid = !Grids(input).empty();
+  this->SamplesGrid = !vtkPBVRLeaves<vtkUnstructuredGrid>(input).empty();
   vtkDataObject* shown = input;
   if (this->SamplesGrid)
     shown = this->Sample(input) ? this->Sampler->GetOutputDataObject(0) : nullptr;
@@ -242,7 +227,7 @@ bool vtkPBVRRepresentation::SamplingIsStale() const
 
 bool vtkPBVRRepresentation::Sample(vtkDataObject* input)
 {
-  const std::vector<vtkUnstructuredGrid*> grids = Grids(input);
+  const std::vector<vtkUnstructuredGrid*> grids = vtkPBVRLeaves<vtkUnstructuredGrid>(input);
   vtkIdType cells = 0;
   bool anyArray = false;
   for (vtkUnstructuredGrid* g : grids)
