@@ -535,12 +535,14 @@ int vtkPBVRLayeredSamplingFilter::FitRepeatLevel(
   double perPass = 0.0;
   for (size_t b = 0; b < grids.size(); ++b)
   {
-    if (!grids[b] || grids[b]->GetNumberOfCells() == 0)
-      continue;
+    int association;
+    if (!grids[b] || grids[b]->GetNumberOfCells() == 0 ||
+      !this->GetInputArrayToProcess(0, grids[b], association))
+      continue; /* SampleBlock reports a missing array, once */
     vtkDataArray* array = nullptr;
     CoreMesh* m = this->BlockMesh(b, "", grids[b], ctx, &array);
     if (!m)
-      continue; /* SampleBlock reports it */
+      continue;
     pbvr_params p;
     pbvr_params_default(&p);
     p.method = PBVR_EXACT;

@@ -317,26 +317,27 @@ bool Upload(Block& b, vtkPolyData* pd, const std::string& scalarsName, bool mapS
     if (!UploadFloats(b.Scalars, scalars, 1, n, order))
       return false;
   }
-  std::vector<unsigned char> rgba(b.HasScalars ? 4 : 4 * n, 255);
-  auto colors = vtkUnsignedCharArray::SafeDownCast(pd->GetPointData()->GetArray("Colors"));
-  if (b.HasScalars)
-    ; /* the colour comes from the lookup table */
-  else if (colors && colors->GetNumberOfComponents() >= 3)
+  if (!b.HasScalars) /* else the colour comes from the lookup table */
   {
-    int nc = colors->GetNumberOfComponents();
-    const unsigned char* c = colors->GetPointer(0);
-    for (vtkIdType i = 0; i < n; i++)
-      for (int k = 0; k < 3; k++)
-        rgba[4 * i + k] = c[nc * at(i) + k];
+    std::vector<unsigned char> rgba(4 * n, 255);
+    auto colors = vtkUnsignedCharArray::SafeDownCast(pd->GetPointData()->GetArray("Colors"));
+    if (colors && colors->GetNumberOfComponents() >= 3)
+    {
+      int nc = colors->GetNumberOfComponents();
+      const unsigned char* c = colors->GetPointer(0);
+      for (vtkIdType i = 0; i < n; i++)
+        for (int k = 0; k < 3; k++)
+          rgba[4 * i + k] = c[nc * at(i) + k];
+    }
+    else if (!warnedNoColors)
+    {
+      warnedNoColors = true;
+      vtkWarningWithObjectMacro(self,
+        "Particles without a uint8 \"Colors\" array or a scalar array with a lookup table: drawn white.");
+    }
+    if (!b.Colors->Upload(rgba, vtkOpenGLBufferObject::ArrayBuffer))
+      return false;
   }
-  else if (!warnedNoColors)
-  {
-    warnedNoColors = true;
-    vtkWarningWithObjectMacro(self,
-      "Particles without a uint8 \"Colors\" array or a scalar array with a lookup table: drawn white.");
-  }
-  if (!b.Colors->Upload(rgba, vtkOpenGLBufferObject::ArrayBuffer))
-    return false;
 
   vtkDataArray* normals = pd->GetPointData()->GetArray("Normals");
   b.HasNormals = normals && normals->GetNumberOfComponents() == 3;
@@ -546,9 +547,10 @@ void vtkPBVRParticleMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   {
     I.Lut->Activate();
     prog->SetUniformi("lut", I.Lut->GetTextureUnit());
-    const double lo = I.LutLog ? std::log10(I.LutRange[0]) : I.LutRange[0];
-    const double hi = I.LutLog ? std::log10(I.LutRange[1]) : I.LutRange[1];
-    prog->SetUniform2f("lutRange", std::vector<float>{ static_cast<float>(lo), static_cast<float>(hi) }.data());
+    float range[2];
+    for (int k = 0; k < 2; k++)
+      range[k] = static_cast<float>(I.LutLog ? std::log10(I.LutRange[k]) : I.LutRange[k]);
+    prog->SetUniform2f("lutRange", range);
     prog->SetUniformi("lutLog", I.LutLog ? 1 : 0);
   }
   struct TextureGuard /* frees the texture unit on every way out */
@@ -563,10 +565,12 @@ void vtkPBVRParticleMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   auto bindBlock = [&](Block& b) {
     b.VAO->Bind();
     b.VAO->AddAttributeArray(prog, b.Points, "vertexMC", 0, 3 * sizeof(float), VTK_FLOAT, 3, false);
+    /* A block uploaded for the lookup table has no colours; without the
+     * table's texture (an error said why) it is drawn in colorIn's default. */
     const bool lutBlock = useLut && b.HasScalars;
     if (lutBlock)
       b.VAO->AddAttributeArray(prog, b.Scalars, "scalarIn", 0, sizeof(float), VTK_FLOAT, 1, false);
-    else
+    else if (!b.HasScalars)
       b.VAO->AddAttributeArray(prog, b.Colors, "colorIn", 0, 4, VTK_UNSIGNED_CHAR, 4, true);
     prog->SetUniformi("useLut", lutBlock ? 1 : 0);
     if (b.HasNormals)

@@ -78,7 +78,8 @@ void main()
     float v = lutLog == 1 ? log(max(scalarIn, 1e-38)) * 0.4342944819 : scalarIn;
     float t = lutRange.y > lutRange.x ? (v - lutRange.x) / (lutRange.y - lutRange.x) : 0.0;
     // The texels sit at the middles of equal steps: clamp to the end texels.
-    c = textureLod(lut, vec2(clamp(t, 0.5 / 4096.0, 1.0 - 0.5 / 4096.0), 0.5), 0.0).rgb;
+    float halfTexel = 0.5 / float(textureSize(lut, 0).x);
+    c = textureLod(lut, vec2(clamp(t, halfTexel, 1.0 - halfTexel), 0.5), 0.0).rgb;
   }
   if (shading == 1 && mode == 0)
   {

@@ -2,7 +2,6 @@
 
 #include "vtkCallbackCommand.h"
 #include "vtkCommand.h"
-#include "vtkCompositeDataIterator.h"
 #include "vtkCompositeDataSet.h"
 #include "vtkDataSet.h"
 #include "vtkDataSetAttributes.h"
@@ -275,7 +274,7 @@ bool vtkPBVRRepresentation::Sample(vtkDataObject* input)
   }
   if (lo == hi && this->WarnedConstant != name)
     vtkWarningMacro("The array '" << name << "' has one value (" << lo
-                                  << ") on this grid: PBVR has nothing to show by it. Colour by "
+                                  << ") on this grid: PBVR shows no structure by it. Colour by "
                                      "another array.");
   this->WarnedConstant = lo == hi ? name : "";
   this->Sampler->SetInputArrayToProcess(0, 0, 0, association, name);
@@ -294,22 +293,11 @@ bool vtkPBVRRepresentation::Sample(vtkDataObject* input)
   if (out && out->GetMTime() != before)
     this->NumberOfSamplings++;
   this->SampledImageResolution = P;
-  this->SampledRepeatLevel = 0;
-  if (auto ds = vtkDataObject::SafeDownCast(out))
-  {
-    vtkPolyData* first = vtkPolyData::SafeDownCast(ds);
-    if (auto cd = vtkCompositeDataSet::SafeDownCast(ds))
-    {
-      vtkSmartPointer<vtkCompositeDataIterator> it = vtk::TakeSmartPointer(cd->NewIterator());
-      for (it->InitTraversal(); !first && !it->IsDoneWithTraversal(); it->GoToNextItem())
-        first = vtkPolyData::SafeDownCast(it->GetCurrentDataObject());
-    }
-    vtkDataArray* R = first
-      ? vtkDataArray::SafeDownCast(first->GetFieldData()->GetAbstractArray("PBVRRepeatLevel"))
-      : nullptr;
-    if (R && R->GetNumberOfTuples() > 0)
-      this->SampledRepeatLevel = static_cast<int>(R->GetTuple1(0));
-  }
+  this->SampledRepeatLevel = 0; /* the R the blocks were sampled with (the same for all) */
+  for (vtkPolyData* block : vtkPBVRLeaves<vtkPolyData>(out))
+    if (auto R = vtkDataArray::SafeDownCast(block->GetFieldData()->GetAbstractArray("PBVRRepeatLevel")))
+      if (R->GetNumberOfTuples() > 0)
+        this->SampledRepeatLevel = static_cast<int>(R->GetTuple1(0));
   this->SampledOpacityTime =
     this->ScalarOpacityFunction ? this->ScalarOpacityFunction->GetMTime() : 0;
   return out != nullptr;
