@@ -113,6 +113,16 @@ Particles are opaque squares of side l = D / ImageResolution (D the diagonal of 
                             default_values="200000000" panel_visibility="advanced">
         <Documentation>A memory guard: a block that would make more particles fails with an error giving the count, and no output is made.</Documentation>
       </IdTypeVectorProperty>
+      <IdTypeVectorProperty name="ParticleBudget" label="Particle Budget"
+                            command="SetParticleBudget" number_of_elements="1"
+                            default_values="0" panel_visibility="advanced">
+        <Documentation>At most about this many particles (all blocks and ranks): when the expected count at the Repeat Level is above it, R is lowered to fit, with a warning. 0: no budget.</Documentation>
+      </IdTypeVectorProperty>
+      <IntVectorProperty name="MapColors" label="Map Colors" command="SetMapColors"
+                         number_of_elements="1" default_values="1" panel_visibility="advanced">
+        <BooleanDomain name="bool"/>
+        <Documentation>Output uint8 Colors from the Lookup Table (3 bytes per particle); the PBVR representation colours the particles' scalar at draw time and does not need them.</Documentation>
+      </IntVectorProperty>
       <IntVectorProperty name="VectorComponent" label="Vector Component" command="SetVectorComponent"
                          number_of_elements="1" default_values="-1" panel_visibility="advanced">
         <EnumerationDomain name="enum">

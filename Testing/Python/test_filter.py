@@ -262,6 +262,24 @@ check(rd.GetNumberOfPoints() > 0 and abs(rr[0] - lo) < 1e-6 * (hi - lo) and abs(
       "without an opacity function: a ramp over the data range [%g, %g], %d particles" % (rr[0], rr[1], rd.GetNumberOfPoints()))
 Delete(ramp)
 
+# ParticleBudget: R lowered so that the expected count fits, recorded in the
+# field data. The budget is 10.5 passes of one pass's particles: R = 10.
+one = PBVRLayeredSampling(Input=tets, Scalars=["POINTS", "RTData"], SamplingMethod="Exact", RepeatLevel=1,
+                          ImageResolution=128, OpacityFunction=None)
+one.UpdatePipeline()
+per_pass = one.GetDataInformation().GetNumberOfPoints()
+Delete(one)
+limit = int(10.5 * per_pass)
+budget = PBVRLayeredSampling(Input=tets, Scalars=["POINTS", "RTData"], SamplingMethod="Exact", RepeatLevel=64,
+                             ImageResolution=128, OpacityFunction=None, ParticleBudget=limit)
+budget.UpdatePipeline()
+bd = sm.Fetch(budget)
+bR = bd.GetFieldData().GetArray("PBVRRepeatLevel").GetValue(0)
+bReq = bd.GetFieldData().GetArray("PBVRRequestedRepeatLevel").GetValue(0)
+check(bReq == 64 and bR == 10 and abs(bd.GetNumberOfPoints() - 10 * per_pass) < 0.01 * 10 * per_pass,
+      "ParticleBudget %d: R %d of %d, %d particles (10 passes of %d)" % (limit, bR, bReq, bd.GetNumberOfPoints(), per_pass))
+Delete(budget)
+
 # The memory guard: a clear error, no output.
 f.MaximumNumberOfParticles = 10
 text = messages(f.UpdatePipeline)

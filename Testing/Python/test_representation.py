@@ -254,7 +254,7 @@ const = Calculator(Input=tets, Function="1", ResultArrayName="one")
 cdisp = Show(const, view)
 ColorBy(cdisp, ("POINTS", "one"))
 text = messages(lambda: (cdisp.SetRepresentationType("PBVR"), Render(view)))
-check("The array 'one' has one value (1) on this grid: PBVR has nothing to show by it" in text,
+check("The array 'one' has one value (1) on this grid: PBVR shows no structure by it" in text,
       "a constant array: the message says so")
 Hide(const, view)
 
