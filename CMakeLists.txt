@@ -32,6 +32,7 @@ endif()
 
 enable_testing()
 add_subdirectory(Filters/Core)
+add_subdirectory(Rendering/Core)
 if(ParaView_FOUND)
   include(GNUInstallDirs)
   set(BUILD_SHARED_LIBS ON) # the plugin is a shared library that ParaView loads

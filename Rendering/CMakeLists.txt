@@ -2,4 +2,6 @@
 vtk_module_add_module(PBVR::Rendering
   FORCE_STATIC
   CLASSES vtkPBVRParticleMapper
-  PRIVATE_HEADERS vtkPBVRParticleShaders.h)
+  SOURCES vtkPBVRParticleBlocks.cxx
+  PRIVATE_HEADERS vtkPBVRParticleShaders.h vtkPBVRParticleBlocks.h)
+vtk_module_link(PBVR::Rendering PRIVATE pbvr_splat)

@@ -1,21 +1,22 @@
 #include "vtkPBVRParticleMapper.h"
+#include "vtkPBVRParticleBlocks.h"
 #include "vtkPBVRParticleShaders.h"
+
+#include "pbvr_splat.h"
 
 #include "vtkAlgorithmOutput.h"
 #include "vtkCompositeDataIterator.h"
 #include "vtkCompositeDataSet.h"
 #include "vtkDataArray.h"
 #include "vtkDoubleArray.h"
-#include "vtkFieldData.h"
 #include "vtkHardwareSelector.h"
-#include "vtkIdTypeArray.h"
 #include "vtkInformation.h"
+#include "vtkLogger.h"
 #include "vtkMath.h"
 #include "vtkMatrix3x3.h"
 #include "vtkMatrix4x4.h"
 #include "vtkNew.h"
 #include "vtkObjectFactory.h"
-#include "vtkOpenGLBufferObject.h"
 #include "vtkOpenGLCamera.h"
 #include "vtkOpenGLError.h"
 #include "vtkOpenGLFramebufferObject.h"
@@ -23,8 +24,7 @@
 #include "vtkOpenGLRenderWindow.h"
 #include "vtkOpenGLShaderCache.h"
 #include "vtkOpenGLState.h"
-#include "vtkOpenGLVertexArrayObject.h"
-#include "vtkPointData.h"
+#include "vtkPoints.h"
 #include "vtkPolyData.h"
 #include "vtkRenderer.h"
 #include "vtkScalarsToColors.h"
@@ -33,12 +33,13 @@
 #include "vtkTextureObject.h"
 #include "vtkTimerLog.h"
 #include "vtkUnsignedCharArray.h"
-#include "vtkUnsignedShortArray.h"
 #include "vtkVolume.h"
 #include "vtk_glew.h"
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
+#include <cstring>
 #include <string>
 #include <vector>
 
@@ -46,21 +47,6 @@ vtkStandardNewMacro(vtkPBVRParticleMapper);
 
 namespace
 {
-/* One vtkPolyData of particles and its buffers on the GPU. */
-struct Block
-{
-  vtkPolyData* Data = nullptr; // not owned; identifies the block
-  vtkMTimeType UploadTime = 0;
-  unsigned int FlatIndex = 0;
-  double Side = 0.0;               // l, object space
-  std::vector<vtkIdType> Offsets; // R + 1
-  bool HasNormals = false;
-  bool HasScalars = false;   // the colour array's values, mapped through the lookup table
-  std::string ScalarsName;   // the colour array they came from
-  vtkNew<vtkOpenGLBufferObject> Points, Colors, Normals, Scalars;
-  vtkNew<vtkOpenGLVertexArrayObject> VAO;
-};
-
 vtkSmartPointer<vtkTextureObject> NewTexture(vtkOpenGLRenderWindow* win)
 {
   auto t = vtkSmartPointer<vtkTextureObject>::New();
@@ -71,11 +57,51 @@ vtkSmartPointer<vtkTextureObject> NewTexture(vtkOpenGLRenderWindow* win)
   t->SetWrapT(vtkTextureObject::ClampToEdge);
   return t;
 }
+
+/* (Re)allocates a frame-sized texture. */
+void Size(vtkSmartPointer<vtkTextureObject>& t, vtkOpenGLRenderWindow* win, int w, int h,
+  bool depth)
+{
+  if (!t)
+    t = NewTexture(win);
+  if (static_cast<int>(t->GetWidth()) == w && static_cast<int>(t->GetHeight()) == h &&
+    t->GetHandle())
+    return;
+  t->ReleaseGraphicsResources(win);
+  if (depth)
+    t->AllocateDepth(w, h, vtkTextureObject::Float32);
+  else
+    t->Allocate2D(w, h, 4, VTK_FLOAT);
 }
+
+/* Software OpenGL: the renderer strings of Mesa's CPU drivers (and
+ * Windows' fallback). */
+bool SoftwareOpenGL(std::string* renderer)
+{
+  const char* r = reinterpret_cast<const char*>(glGetString(GL_RENDERER));
+  *renderer = r ? r : "";
+  for (const char* soft : { "llvmpipe", "softpipe", "Software Rasterizer", "swrast", "SWR",
+         "GDI Generic", "Microsoft Basic Render" })
+    if (renderer->find(soft) != std::string::npos)
+      return true;
+  return false;
+}
+}
+
+/* The view of one frame: VTK's key matrices (transposed, as OpenGL takes
+ * them) and the tile's size and origin. */
+struct vtkPBVRParticleMapper::Frame
+{
+  vtkNew<vtkMatrix4x4> MCDC, MCVC;
+  vtkNew<vtkMatrix3x3> Normals;
+  bool Parallel = false;
+  double PixelsAtUnitW = 0.0; // a particle's side l times this / w_clip: pixels
+  int Width = 0, Height = 0, X0 = 0, Y0 = 0;
+};
 
 struct vtkPBVRParticleMapper::Internals
 {
-  std::vector<std::unique_ptr<Block>> Blocks;
+  std::vector<std::unique_ptr<vtkPBVRParticleBlock>> Blocks;
   vtkMTimeType BlocksTime = 0;
   vtkDataObject* BlocksInput = nullptr;
   bool WarnedNoColors = false;
@@ -89,26 +115,30 @@ struct vtkPBVRParticleMapper::Internals
   vtkNew<vtkOpenGLFramebufferObject> PassFBO[Slots], SumFBO;
   std::unique_ptr<vtkOpenGLQuadHelper> Accumulate, Resolve, Depth;
   float MaxPointSize = 0.f;
-  // The lookup table sampled over its range (LutSize RGBA texels), rebuilt
+  // The lookup table sampled over its range (LutSize RGBA entries), remade
   // when the table changes: a colour edit costs one frame, no upload.
   static constexpr int LutSize = 4096;
-  vtkSmartPointer<vtkTextureObject> Lut;
+  std::vector<unsigned char> LutBytes;
   vtkMTimeType LutTime = 0;
   vtkScalarsToColors* LutTable = nullptr;
   double LutRange[2] = { 0.0, 1.0 };
   bool LutLog = false;
+  vtkSmartPointer<vtkTextureObject> Lut; // LutBytes on the GPU
+  vtkMTimeType LutTextureTime = 0;
+  // The CPU path's images: the scene's depth read back, the sums.
+  std::vector<float> HostDepth, HostSum, HostDepthSum;
+  struct Workspace
+  {
+    void operator()(pbvr_splat_workspace* ws) const { pbvr_splat_workspace_free(ws); }
+  };
+  std::unique_ptr<pbvr_splat_workspace, Workspace> Splat{ pbvr_splat_workspace_new() };
+  std::string LoggedPath; // the choice logged (once per choice and reason)
 
-  /* The particles' buffers (the input changed). */
+  /* The particles (the input changed). */
   void ReleaseBlocks()
   {
     for (auto& b : this->Blocks)
-    {
-      b->Points->ReleaseGraphicsResources();
-      b->Colors->ReleaseGraphicsResources();
-      b->Normals->ReleaseGraphicsResources();
-      b->Scalars->ReleaseGraphicsResources();
-      b->VAO->ReleaseGraphicsResources();
-    }
+      b->ReleaseGL();
     this->Blocks.clear();
     this->BlocksTime = 0;
     this->BlocksInput = nullptr;
@@ -117,7 +147,8 @@ struct vtkPBVRParticleMapper::Internals
   /* Everything on the GPU (the window goes). */
   void Release(vtkWindow* win)
   {
-    this->ReleaseBlocks();
+    for (auto& b : this->Blocks)
+      b->ReleaseGL();
     for (int k = 0; k < Slots; k++)
       for (auto* t : { &this->PassColor[k], &this->PassDepth[k] })
       {
@@ -134,16 +165,13 @@ struct vtkPBVRParticleMapper::Internals
     for (int k = 0; k < Slots; k++)
       this->PassFBO[k]->ReleaseGraphicsResources(win);
     this->SumFBO->ReleaseGraphicsResources(win);
-    if (this->Accumulate)
-      this->Accumulate->ReleaseGraphicsResources(win);
-    if (this->Resolve)
-      this->Resolve->ReleaseGraphicsResources(win);
-    if (this->Depth)
-      this->Depth->ReleaseGraphicsResources(win);
-    this->Depth.reset();
-    this->Accumulate.reset();
-    this->LutTime = 0;
-    this->Resolve.reset();
+    for (auto* q : { &this->Accumulate, &this->Resolve, &this->Depth })
+    {
+      if (*q)
+        (*q)->ReleaseGraphicsResources(win);
+      q->reset();
+    }
+    this->LutTextureTime = 0;
     this->Width = this->Height = 0;
   }
 };
@@ -160,6 +188,11 @@ vtkPBVRParticleMapper::~vtkPBVRParticleMapper()
 }
 
 vtkCxxSetObjectMacro(vtkPBVRParticleMapper, LookupTable, vtkScalarsToColors);
+
+const char* vtkPBVRParticleMapper::GetLastRenderPathName() const
+{
+  return this->LastRenderPath == CPU ? "CPU" : this->LastRenderPath == OPENGL ? "OpenGL" : "none";
+}
 
 int vtkPBVRParticleMapper::FillInputPortInformation(int, vtkInformation* info)
 {
@@ -189,26 +222,13 @@ std::vector<std::pair<vtkPolyData*, unsigned int>> Leaves(vtkDataObject* input)
   return leaves;
 }
 
-/* Pass offsets from the field data; without them, one pass of all points. */
-std::vector<vtkIdType> PassOffsets(vtkPolyData* pd)
-{
-  std::vector<vtkIdType> offsets;
-  auto a = vtkIdTypeArray::SafeDownCast(pd->GetFieldData()->GetAbstractArray("PBVRPassOffsets"));
-  vtkIdType n = pd->GetNumberOfPoints();
-  if (a && a->GetNumberOfTuples() >= 2 && a->GetValue(a->GetNumberOfTuples() - 1) == n)
-    offsets.assign(a->GetPointer(0), a->GetPointer(0) + a->GetNumberOfTuples());
-  else
-    offsets = { 0, n };
-  return offsets;
-}
-}
-
-static vtkDataObject* UpdatedInput(vtkAlgorithm* mapper)
+vtkDataObject* UpdatedInput(vtkAlgorithm* mapper)
 {
   if (mapper->GetNumberOfInputConnections(0) < 1)
     return nullptr;
   mapper->GetInputAlgorithm(0, 0)->Update(mapper->GetInputConnection(0, 0)->GetIndex());
   return mapper->GetInputDataObject(0, 0);
+}
 }
 
 double* vtkPBVRParticleMapper::GetBounds()
@@ -236,153 +256,19 @@ double* vtkPBVRParticleMapper::GetBounds()
   return this->Bounds;
 }
 
-namespace
-{
-/* The order that sorts the particles by pass, when they are not (ParaView
- * appended several ranks' outputs) but carry their pass ("PBVRPass"): a
- * counting sort; offsets become the sorted pass offsets. Empty: in order. */
-std::vector<vtkIdType> PassOrder(vtkPolyData* pd, std::vector<vtkIdType>& offsets)
-{
-  auto pass = vtkUnsignedShortArray::SafeDownCast(pd->GetPointData()->GetArray("PBVRPass"));
-  vtkIdType n = pd->GetNumberOfPoints();
-  if (!pass || pass->GetNumberOfTuples() != n)
-    return {};
-  auto repeat = vtkDataArray::SafeDownCast(pd->GetFieldData()->GetAbstractArray("PBVRRepeatLevel"));
-  int R = repeat && repeat->GetNumberOfTuples() > 0 ? static_cast<int>(repeat->GetTuple1(0)) : 0;
-  const unsigned short* p = pass->GetPointer(0);
-  for (vtkIdType i = 0; i < n; i++)
-    R = std::max(R, p[i] + 1);
-  offsets.assign(R + 1, 0);
-  for (vtkIdType i = 0; i < n; i++)
-    offsets[p[i] + 1]++;
-  for (int r = 0; r < R; r++)
-    offsets[r + 1] += offsets[r];
-  std::vector<vtkIdType> cursor(offsets.begin(), offsets.end() - 1), order(n);
-  for (vtkIdType i = 0; i < n; i++)
-    order[cursor[p[i]]++] = i;
-  return order;
-}
-
-/* Uploads nc components of n tuples of `a` as float32, in `order` when it is
- * not empty: a float array in its own order goes up from its own memory
- * (no copy: 3.2 s for 18 M particles with copies through GetComponent). */
-bool UploadFloats(vtkOpenGLBufferObject* buffer, vtkDataArray* a, int nc, vtkIdType n,
-  const std::vector<vtkIdType>& order)
-{
-  if (a->GetDataType() == VTK_FLOAT && a->GetNumberOfComponents() == nc && order.empty())
-    return buffer->Upload(static_cast<const float*>(a->GetVoidPointer(0)),
-      static_cast<size_t>(nc) * n, vtkOpenGLBufferObject::ArrayBuffer);
-  std::vector<float> v(static_cast<size_t>(nc) * n);
-  if (a->GetDataType() == VTK_FLOAT && a->GetNumberOfComponents() == nc)
-  {
-    const float* src = static_cast<const float*>(a->GetVoidPointer(0));
-    for (vtkIdType i = 0; i < n; i++)
-      std::copy_n(src + nc * order[i], nc, v.data() + nc * i);
-  }
-  else
-    for (vtkIdType i = 0; i < n; i++)
-      for (int c = 0; c < nc; c++)
-        v[nc * i + c] = static_cast<float>(a->GetComponent(order.empty() ? i : order[i], c));
-  return buffer->Upload(v, vtkOpenGLBufferObject::ArrayBuffer);
-}
-
-/* The array whose values the lookup table colours: the named point array,
- * or the active scalars when no name is given; single-component only. */
-vtkDataArray* ColorScalars(vtkPolyData* pd, const std::string& name)
-{
-  vtkDataArray* a = name.empty() ? pd->GetPointData()->GetScalars()
-                                 : pd->GetPointData()->GetArray(name.c_str());
-  return a && a->GetNumberOfComponents() == 1 ? a : nullptr;
-}
-
-/* Uploads one block's points, colours (RGBA8, or the scalars when there is
- * a lookup table) and normals, in pass order. */
-bool Upload(Block& b, vtkPolyData* pd, const std::string& scalarsName, bool mapScalars,
-  bool& warnedNoColors, vtkObject* self)
-{
-  vtkIdType n = pd->GetNumberOfPoints();
-  b.Offsets = PassOffsets(pd);
-  std::vector<vtkIdType> order;
-  if (b.Offsets.size() == 2)
-    order = PassOrder(pd, b.Offsets);
-  auto at = [&](vtkIdType i) { return order.empty() ? i : order[i]; };
-  if (!UploadFloats(b.Points, pd->GetPoints()->GetData(), 3, n, order))
-    return false;
-
-  vtkDataArray* scalars = mapScalars ? ColorScalars(pd, scalarsName) : nullptr;
-  b.HasScalars = scalars != nullptr;
-  b.ScalarsName = scalarsName;
-  if (b.HasScalars)
-  {
-    if (!UploadFloats(b.Scalars, scalars, 1, n, order))
-      return false;
-  }
-  if (!b.HasScalars) /* else the colour comes from the lookup table */
-  {
-    std::vector<unsigned char> rgba(4 * n, 255);
-    auto colors = vtkUnsignedCharArray::SafeDownCast(pd->GetPointData()->GetArray("Colors"));
-    if (colors && colors->GetNumberOfComponents() >= 3)
-    {
-      int nc = colors->GetNumberOfComponents();
-      const unsigned char* c = colors->GetPointer(0);
-      for (vtkIdType i = 0; i < n; i++)
-        for (int k = 0; k < 3; k++)
-          rgba[4 * i + k] = c[nc * at(i) + k];
-    }
-    else if (!warnedNoColors)
-    {
-      warnedNoColors = true;
-      vtkWarningWithObjectMacro(self,
-        "Particles without a uint8 \"Colors\" array or a scalar array with a lookup table: drawn white.");
-    }
-    if (!b.Colors->Upload(rgba, vtkOpenGLBufferObject::ArrayBuffer))
-      return false;
-  }
-
-  vtkDataArray* normals = pd->GetPointData()->GetArray("Normals");
-  b.HasNormals = normals && normals->GetNumberOfComponents() == 3;
-  if (b.HasNormals)
-  {
-    if (!UploadFloats(b.Normals, normals, 3, n, order))
-      return false;
-  }
-  vtkDataArray* side = vtkDataArray::SafeDownCast(
-    pd->GetFieldData()->GetAbstractArray("PBVRParticleSide"));
-  b.Side = side && side->GetNumberOfTuples() > 0 ? side->GetTuple1(0) : 0.0;
-  b.UploadTime = pd->GetMTime();
-  return true;
-}
-
-/* (Re)allocates a frame-sized texture. */
-void Size(vtkSmartPointer<vtkTextureObject>& t, vtkOpenGLRenderWindow* win, int w, int h,
-  bool depth)
-{
-  if (!t)
-    t = NewTexture(win);
-  if (static_cast<int>(t->GetWidth()) == w && static_cast<int>(t->GetHeight()) == h &&
-    t->GetHandle())
-    return;
-  t->ReleaseGraphicsResources(win);
-  if (depth)
-    t->AllocateDepth(w, h, vtkTextureObject::Float32);
-  else
-    t->Allocate2D(w, h, 4, VTK_FLOAT);
-}
-}
-
-bool vtkPBVRParticleMapper::UpdateLookupTexture(vtkOpenGLRenderWindow* win)
+bool vtkPBVRParticleMapper::UpdateLookupTable()
 {
   Internals& I = *this->Impl;
   vtkScalarsToColors* lut = this->LookupTable;
   if (!lut)
     return false;
-  if (I.Lut && I.Lut->GetHandle() && I.LutTable == lut && I.LutTime >= lut->GetMTime())
+  if (!I.LutBytes.empty() && I.LutTable == lut && I.LutTime >= lut->GetMTime())
     return true;
   const double* range = lut->GetRange();
   I.LutLog = lut->UsingLogScale() && range[0] > 0.0 && range[1] > 0.0;
   I.LutRange[0] = range[0];
   I.LutRange[1] = range[1];
-  /* Texel k is the colour at the middle of the k-th of LutSize equal steps
+  /* Entry k is the colour at the middle of the k-th of LutSize equal steps
    * of the range (in log10 when the table is logarithmic). */
   vtkNew<vtkDoubleArray> values;
   values->SetNumberOfTuples(Internals::LutSize);
@@ -395,6 +281,20 @@ bool vtkPBVRParticleMapper::UpdateLookupTexture(vtkOpenGLRenderWindow* win)
   }
   vtkSmartPointer<vtkUnsignedCharArray> rgba =
     vtk::TakeSmartPointer(lut->MapScalars(values, VTK_COLOR_MODE_MAP_SCALARS, -1, VTK_RGBA));
+  const unsigned char* p = rgba->GetPointer(0);
+  I.LutBytes.assign(p, p + 4 * Internals::LutSize);
+  I.LutTable = lut;
+  I.LutTime = lut->GetMTime();
+  return true;
+}
+
+bool vtkPBVRParticleMapper::UpdateLookupTexture(vtkOpenGLRenderWindow* win)
+{
+  Internals& I = *this->Impl;
+  if (!this->UpdateLookupTable())
+    return false;
+  if (I.Lut && I.Lut->GetHandle() && I.LutTextureTime >= I.LutTime)
+    return true;
   if (!I.Lut)
   {
     I.Lut = NewTexture(win);
@@ -402,19 +302,56 @@ bool vtkPBVRParticleMapper::UpdateLookupTexture(vtkOpenGLRenderWindow* win)
     I.Lut->SetMagnificationFilter(vtkTextureObject::Linear);
   }
   I.Lut->ReleaseGraphicsResources(win);
-  if (!I.Lut->Create2DFromRaw(Internals::LutSize, 1, 4, VTK_UNSIGNED_CHAR, rgba->GetVoidPointer(0)))
+  if (!I.Lut->Create2DFromRaw(Internals::LutSize, 1, 4, VTK_UNSIGNED_CHAR, I.LutBytes.data()))
   {
     vtkErrorMacro("Could not upload the lookup table as a texture.");
     return false;
   }
-  I.LutTable = lut;
-  I.LutTime = lut->GetMTime();
+  I.LutTextureTime = I.LutTime;
   return true;
 }
 
 void vtkPBVRParticleMapper::ReleaseGraphicsResources(vtkWindow* win)
 {
   this->Impl->Release(win);
+}
+
+int vtkPBVRParticleMapper::ChoosePath(vtkOpenGLRenderWindow*)
+{
+  Internals& I = *this->Impl;
+  int path = this->RenderPath;
+  std::string why = "RenderPath";
+  if (path == AUTOMATIC)
+  {
+    const char* env = std::getenv("PBVR_RENDER_PATH");
+    std::string e = env ? env : "";
+    if (e == "cpu" || e == "CPU")
+    {
+      path = CPU;
+      why = "PBVR_RENDER_PATH=" + e;
+    }
+    else if (e == "gl" || e == "GL" || e == "opengl" || e == "OpenGL")
+    {
+      path = OPENGL;
+      why = "PBVR_RENDER_PATH=" + e;
+    }
+    else
+    {
+      if (!e.empty() && e != "auto" && I.LoggedPath.empty())
+        vtkWarningMacro("PBVR_RENDER_PATH=" << e << " is not auto, gl or cpu: ignored.");
+      std::string renderer;
+      path = SoftwareOpenGL(&renderer) ? CPU : OPENGL;
+      why = "the OpenGL renderer is \"" + renderer + "\"";
+    }
+  }
+  const std::string line =
+    std::string(path == CPU ? "CPU" : "OpenGL") + " particle passes (" + why + ")";
+  if (line != I.LoggedPath)
+  {
+    vtkVLog(vtkLogger::VERBOSITY_TRACE, "vtkPBVRParticleMapper: " << line);
+    I.LoggedPath = line;
+  }
+  return path;
 }
 
 void vtkPBVRParticleMapper::Render(vtkRenderer* ren, vtkVolume* vol)
@@ -430,7 +367,7 @@ void vtkPBVRParticleMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   vtkNew<vtkTimerLog> timer;
   timer->StartTimer();
 
-  /* Blocks: re-upload when the input changed. */
+  /* Blocks: read again when the input changed. */
   auto leaves = Leaves(input);
   bool same = input == I.BlocksInput && input && input->GetMTime() <= I.BlocksTime &&
     leaves.size() == I.Blocks.size();
@@ -438,9 +375,9 @@ void vtkPBVRParticleMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   const bool mapScalars = this->LookupTable != nullptr;
   for (size_t i = 0; same && i < leaves.size(); i++)
     same = I.Blocks[i]->Data == leaves[i].first &&
-      leaves[i].first->GetMTime() <= I.Blocks[i]->UploadTime &&
+      leaves[i].first->GetMTime() <= I.Blocks[i]->GatherTime &&
       I.Blocks[i]->ScalarsName == scalarsName &&
-      I.Blocks[i]->HasScalars == (mapScalars && ColorScalars(leaves[i].first, scalarsName));
+      I.Blocks[i]->HasScalars == (mapScalars && vtkPBVRColorScalars(leaves[i].first, scalarsName));
   this->LastUploadSeconds = 0.0;
   if (!same)
   {
@@ -449,20 +386,10 @@ void vtkPBVRParticleMapper::Render(vtkRenderer* ren, vtkVolume* vol)
     {
       if (leaf.first->GetNumberOfPoints() == 0)
         continue;
-      auto b = std::make_unique<Block>();
-      b->Data = leaf.first;
+      auto b = std::make_unique<vtkPBVRParticleBlock>();
       b->FlatIndex = leaf.second;
-      if (!Upload(*b, leaf.first, scalarsName, mapScalars, I.WarnedNoColors, this))
+      if (!b->Gather(leaf.first, scalarsName, mapScalars, I.WarnedNoColors, this))
       {
-        vtkErrorMacro("Could not upload " << leaf.first->GetNumberOfPoints()
-                                          << " particles to the GPU.");
-        I.ReleaseBlocks();
-        return;
-      }
-      if (b->Side <= 0.0)
-      {
-        vtkErrorMacro("Particles without PBVRParticleSide field data: not made by the PBVR "
-                      "Layered Sampling filter?");
         I.ReleaseBlocks();
         return;
       }
@@ -470,8 +397,6 @@ void vtkPBVRParticleMapper::Render(vtkRenderer* ren, vtkVolume* vol)
     }
     I.BlocksInput = input;
     I.BlocksTime = input ? input->GetMTime() : 0;
-    timer->StopTimer();
-    this->LastUploadSeconds = timer->GetElapsedTime();
   }
   this->LastPassCount = 0;
   this->LastParticleCount = 0;
@@ -481,10 +406,7 @@ void vtkPBVRParticleMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   /* Passes to draw. */
   int R = 0;
   for (auto& b : I.Blocks)
-  {
-    int r = static_cast<int>(b->Offsets.size()) - 1;
-    R = R == 0 ? r : std::min(R, r);
-  }
+    R = R == 0 ? b->RepeatLevel() : std::min(R, b->RepeatLevel());
   vtkHardwareSelector* selector = ren->GetSelector();
   bool interactive = !selector && win->GetDesiredUpdateRate() >= 1.0;
   int passes = R;
@@ -494,10 +416,9 @@ void vtkPBVRParticleMapper::Render(vtkRenderer* ren, vtkVolume* vol)
     passes = this->RepeatLevel;
   passes = std::max(1, std::min(passes, R));
 
-  vtkOpenGLState* ostate = win->GetState();
-  int w, h, x0, y0;
-  ren->GetTiledSizeAndOrigin(&w, &h, &x0, &y0);
-  if (w < 1 || h < 1)
+  Frame f;
+  ren->GetTiledSizeAndOrigin(&f.Width, &f.Height, &f.X0, &f.Y0);
+  if (f.Width < 1 || f.Height < 1)
     return;
 
   /* Matrices: model (the volume's matrix) to world to view to clip. */
@@ -505,42 +426,195 @@ void vtkPBVRParticleMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   vtkMatrix4x4 *wcvc, *vcdc, *wcdc;
   vtkMatrix3x3* wcvcNormals;
   cam->GetKeyMatrices(ren, wcvc, wcvcNormals, vcdc, wcdc);
-  vtkNew<vtkMatrix4x4> mcwc, mcdc, mcvc;
+  vtkNew<vtkMatrix4x4> mcwc;
   vtkMatrix4x4::Transpose(vol->GetMatrix(), mcwc); // VTK's key matrices are transposed
-  vtkMatrix4x4::Multiply4x4(mcwc, wcdc, mcdc);
-  vtkMatrix4x4::Multiply4x4(mcwc, wcvc, mcvc);
-  vtkNew<vtkMatrix3x3> m3, normals;
+  vtkMatrix4x4::Multiply4x4(mcwc, wcdc, f.MCDC);
+  vtkMatrix4x4::Multiply4x4(mcwc, wcvc, f.MCVC);
+  vtkNew<vtkMatrix3x3> m3;
   for (int i = 0; i < 3; i++)
     for (int j = 0; j < 3; j++)
       m3->SetElement(i, j, vol->GetMatrix()->GetElement(i, j));
   double modelScale = std::cbrt(std::fabs(m3->Determinant()));
   m3->Invert();
-  vtkMatrix3x3::Multiply3x3(m3, wcvcNormals, normals);
-
-  /* The particle program. */
+  vtkMatrix3x3::Multiply3x3(m3, wcvcNormals, f.Normals);
+  f.Parallel = cam->GetParallelProjection() != 0;
+  f.PixelsAtUnitW = vcdc->GetElement(1, 1) * 0.5 * f.Height * modelScale;
   if (I.MaxPointSize <= 0.f)
   {
     float range[2] = { 1.f, 1.f };
     glGetFloatv(GL_ALIASED_POINT_SIZE_RANGE, range);
     I.MaxPointSize = range[1];
   }
+
+  const int path = selector ? OPENGL : this->ChoosePath(win);
+  if (path == OPENGL)
+    for (auto& b : I.Blocks)
+      if (!b->UploadGL())
+      {
+        vtkErrorMacro("Could not upload " << b->Count << " particles to the GPU.");
+        I.ReleaseBlocks();
+        return;
+      }
+  if (!same)
+  {
+    timer->StopTimer();
+    this->LastUploadSeconds = timer->GetElapsedTime();
+  }
+
+  if (selector)
+  {
+    this->Select(ren, win, f, passes);
+    return;
+  }
+  if (!(path == CPU ? this->DrawPassesCPU(win, f, passes) : this->DrawPassesGL(win, f, passes)))
+    return;
+  this->Resolve(win, f, passes);
+  glFinish();
+  timer->StopTimer();
+  this->LastRenderPath = path;
+  this->LastPassCount = passes;
+  this->LastRenderSeconds = timer->GetElapsedTime();
+  this->TimeToDraw = this->LastRenderSeconds;
+}
+
+vtkShaderProgram* vtkPBVRParticleMapper::ReadyParticleProgram(
+  vtkOpenGLRenderWindow* win, const Frame& f)
+{
   vtkShaderProgram* prog =
     win->GetShaderCache()->ReadyShaderProgram(vtkPBVRParticleVS, vtkPBVRParticleFS, "");
   if (!prog)
   {
     vtkErrorMacro("The particle shader did not compile.");
-    return;
+    return nullptr;
   }
-  prog->SetUniformMatrix("MCDCMatrix", mcdc);
-  prog->SetUniformMatrix("MCVCMatrix", mcvc);
-  prog->SetUniformMatrix("normalMatrix", normals);
+  prog->SetUniformMatrix("MCDCMatrix", f.MCDC);
+  prog->SetUniformMatrix("MCVCMatrix", f.MCVC);
+  prog->SetUniformMatrix("normalMatrix", f.Normals);
   prog->SetUniformi("seed", this->Seed);
-  prog->SetUniformi("parallelProjection", cam->GetParallelProjection() ? 1 : 0);
+  prog->SetUniformi("parallelProjection", f.Parallel ? 1 : 0);
   prog->SetUniformf("ambient", static_cast<float>(this->Ambient));
   prog->SetUniformf("diffuse", static_cast<float>(this->Diffuse));
-  prog->SetUniformf("maxPointSize", I.MaxPointSize);
-  double pixelsAtUnitW = vcdc->GetElement(1, 1) * 0.5 * h * modelScale;
+  prog->SetUniformf("maxPointSize", this->Impl->MaxPointSize);
+  return prog;
+}
 
+namespace
+{
+/* Frees a texture unit on every way out. */
+struct TextureGuard
+{
+  vtkTextureObject* Texture;
+  ~TextureGuard()
+  {
+    if (this->Texture)
+      this->Texture->Deactivate();
+  }
+};
+
+/* The particle program's attributes for block b. */
+void BindBlock(vtkShaderProgram* prog, vtkPBVRParticleBlock& b, bool useLut, bool shading,
+  double pixelsAtUnitW)
+{
+  b.VAO->Bind();
+  b.VAO->AddAttributeArray(
+    prog, b.PointBuffer, "vertexMC", 0, 3 * sizeof(float), VTK_FLOAT, 3, false);
+  /* A block gathered for the lookup table has no colours; without the
+   * table's texture (an error said why) it is drawn in colorIn's default. */
+  const bool lutBlock = useLut && b.HasScalars;
+  if (lutBlock)
+    b.VAO->AddAttributeArray(
+      prog, b.ScalarBuffer, "scalarIn", 0, sizeof(float), VTK_FLOAT, 1, false);
+  else if (!b.HasScalars)
+    b.VAO->AddAttributeArray(prog, b.ColorBuffer, "colorIn", 0, 4, VTK_UNSIGNED_CHAR, 4, true);
+  prog->SetUniformi("useLut", lutBlock ? 1 : 0);
+  if (b.HasNormals)
+    b.VAO->AddAttributeArray(
+      prog, b.NormalBuffer, "normalMC", 0, 3 * sizeof(float), VTK_FLOAT, 3, false);
+  prog->SetUniformf("sidePixelsAtUnitW", static_cast<float>(b.Side * pixelsAtUnitW));
+  prog->SetUniformi("shading", shading && b.HasNormals ? 1 : 0);
+}
+
+/* OpenGL state the passes change, restored on every way out. */
+struct SavedState
+{
+  vtkOpenGLState::ScopedglEnableDisable DepthTest, Blend;
+  vtkOpenGLState::ScopedglDepthMask DepthMask;
+  vtkOpenGLState::ScopedglDepthFunc DepthFunc;
+  vtkOpenGLState::ScopedglViewport Viewport;
+  vtkOpenGLState::ScopedglBlendFuncSeparate BlendFunc;
+  vtkOpenGLState::ScopedglClearColor ClearColor;
+  explicit SavedState(vtkOpenGLState* s)
+    : DepthTest(s, GL_DEPTH_TEST)
+    , Blend(s, GL_BLEND)
+    , DepthMask(s)
+    , DepthFunc(s)
+    , Viewport(s)
+    , BlendFunc(s)
+    , ClearColor(s)
+  {
+  }
+};
+}
+
+void vtkPBVRParticleMapper::Select(
+  vtkRenderer* ren, vtkOpenGLRenderWindow* win, const Frame& f, int passes)
+{
+  /* Every particle of the passes, opaque, into the selector's frame,
+   * depth-tested and depth-writing like opaque geometry. */
+  Internals& I = *this->Impl;
+  vtkHardwareSelector* selector = ren->GetSelector();
+  vtkShaderProgram* prog = this->ReadyParticleProgram(win, f);
+  if (!prog)
+    return;
+  const bool useLut = this->UpdateLookupTexture(win);
+  if (useLut)
+  {
+    I.Lut->Activate();
+    prog->SetUniformi("lut", I.Lut->GetTextureUnit());
+  }
+  TextureGuard lutGuard{ useLut ? I.Lut.Get() : nullptr };
+  vtkOpenGLState* ostate = win->GetState();
+  SavedState saved(ostate);
+  int pass = selector->GetCurrentPass();
+  int mode = 1;
+  if (pass == vtkHardwareSelector::POINT_ID_LOW24 || pass == vtkHardwareSelector::CELL_ID_LOW24)
+    mode = 2;
+  else if (pass == vtkHardwareSelector::POINT_ID_HIGH24 ||
+    pass == vtkHardwareSelector::CELL_ID_HIGH24)
+    mode = 3;
+  glEnable(GL_PROGRAM_POINT_SIZE);
+  prog->SetUniformi("mode", mode);
+  prog->SetUniformi("roundUp", 1);
+  prog->SetUniformi("useSceneDepth", 0);
+  ostate->vtkglEnable(GL_DEPTH_TEST);
+  ostate->vtkglDepthFunc(GL_LEQUAL);
+  ostate->vtkglDepthMask(GL_TRUE);
+  ostate->vtkglDisable(GL_BLEND);
+  selector->BeginRenderProp();
+  for (auto& b : I.Blocks)
+  {
+    const vtkIdType count = b->Offsets[passes];
+    selector->UpdateMaximumPointId(count);
+    selector->UpdateMaximumCellId(count);
+    selector->RenderCompositeIndex(b->FlatIndex);
+    prog->SetUniform3f("selectionColor", selector->GetPropColorValue());
+    BindBlock(prog, *b, useLut, false, f.PixelsAtUnitW);
+    glDrawArrays(GL_POINTS, 0, static_cast<GLsizei>(count));
+    b->VAO->Release();
+    this->LastParticleCount += count;
+  }
+  selector->EndRenderProp();
+  glDisable(GL_PROGRAM_POINT_SIZE);
+  this->LastPassCount = passes;
+}
+
+bool vtkPBVRParticleMapper::DrawPassesGL(vtkOpenGLRenderWindow* win, const Frame& f, int passes)
+{
+  Internals& I = *this->Impl;
+  const int w = f.Width, h = f.Height;
+  vtkShaderProgram* prog = this->ReadyParticleProgram(win, f);
+  if (!prog)
+    return false;
   /* The lookup table as a texture, resampled only when it changed. */
   const bool useLut = this->UpdateLookupTexture(win);
   if (useLut)
@@ -553,77 +627,9 @@ void vtkPBVRParticleMapper::Render(vtkRenderer* ren, vtkVolume* vol)
     prog->SetUniform2f("lutRange", range);
     prog->SetUniformi("lutLog", I.LutLog ? 1 : 0);
   }
-  struct TextureGuard /* frees the texture unit on every way out */
-  {
-    vtkTextureObject* Texture;
-    ~TextureGuard()
-    {
-      if (this->Texture)
-        this->Texture->Deactivate();
-    }
-  } lutGuard{ useLut ? I.Lut.Get() : nullptr };
-  auto bindBlock = [&](Block& b) {
-    b.VAO->Bind();
-    b.VAO->AddAttributeArray(prog, b.Points, "vertexMC", 0, 3 * sizeof(float), VTK_FLOAT, 3, false);
-    /* A block uploaded for the lookup table has no colours; without the
-     * table's texture (an error said why) it is drawn in colorIn's default. */
-    const bool lutBlock = useLut && b.HasScalars;
-    if (lutBlock)
-      b.VAO->AddAttributeArray(prog, b.Scalars, "scalarIn", 0, sizeof(float), VTK_FLOAT, 1, false);
-    else if (!b.HasScalars)
-      b.VAO->AddAttributeArray(prog, b.Colors, "colorIn", 0, 4, VTK_UNSIGNED_CHAR, 4, true);
-    prog->SetUniformi("useLut", lutBlock ? 1 : 0);
-    if (b.HasNormals)
-      b.VAO->AddAttributeArray(
-        prog, b.Normals, "normalMC", 0, 3 * sizeof(float), VTK_FLOAT, 3, false);
-    prog->SetUniformf("sidePixelsAtUnitW", static_cast<float>(b.Side * pixelsAtUnitW));
-    prog->SetUniformi("shading", this->Shading && b.HasNormals ? 1 : 0);
-  };
-
-  vtkOpenGLState::ScopedglEnableDisable depthSaver(ostate, GL_DEPTH_TEST);
-  vtkOpenGLState::ScopedglEnableDisable blendSaver(ostate, GL_BLEND);
-  vtkOpenGLState::ScopedglDepthMask maskSaver(ostate);
-  vtkOpenGLState::ScopedglDepthFunc funcSaver(ostate);
-  vtkOpenGLState::ScopedglViewport viewportSaver(ostate);
-  vtkOpenGLState::ScopedglBlendFuncSeparate blendFuncSaver(ostate);
-  vtkOpenGLState::ScopedglClearColor clearSaver(ostate);
-  glEnable(GL_PROGRAM_POINT_SIZE);
-
-  if (selector)
-  {
-    /* Selection: every particle of the passes, opaque, into the selector's
-     * frame, depth-tested and depth-writing like opaque geometry. */
-    int pass = selector->GetCurrentPass();
-    int mode = 1;
-    if (pass == vtkHardwareSelector::POINT_ID_LOW24 || pass == vtkHardwareSelector::CELL_ID_LOW24)
-      mode = 2;
-    else if (pass == vtkHardwareSelector::POINT_ID_HIGH24 ||
-      pass == vtkHardwareSelector::CELL_ID_HIGH24)
-      mode = 3;
-    prog->SetUniformi("mode", mode);
-    prog->SetUniformi("roundUp", 1);
-    prog->SetUniformi("useSceneDepth", 0);
-    ostate->vtkglEnable(GL_DEPTH_TEST);
-    ostate->vtkglDepthFunc(GL_LEQUAL);
-    ostate->vtkglDepthMask(GL_TRUE);
-    ostate->vtkglDisable(GL_BLEND);
-    selector->BeginRenderProp();
-    for (auto& b : I.Blocks)
-    {
-      selector->UpdateMaximumPointId(b->Offsets[passes]);
-      selector->UpdateMaximumCellId(b->Offsets[passes]);
-      selector->RenderCompositeIndex(b->FlatIndex);
-      prog->SetUniform3f("selectionColor", selector->GetPropColorValue());
-      bindBlock(*b);
-      glDrawArrays(GL_POINTS, 0, static_cast<GLsizei>(b->Offsets[passes]));
-      b->VAO->Release();
-      this->LastParticleCount += b->Offsets[passes];
-    }
-    selector->EndRenderProp();
-    glDisable(GL_PROGRAM_POINT_SIZE);
-    this->LastPassCount = passes;
-    return;
-  }
+  TextureGuard lutGuard{ useLut ? I.Lut.Get() : nullptr };
+  vtkOpenGLState* ostate = win->GetState();
+  SavedState saved(ostate);
 
   /* Frame-sized images. */
   for (int k = 0; k < Internals::Slots; k++)
@@ -661,10 +667,6 @@ void vtkPBVRParticleMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   }
   if (!I.Accumulate)
     I.Accumulate.reset(new vtkOpenGLQuadHelper(win, nullptr, vtkPBVRAccumulateFS, ""));
-  if (!I.Resolve)
-    I.Resolve.reset(new vtkOpenGLQuadHelper(win, nullptr, vtkPBVRResolveFS, ""));
-  if (!I.Depth)
-    I.Depth.reset(new vtkOpenGLQuadHelper(win, nullptr, vtkPBVRDepthFS, ""));
 
   /* The scene's depth: sampled where VTK keeps it (the window's render
    * framebuffer), otherwise copied from the frame being drawn. */
@@ -677,8 +679,8 @@ void vtkPBVRParticleMapper::Render(vtkRenderer* ren, vtkVolume* vol)
     rfb->GetDepthAttachmentAsTextureObject())
   {
     sceneDepth = rfb->GetDepthAttachmentAsTextureObject();
-    depthOrigin[0] = x0;
-    depthOrigin[1] = y0;
+    depthOrigin[0] = f.X0;
+    depthOrigin[1] = f.Y0;
   }
   ostate->PushFramebufferBindings();
   if (!sceneDepth)
@@ -689,7 +691,7 @@ void vtkPBVRParticleMapper::Render(vtkRenderer* ren, vtkVolume* vol)
     ostate->vtkglBindFramebuffer(GL_READ_FRAMEBUFFER, frameFBO);
     Size(I.SceneDepth, win, w, h, true);
     I.SceneDepth->Activate();
-    glCopyTexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, x0, y0, w, h);
+    glCopyTexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, f.X0, f.Y0, w, h);
     I.SceneDepth->Deactivate();
     if (glGetError() == GL_NO_ERROR)
       sceneDepth = I.SceneDepth;
@@ -698,6 +700,7 @@ void vtkPBVRParticleMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   }
 
   /* The passes. */
+  glEnable(GL_PROGRAM_POINT_SIZE);
   I.SumFBO->Bind(GL_DRAW_FRAMEBUFFER);
   ostate->vtkglViewport(0, 0, w, h);
   ostate->vtkglClearColor(0.f, 0.f, 0.f, 0.f);
@@ -741,7 +744,7 @@ void vtkPBVRParticleMapper::Render(vtkRenderer* ren, vtkVolume* vol)
       vtkIdType first = b->Offsets[r], count = b->Offsets[r + 1] - first;
       if (count == 0)
         continue;
-      bindBlock(*b);
+      BindBlock(prog, *b, useLut, this->Shading, f.PixelsAtUnitW);
       glDrawArrays(GL_POINTS, static_cast<GLint>(first), static_cast<GLsizei>(count));
       b->VAO->Release();
       this->LastParticleCount += count;
@@ -755,9 +758,113 @@ void vtkPBVRParticleMapper::Render(vtkRenderer* ren, vtkVolume* vol)
     sceneDepth->Deactivate();
   glDisable(GL_PROGRAM_POINT_SIZE);
   ostate->PopFramebufferBindings();
+  return true;
+}
 
+bool vtkPBVRParticleMapper::DrawPassesCPU(vtkOpenGLRenderWindow* win, const Frame& f, int passes)
+{
+  Internals& I = *this->Impl;
+  const int w = f.Width, h = f.Height;
+  const size_t pixels = static_cast<size_t>(w) * h;
+  vtkOpenGLState* ostate = win->GetState();
+
+  /* The scene's depth, read back once. */
+  unsigned int frameFBO = 0, frameDrawBuffer = 0;
+  ostate->GetCurrentDrawFramebufferState(frameFBO, frameDrawBuffer);
+  I.HostDepth.resize(pixels);
+  ostate->PushFramebufferBindings();
+  while (glGetError() != GL_NO_ERROR)
+  {
+  }
+  ostate->vtkglBindFramebuffer(GL_READ_FRAMEBUFFER, frameFBO);
+  ostate->vtkglPixelStorei(GL_PACK_ALIGNMENT, 4);
+  glReadPixels(f.X0, f.Y0, w, h, GL_DEPTH_COMPONENT, GL_FLOAT, I.HostDepth.data());
+  const bool haveDepth = glGetError() == GL_NO_ERROR;
+  ostate->PopFramebufferBindings();
+  if (!haveDepth)
+    vtkWarningMacro("Could not read the scene's depth: particles are not occluded by it.");
+
+  /* The view, as the vertex shader takes it (GLSL's matrices are the
+   * transposes of VTK's key matrices). */
+  pbvr_splat_view view;
+  std::memset(&view, 0, sizeof view);
+  view.width = w;
+  view.height = h;
+  for (int i = 0; i < 4; i++)
+    for (int j = 0; j < 4; j++)
+    {
+      view.mcdc[4 * i + j] = f.MCDC->GetElement(j, i);
+      view.mcvc[4 * i + j] = f.MCVC->GetElement(j, i);
+    }
+  for (int i = 0; i < 3; i++)
+    for (int j = 0; j < 3; j++)
+      view.normal_matrix[3 * i + j] = f.Normals->GetElement(j, i);
+  view.parallel = f.Parallel ? 1 : 0;
+  view.seed = this->Seed;
+  view.shading = this->Shading ? 1 : 0;
+  view.ambient = static_cast<float>(this->Ambient);
+  view.diffuse = static_cast<float>(this->Diffuse);
+  view.max_side = static_cast<int>(I.MaxPointSize);
+  view.scene_depth = haveDepth ? I.HostDepth.data() : nullptr;
+  const bool useLut = this->UpdateLookupTable();
+  if (useLut)
+  {
+    view.lut = I.LutBytes.data();
+    view.lut_size = Internals::LutSize;
+    for (int k = 0; k < 2; k++)
+      view.lut_range[k] = I.LutLog ? std::log10(I.LutRange[k]) : I.LutRange[k];
+    view.lut_log = I.LutLog ? 1 : 0;
+  }
+  std::vector<pbvr_splat_block> blocks;
+  for (auto& b : I.Blocks)
+  {
+    pbvr_splat_block sb;
+    std::memset(&sb, 0, sizeof sb);
+    sb.xyz = b->Points.Data;
+    sb.scalar = useLut && b->HasScalars ? b->Scalars.Data : nullptr;
+    sb.rgb = !b->HasScalars && !b->Rgb.empty() ? b->Rgb.data() : nullptr;
+    sb.rgb_components = 3;
+    sb.normal = b->HasNormals ? b->Normals.Data : nullptr;
+    sb.offsets = b->Offsets.data();
+    sb.R = b->RepeatLevel();
+    sb.side_at_unit_w = static_cast<float>(b->Side * f.PixelsAtUnitW);
+    blocks.push_back(sb);
+  }
+  I.HostSum.resize(4 * pixels);
+  I.HostDepthSum.resize(pixels);
+  int64_t drawn = 0;
+  if (pbvr_splat(I.Splat.get(), &view, blocks.data(), static_cast<int>(blocks.size()), passes,
+        this->NumberOfThreads, I.HostSum.data(), I.HostDepthSum.data(), &drawn) != 0)
+  {
+    vtkErrorMacro("Out of memory for the CPU's pass images (" << w << " x " << h << ").");
+    return false;
+  }
+  this->LastParticleCount = drawn;
+
+  /* The sums into the textures the resolve reads. */
+  Size(I.Sum, win, w, h, false);
+  Size(I.DepthSum, win, w, h, false);
+  ostate->vtkglPixelStorei(GL_UNPACK_ALIGNMENT, 4);
+  I.Sum->Activate();
+  glTexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, w, h, GL_RGBA, GL_FLOAT, I.HostSum.data());
+  I.Sum->Deactivate();
+  I.DepthSum->Activate();
+  glTexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, w, h, GL_RED, GL_FLOAT, I.HostDepthSum.data());
+  I.DepthSum->Deactivate();
+  return true;
+}
+
+void vtkPBVRParticleMapper::Resolve(vtkOpenGLRenderWindow* win, const Frame& f, int passes)
+{
+  Internals& I = *this->Impl;
+  vtkOpenGLState* ostate = win->GetState();
+  SavedState saved(ostate);
+  if (!I.Resolve)
+    I.Resolve.reset(new vtkOpenGLQuadHelper(win, nullptr, vtkPBVRResolveFS, ""));
+  if (!I.Depth)
+    I.Depth.reset(new vtkOpenGLQuadHelper(win, nullptr, vtkPBVRDepthFS, ""));
   /* The mean over the scene, into the frame. */
-  ostate->vtkglViewport(x0, y0, w, h);
+  ostate->vtkglViewport(f.X0, f.Y0, f.Width, f.Height);
   ostate->vtkglDisable(GL_DEPTH_TEST);
   ostate->vtkglDepthMask(GL_FALSE);
   ostate->vtkglEnable(GL_BLEND);
@@ -785,12 +892,6 @@ void vtkPBVRParticleMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   }
   I.Sum->Deactivate();
   vtkOpenGLCheckErrorMacro("failed after rendering PBVR particles");
-
-  glFinish();
-  timer->StopTimer();
-  this->LastPassCount = passes;
-  this->LastRenderSeconds = timer->GetElapsedTime();
-  this->TimeToDraw = this->LastRenderSeconds;
 }
 
 void vtkPBVRParticleMapper::PrintSelf(ostream& os, vtkIndent indent)
@@ -801,5 +902,8 @@ void vtkPBVRParticleMapper::PrintSelf(ostream& os, vtkIndent indent)
      << indent << "Shading: " << this->Shading << "\n"
      << indent << "Ambient: " << this->Ambient << "\n"
      << indent << "Diffuse: " << this->Diffuse << "\n"
-     << indent << "Seed: " << this->Seed << "\n";
+     << indent << "Seed: " << this->Seed << "\n"
+     << indent << "RenderPath: " << this->RenderPath << "\n"
+     << indent << "NumberOfThreads: " << this->NumberOfThreads << "\n"
+     << indent << "LastRenderPath: " << this->GetLastRenderPathName() << "\n";
 }

@@ -37,9 +37,23 @@
  * camera motion) InteractiveRepeatLevel passes are drawn (0: R / 16, at
  * least one).
  *
+ * Two paths make the pass images, with the same picture: OpenGL (GL points
+ * per pass into float textures, summed on the GPU) and the CPU (pbvr_splat:
+ * the passes projected, rounded with the same hash, depth-tested against
+ * each other and the scene's depth, which is read back once per frame,
+ * shaded and summed by OpenMP threads, identical for any thread count; the
+ * sums are uploaded once). Both then blend the mean into the frame and
+ * write its depth in the same way. RenderPath chooses: AUTOMATIC (the
+ * default) takes the environment variable PBVR_RENDER_PATH (auto, gl or
+ * cpu) when it is set, otherwise the CPU under a software OpenGL (Mesa's
+ * llvmpipe, softpipe, swrast) and OpenGL on a GPU. LastRenderPath says
+ * which path drew the last frame; the choice and its reason are logged once
+ * at TRACE verbosity.
+ *
  * Selection (vtkHardwareSelector): every particle of the rendered passes is
  * drawn once, opaque, with the selector's colours (prop, composite block,
- * process, and particle index for point and cell id passes), no averaging.
+ * process, and particle index for point and cell id passes), no averaging,
+ * always through OpenGL.
  */
 #ifndef vtkPBVRParticleMapper_h
 #define vtkPBVRParticleMapper_h
@@ -50,6 +64,7 @@
 #include <memory>
 
 class vtkOpenGLRenderWindow;
+class vtkShaderProgram;
 class vtkScalarsToColors;
 
 class PBVRRENDERING_EXPORT vtkPBVRParticleMapper : public vtkAbstractVolumeMapper
@@ -88,6 +103,29 @@ public:
   vtkGetMacro(Diffuse, double);
   ///@}
 
+  /// Which path makes the pass images.
+  enum RenderPaths
+  {
+    AUTOMATIC = 0, ///< PBVR_RENDER_PATH, else CPU under software OpenGL, else OPENGL
+    OPENGL = 1,
+    CPU = 2
+  };
+  ///@{
+  /// The path (default AUTOMATIC).
+  vtkSetClampMacro(RenderPath, int, AUTOMATIC, CPU);
+  vtkGetMacro(RenderPath, int);
+  ///@}
+  /// The path that drew the last frame (OPENGL or CPU; AUTOMATIC before any).
+  vtkGetMacro(LastRenderPath, int);
+  /// "OpenGL", "CPU" (or "none" before any frame) for LastRenderPath.
+  const char* GetLastRenderPathName() const;
+
+  ///@{
+  /// Threads of the CPU path (0, the default: OpenMP's number).
+  vtkSetClampMacro(NumberOfThreads, int, 0, 1024);
+  vtkGetMacro(NumberOfThreads, int);
+  ///@}
+
   ///@{
   /// Seed of the stochastic rounding of the particles' projected sides.
   vtkSetMacro(Seed, int);
@@ -112,8 +150,8 @@ public:
   vtkGetMacro(LastPassCount, int);
   vtkGetMacro(LastParticleCount, vtkIdType);
   vtkGetMacro(LastRenderSeconds, double);
-  /// The part of the last frame's time spent uploading particles (0 when
-  /// the particles on the GPU were current).
+  /// The part of the last frame's time spent reading new particles (and,
+  /// on the OpenGL path, uploading them; 0 when they were current).
   vtkGetMacro(LastUploadSeconds, double);
 
   /// The particles (vtkPolyData or a composite dataset of them).
@@ -135,6 +173,9 @@ protected:
   double Ambient = 0.3;
   double Diffuse = 0.7;
   int Seed = 0;
+  int RenderPath = AUTOMATIC;
+  int LastRenderPath = AUTOMATIC;
+  int NumberOfThreads = 0;
   vtkScalarsToColors* LookupTable = nullptr;
   char* ColorArrayName = nullptr;
   int LastPassCount = 0;
@@ -148,7 +189,15 @@ private:
 
   struct Internals;
   std::unique_ptr<Internals> Impl;
+  struct Frame; // the view of one frame
+  bool UpdateLookupTable();
   bool UpdateLookupTexture(vtkOpenGLRenderWindow* win);
+  int ChoosePath(vtkOpenGLRenderWindow* win);
+  vtkShaderProgram* ReadyParticleProgram(vtkOpenGLRenderWindow* win, const Frame& f);
+  void Select(vtkRenderer* ren, vtkOpenGLRenderWindow* win, const Frame& f, int passes);
+  bool DrawPassesGL(vtkOpenGLRenderWindow* win, const Frame& f, int passes);
+  bool DrawPassesCPU(vtkOpenGLRenderWindow* win, const Frame& f, int passes);
+  void Resolve(vtkOpenGLRenderWindow* win, const Frame& f, int passes);
 };
 
 #endif

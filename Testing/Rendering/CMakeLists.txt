@@ -59,8 +59,9 @@ pbvr_render_executable(TestPBVRConvergence TestPBVRConvergence.cxx)
 add_test(NAME render.convergence COMMAND TestPBVRConvergence 3.3 4.7)
 set_tests_properties(render.convergence PROPERTIES TIMEOUT 300 LABELS render)
 
-# The rendering benchmark (docs/rendering.md); not a test.
+# The rendering benchmarks (docs/rendering.md, docs/cpu-rendering.md); not tests.
 pbvr_render_executable(pbvr-render-bench pbvr_render_bench.cxx)
+pbvr_render_executable(pbvr-frame-bench pbvr_frame_bench.cxx)
 
 pbvr_render_executable(TestPBVRInput TestPBVRInput.cxx)
 add_test(NAME render.input COMMAND TestPBVRInput)

@@ -5,10 +5,13 @@
 //   sphere-r64        the distance field of TestPBVRIsosurface with a smooth
 //                     TF and normals (Lambert shading), an opaque sphere
 //                     cutting through the particles, R = 64
-// Usage: TestPBVRBaseline DATA_DIR CASE BASELINE.png TEMP_DIR [RMSE_BOUND | --generate]
+// Usage: TestPBVRBaseline DATA_DIR CASE BASELINE.png TEMP_DIR [RMSE_BOUND | --generate | --paths BOUND]
 // (--generate writes BASELINE.png instead of comparing; RMSE_BOUND, default
 // 0.004, bounds the RMSE against the baseline beside vtkTesting's own
-// comparison). Exit 77 (skip) when a dataset is missing.
+// comparison; --paths renders the case with the OpenGL and the CPU path and
+// bounds the RMSE between the two, writing both into TEMP_DIR). The path of
+// the baseline comparison is the mapper's automatic one (PBVR_RENDER_PATH
+// chooses). Exit 77 (skip) when a dataset is missing.
 #include "pbvr_particles.h"
 #include "pbvr_scene.h"
 #include "vtkPBVRParticleMapper.h"
@@ -43,7 +46,9 @@ int main(int argc, char* argv[])
   }
   const std::string which = argv[2];
   const bool generate = argc > 5 && std::strcmp(argv[5], "--generate") == 0;
-  const double rmseBound = argc > 5 && !generate ? std::atof(argv[5]) : 0.004;
+  const bool paths = argc > 6 && std::strcmp(argv[5], "--paths") == 0;
+  const double pathsBound = paths ? std::atof(argv[6]) : 0.0;
+  const double rmseBound = argc > 5 && !generate && !paths ? std::atof(argv[5]) : 0.004;
   pbvr_scene::Dataset data;
   std::string preset = "smooth";
   int R = 64;
@@ -101,6 +106,44 @@ int main(int argc, char* argv[])
   win->Render();
   std::printf("%s: %lld particles, %d passes\n", which.c_str(),
     static_cast<long long>(particles->GetNumberOfPoints()), mapper->GetLastPassCount());
+
+  if (paths)
+  {
+    /* The two paths on the same scene: the OpenGL picture, then the CPU's. */
+    pbvr_scene::Image img[2];
+    const int which2[2] = { vtkPBVRParticleMapper::OPENGL, vtkPBVRParticleMapper::CPU };
+    for (int k = 0; k < 2; k++)
+    {
+      mapper->SetRenderPath(which2[k]);
+      win->Render();
+      img[k] = pbvr_scene::grab(win);
+      pbvr_scene::write_png(img[k], std::string(argv[4]) + "/" + which + "-" +
+          mapper->GetLastRenderPathName() + ".png");
+      if (mapper->GetLastRenderPath() != which2[k])
+      {
+        std::printf("FAILED: path %d asked, %s drew\n", which2[k], mapper->GetLastRenderPathName());
+        return 1;
+      }
+    }
+    long differing = 0;
+    double sum = 0;
+    for (size_t q = 0; q < img[0].rgb.size(); q += 3)
+    {
+      double d2 = 0;
+      for (int c = 0; c < 3; c++)
+      {
+        double d = img[0].rgb[q + c] - img[1].rgb[q + c];
+        d2 += d * d;
+      }
+      sum += d2;
+      differing += d2 > 0;
+    }
+    double rmse = std::sqrt(sum / static_cast<double>(img[0].rgb.size()));
+    std::printf("OpenGL against CPU: RMSE %.5f (bound %.4f), %ld of %d pixels differ\n", rmse,
+      pathsBound, differing, img[0].w * img[0].h);
+    std::printf("%s\n", rmse <= pathsBound ? "ok" : "FAILED");
+    return rmse <= pathsBound ? 0 : 1;
+  }
 
   if (generate)
   {

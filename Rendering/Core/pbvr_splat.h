@@ -1,0 +1,105 @@
+/* Ensemble averaging of PBVR particles on the CPU: the picture that the
+ * particle mapper's OpenGL passes make, without OpenGL.
+ *
+ * The particles come sorted by ensemble pass (offsets[r] .. offsets[r + 1]
+ * is pass r of R). For every pass r < passes, each particle is projected by
+ * MCDC (clip coordinates), dropped when its centre is outside the clip
+ * volume (as OpenGL drops a point), and drawn as an opaque square of
+ * n x n pixels, where its projected side s = side_at_unit_w / w_clip is
+ * rounded to n = floor(s) or floor(s) + 1 at random with
+ *
+ *   P(n = floor(s) + 1) = (s² - floor(s)²) / (2 floor(s) + 1),
+ *
+ * so that E[n²] = s². The random number is a hash of the bits of the
+ * particle's position and of the seed: the same hash as the mapper's vertex
+ * shader, so both paths round each particle the same way. A square covers
+ * the pixel columns floor(x_w - n/2 + 1/2) .. + n - 1 (OpenGL's rule for
+ * points), the same for rows. Within a pass the nearest particle wins
+ * (depth test LESS against the pass's own depth, cleared to 1), and no
+ * particle is kept where it is not nearer than the scene's depth.
+ *
+ * Colour: the scalar through the lookup table (linear between the entries'
+ * middles, clamped to the end entries, log10 of the scalar with lut_log), or
+ * the particle's RGB bytes, or white; with normals and shading on, times
+ * clamp(ambient + diffuse |N·L|, 0, 1), L the headlight (towards the eye).
+ *
+ * The passes are summed with the number of passes that hit each pixel. The
+ * sums are exact integers (16-bit colours a pass, 32-bit window depths a
+ * pass), so the order in which threads add the passes does not matter: the
+ * frame is bit for bit the same for any number of threads. OpenMP threads
+ * take whole passes, each with its own pass image; a pass pixel keeps the
+ * depth and the drawing order of the particle that won it, and the colour
+ * is computed once per pixel a pass keeps; only the pixels a pass touched
+ * are added and cleared, so a pass costs its particles, not the image.
+ *
+ * Output, w x h row-major from the bottom row as OpenGL stores images:
+ *   sum[4 p .. 4 p + 3] = (Σ_r r_r, Σ_r g_r, Σ_r b_r, hits)
+ *   depth_sum[p]        = Σ_r depth_r over the passes that hit p.
+ * which is what the mapper's GPU passes leave in their sum textures.
+ */
+#ifndef PBVR_SPLAT_H
+#define PBVR_SPLAT_H
+
+#include <stdint.h>
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+/* One set of particles (the mapper's block). */
+typedef struct pbvr_splat_block
+{
+  const float* xyz;            /* 3 floats a particle, in pass order */
+  const float* scalar;         /* 1 float a particle through the lut, or NULL */
+  const unsigned char* rgb;    /* colour bytes (rgb_components a particle), or NULL */
+  int rgb_components;          /* 3 or 4 */
+  const float* normal;         /* 3 floats a particle, or NULL (no shading) */
+  const int64_t* offsets;      /* R + 1 pass offsets */
+  int R;                       /* passes in offsets */
+  float side_at_unit_w;        /* projected side in pixels times w_clip */
+} pbvr_splat_block;
+
+/* The view and the shading. Matrices are row-major, acting on columns. */
+typedef struct pbvr_splat_view
+{
+  int width, height;
+  double mcdc[16];             /* model to clip coordinates */
+  double mcvc[16];             /* model to view (eye) coordinates */
+  double normal_matrix[9];     /* model normals to view coordinates */
+  int parallel;                /* parallel projection: L = (0, 0, 1) */
+  int seed;
+  int shading;                 /* Lambert with the normals (where there are normals) */
+  float ambient, diffuse;
+  int max_side;                /* the largest square side (OpenGL's point size range) */
+  const float* scene_depth;    /* w x h window depths in [0, 1], or NULL */
+  const unsigned char* lut;    /* lut_size RGBA entries, or NULL */
+  int lut_size;
+  double lut_range[2];         /* log10 of the table's range with lut_log */
+  int lut_log;
+} pbvr_splat_view;
+
+/* The threads' pass images and sums, kept from one frame to the next (a
+ * frame then touches no new memory). */
+typedef struct pbvr_splat_workspace pbvr_splat_workspace;
+pbvr_splat_workspace* pbvr_splat_workspace_new(void);
+void pbvr_splat_workspace_free(pbvr_splat_workspace* ws);
+
+/* Draws passes 0 .. passes - 1 (at most each block's R) of every block with
+ * `threads` OpenMP threads (<= 0: OpenMP's default) into sum (4 w h floats)
+ * and depth_sum (w h floats), with the images of ws (NULL: made and freed
+ * in the call). *particles, when not NULL, receives the number of particles
+ * of the passes drawn. A pass holds fewer than 2^32 particles. Returns 0,
+ * or -1 when memory ran out (sum and depth_sum are then zero). */
+int pbvr_splat(pbvr_splat_workspace* ws, const pbvr_splat_view* view,
+  const pbvr_splat_block* blocks, int nblocks, int passes, int threads, float* sum,
+  float* depth_sum, int64_t* particles);
+
+/* The hash of the rounding: a uniform number in [0, 1) from a position's
+ * bits and the seed (the vertex shader's uniformHash). */
+float pbvr_splat_uniform(const float xyz[3], int seed);
+
+#ifdef __cplusplus
+}
+#endif
+
+#endif

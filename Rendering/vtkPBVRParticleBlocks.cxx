@@ -1,0 +1,177 @@
+#include "vtkPBVRParticleBlocks.h"
+
+#include "vtkDataArray.h"
+#include "vtkFieldData.h"
+#include "vtkIdTypeArray.h"
+#include "vtkPointData.h"
+#include "vtkPolyData.h"
+#include "vtkUnsignedCharArray.h"
+#include "vtkUnsignedShortArray.h"
+
+#include <algorithm>
+
+namespace
+{
+/* Pass offsets from the field data; without them, one pass of all points. */
+std::vector<int64_t> PassOffsets(vtkPolyData* pd)
+{
+  auto a = vtkIdTypeArray::SafeDownCast(pd->GetFieldData()->GetAbstractArray("PBVRPassOffsets"));
+  vtkIdType n = pd->GetNumberOfPoints();
+  if (a && a->GetNumberOfTuples() >= 2 && a->GetValue(a->GetNumberOfTuples() - 1) == n)
+    return std::vector<int64_t>(a->GetPointer(0), a->GetPointer(0) + a->GetNumberOfTuples());
+  return { 0, n };
+}
+
+/* The order that sorts the particles by pass, when they are not (ParaView
+ * appended several ranks' outputs) but carry their pass ("PBVRPass"): a
+ * counting sort; offsets become the sorted pass offsets. Empty: in order. */
+std::vector<vtkIdType> PassOrder(vtkPolyData* pd, std::vector<int64_t>& offsets)
+{
+  auto pass = vtkUnsignedShortArray::SafeDownCast(pd->GetPointData()->GetArray("PBVRPass"));
+  vtkIdType n = pd->GetNumberOfPoints();
+  if (!pass || pass->GetNumberOfTuples() != n)
+    return {};
+  auto repeat = vtkDataArray::SafeDownCast(pd->GetFieldData()->GetAbstractArray("PBVRRepeatLevel"));
+  int R = repeat && repeat->GetNumberOfTuples() > 0 ? static_cast<int>(repeat->GetTuple1(0)) : 0;
+  const unsigned short* p = pass->GetPointer(0);
+  for (vtkIdType i = 0; i < n; i++)
+    R = std::max(R, p[i] + 1);
+  offsets.assign(R + 1, 0);
+  for (vtkIdType i = 0; i < n; i++)
+    offsets[p[i] + 1]++;
+  for (int r = 0; r < R; r++)
+    offsets[r + 1] += offsets[r];
+  std::vector<vtkIdType> cursor(offsets.begin(), offsets.end() - 1), order(n);
+  for (vtkIdType i = 0; i < n; i++)
+    order[cursor[p[i]]++] = i;
+  return order;
+}
+
+/* nc components of n tuples of `a` as float32, in `order` when it is not
+ * empty: a float array in its own order is used where it is (no copy:
+ * 3.2 s for 18 M particles with copies through GetComponent). */
+void Floats(vtkPBVRFloats& f, vtkDataArray* a, int nc, vtkIdType n,
+  const std::vector<vtkIdType>& order)
+{
+  f.Source = a;
+  f.Copy.clear();
+  const bool isFloat = a->GetDataType() == VTK_FLOAT && a->GetNumberOfComponents() == nc;
+  if (isFloat && order.empty())
+  {
+    f.Data = static_cast<const float*>(a->GetVoidPointer(0));
+    return;
+  }
+  f.Copy.resize(static_cast<size_t>(nc) * n);
+  if (isFloat)
+  {
+    const float* src = static_cast<const float*>(a->GetVoidPointer(0));
+    for (vtkIdType i = 0; i < n; i++)
+      std::copy_n(src + nc * order[i], nc, f.Copy.data() + nc * i);
+  }
+  else
+    for (vtkIdType i = 0; i < n; i++)
+      for (int c = 0; c < nc; c++)
+        f.Copy[nc * i + c] = static_cast<float>(a->GetComponent(order.empty() ? i : order[i], c));
+  f.Data = f.Copy.data();
+}
+}
+
+vtkDataArray* vtkPBVRColorScalars(vtkPolyData* pd, const std::string& name)
+{
+  vtkDataArray* a = name.empty() ? pd->GetPointData()->GetScalars()
+                                 : pd->GetPointData()->GetArray(name.c_str());
+  return a && a->GetNumberOfComponents() == 1 ? a : nullptr;
+}
+
+bool vtkPBVRParticleBlock::Gather(vtkPolyData* pd, const std::string& scalarsName,
+  bool mapScalars, bool& warnedNoColors, vtkObject* self)
+{
+  this->Data = pd;
+  this->Count = pd->GetNumberOfPoints();
+  const vtkIdType n = this->Count;
+  this->Offsets = PassOffsets(pd);
+  std::vector<vtkIdType> order;
+  if (this->Offsets.size() == 2)
+    order = PassOrder(pd, this->Offsets);
+  Floats(this->Points, pd->GetPoints()->GetData(), 3, n, order);
+
+  vtkDataArray* scalars = mapScalars ? vtkPBVRColorScalars(pd, scalarsName) : nullptr;
+  this->HasScalars = scalars != nullptr;
+  this->ScalarsName = scalarsName;
+  this->Rgb.clear();
+  if (this->HasScalars)
+    Floats(this->Scalars, scalars, 1, n, order);
+  else /* the colour comes from the particles' bytes */
+  {
+    auto colors = vtkUnsignedCharArray::SafeDownCast(pd->GetPointData()->GetArray("Colors"));
+    if (colors && colors->GetNumberOfComponents() >= 3)
+    {
+      int nc = colors->GetNumberOfComponents();
+      const unsigned char* c = colors->GetPointer(0);
+      this->Rgb.resize(3 * static_cast<size_t>(n));
+      for (vtkIdType i = 0; i < n; i++)
+        std::copy_n(c + nc * (order.empty() ? i : order[i]), 3, this->Rgb.data() + 3 * i);
+    }
+    else if (!warnedNoColors)
+    {
+      warnedNoColors = true;
+      vtkWarningWithObjectMacro(self,
+        "Particles without a uint8 \"Colors\" array or a scalar array with a lookup table: drawn white.");
+    }
+  }
+
+  vtkDataArray* normals = pd->GetPointData()->GetArray("Normals");
+  this->HasNormals = normals && normals->GetNumberOfComponents() == 3;
+  if (this->HasNormals)
+    Floats(this->Normals, normals, 3, n, order);
+  vtkDataArray* side =
+    vtkDataArray::SafeDownCast(pd->GetFieldData()->GetAbstractArray("PBVRParticleSide"));
+  this->Side = side && side->GetNumberOfTuples() > 0 ? side->GetTuple1(0) : 0.0;
+  this->GatherTime = pd->GetMTime();
+  this->Uploaded = false;
+  if (this->Side <= 0.0)
+  {
+    vtkErrorWithObjectMacro(self, "Particles without PBVRParticleSide field data: not made by the "
+                                  "PBVR Layered Sampling filter?");
+    return false;
+  }
+  return true;
+}
+
+bool vtkPBVRParticleBlock::UploadGL()
+{
+  if (this->Uploaded)
+    return true;
+  const size_t n = static_cast<size_t>(this->Count);
+  const auto array = vtkOpenGLBufferObject::ArrayBuffer;
+  if (!this->PointBuffer->Upload(this->Points.Data, 3 * n, array))
+    return false;
+  if (this->HasScalars)
+  {
+    if (!this->ScalarBuffer->Upload(this->Scalars.Data, n, array))
+      return false;
+  }
+  else
+  {
+    std::vector<unsigned char> rgba(4 * n, 255);
+    if (!this->Rgb.empty())
+      for (size_t i = 0; i < n; i++)
+        std::copy_n(this->Rgb.data() + 3 * i, 3, rgba.data() + 4 * i);
+    if (!this->ColorBuffer->Upload(rgba, array))
+      return false;
+  }
+  if (this->HasNormals && !this->NormalBuffer->Upload(this->Normals.Data, 3 * n, array))
+    return false;
+  this->Uploaded = true;
+  return true;
+}
+
+void vtkPBVRParticleBlock::ReleaseGL()
+{
+  this->PointBuffer->ReleaseGraphicsResources();
+  this->ColorBuffer->ReleaseGraphicsResources();
+  this->NormalBuffer->ReleaseGraphicsResources();
+  this->ScalarBuffer->ReleaseGraphicsResources();
+  this->VAO->ReleaseGraphicsResources();
+  this->Uploaded = false;
+}

@@ -1,0 +1,68 @@
+/* The particle mapper's input, block by block: each vtkPolyData of particles
+ * as arrays in pass order on the host (the input's own float arrays where
+ * they already are in pass order: no copy), which the CPU path reads, and
+ * the same arrays in OpenGL buffers, uploaded only when the OpenGL path or
+ * a selection draws them. Private to vtkPBVRParticleMapper.
+ */
+#ifndef vtkPBVRParticleBlocks_h
+#define vtkPBVRParticleBlocks_h
+
+#include "vtkNew.h"
+#include "vtkOpenGLBufferObject.h"
+#include "vtkOpenGLVertexArrayObject.h"
+#include "vtkSmartPointer.h"
+#include "vtkType.h"
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+class vtkDataArray;
+class vtkObject;
+class vtkPolyData;
+class vtkWindow;
+
+/* n tuples of float components, pointing into an array of the input or at
+ * a copy made in pass order. */
+struct vtkPBVRFloats
+{
+  const float* Data = nullptr;
+  std::vector<float> Copy;
+  vtkSmartPointer<vtkDataArray> Source;
+};
+
+struct vtkPBVRParticleBlock
+{
+  vtkPolyData* Data = nullptr; // not owned; identifies the block
+  vtkMTimeType GatherTime = 0;
+  unsigned int FlatIndex = 0;
+  double Side = 0.0;           // l, object space
+  std::vector<int64_t> Offsets; // R + 1
+  vtkIdType Count = 0;
+  vtkPBVRFloats Points, Scalars, Normals; // Scalars: the colour array's values
+  bool HasScalars = false;     // coloured through the lookup table
+  bool HasNormals = false;
+  std::string ScalarsName;     // the colour array they came from
+  std::vector<unsigned char> Rgb; // without scalars: 3 bytes a particle, empty: white
+
+  /* The OpenGL buffers (made by UploadGL). */
+  bool Uploaded = false;
+  vtkNew<vtkOpenGLBufferObject> PointBuffer, ColorBuffer, NormalBuffer, ScalarBuffer;
+  vtkNew<vtkOpenGLVertexArrayObject> VAO;
+
+  /* Reads the particles of pd (pass order, colours, normals, l); false with
+   * an error on self when pd has no PBVRParticleSide. warnedNoColors: the
+   * warning for particles without colours was given. */
+  bool Gather(vtkPolyData* pd, const std::string& scalarsName, bool mapScalars,
+    bool& warnedNoColors, vtkObject* self);
+  /* The buffers for OpenGL (once; false when an upload failed). */
+  bool UploadGL();
+  void ReleaseGL();
+  int RepeatLevel() const { return static_cast<int>(this->Offsets.size()) - 1; }
+};
+
+/* The array whose values the lookup table colours: the named point array,
+ * or the active scalars when no name is given; single-component only. */
+vtkDataArray* vtkPBVRColorScalars(vtkPolyData* pd, const std::string& name);
+
+#endif
