@@ -108,6 +108,15 @@
         <DoubleRangeDomain name="range" min="0" max="1"/>
         <Documentation>Diffuse coefficient of the Lambert shading.</Documentation>
       </DoubleVectorProperty>
+      <IntVectorProperty name="RenderPath" label="Render Path" command="SetRenderPath"
+                         number_of_elements="1" default_values="0" panel_visibility="advanced">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="Automatic"/>
+          <Entry value="1" text="OpenGL"/>
+          <Entry value="2" text="CPU"/>
+        </EnumerationDomain>
+        <Documentation>What draws the passes (the same picture either way). Automatic: the environment variable PBVR_RENDER_PATH (auto, gl or cpu) when it is set, otherwise the CPU under a software OpenGL such as Mesa's llvmpipe (10 or more times faster there) and OpenGL on a GPU.</Documentation>
+      </IntVectorProperty>
       <IntVectorProperty name="NumberOfSamplings" command="GetNumberOfSamplings" information_only="1">
         <SimpleIntInformationHelper/>
         <Documentation>How many times the grid was sampled: a colour edit leaves it, an opacity edit adds one.</Documentation>
@@ -130,8 +139,12 @@
       </DoubleVectorProperty>
       <DoubleVectorProperty name="LastUploadSeconds" command="GetLastUploadSeconds" information_only="1">
         <SimpleDoubleInformationHelper/>
-        <Documentation>The part of the last frame spent uploading the particles to the GPU (0 when they were there).</Documentation>
+        <Documentation>The part of the last frame spent reading new particles (and, on the OpenGL path, uploading them to the GPU; 0 when they were current).</Documentation>
       </DoubleVectorProperty>
+      <IntVectorProperty name="LastRenderPath" command="GetLastRenderPath" information_only="1">
+        <SimpleIntInformationHelper/>
+        <Documentation>The path of the last frame: 1 OpenGL, 2 CPU (0 before any frame).</Documentation>
+      </IntVectorProperty>
       <DoubleVectorProperty name="LastParticleCount" command="GetLastParticleCount" information_only="1">
         <SimpleDoubleInformationHelper/>
         <Documentation>Particles drawn in the last frame.</Documentation>
@@ -153,6 +166,7 @@
             <Property name="Shading"/>
             <Property name="LambertAmbient"/>
             <Property name="LambertDiffuse"/>
+            <Property name="RenderPath"/>
             <Hints>
               <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="Representation" value="PBVR"/>
             </Hints>
@@ -163,6 +177,7 @@
           <Property name="LastRenderSeconds" panel_visibility="never"/>
           <Property name="LastParticleCount" panel_visibility="never"/>
           <Property name="LastUploadSeconds" panel_visibility="never"/>
+          <Property name="LastRenderPath" panel_visibility="never"/>
           <Property name="LastSamplingSeconds" panel_visibility="never"/>
         </ExposedProperties>
       </SubProxy>
@@ -195,6 +210,7 @@
             <Property name="Shading"/>
             <Property name="LambertAmbient"/>
             <Property name="LambertDiffuse"/>
+            <Property name="RenderPath"/>
             <Hints>
               <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="Representation" value="PBVR"/>
             </Hints>
@@ -205,6 +221,7 @@
           <Property name="LastRenderSeconds" panel_visibility="never"/>
           <Property name="LastParticleCount" panel_visibility="never"/>
           <Property name="LastUploadSeconds" panel_visibility="never"/>
+          <Property name="LastRenderPath" panel_visibility="never"/>
           <Property name="LastSamplingSeconds" panel_visibility="never"/>
         </ExposedProperties>
       </SubProxy>

@@ -206,6 +206,16 @@ void vtkPBVRRepresentation::SetDiffuse(double v)
   this->Mapper->SetDiffuse(v);
 }
 
+void vtkPBVRRepresentation::SetRenderPath(int v)
+{
+  this->Mapper->SetRenderPath(v);
+}
+
+int vtkPBVRRepresentation::GetLastRenderPath()
+{
+  return this->Mapper->GetLastRenderPath();
+}
+
 int vtkPBVRRepresentation::WantedImageResolution() const
 {
   if (this->ImageResolution > 0)

@@ -90,6 +90,9 @@ public:
   void SetShading(bool);
   void SetAmbient(double);
   void SetDiffuse(double);
+  /// The path that makes the pass images: 0 automatic (PBVR_RENDER_PATH,
+  /// else the CPU under software OpenGL), 1 OpenGL, 2 CPU.
+  void SetRenderPath(int);
   ///@}
 
   /// How many times this representation sampled its grid (0 on particles):
@@ -105,6 +108,8 @@ public:
   double GetLastRenderSeconds();
   double GetLastParticleCount();
   double GetLastUploadSeconds();
+  /// The path of the mapper's last frame: 1 OpenGL, 2 CPU (0 before any).
+  int GetLastRenderPath();
   vtkPBVRParticleMapper* GetMapper() { return this->Mapper; }
   vtkPBVRLayeredSamplingFilter* GetSampler() { return this->Sampler; }
 

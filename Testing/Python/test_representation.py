@@ -8,8 +8,10 @@ SaveScreenshot, and checks that
   - the picture shows the volume (the centre differs from the background) and
     is reproducible (a second screenshot is identical);
   - RepeatLevel 1 gives a different, noisier picture than the full R;
-  - an opaque sphere in front of the particles occludes them: its pixels are
-    the same with the particles shown or hidden;
+  - Automatic draws on the CPU under llvmpipe, RenderPath OpenGL with OpenGL,
+    and the two pictures agree within RMSE 0.01;
+  - an opaque sphere in front of the particles occludes them on both paths:
+    its pixels are the same with the particles shown or hidden;
   - a point selection over the view selects particles of the PBVR output.
 Prints PASS or FAIL lines; exits 1 on a failure.
 """
@@ -88,25 +90,46 @@ check(not np.array_equal(one, full) and rough(one) > rough(full),
       "StillRepeatLevel 1 is noisier (mean neighbour difference %.2f vs %.2f)" % (rough(one), rough(full)))
 display.StillRepeatLevel = 0
 
-# An opaque sphere between the camera and the volume.
+# The path that drew: the CPU under Xvfb's llvmpipe (Automatic), OpenGL
+# when asked; the same picture within 0.01.
+def info(d, name):
+    d.UpdatePropertyInformation()
+    return d.GetProperty(name).GetData()
+
+
+def rmse(a, b):
+    return float(np.sqrt(((a - b) ** 2).mean())) / 255.0
+
+
+check(info(display, "LastRenderPath") == 2,
+      "Automatic draws on the CPU under llvmpipe (LastRenderPath %d)" % info(display, "LastRenderPath"))
+display.RenderPath = "OpenGL"
+gl = shot(view, "pbvr-opengl")
+check(info(display, "LastRenderPath") == 1, "RenderPath OpenGL draws with OpenGL")
+check(rmse(gl, full) < 0.01, "the OpenGL and the CPU pictures agree (RMSE %.4f < 0.01)" % rmse(gl, full))
+
+# An opaque sphere between the camera and the volume, on both paths.
 cam = view.GetActiveCamera()
 pos, focal = np.array(cam.GetPosition()), np.array(cam.GetFocalPoint())
 centre3 = focal + 0.55 * (pos - focal)
 sphere = Sphere(Center=list(centre3), Radius=2.0, ThetaResolution=32, PhiResolution=32)
 sdisp = Show(sphere, view)
 sdisp.AmbientColor = sdisp.DiffuseColor = [0.2, 0.9, 0.3]
-with_particles = shot(view, "sphere-front")
-Hide(pbvr, view)
-without = shot(view, "sphere-alone")
-Show(pbvr, view)
-green = (without[:, :, 1] > 60) & (without[:, :, 1] > 1.5 * without[:, :, 0])
-for axis in (0, 1):  # away from the anti-aliased rim: 3 pixels in
-    for shift in (-3, 3):
-        green = green & np.roll(green, shift, axis=axis)
-diff = np.abs(with_particles - without).max(axis=2)[green]
-check(green.sum() > 200 and diff.max() == 0,
-      "the sphere in front occludes the particles (%d sphere pixels, largest difference %d)"
-      % (green.sum(), diff.max() if diff.size else -1))
+for path in ("OpenGL", "CPU"):
+    display.RenderPath = path
+    with_particles = shot(view, "sphere-front-" + path)
+    Hide(pbvr, view)
+    without = shot(view, "sphere-alone")
+    Show(pbvr, view)
+    green = (without[:, :, 1] > 60) & (without[:, :, 1] > 1.5 * without[:, :, 0])
+    for axis in (0, 1):  # away from the anti-aliased rim: 3 pixels in
+        for shift in (-3, 3):
+            green = green & np.roll(green, shift, axis=axis)
+    diff = np.abs(with_particles - without).max(axis=2)[green]
+    check(green.sum() > 200 and diff.max() == 0,
+          "%s: the sphere in front occludes the particles (%d sphere pixels, largest difference %d)"
+          % (path, green.sum(), diff.max() if diff.size else -1))
+display.RenderPath = "Automatic"
 
 Hide(sphere, view)
 
@@ -124,15 +147,6 @@ Hide(pbvr, view)
 
 # The representation on the grid itself: it samples the array it is coloured
 # by with the array's opacity function.
-def info(d, name):
-    d.UpdatePropertyInformation()
-    return d.GetProperty(name).GetData()
-
-
-def rmse(a, b):
-    return float(np.sqrt(((a - b) ** 2).mean())) / 255.0
-
-
 lut.ApplyPreset("Cool to Warm", True)
 grid = Show(tets, view)
 ColorBy(grid, ("POINTS", "RTData"))

@@ -22,7 +22,9 @@ endfunction()
 
 pbvr_render_executable(TestPBVRAccumulation TestPBVRAccumulation.cxx)
 add_test(NAME render.accumulation COMMAND TestPBVRAccumulation)
-set_tests_properties(render.accumulation PROPERTIES TIMEOUT 120 LABELS render)
+add_test(NAME render.accumulation.gl COMMAND TestPBVRAccumulation)
+set_tests_properties(render.accumulation.gl PROPERTIES ENVIRONMENT PBVR_RENDER_PATH=gl)
+set_tests_properties(render.accumulation render.accumulation.gl PROPERTIES TIMEOUT 120 LABELS render)
 
 pbvr_render_executable(TestPBVRSelection TestPBVRSelection.cxx)
 add_test(NAME render.selection COMMAND TestPBVRSelection)
@@ -45,14 +47,22 @@ pbvr_render_executable(TestPBVRIsosurface TestPBVRIsosurface.cxx)
 add_test(NAME render.isosurface COMMAND TestPBVRIsosurface 0.98 0.80)
 set_tests_properties(render.isosurface PROPERTIES TIMEOUT 300 LABELS render)
 
-# Baseline images (Testing/Data/Baseline; regenerate with --generate).
+# Baseline images (Testing/Data/Baseline; regenerate with --generate), with
+# either path drawing the passes (under Xvfb's llvmpipe the automatic choice
+# is the CPU; .gl forces OpenGL), and the two paths against each other
+# (RMSE at most 0.01; docs/cpu-rendering.md).
 pbvr_render_executable(TestPBVRBaseline TestPBVRBaseline.cxx)
 foreach(case IN ITEMS spx-peak-r64 bluntfin-smooth-r64 bluntfin-smooth-r1 sphere-r64)
+  set(baseline ${PROJECT_SOURCE_DIR}/Testing/Data/Baseline/${case}.png)
   add_test(NAME render.baseline.${case}
-    COMMAND TestPBVRBaseline ${PBVR_DATA} ${case}
-            ${PROJECT_SOURCE_DIR}/Testing/Data/Baseline/${case}.png ${CMAKE_CURRENT_BINARY_DIR})
-  set_tests_properties(render.baseline.${case} PROPERTIES TIMEOUT 300 LABELS render
-    SKIP_RETURN_CODE 77 FAIL_REGULAR_EXPRESSION "FAILED")
+    COMMAND TestPBVRBaseline ${PBVR_DATA} ${case} ${baseline} ${CMAKE_CURRENT_BINARY_DIR})
+  add_test(NAME render.baseline.${case}.gl
+    COMMAND TestPBVRBaseline ${PBVR_DATA} ${case} ${baseline} ${CMAKE_CURRENT_BINARY_DIR})
+  set_tests_properties(render.baseline.${case}.gl PROPERTIES ENVIRONMENT PBVR_RENDER_PATH=gl)
+  add_test(NAME render.paths.${case}
+    COMMAND TestPBVRBaseline ${PBVR_DATA} ${case} ${baseline} ${CMAKE_CURRENT_BINARY_DIR} --paths 0.01)
+  set_tests_properties(render.baseline.${case} render.baseline.${case}.gl render.paths.${case}
+    PROPERTIES TIMEOUT 300 LABELS render SKIP_RETURN_CODE 77 FAIL_REGULAR_EXPRESSION "FAILED")
 endforeach()
 
 pbvr_render_executable(TestPBVRConvergence TestPBVRConvergence.cxx)
@@ -65,4 +75,6 @@ pbvr_render_executable(pbvr-frame-bench pbvr_frame_bench.cxx)
 
 pbvr_render_executable(TestPBVRInput TestPBVRInput.cxx)
 add_test(NAME render.input COMMAND TestPBVRInput)
-set_tests_properties(render.input PROPERTIES TIMEOUT 120 LABELS render)
+add_test(NAME render.input.gl COMMAND TestPBVRInput)
+set_tests_properties(render.input.gl PROPERTIES ENVIRONMENT PBVR_RENDER_PATH=gl)
+set_tests_properties(render.input render.input.gl PROPERTIES TIMEOUT 120 LABELS render)

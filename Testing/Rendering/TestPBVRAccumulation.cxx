@@ -3,7 +3,8 @@
 // one particle per pixel at the pixel centres, covering the view (parallel
 // projection, so every projected side is exactly one pixel).
 //  1. Every one of R = 144 passes covers the square: every pixel inside must
-//     be that colour within 1/255 (the float accumulation).
+//     be that colour exactly (the 8-bit frame of the mean of 144 equal
+//     colours, summed in float on the GPU, in exact integers on the CPU).
 //  2. Only the even passes cover it: pixels must be the mean of the colour
 //     and the background, within 1/255.
 //  3. RepeatLevel = 1 draws pass 0 only: the colour again.
@@ -102,12 +103,13 @@ int TestPBVRAccumulation(int argc, char* argv[])
     double updateRate;
     int passes;
     const double* expect;
+    double bound; // the colour alone: exact; a mean with the background: its rounding to 8 bits
   } cases[] = {
-    { "all 144 passes", [](int) { return true; }, 0, 0.0001, R, colour },
-    { "even passes", [](int r) { return r % 2 == 0; }, 0, 0.0001, R, half },
-    { "RepeatLevel 1", [](int r) { return r % 2 == 0; }, 1, 0.0001, 1, colour },
-    { "interactive", [](int r) { return r % 2 == 0; }, 0, 15.0, R / 16, fiveNinths },
-    { "two blocks", nullptr, 0, 0.0001, R, colour },
+    { "all 144 passes", [](int) { return true; }, 0, 0.0001, R, colour, 0.0 },
+    { "even passes", [](int r) { return r % 2 == 0; }, 0, 0.0001, R, half, 1.0 / 255.0 },
+    { "RepeatLevel 1", [](int r) { return r % 2 == 0; }, 1, 0.0001, 1, colour, 0.0 },
+    { "interactive", [](int r) { return r % 2 == 0; }, 0, 15.0, R / 16, fiveNinths, 1.0 / 255.0 },
+    { "two blocks", nullptr, 0, 0.0001, R, colour, 0.0 },
   };
   for (auto& c : cases)
   {
@@ -133,9 +135,10 @@ int TestPBVRAccumulation(int argc, char* argv[])
       png->SetFileName((std::string(argv[1]) + "/accumulation-" + std::to_string(&c - cases) + ".png").c_str());
       png->Write();
     }
-    bool ok = worst <= 1.0 / 255.0 + 1e-9 && mapper->GetLastPassCount() == c.passes;
-    std::printf("%s: %d passes, largest difference %.5f (bound 1/255 = %.5f): %s\n", c.name,
-      mapper->GetLastPassCount(), worst, 1.0 / 255.0, ok ? "ok" : "FAILED");
+    bool ok = worst <= c.bound + 1e-9 && mapper->GetLastPassCount() == c.passes;
+    std::printf("%s (%s path): %d passes, largest difference %.5f (bound %.5f): %s\n", c.name,
+      mapper->GetLastRenderPathName(), mapper->GetLastPassCount(), worst, c.bound,
+      ok ? "ok" : "FAILED");
     failures += !ok;
   }
   return failures == 0 ? 0 : 1;

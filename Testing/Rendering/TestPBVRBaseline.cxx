@@ -8,8 +8,9 @@
 // Usage: TestPBVRBaseline DATA_DIR CASE BASELINE.png TEMP_DIR [RMSE_BOUND | --generate | --paths BOUND]
 // (--generate writes BASELINE.png instead of comparing; RMSE_BOUND, default
 // 0.004, bounds the RMSE against the baseline beside vtkTesting's own
-// comparison; --paths renders the case with the OpenGL and the CPU path and
-// bounds the RMSE between the two, writing both into TEMP_DIR). The path of
+// comparison; --paths renders the case with the OpenGL and the CPU path,
+// bounds the RMSE between the two, writing both into TEMP_DIR, and checks
+// that the CPU's frame is the same with 1, 2 and 3 threads). The path of
 // the baseline comparison is the mapper's automatic one (PBVR_RENDER_PATH
 // chooses). Exit 77 (skip) when a dataset is missing.
 #include "pbvr_particles.h"
@@ -141,8 +142,19 @@ int main(int argc, char* argv[])
     double rmse = std::sqrt(sum / static_cast<double>(img[0].rgb.size()));
     std::printf("OpenGL against CPU: RMSE %.5f (bound %.4f), %ld of %d pixels differ\n", rmse,
       pathsBound, differing, img[0].w * img[0].h);
-    std::printf("%s\n", rmse <= pathsBound ? "ok" : "FAILED");
-    return rmse <= pathsBound ? 0 : 1;
+    /* The CPU's frame does not depend on its number of threads. */
+    bool sameFrames = true;
+    for (int threads : { 1, 2, 3 })
+    {
+      mapper->SetNumberOfThreads(threads);
+      win->Render();
+      const bool same = pbvr_scene::grab(win).rgb == img[1].rgb;
+      std::printf("CPU with %d threads: %s\n", threads, same ? "the same frame" : "a different frame");
+      sameFrames = sameFrames && same;
+    }
+    const bool ok = rmse <= pathsBound && sameFrames;
+    std::printf("%s\n", ok ? "ok" : "FAILED");
+    return ok ? 0 : 1;
   }
 
   if (generate)
