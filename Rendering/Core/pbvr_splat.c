@@ -61,7 +61,9 @@ typedef struct pass_image
   struct sums* sum;  /* the passes this thread drew, summed */
 } pass_image;
 
-#define CLEARED (((uint64_t)0x3F800000u << 32) | 0xFFFFFFFFu) /* depth 1, last */
+/* Depth 1 and ordinal 0: below it are exactly the keys of depths < 1, as
+ * OpenGL's LESS against a depth cleared to 1 keeps them. */
+#define CLEARED ((uint64_t)0x3F800000u << 32)
 
 static void free_image(pass_image* im)
 {
@@ -217,8 +219,8 @@ static inline v4u mix32_4(v4u h)
 
 /* The first pixel column (or row) of squares of n pixels centred at the
  * window coordinates c, as Mesa's rasterisers cover them: c snapped to
- * 1/256 of a pixel, then the pixels whose centres lie in [c - n/2, c + n/2),
- * a centre on the lower edge not covered: the first is ceil(c - n/2 - 1/2)
+ * 1/256 of a pixel, then the pixels whose centres lie in [c - n/2, c + n/2)
+ * (a centre on the upper edge is not covered): the first is ceil(c - n/2 - 1/2)
  * in units of 1/256 (c * 256 rounded to the nearest integer, ties to even,
  * by adding and subtracting 1.5 · 2^23, exact for |c| < 2^13; the ceiling
  * by an arithmetic shift). OpenGL's rule

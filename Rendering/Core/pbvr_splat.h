@@ -13,10 +13,14 @@
  * so that E[n²] = s². The random number is a hash of the bits of the
  * particle's position and of the seed: the same hash as the mapper's vertex
  * shader, so both paths round each particle the same way. A square covers
- * the pixel columns floor(x_w - n/2 + 1/2) .. + n - 1 (OpenGL's rule for
- * points), the same for rows. Within a pass the nearest particle wins
- * (depth test LESS against the pass's own depth, cleared to 1), and no
- * particle is kept where it is not nearer than the scene's depth.
+ * the pixels whose centres lie in [x_w - n/2, x_w + n/2) with x_w snapped to
+ * 1/256 of a pixel, from column ceil(x_w - n/2 - 1/2), the same for rows:
+ * Mesa's rule (llvmpipe's, and 8 bits of sub-pixel precision as GPUs
+ * have); OpenGL's rule for points, floor(x_w - n/2 + 1/2), differs from it
+ * only within 1/512 of a tie. Within a pass the nearest particle wins
+ * (depth test LESS against the pass's own depth, cleared to 1: a depth of 1
+ * is not kept; on a tie the first drawn stays), and no particle is kept
+ * where it is not nearer than the scene's depth.
  *
  * Colour: the scalar through the lookup table (linear between the entries'
  * middles, clamped to the end entries, log10 of the scalar with lut_log), or

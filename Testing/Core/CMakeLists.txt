@@ -31,3 +31,12 @@ foreach(name IN LISTS pbvr_core_tests)
   add_test(NAME core.${name} COMMAND ${name})
   set_tests_properties(core.${name} PROPERTIES TIMEOUT 60 LABELS core)
 endforeach()
+
+# The CPU splatting core of the particle mapper (Rendering/Core/pbvr_splat).
+add_executable(test_splat test_splat.c)
+target_link_libraries(test_splat PRIVATE pbvr_splat)
+if(CMAKE_C_COMPILER_ID MATCHES "GNU|Clang")
+  target_compile_options(test_splat PRIVATE -Wall -Wextra -Wshadow -Wno-unused-function)
+endif()
+add_test(NAME core.test_splat COMMAND test_splat)
+set_tests_properties(core.test_splat PROPERTIES TIMEOUT 60 LABELS core)

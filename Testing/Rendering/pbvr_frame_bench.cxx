@@ -90,6 +90,12 @@ vtkSmartPointer<vtkPolyData> Uniform(vtkIdType n, int R, double side)
   vtkNew<vtkDoubleArray> l;
   l->SetName("PBVRParticleSide");
   l->InsertNextValue(side);
+  /* The ranges known, as the filter hands them over (the mapper's bounds
+   * would otherwise scan every point in the first frame). */
+  double range[2];
+  for (int c = 0; c < 3; c++)
+    pts->GetData()->GetRange(range, c);
+  value->GetRange(range);
   pd->SetPoints(pts);
   pd->GetPointData()->SetScalars(value);
   pd->GetFieldData()->AddArray(offsets);
