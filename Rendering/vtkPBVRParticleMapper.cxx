@@ -447,15 +447,17 @@ void vtkPBVRParticleMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   }
 
   const int path = selector ? OPENGL : this->ChoosePath(win);
-  if (path == OPENGL)
-    for (auto& b : I.Blocks)
-      if (!b->UploadGL())
-      {
-        vtkErrorMacro("Could not upload " << b->Count << " particles to the GPU.");
-        I.ReleaseBlocks();
-        return;
-      }
-  if (!same)
+  bool uploading = false;
+  for (auto& b : I.Blocks)
+    uploading = uploading || (path == OPENGL && !b->Uploaded);
+  for (auto& b : I.Blocks)
+    if (uploading && !b->UploadGL())
+    {
+      vtkErrorMacro("Could not upload " << b->Count << " particles to the GPU.");
+      I.ReleaseBlocks();
+      return;
+    }
+  if (!same || uploading)
   {
     timer->StopTimer();
     this->LastUploadSeconds = timer->GetElapsedTime();

@@ -499,7 +499,6 @@ int pbvr_splat(pbvr_splat_workspace* workspace, const pbvr_splat_view* view,
         lut[3 * k + j] = view->lut[4 * k + j] * (1.0f / 255.0f);
   }
   int T = threads > 0 ? threads : omp_get_max_threads();
-  T = T < passes ? T : passes;
   failed = failed || reserve(ws, T, pixels) != 0;
   if (failed)
   {
@@ -521,22 +520,76 @@ int pbvr_splat(pbvr_splat_workspace* workspace, const pbvr_splat_view* view,
   }
 
   int64_t drawn = 0;
-#pragma omp parallel num_threads(T) reduction(+ : drawn)
+  if (passes >= T)
   {
-    pass_image* im = &ws->images[omp_get_thread_num()];
+    /* A pass a thread, each into its own image. */
+#pragma omp parallel num_threads(T) reduction(+ : drawn)
+    {
+      pass_image* im = &ws->images[omp_get_thread_num()];
 #pragma omp for schedule(dynamic, 1)
+      for (int r = 0; r < passes; r++)
+      {
+        int64_t touched = 0;
+        uint32_t ordinal = 0;
+        for (int j = 0; j < nblocks; j++)
+        {
+          const pbvr_splat_block* b = &blocks[j];
+          touched = draw(&f, b, b->offsets[r], b->offsets[r + 1], ordinal, im, touched);
+          ordinal += (uint32_t)(b->offsets[r + 1] - b->offsets[r]);
+          drawn += b->offsets[r + 1] - b->offsets[r];
+        }
+        add_pass(&f, blocks, nblocks, r, im, touched);
+      }
+    }
+  }
+  else
+  {
+    /* Fewer passes than threads (R = 1 above all): every thread draws a
+     * share of each pass into its own image, and the images are merged
+     * by their keys, the smallest (the nearest, then the first drawn)
+     * winning: the picture of the whole pass, whatever the shares. */
+    int64_t share[64];
+    T = T < 64 ? T : 64;
     for (int r = 0; r < passes; r++)
     {
-      int64_t touched = 0;
-      uint32_t ordinal = 0;
-      for (int j = 0; j < nblocks; j++)
+#pragma omp parallel num_threads(T) reduction(+ : drawn)
       {
-        const pbvr_splat_block* b = &blocks[j];
-        touched = draw(&f, b, b->offsets[r], b->offsets[r + 1], ordinal, im, touched);
-        ordinal += (uint32_t)(b->offsets[r + 1] - b->offsets[r]);
-        drawn += b->offsets[r + 1] - b->offsets[r];
+        const int t = omp_get_thread_num(), nt = omp_get_num_threads();
+        pass_image* im = &ws->images[t];
+        int64_t touched = 0;
+        uint32_t ordinal = 0;
+        for (int j = 0; j < nblocks; j++)
+        {
+          const pbvr_splat_block* b = &blocks[j];
+          const int64_t n = b->offsets[r + 1] - b->offsets[r];
+          const int64_t lo = b->offsets[r] + n * t / nt, hi = b->offsets[r] + n * (t + 1) / nt;
+          touched = draw(&f, b, lo, hi, ordinal + (uint32_t)(lo - b->offsets[r]), im, touched);
+          ordinal += (uint32_t)n;
+          drawn += hi - lo;
+        }
+        share[t] = touched;
+        if (t == 0)
+          for (int u = nt; u < T; u++)
+            share[u] = 0;
       }
-      add_pass(&f, blocks, nblocks, r, im, touched);
+      pass_image* first = &ws->images[0];
+      for (int t = 1; t < T; t++)
+      {
+        pass_image* im = &ws->images[t];
+        for (int64_t k = 0; k < share[t]; k++)
+        {
+          const int32_t q = im->touched[k];
+          const uint64_t key = im->key[q];
+          im->key[q] = CLEARED;
+          if (key < first->key[q])
+          {
+            if (first->key[q] == CLEARED)
+              first->touched[share[0]++] = q;
+            first->key[q] = key;
+          }
+        }
+      }
+      add_pass(&f, blocks, nblocks, r, first, share[0]);
     }
   }
   if (particles)

@@ -31,7 +31,9 @@
  * sums are exact integers (16-bit colours a pass, 32-bit window depths a
  * pass), so the order in which threads add the passes does not matter: the
  * frame is bit for bit the same for any number of threads. OpenMP threads
- * take whole passes, each with its own pass image; a pass pixel keeps the
+ * take whole passes, each with its own pass image (with fewer passes than
+ * threads, each pass is shared out and the threads' images are merged by
+ * depth and drawing order); a pass pixel keeps the
  * depth and the drawing order of the particle that won it, and the colour
  * is computed once per pixel a pass keeps; only the pixels a pass touched
  * are added and cleared, so a pass costs its particles, not the image.

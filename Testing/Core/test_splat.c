@@ -27,7 +27,8 @@
  * - determinism: 70,000 particles in two blocks (LUT colours; RGBA bytes
  *   with normals and shading under a perspective view), with and without a
  *   scene depth, give the same bytes for 1, 2, 3 and the default number of
- *   threads, with a workspace reused (also across image sizes) and without;
+ *   threads, with a workspace reused (also across image sizes) and without,
+ *   and for 1 and 2 passes on 2, 3 and 5 threads (each pass shared out);
  *   and they match a naive reference (one pass after another, the winner
  *   of each pixel by strict <, colours in double): hits exactly, colours
  *   within hits · 2/65535 (the 16-bit rounding, 0.5/65535, plus the float
@@ -967,6 +968,27 @@ static void test_determinism(void)
       with_scene);
     /* The scene is not trivial: most pixels hit, many by several passes. */
     CHECK(hit > W * H / 2 && multi > W * H / 4);
+    /* Fewer passes than threads: each pass is shared out among the threads
+     * and their images merged; the same bytes as one thread, and the
+     * reference's hits. */
+    for (int passes = 1; passes <= 2; passes++)
+    {
+      render(&base, &v, blocks, 2, passes, 1, NULL);
+      const int shared[3] = { 2, 3, 5 };
+      for (int t = 0; t < 3; t++)
+      {
+        render(&m, &v, blocks, 2, passes, shared[t], ws);
+        CHECK_MSG(same(&m, &base), "%d passes on %d threads differ from 1 (scene %d)", passes,
+          shared[t], with_scene);
+      }
+      reference(&v, blocks, 2, passes, rsum, rdepth, &rp);
+      int differ = 0;
+      for (int q = 0; q < W * H; q++)
+        differ += base.sum[4 * q + 3] != (float)rsum[4 * q + 3];
+      CHECK_MSG(differ == 0 && rp == base.particles,
+        "%d passes: %d pixels' hits differ from the reference (scene %d)", passes, differ,
+        with_scene);
+    }
   }
   pbvr_splat_workspace_free(ws);
   pbvr_splat_workspace_free(NULL);
