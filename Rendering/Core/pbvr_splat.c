@@ -13,29 +13,6 @@ static inline uint32_t float_bits(float x)
   return b;
 }
 
-/* lowbias32, as the vertex shader's mix32. */
-static inline uint32_t mix32(uint32_t h)
-{
-  h ^= h >> 16;
-  h *= 0x7FEB352Du;
-  h ^= h >> 15;
-  h *= 0x846CA68Bu;
-  h ^= h >> 16;
-  return h;
-}
-
-static inline float uniform_of(const float* p, uint32_t seed_mix)
-{
-  const uint32_t h =
-    mix32(float_bits(p[0]) ^ mix32(float_bits(p[1]) ^ mix32(float_bits(p[2]) ^ seed_mix)));
-  return (float)(int32_t)(h >> 8) * (1.0f / 16777216.0f);
-}
-
-float pbvr_splat_uniform(const float xyz[3], int seed)
-{
-  return uniform_of(xyz, (uint32_t)seed * 0x9E3779B9u);
-}
-
 /* A pass's colours are 16-bit fixed point, three in a word. */
 #define COLOR_ONE 65535.0f
 /* A pass's depths are 32-bit fixed point: depth · 2^32, depth < 1. */
@@ -207,6 +184,7 @@ static inline v4i select_i(v4i mask, v4i a, v4i b)
   return (mask & a) | (~mask & b);
 }
 
+/* lowbias32, as the vertex shader's mix32, four at a time. */
 static inline v4u mix32_4(v4u h)
 {
   h ^= h >> 16;
@@ -215,6 +193,15 @@ static inline v4u mix32_4(v4u h)
   h *= 0x846CA68Bu;
   h ^= h >> 16;
   return h;
+}
+
+float pbvr_splat_uniform(const float xyz[3], int seed)
+{
+  const v4u s = { (uint32_t)seed * 0x9E3779B9u, 0, 0, 0 };
+  const v4u b[3] = { { float_bits(xyz[0]), 0, 0, 0 }, { float_bits(xyz[1]), 0, 0, 0 },
+    { float_bits(xyz[2]), 0, 0, 0 } };
+  const v4u h = mix32_4(b[0] ^ mix32_4(b[1] ^ mix32_4(b[2] ^ s)));
+  return (float)(int32_t)(h[0] >> 8) * (1.0f / 16777216.0f);
 }
 
 /* The first pixel column (or row) of squares of n pixels centred at the

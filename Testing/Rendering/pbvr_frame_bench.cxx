@@ -23,12 +23,10 @@
 
 #include <vtkCamera.h>
 #include <vtkColorTransferFunction.h>
-#include <vtkDataSetTriangleFilter.h>
 #include <vtkDoubleArray.h>
 #include <vtkFieldData.h>
 #include <vtkFloatArray.h>
 #include <vtkIdTypeArray.h>
-#include <vtkImageData.h>
 #include <vtkOpenGLRenderWindow.h>
 #include <vtkPiecewiseFunction.h>
 #include <vtkPointData.h>
@@ -103,36 +101,6 @@ vtkSmartPointer<vtkPolyData> Uniform(vtkIdType n, int R, double side)
   return pd;
 }
 
-/* The main job's embedded mesh: Marschner-Lobb (f_M = 6, a = 0.25) on n^3
- * cubes over [-1, 1]^3, as tets. */
-vtkSmartPointer<vtkUnstructuredGrid> MarschnerLobb(int n)
-{
-  vtkNew<vtkImageData> img;
-  img->SetDimensions(n + 1, n + 1, n + 1);
-  img->SetOrigin(-1, -1, -1);
-  img->SetSpacing(2.0 / n, 2.0 / n, 2.0 / n);
-  vtkNew<vtkFloatArray> a;
-  a->SetName("MarschnerLobb");
-  a->SetNumberOfTuples(static_cast<vtkIdType>(n + 1) * (n + 1) * (n + 1));
-  vtkIdType k = 0;
-  for (int iz = 0; iz <= n; iz++)
-    for (int iy = 0; iy <= n; iy++)
-      for (int ix = 0; ix <= n; ix++)
-      {
-        double x = -1 + 2.0 * ix / n, y = -1 + 2.0 * iy / n, z = -1 + 2.0 * iz / n;
-        double r = std::sqrt(x * x + y * y);
-        double v = (1 - std::sin(M_PI * z / 2) +
-                     0.25 * (1 + std::cos(2 * M_PI * 6 * std::cos(M_PI * r / 2)))) /
-          2.5;
-        a->SetValue(k++, static_cast<float>(v));
-      }
-  img->GetPointData()->SetScalars(a);
-  vtkNew<vtkDataSetTriangleFilter> tets;
-  tets->SetInputData(img);
-  tets->Update();
-  return tets->GetOutput();
-}
-
 struct Bench
 {
   std::vector<double> counts{ 1e6, 1e7, 1e8 }, repeats{ 1, 16, 144 }, sizes{ 512, 1024 };
@@ -175,7 +143,7 @@ void Row(const Bench& b, const char* scene, vtkRenderWindow* win, vtkPBVRParticl
   }
   std::sort(still.begin(), still.end());
   const char* renderer = reinterpret_cast<const char*>(glGetString(GL_RENDERER));
-  std::printf("%s,%.0f,%d,%d,%s,%d,%.4f,%.4f,%s\n", scene, n, R, size,
+  std::printf("%s,%.0f,%d,%d,%s,%d,%.4f,%.4f,\"%s\"\n", scene, n, R, size,
     mapper->GetLastRenderPathName(), gl ? 0 : b.threads, first, still[still.size() / 2],
     renderer ? renderer : "?");
   std::fflush(stdout);
@@ -230,9 +198,9 @@ int main(int argc, char* argv[])
 
   if (b.mainjob)
   {
-    auto grid = MarschnerLobb(48);
-    double range[2];
-    grid->GetPointData()->GetScalars()->GetRange(range);
+    pbvr_scene::Dataset ml = pbvr_scene::marschner_lobb(48);
+    vtkUnstructuredGrid* grid = ml.grid;
+    const double* range = ml.range;
     const double c = 0.5 * (range[0] + range[1]), w = 0.03 * (range[1] - range[0]);
     vtkNew<vtkPiecewiseFunction> pwf;
     pwf->AddPoint(range[0], 0);

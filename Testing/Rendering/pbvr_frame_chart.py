@@ -13,7 +13,8 @@ and size the least-squares fit
   still_s = a * particles + b * R + c
 
 (a: the cost of a particle, b: the cost of a pass, c: the frame's fixed
-cost) over the uniform scene's rows.
+cost, 0 where the fit would make it negative) over the uniform scene's
+rows.
 """
 import csv
 import statistics
@@ -61,6 +62,9 @@ for path in ("OpenGL", "CPU"):
         A = np.array([[r["particles"], r["R"], 1.0] for r in fit])
         t = np.array([r["still"] for r in fit])
         (a, b, c), *_ = np.linalg.lstsq(A, t, rcond=None)
+        if c < 0:  # no negative fixed cost: fit a and b alone
+            (a, b), *_ = np.linalg.lstsq(A[:, :2], t, rcond=None)
+            c = 0.0
         print("| %s | %d | %.1f | %.3f | %.1f | %d |" % (path, size, a * 1e9, b * 1e3, c * 1e3, len(fit)))
 
 sizes = sorted({r["size"] for r in rows})

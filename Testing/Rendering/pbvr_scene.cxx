@@ -161,20 +161,24 @@ bool load_dataset(
   return true;
 }
 
-Dataset distance_field(int n)
+namespace
+{
+/* f(x, y, z) at the points of n^3 cubes over [-1, 1]^3, split into tets. */
+template <class F>
+Dataset cube_field(int n, const char* name, F f)
 {
   vtkNew<vtkImageData> image;
   image->SetDimensions(n + 1, n + 1, n + 1);
   image->SetOrigin(-1, -1, -1);
   image->SetSpacing(2.0 / n, 2.0 / n, 2.0 / n);
   vtkNew<vtkFloatArray> d;
-  d->SetName("distance");
+  d->SetName(name);
   d->SetNumberOfTuples(image->GetNumberOfPoints());
   for (vtkIdType i = 0; i < image->GetNumberOfPoints(); i++)
   {
     double x[3];
     image->GetPoint(i, x);
-    d->SetValue(i, static_cast<float>(std::sqrt(x[0] * x[0] + x[1] * x[1] + x[2] * x[2])));
+    d->SetValue(i, static_cast<float>(f(x[0], x[1], x[2])));
   }
   image->GetPointData()->SetScalars(d);
   vtkNew<vtkDataSetTriangleFilter> tets;
@@ -182,10 +186,26 @@ Dataset distance_field(int n)
   tets->Update();
   Dataset data;
   data.grid = tets->GetOutput();
-  data.name = "distance";
-  data.array = "distance";
+  data.name = name;
+  data.array = name;
   d->GetRange(data.range);
   return data;
+}
+}
+
+Dataset distance_field(int n)
+{
+  return cube_field(
+    n, "distance", [](double x, double y, double z) { return std::sqrt(x * x + y * y + z * z); });
+}
+
+Dataset marschner_lobb(int n)
+{
+  return cube_field(n, "MarschnerLobb", [](double x, double y, double z) {
+    const double r = std::sqrt(x * x + y * y);
+    return (1 - std::sin(M_PI * z / 2) + 0.25 * (1 + std::cos(2 * M_PI * 6 * std::cos(M_PI * r / 2)))) /
+      2.5;
+  });
 }
 
 void make_tf(const std::string& preset, const double range[2], vtkColorTransferFunction* ctf,

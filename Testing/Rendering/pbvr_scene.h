@@ -49,6 +49,10 @@ bool load_dataset(const std::string& data_dir, const std::string& name, Dataset*
 // themselves, whose level sets are spheres.
 Dataset distance_field(int n);
 
+// The main job's embedded field, Marschner-Lobb (f_M = 6, a = 0.25), on n^3
+// cubes over [-1, 1]^3 split into tetrahedra, "MarschnerLobb".
+Dataset marschner_lobb(int n);
+
 // Fills ctf and pwf (old points removed) for [r0, r1], R = r1 - r0:
 //  "sharp-peak":  opacity 0 except a triangle of base 0.02 R, height 0.5, at r0 + 0.6 R;
 //  "smooth":      linear ramp 0 at r0 to 0.3 at r1 (5 points);
