@@ -1,8 +1,8 @@
-#include "vtkPBVRParticleMapper.h"
-#include "vtkPBVRParticleBlocks.h"
+// vtkPBVRParticleMapper: its input, the choice of path, the CPU path's
+// adapter to pbvr_splat, and the blend of the passes' mean into the frame
+// (the OpenGL passes and selection: vtkPBVRParticleMapperGL.cxx).
+#include "vtkPBVRParticleMapperInternals.h"
 #include "vtkPBVRParticleShaders.h"
-
-#include "pbvr_splat.h"
 
 #include "vtkAlgorithmOutput.h"
 #include "vtkCompositeDataIterator.h"
@@ -13,67 +13,27 @@
 #include "vtkInformation.h"
 #include "vtkLogger.h"
 #include "vtkMath.h"
-#include "vtkMatrix3x3.h"
-#include "vtkMatrix4x4.h"
-#include "vtkNew.h"
 #include "vtkObjectFactory.h"
 #include "vtkOpenGLCamera.h"
 #include "vtkOpenGLError.h"
-#include "vtkOpenGLFramebufferObject.h"
-#include "vtkOpenGLQuadHelper.h"
-#include "vtkOpenGLRenderWindow.h"
 #include "vtkOpenGLShaderCache.h"
-#include "vtkOpenGLState.h"
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
 #include "vtkRenderer.h"
-#include "vtkScalarsToColors.h"
 #include "vtkShaderProgram.h"
-#include "vtkSmartPointer.h"
-#include "vtkTextureObject.h"
 #include "vtkTimerLog.h"
 #include "vtkUnsignedCharArray.h"
 #include "vtkVolume.h"
-#include "vtk_glew.h"
 
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <cstring>
-#include <string>
-#include <vector>
 
 vtkStandardNewMacro(vtkPBVRParticleMapper);
 
 namespace
 {
-vtkSmartPointer<vtkTextureObject> NewTexture(vtkOpenGLRenderWindow* win)
-{
-  auto t = vtkSmartPointer<vtkTextureObject>::New();
-  t->SetContext(win);
-  t->SetMinificationFilter(vtkTextureObject::Nearest);
-  t->SetMagnificationFilter(vtkTextureObject::Nearest);
-  t->SetWrapS(vtkTextureObject::ClampToEdge);
-  t->SetWrapT(vtkTextureObject::ClampToEdge);
-  return t;
-}
-
-/* (Re)allocates a frame-sized texture. */
-void Size(vtkSmartPointer<vtkTextureObject>& t, vtkOpenGLRenderWindow* win, int w, int h,
-  bool depth)
-{
-  if (!t)
-    t = NewTexture(win);
-  if (static_cast<int>(t->GetWidth()) == w && static_cast<int>(t->GetHeight()) == h &&
-    t->GetHandle())
-    return;
-  t->ReleaseGraphicsResources(win);
-  if (depth)
-    t->AllocateDepth(w, h, vtkTextureObject::Float32);
-  else
-    t->Allocate2D(w, h, 4, VTK_FLOAT);
-}
-
 /* Software OpenGL: the renderer strings of Mesa's CPU drivers (and
  * Windows' fallback). */
 bool SoftwareOpenGL(std::string* renderer)
@@ -87,94 +47,6 @@ bool SoftwareOpenGL(std::string* renderer)
   return false;
 }
 }
-
-/* The view of one frame: VTK's key matrices (transposed, as OpenGL takes
- * them) and the tile's size and origin. */
-struct vtkPBVRParticleMapper::Frame
-{
-  vtkNew<vtkMatrix4x4> MCDC, MCVC;
-  vtkNew<vtkMatrix3x3> Normals;
-  bool Parallel = false;
-  double PixelsAtUnitW = 0.0; // a particle's side l times this / w_clip: pixels
-  int Width = 0, Height = 0, X0 = 0, Y0 = 0;
-};
-
-struct vtkPBVRParticleMapper::Internals
-{
-  std::vector<std::unique_ptr<vtkPBVRParticleBlock>> Blocks;
-  vtkMTimeType BlocksTime = 0;
-  vtkDataObject* BlocksInput = nullptr;
-  bool WarnedNoColors = false;
-  // Frame-sized GPU images: a copy of the scene's depth (when it cannot be
-  // sampled where it is), one pass (colour + depth) and the running sum.
-  int Width = 0, Height = 0;
-  // The pass images are a ring of Slots: pass r is added to the sum while
-  // pass r + 1 is drawn, so the rasteriser is not waited for at every pass.
-  static constexpr int Slots = 2;
-  vtkSmartPointer<vtkTextureObject> SceneDepth, Sum, DepthSum, PassColor[Slots], PassDepth[Slots];
-  vtkNew<vtkOpenGLFramebufferObject> PassFBO[Slots], SumFBO;
-  std::unique_ptr<vtkOpenGLQuadHelper> Accumulate, Resolve, Depth;
-  float MaxPointSize = 0.f;
-  // The lookup table sampled over its range (LutSize RGBA entries), remade
-  // when the table changes: a colour edit costs one frame, no upload.
-  static constexpr int LutSize = 4096;
-  std::vector<unsigned char> LutBytes;
-  vtkMTimeType LutTime = 0;
-  vtkScalarsToColors* LutTable = nullptr;
-  double LutRange[2] = { 0.0, 1.0 };
-  bool LutLog = false;
-  vtkSmartPointer<vtkTextureObject> Lut; // LutBytes on the GPU
-  vtkMTimeType LutTextureTime = 0;
-  // The CPU path's images: the scene's depth read back, the sums.
-  std::vector<float> HostDepth, HostSum, HostDepthSum;
-  struct Workspace
-  {
-    void operator()(pbvr_splat_workspace* ws) const { pbvr_splat_workspace_free(ws); }
-  };
-  std::unique_ptr<pbvr_splat_workspace, Workspace> Splat{ pbvr_splat_workspace_new() };
-  std::string LoggedPath; // the choice logged (once per choice and reason)
-
-  /* The particles (the input changed). */
-  void ReleaseBlocks()
-  {
-    for (auto& b : this->Blocks)
-      b->ReleaseGL();
-    this->Blocks.clear();
-    this->BlocksTime = 0;
-    this->BlocksInput = nullptr;
-  }
-
-  /* Everything on the GPU (the window goes). */
-  void Release(vtkWindow* win)
-  {
-    for (auto& b : this->Blocks)
-      b->ReleaseGL();
-    for (int k = 0; k < Slots; k++)
-      for (auto* t : { &this->PassColor[k], &this->PassDepth[k] })
-      {
-        if (*t)
-          (*t)->ReleaseGraphicsResources(win);
-        *t = nullptr;
-      }
-    for (auto* t : { &this->SceneDepth, &this->Sum, &this->DepthSum, &this->Lut })
-    {
-      if (*t)
-        (*t)->ReleaseGraphicsResources(win);
-      *t = nullptr;
-    }
-    for (int k = 0; k < Slots; k++)
-      this->PassFBO[k]->ReleaseGraphicsResources(win);
-    this->SumFBO->ReleaseGraphicsResources(win);
-    for (auto* q : { &this->Accumulate, &this->Resolve, &this->Depth })
-    {
-      if (*q)
-        (*q)->ReleaseGraphicsResources(win);
-      q->reset();
-    }
-    this->LutTextureTime = 0;
-    this->Width = this->Height = 0;
-  }
-};
 
 vtkPBVRParticleMapper::vtkPBVRParticleMapper()
   : Impl(new Internals)
@@ -297,7 +169,7 @@ bool vtkPBVRParticleMapper::UpdateLookupTexture(vtkOpenGLRenderWindow* win)
     return true;
   if (!I.Lut)
   {
-    I.Lut = NewTexture(win);
+    I.Lut = vtkPBVRGL::NewTexture(win);
     I.Lut->SetMinificationFilter(vtkTextureObject::Linear);
     I.Lut->SetMagnificationFilter(vtkTextureObject::Linear);
   }
@@ -479,290 +351,6 @@ void vtkPBVRParticleMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   this->TimeToDraw = this->LastRenderSeconds;
 }
 
-vtkShaderProgram* vtkPBVRParticleMapper::ReadyParticleProgram(
-  vtkOpenGLRenderWindow* win, const Frame& f)
-{
-  vtkShaderProgram* prog =
-    win->GetShaderCache()->ReadyShaderProgram(vtkPBVRParticleVS, vtkPBVRParticleFS, "");
-  if (!prog)
-  {
-    vtkErrorMacro("The particle shader did not compile.");
-    return nullptr;
-  }
-  prog->SetUniformMatrix("MCDCMatrix", f.MCDC);
-  prog->SetUniformMatrix("MCVCMatrix", f.MCVC);
-  prog->SetUniformMatrix("normalMatrix", f.Normals);
-  prog->SetUniformi("seed", this->Seed);
-  prog->SetUniformi("parallelProjection", f.Parallel ? 1 : 0);
-  prog->SetUniformf("ambient", static_cast<float>(this->Ambient));
-  prog->SetUniformf("diffuse", static_cast<float>(this->Diffuse));
-  prog->SetUniformf("maxPointSize", this->Impl->MaxPointSize);
-  return prog;
-}
-
-namespace
-{
-/* Frees a texture unit on every way out. */
-struct TextureGuard
-{
-  vtkTextureObject* Texture;
-  ~TextureGuard()
-  {
-    if (this->Texture)
-      this->Texture->Deactivate();
-  }
-};
-
-/* The particle program's attributes for block b. */
-void BindBlock(vtkShaderProgram* prog, vtkPBVRParticleBlock& b, bool useLut, bool shading,
-  double pixelsAtUnitW)
-{
-  b.VAO->Bind();
-  b.VAO->AddAttributeArray(
-    prog, b.PointBuffer, "vertexMC", 0, 3 * sizeof(float), VTK_FLOAT, 3, false);
-  /* A block gathered for the lookup table has no colours; without the
-   * table's texture (an error said why) it is drawn in colorIn's default. */
-  const bool lutBlock = useLut && b.HasScalars;
-  if (lutBlock)
-    b.VAO->AddAttributeArray(
-      prog, b.ScalarBuffer, "scalarIn", 0, sizeof(float), VTK_FLOAT, 1, false);
-  else if (!b.HasScalars)
-    b.VAO->AddAttributeArray(prog, b.ColorBuffer, "colorIn", 0, 4, VTK_UNSIGNED_CHAR, 4, true);
-  prog->SetUniformi("useLut", lutBlock ? 1 : 0);
-  if (b.HasNormals)
-    b.VAO->AddAttributeArray(
-      prog, b.NormalBuffer, "normalMC", 0, 3 * sizeof(float), VTK_FLOAT, 3, false);
-  prog->SetUniformf("sidePixelsAtUnitW", static_cast<float>(b.Side * pixelsAtUnitW));
-  prog->SetUniformi("shading", shading && b.HasNormals ? 1 : 0);
-}
-
-/* OpenGL state the passes change, restored on every way out. */
-struct SavedState
-{
-  vtkOpenGLState::ScopedglEnableDisable DepthTest, Blend;
-  vtkOpenGLState::ScopedglDepthMask DepthMask;
-  vtkOpenGLState::ScopedglDepthFunc DepthFunc;
-  vtkOpenGLState::ScopedglViewport Viewport;
-  vtkOpenGLState::ScopedglBlendFuncSeparate BlendFunc;
-  vtkOpenGLState::ScopedglClearColor ClearColor;
-  explicit SavedState(vtkOpenGLState* s)
-    : DepthTest(s, GL_DEPTH_TEST)
-    , Blend(s, GL_BLEND)
-    , DepthMask(s)
-    , DepthFunc(s)
-    , Viewport(s)
-    , BlendFunc(s)
-    , ClearColor(s)
-  {
-  }
-};
-}
-
-void vtkPBVRParticleMapper::Select(
-  vtkRenderer* ren, vtkOpenGLRenderWindow* win, const Frame& f, int passes)
-{
-  /* Every particle of the passes, opaque, into the selector's frame,
-   * depth-tested and depth-writing like opaque geometry. */
-  Internals& I = *this->Impl;
-  vtkHardwareSelector* selector = ren->GetSelector();
-  vtkShaderProgram* prog = this->ReadyParticleProgram(win, f);
-  if (!prog)
-    return;
-  const bool useLut = this->UpdateLookupTexture(win);
-  if (useLut)
-  {
-    I.Lut->Activate();
-    prog->SetUniformi("lut", I.Lut->GetTextureUnit());
-  }
-  TextureGuard lutGuard{ useLut ? I.Lut.Get() : nullptr };
-  vtkOpenGLState* ostate = win->GetState();
-  SavedState saved(ostate);
-  int pass = selector->GetCurrentPass();
-  int mode = 1;
-  if (pass == vtkHardwareSelector::POINT_ID_LOW24 || pass == vtkHardwareSelector::CELL_ID_LOW24)
-    mode = 2;
-  else if (pass == vtkHardwareSelector::POINT_ID_HIGH24 ||
-    pass == vtkHardwareSelector::CELL_ID_HIGH24)
-    mode = 3;
-  glEnable(GL_PROGRAM_POINT_SIZE);
-  prog->SetUniformi("mode", mode);
-  prog->SetUniformi("roundUp", 1);
-  prog->SetUniformi("useSceneDepth", 0);
-  ostate->vtkglEnable(GL_DEPTH_TEST);
-  ostate->vtkglDepthFunc(GL_LEQUAL);
-  ostate->vtkglDepthMask(GL_TRUE);
-  ostate->vtkglDisable(GL_BLEND);
-  selector->BeginRenderProp();
-  for (auto& b : I.Blocks)
-  {
-    const vtkIdType count = b->Offsets[passes];
-    selector->UpdateMaximumPointId(count);
-    selector->UpdateMaximumCellId(count);
-    selector->RenderCompositeIndex(b->FlatIndex);
-    prog->SetUniform3f("selectionColor", selector->GetPropColorValue());
-    BindBlock(prog, *b, useLut, false, f.PixelsAtUnitW);
-    glDrawArrays(GL_POINTS, 0, static_cast<GLsizei>(count));
-    b->VAO->Release();
-    this->LastParticleCount += count;
-  }
-  selector->EndRenderProp();
-  glDisable(GL_PROGRAM_POINT_SIZE);
-  this->LastPassCount = passes;
-}
-
-bool vtkPBVRParticleMapper::DrawPassesGL(vtkOpenGLRenderWindow* win, const Frame& f, int passes)
-{
-  Internals& I = *this->Impl;
-  const int w = f.Width, h = f.Height;
-  vtkShaderProgram* prog = this->ReadyParticleProgram(win, f);
-  if (!prog)
-    return false;
-  /* The lookup table as a texture, resampled only when it changed. */
-  const bool useLut = this->UpdateLookupTexture(win);
-  if (useLut)
-  {
-    I.Lut->Activate();
-    prog->SetUniformi("lut", I.Lut->GetTextureUnit());
-    float range[2];
-    for (int k = 0; k < 2; k++)
-      range[k] = static_cast<float>(I.LutLog ? std::log10(I.LutRange[k]) : I.LutRange[k]);
-    prog->SetUniform2f("lutRange", range);
-    prog->SetUniformi("lutLog", I.LutLog ? 1 : 0);
-  }
-  TextureGuard lutGuard{ useLut ? I.Lut.Get() : nullptr };
-  vtkOpenGLState* ostate = win->GetState();
-  SavedState saved(ostate);
-
-  /* Frame-sized images. */
-  for (int k = 0; k < Internals::Slots; k++)
-  {
-    Size(I.PassColor[k], win, w, h, false);
-    Size(I.PassDepth[k], win, w, h, true);
-  }
-  Size(I.Sum, win, w, h, false);
-  Size(I.DepthSum, win, w, h, false);
-  if (I.Width != w || I.Height != h)
-  {
-    I.Width = w;
-    I.Height = h;
-    /* The textures were reallocated: attach them again. The framebuffer
-     * skips an attachment of the texture object it already holds, so the
-     * old ones are removed first (otherwise a resized view draws nothing). */
-    ostate->PushFramebufferBindings();
-    for (int k = 0; k < Internals::Slots; k++)
-    {
-      I.PassFBO[k]->SetContext(win);
-      I.PassFBO[k]->Bind();
-      I.PassFBO[k]->RemoveColorAttachments(1);
-      I.PassFBO[k]->RemoveDepthAttachment();
-      I.PassFBO[k]->AddColorAttachment(0, I.PassColor[k]);
-      I.PassFBO[k]->AddDepthAttachment(I.PassDepth[k]);
-      I.PassFBO[k]->ActivateDrawBuffers(1);
-    }
-    I.SumFBO->SetContext(win);
-    I.SumFBO->Bind();
-    I.SumFBO->RemoveColorAttachments(2);
-    I.SumFBO->AddColorAttachment(0, I.Sum);
-    I.SumFBO->AddColorAttachment(1, I.DepthSum);
-    I.SumFBO->ActivateDrawBuffers(2);
-    ostate->PopFramebufferBindings();
-  }
-  if (!I.Accumulate)
-    I.Accumulate.reset(new vtkOpenGLQuadHelper(win, nullptr, vtkPBVRAccumulateFS, ""));
-
-  /* The scene's depth: sampled where VTK keeps it (the window's render
-   * framebuffer), otherwise copied from the frame being drawn. */
-  unsigned int frameFBO = 0, frameDrawBuffer = 0;
-  ostate->GetCurrentDrawFramebufferState(frameFBO, frameDrawBuffer);
-  vtkTextureObject* sceneDepth = nullptr;
-  int depthOrigin[2] = { 0, 0 };
-  vtkOpenGLFramebufferObject* rfb = win->GetRenderFramebuffer();
-  if (rfb && rfb->GetFBOIndex() == frameFBO && rfb->GetMultiSamples() <= 1 &&
-    rfb->GetDepthAttachmentAsTextureObject())
-  {
-    sceneDepth = rfb->GetDepthAttachmentAsTextureObject();
-    depthOrigin[0] = f.X0;
-    depthOrigin[1] = f.Y0;
-  }
-  ostate->PushFramebufferBindings();
-  if (!sceneDepth)
-  {
-    while (glGetError() != GL_NO_ERROR)
-    {
-    }
-    ostate->vtkglBindFramebuffer(GL_READ_FRAMEBUFFER, frameFBO);
-    Size(I.SceneDepth, win, w, h, true);
-    I.SceneDepth->Activate();
-    glCopyTexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, f.X0, f.Y0, w, h);
-    I.SceneDepth->Deactivate();
-    if (glGetError() == GL_NO_ERROR)
-      sceneDepth = I.SceneDepth;
-    else
-      vtkWarningMacro("Could not read the scene's depth: particles are not occluded by it.");
-  }
-
-  /* The passes. */
-  glEnable(GL_PROGRAM_POINT_SIZE);
-  I.SumFBO->Bind(GL_DRAW_FRAMEBUFFER);
-  ostate->vtkglViewport(0, 0, w, h);
-  ostate->vtkglClearColor(0.f, 0.f, 0.f, 0.f);
-  ostate->vtkglClear(GL_COLOR_BUFFER_BIT);
-  if (sceneDepth)
-    sceneDepth->Activate();
-  auto accumulate = [&](int slot) {
-    I.SumFBO->Bind(GL_DRAW_FRAMEBUFFER);
-    ostate->vtkglDisable(GL_DEPTH_TEST);
-    ostate->vtkglDepthMask(GL_FALSE);
-    ostate->vtkglEnable(GL_BLEND);
-    ostate->vtkglBlendFuncSeparate(GL_ONE, GL_ONE, GL_ONE, GL_ONE);
-    win->GetShaderCache()->ReadyShaderProgram(I.Accumulate->Program);
-    I.PassColor[slot]->Activate();
-    I.PassDepth[slot]->Activate();
-    I.Accumulate->Program->SetUniformi("passImage", I.PassColor[slot]->GetTextureUnit());
-    I.Accumulate->Program->SetUniformi("passDepth", I.PassDepth[slot]->GetTextureUnit());
-    I.Accumulate->Render();
-    I.PassDepth[slot]->Deactivate();
-    I.PassColor[slot]->Deactivate();
-  };
-  const int lag = Internals::Slots - 1;
-  for (int r = 0; r < passes; r++)
-  {
-    I.PassFBO[r % Internals::Slots]->Bind(GL_DRAW_FRAMEBUFFER);
-    ostate->vtkglEnable(GL_DEPTH_TEST);
-    ostate->vtkglDepthFunc(GL_LESS);
-    ostate->vtkglDepthMask(GL_TRUE);
-    ostate->vtkglDisable(GL_BLEND);
-    ostate->vtkglClearDepth(1.0);
-    ostate->vtkglClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-    win->GetShaderCache()->ReadyShaderProgram(prog);
-    prog->SetUniformi("mode", 0);
-    prog->SetUniformi("roundUp", 0);
-    prog->SetUniformi("useSceneDepth", sceneDepth ? 1 : 0);
-    if (sceneDepth)
-      prog->SetUniformi("sceneDepth", sceneDepth->GetTextureUnit());
-    prog->SetUniform2i("sceneDepthOrigin", depthOrigin);
-    for (auto& b : I.Blocks)
-    {
-      vtkIdType first = b->Offsets[r], count = b->Offsets[r + 1] - first;
-      if (count == 0)
-        continue;
-      BindBlock(prog, *b, useLut, this->Shading, f.PixelsAtUnitW);
-      glDrawArrays(GL_POINTS, static_cast<GLint>(first), static_cast<GLsizei>(count));
-      b->VAO->Release();
-      this->LastParticleCount += count;
-    }
-    if (r >= lag)
-      accumulate((r - lag) % Internals::Slots);
-  }
-  for (int r = std::max(0, passes - lag); r < passes; r++)
-    accumulate(r % Internals::Slots);
-  if (sceneDepth)
-    sceneDepth->Deactivate();
-  glDisable(GL_PROGRAM_POINT_SIZE);
-  ostate->PopFramebufferBindings();
-  return true;
-}
-
 bool vtkPBVRParticleMapper::DrawPassesCPU(vtkOpenGLRenderWindow* win, const Frame& f, int passes)
 {
   Internals& I = *this->Impl;
@@ -844,8 +432,8 @@ bool vtkPBVRParticleMapper::DrawPassesCPU(vtkOpenGLRenderWindow* win, const Fram
   this->LastParticleCount = drawn;
 
   /* The sums into the textures the resolve reads. */
-  Size(I.Sum, win, w, h, false);
-  Size(I.DepthSum, win, w, h, false);
+  vtkPBVRGL::Size(I.Sum, win, w, h, false);
+  vtkPBVRGL::Size(I.DepthSum, win, w, h, false);
   ostate->vtkglPixelStorei(GL_UNPACK_ALIGNMENT, 4);
   I.Sum->Activate();
   glTexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, w, h, GL_RGBA, GL_FLOAT, I.HostSum.data());
@@ -860,7 +448,7 @@ void vtkPBVRParticleMapper::Resolve(vtkOpenGLRenderWindow* win, const Frame& f, 
 {
   Internals& I = *this->Impl;
   vtkOpenGLState* ostate = win->GetState();
-  SavedState saved(ostate);
+  vtkPBVRGL::SavedState saved(ostate);
   if (!I.Resolve)
     I.Resolve.reset(new vtkOpenGLQuadHelper(win, nullptr, vtkPBVRResolveFS, ""));
   if (!I.Depth)
