@@ -485,7 +485,17 @@ int pbvr_splat(pbvr_splat_workspace* workspace, const pbvr_splat_view* view,
       for (int j = 0; j < 3; j++)
         lut[3 * k + j] = view->lut[4 * k + j] * (1.0f / 255.0f);
   }
+  /* Each thread's images take PIXEL_BYTES a pixel (36: 300 MB for a
+   * 3840 x 2160 frame): the threads are capped to IMAGE_MEMORY together,
+   * and fewer are tried when memory runs out. The frame is the same. */
+  const size_t PIXEL_BYTES = sizeof(uint64_t) + sizeof(int32_t) + sizeof(struct sums);
+  const size_t IMAGE_MEMORY = (size_t)1 << 30;
   int T = threads > 0 ? threads : omp_get_max_threads();
+  const size_t cap = IMAGE_MEMORY / (pixels * PIXEL_BYTES);
+  if ((size_t)T > cap)
+    T = cap > 0 ? (int)cap : 1;
+  while (!failed && T > 1 && reserve(ws, T, pixels) != 0)
+    T /= 2;
   failed = failed || reserve(ws, T, pixels) != 0;
   if (failed)
   {

@@ -91,7 +91,9 @@ pbvr_splat_workspace* pbvr_splat_workspace_new(void);
 void pbvr_splat_workspace_free(pbvr_splat_workspace* ws);
 
 /* Draws passes 0 .. passes - 1 (at most each block's R) of every block with
- * `threads` OpenMP threads (<= 0: OpenMP's default) into sum (4 w h floats)
+ * `threads` OpenMP threads (<= 0: OpenMP's default; fewer where their
+ * images, 36 bytes a pixel each, would take more than 1 GiB together or
+ * memory runs out) into sum (4 w h floats)
  * and depth_sum (w h floats), with the images of ws (NULL: made and freed
  * in the call). *particles, when not NULL, receives the number of particles
  * of the passes drawn. A pass holds fewer than 2^32 particles. Returns 0,
