@@ -36,13 +36,11 @@ namespace
 {
 /* Software OpenGL: the renderer strings of Mesa's CPU drivers (and
  * Windows' fallback). */
-bool SoftwareOpenGL(std::string* renderer)
+bool SoftwareOpenGL(const std::string& renderer)
 {
-  const char* r = reinterpret_cast<const char*>(glGetString(GL_RENDERER));
-  *renderer = r ? r : "";
   for (const char* soft : { "llvmpipe", "softpipe", "Software Rasterizer", "swrast", "SWR",
          "GDI Generic", "Microsoft Basic Render" })
-    if (renderer->find(soft) != std::string::npos)
+    if (renderer.find(soft) != std::string::npos)
       return true;
   return false;
 }
@@ -188,7 +186,7 @@ void vtkPBVRParticleMapper::ReleaseGraphicsResources(vtkWindow* win)
   this->Impl->Release(win);
 }
 
-int vtkPBVRParticleMapper::ChoosePath(vtkOpenGLRenderWindow*)
+int vtkPBVRParticleMapper::ChoosePath()
 {
   Internals& I = *this->Impl;
   int path = this->RenderPath;
@@ -211,9 +209,13 @@ int vtkPBVRParticleMapper::ChoosePath(vtkOpenGLRenderWindow*)
     {
       if (!e.empty() && e != "auto" && I.LoggedPath.empty())
         vtkWarningMacro("PBVR_RENDER_PATH=" << e << " is not auto, gl or cpu: ignored.");
-      std::string renderer;
-      path = SoftwareOpenGL(&renderer) ? CPU : OPENGL;
-      why = "the OpenGL renderer is \"" + renderer + "\"";
+      if (I.Renderer.empty())
+      {
+        const char* r = reinterpret_cast<const char*>(glGetString(GL_RENDERER));
+        I.Renderer = r && *r ? r : "unknown";
+      }
+      path = SoftwareOpenGL(I.Renderer) ? CPU : OPENGL;
+      why = "the OpenGL renderer is \"" + I.Renderer + "\"";
     }
   }
   const std::string line =
@@ -318,10 +320,9 @@ void vtkPBVRParticleMapper::Render(vtkRenderer* ren, vtkVolume* vol)
     I.MaxPointSize = range[1];
   }
 
-  const int path = selector ? OPENGL : this->ChoosePath(win);
-  bool uploading = false;
-  for (auto& b : I.Blocks)
-    uploading = uploading || (path == OPENGL && !b->Uploaded);
+  const int path = selector ? OPENGL : this->ChoosePath();
+  const bool uploading = path == OPENGL &&
+    std::any_of(I.Blocks.begin(), I.Blocks.end(), [](const auto& b) { return !b->Uploaded; });
   for (auto& b : I.Blocks)
     if (uploading && !b->UploadGL())
     {

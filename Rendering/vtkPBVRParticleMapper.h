@@ -192,7 +192,7 @@ private:
   struct Frame; // the view of one frame
   bool UpdateLookupTable();
   bool UpdateLookupTexture(vtkOpenGLRenderWindow* win);
-  int ChoosePath(vtkOpenGLRenderWindow* win);
+  int ChoosePath();
   vtkShaderProgram* ReadyParticleProgram(vtkOpenGLRenderWindow* win, const Frame& f);
   void Select(vtkRenderer* ren, vtkOpenGLRenderWindow* win, const Frame& f, int passes);
   bool DrawPassesGL(vtkOpenGLRenderWindow* win, const Frame& f, int passes);

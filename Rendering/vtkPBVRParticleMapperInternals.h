@@ -133,6 +133,7 @@ struct vtkPBVRParticleMapper::Internals
   };
   std::unique_ptr<pbvr_splat_workspace, Workspace> Splat{ pbvr_splat_workspace_new() };
   std::string LoggedPath; // the choice logged (once per choice and reason)
+  std::string Renderer;   // GL_RENDERER, read once per context
 
   /* The particles (the input changed). */
   void ReleaseBlocks()
@@ -173,6 +174,7 @@ struct vtkPBVRParticleMapper::Internals
     }
     this->LutTextureTime = 0;
     this->Width = this->Height = 0;
+    this->Renderer.clear();
   }
 };
 
