@@ -61,8 +61,10 @@ double Now()
   return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
 }
 
-const char* const MethodNames[] = { "Layered", "Exact", "Previous", "Metropolis" };
-const pbvr_method CoreMethods[] = { PBVR_LAYERED, PBVR_EXACT, PBVR_PREVIOUS, PBVR_METROPOLIS };
+const char* const MethodNames[] = { "Layered", "Exact", "Previous", "Metropolis",
+  "Layered (paper)" };
+const pbvr_method CoreMethods[] = { PBVR_LAYERED, PBVR_EXACT, PBVR_PREVIOUS, PBVR_METROPOLIS,
+  PBVR_LAYERED };
 constexpr int ColorTableSize = 4096;
 
 }
@@ -588,6 +590,7 @@ int vtkPBVRLayeredSamplingFilter::SampleBlock(size_t block, const std::string& w
   pbvr_params p;
   pbvr_params_default(&p);
   p.method = CoreMethods[this->SamplingMethod];
+  p.layered = this->SamplingMethod == LAYERED_PAPER ? PBVR_LAYERED_PAPER : PBVR_LAYERED_INDEPENDENT;
   p.repeat_level = ctx.RepeatLevel;
   p.seed = static_cast<uint64_t>(static_cast<uint32_t>(this->Seed));
   p.delta = this->Delta;
@@ -756,7 +759,7 @@ int vtkPBVRLayeredSamplingFilter::SampleBlock(size_t block, const std::string& w
   fd->AddArray(seed);
   vtkNew<vtkIntArray> pregen;
   pregen->SetName("PBVRPregeneratedParticles");
-  pregen->InsertNextValue(this->SamplingMethod == LAYERED ? this->PregeneratedParticles : 0);
+  pregen->InsertNextValue(this->IsLayered() ? this->PregeneratedParticles : 0);
   fd->AddArray(pregen);
   vtkNew<vtkIdTypeArray> passes;
   passes->SetName("PBVRPassOffsets");
@@ -855,7 +858,7 @@ int vtkPBVRLayeredSamplingFilter::RequestData(
       arrayName = arr->GetName() && *arr->GetName() ? arr->GetName() : "Scalars";
     if (!arr || arr->GetNumberOfTuples() == 0)
       continue;
-    if (defaultOpacity || this->SamplingMethod == LAYERED) /* LAYERED: see the warning below */
+    if (defaultOpacity || this->IsLayered()) /* LAYERED: its box covers the data's range */
     {
       double r[2];
       arr->GetRange(r, arr->GetNumberOfComponents() == 1 ? 0 : this->VectorComponent);
@@ -941,26 +944,30 @@ int vtkPBVRLayeredSamplingFilter::RequestData(
                                                                 << "): " << pbvr_strerror(err));
     return 0;
   }
-  if (this->SamplingMethod == LAYERED)
+  if (this->IsLayered())
   {
-    err = pbvr_pregen_make(&ctx.Pregen, &ctx.Table, static_cast<size_t>(this->PregeneratedParticles),
-      static_cast<uint64_t>(static_cast<uint32_t>(this->Seed)));
+    /* The default box covers the data's range where ρ's end values are not
+     * zero (beyond the TF's range ρ keeps them); the paper's spans the TF's
+     * range only. */
+    const size_t N = static_cast<size_t>(this->PregeneratedParticles);
+    const uint64_t seed = static_cast<uint64_t>(static_cast<uint32_t>(this->Seed));
+    err = this->SamplingMethod == LAYERED_PAPER
+      ? pbvr_pregen_make(&ctx.Pregen, &ctx.Table, N, seed)
+      : pbvr_pregen_make_covering(&ctx.Pregen, &ctx.Table, arrayRange[0], arrayRange[1], N, seed);
     if (err != PBVR_OK)
     {
       vtkErrorMacro("Pre-generation failed: " << pbvr_strerror(err));
       return 0;
     }
-    /* Beyond the TF's range ρ keeps its end value; the pre-generated
-     * particles cover the range only (the failure-mode study: 60 % too few
-     * where most of a cell lies beyond a narrow TF range). */
     const pbvr_density_table& t = ctx.Table;
-    if (t.n > 0 && ((arrayRange[0] < t.range_min && t.rho[0] > 0.0) ||
-                     (arrayRange[1] > t.range_max && t.rho[t.n - 1] > 0.0)))
+    if (this->SamplingMethod == LAYERED_PAPER && t.n > 0 &&
+      ((arrayRange[0] < t.range_min && t.rho[0] > 0.0) ||
+        (arrayRange[1] > t.range_max && t.rho[t.n - 1] > 0.0)))
       vtkWarningMacro("The data reach beyond the opacity function's range ["
         << t.range_min << ", " << t.range_max << "], where its end opacity is not zero: "
-        << "LAYERED's pre-generated particles cover that range only, so cells beyond it get too "
-           "few particles. Widen the opacity function's range to the data's ["
-        << arrayRange[0] << ", " << arrayRange[1] << "], or use Exact.");
+        << "the paper's layered sampling pre-generates particles over that range only, so cells "
+           "beyond it get too few. Widen the opacity function's range to the data's ["
+        << arrayRange[0] << ", " << arrayRange[1] << "], or use Layered or Exact.");
   }
 
   /* Colours: the lookup table sampled at ColorTableSize values over its range. */

@@ -65,11 +65,13 @@ public:
     LAYERED = 0,
     EXACT = 1,
     PREVIOUS = 2,
-    METROPOLIS = 3
+    METROPOLIS = 3,
+    LAYERED_PAPER = 4
   };
   ///@{
-  /// The sampler (default LAYERED).
-  vtkSetClampMacro(SamplingMethod, int, LAYERED, METROPOLIS);
+  /// The sampler (default LAYERED: layered sampling with independent passes
+  /// and a box that covers the data; LAYERED_PAPER: the paper's, exactly).
+  vtkSetClampMacro(SamplingMethod, int, LAYERED, LAYERED_PAPER);
   vtkGetMacro(SamplingMethod, int);
   ///@}
 
@@ -106,14 +108,14 @@ public:
   ///@}
 
   ///@{
-  /// LAYERED: cells with S_max - S_min below Delta (normalised scalar
+  /// LAYERED and LAYERED_PAPER: cells with S_max - S_min below Delta (normalised scalar
   /// units) take single-point integration (default 1/1024).
   vtkSetClampMacro(Delta, double, 0.0, 1.0);
   vtkGetMacro(Delta, double);
   ///@}
 
   ///@{
-  /// LAYERED: N, the pre-generated particles (default 100000).
+  /// LAYERED and LAYERED_PAPER: N, the pre-generated particles (default 100000).
   vtkSetClampMacro(PregeneratedParticles, int, 1, 100000000);
   vtkGetMacro(PregeneratedParticles, int);
   ///@}
@@ -198,6 +200,11 @@ protected:
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
 
 private:
+  bool IsLayered() const
+  {
+    return this->SamplingMethod == LAYERED || this->SamplingMethod == LAYERED_PAPER;
+  }
+
   vtkPBVRLayeredSamplingFilter(const vtkPBVRLayeredSamplingFilter&) = delete;
   void operator=(const vtkPBVRLayeredSamplingFilter&) = delete;
 

@@ -33,8 +33,9 @@ Particles are opaque squares of side l = D / ImageResolution (D the diagonal of 
           <Entry value="1" text="Exact"/>
           <Entry value="2" text="Previous"/>
           <Entry value="3" text="Metropolis"/>
+          <Entry value="4" text="Layered (paper)"/>
         </EnumerationDomain>
-        <Documentation>Layered: the paper's layered sampling (pre-generated particles). Exact: the analytic count and exact placement (no misses, fastest). Previous: the count from the density at the cell's mean value, uniform placement (misses narrow opacity peaks). Metropolis: the previous count, Metropolis placement.</Documentation>
+        <Documentation>Layered: layered sampling (pre-generated particles) with a random shift of the pre-generated box per cell and pass, so that the passes are independent, and a box that covers the data's range. Layered (paper): the paper's layered sampling exactly (every pass picks from the same pre-generated particles; data beyond the opacity function's range get none). Exact: the analytic count and exact placement (no misses, fastest). Previous: the count from the density at the cell's mean value, uniform placement (misses narrow opacity peaks). Metropolis: the previous count, Metropolis placement.</Documentation>
       </IntVectorProperty>
       <ProxyProperty name="OpacityFunction" label="Opacity Function" command="SetOpacityFunction"
                      panel_widget="texture_selector" null_on_empty="1">

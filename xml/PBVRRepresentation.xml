@@ -49,8 +49,9 @@
           <Entry value="1" text="Exact"/>
           <Entry value="2" text="Previous"/>
           <Entry value="3" text="Metropolis"/>
+          <Entry value="4" text="Layered (paper)"/>
         </EnumerationDomain>
-        <Documentation>The sampler: Exact (the analytic count and exact draws: the fastest and most accurate), Layered (the paper's layered sampling), Previous (uniform in the cell, count at the centre), Metropolis.</Documentation>
+        <Documentation>The sampler: Exact (the analytic count and exact draws: the fastest and most accurate), Layered (layered sampling with independent passes), Layered (paper) (the paper's layered sampling exactly), Previous (uniform in the cell, count at the centre), Metropolis.</Documentation>
       </IntVectorProperty>
       <IntVectorProperty name="RepeatLevel" label="Repeat Level" command="SetRepeatLevel"
                          number_of_elements="1" default_values="144">

@@ -5,6 +5,7 @@ add_library(pbvr_core STATIC
   pbvr_error.c
   pbvr_exact.c
   pbvr_layered.c
+  pbvr_layered_index.c
   pbvr_mesh.c
   pbvr_montecarlo.c
   pbvr_previous.c

@@ -9,14 +9,16 @@
  * Streams: one cell uses PBVR_STREAM_COUNT for the decisions that fix its
  * particle count (rounding, Monte Carlo points) and PBVR_STREAM_PLACE for the
  * particles themselves, so the counting pass and the filling pass agree on
- * the count without replaying each other's draws.
+ * the count without replaying each other's draws. LAYERED's shift of the
+ * pre-generated box for pass r of a cell is the stream PBVR_STREAM_SHIFT +
+ * 4 r, so it depends on (seed, key, r) alone.
  */
 #ifndef PBVR_RNG_H
 #define PBVR_RNG_H
 
 #include <stdint.h>
 
-enum { PBVR_STREAM_COUNT = 1, PBVR_STREAM_PLACE = 2, PBVR_STREAM_PREGEN = 3 };
+enum { PBVR_STREAM_COUNT = 1, PBVR_STREAM_PLACE = 2, PBVR_STREAM_PREGEN = 3, PBVR_STREAM_SHIFT = 4 };
 
 typedef struct pbvr_rng
 {

@@ -121,6 +121,7 @@ typedef struct scratch
   pbvr_exact_alias* alias;
   uint32_t* alias_work;
   uint32_t* inside; /* LAYERED: indices of the pre-generated particles in the cell */
+  uint32_t* chosen_set; /* LAYERED, independent: 2 N slots, the particles a pass chose */
   uint16_t* passes;
   size_t passes_cap;
   size_t* pass_count; /* R counters, for cells with many particles */
@@ -134,10 +135,14 @@ static int scratch_init(scratch* s, const run_context* ctx)
   s->alias = malloc(sizeof(pbvr_exact_alias) * max_pieces);
   s->alias_work = malloc(sizeof(uint32_t) * 2 * max_pieces);
   s->pass_count = malloc(sizeof(size_t) * (size_t)ctx->params->repeat_level);
-  if (ctx->params->method == PBVR_LAYERED && ctx->params->pregen->N > 0)
+  const int layered = ctx->params->method == PBVR_LAYERED && ctx->params->pregen->N > 0;
+  const int independent = layered && ctx->params->layered == PBVR_LAYERED_INDEPENDENT;
+  if (layered)
     s->inside = malloc(sizeof(uint32_t) * ctx->params->pregen->N);
-  int ok = s->pieces && s->alias && s->alias_work && s->pass_count &&
-    (s->inside || ctx->params->method != PBVR_LAYERED || ctx->params->pregen->N == 0);
+  if (independent)
+    s->chosen_set = malloc(sizeof(uint32_t) * 2 * ctx->params->pregen->N);
+  int ok = s->pieces && s->alias && s->alias_work && s->pass_count && (s->inside || !layered) &&
+    (s->chosen_set || !independent);
   return ok ? PBVR_OK : PBVR_ERR_MEMORY;
 }
 
@@ -147,6 +152,7 @@ static void scratch_free(scratch* s)
   free(s->alias);
   free(s->alias_work);
   free(s->inside);
+  free(s->chosen_set);
   free(s->passes);
   free(s->pass_count);
 }
@@ -252,7 +258,7 @@ static double cell_expected(const run_context* ctx, const pbvr_tet* tet, pbvr_rn
       }
       pbvr_layered_cell cell;
       pbvr_layered_fit(p->pregen, tet, &cell);
-      *N_in_out = pbvr_layered_insert(p->pregen, &cell, NULL);
+      *N_in_out = pbvr_layered_count_inside(p->pregen, &cell);
       return pbvr_layered_count(p->pregen, &cell, *N_in_out);
     }
     case PBVR_MONTECARLO:
@@ -472,6 +478,27 @@ static int fill_cell(const run_context* ctx, const pbvr_tet* tet, uint64_t key, 
         }
         break;
       case PBVR_LAYERED:
+        if (!single_point && p->layered == PBVR_LAYERED_INDEPENDENT)
+        {
+          /* this pass's own Cranley-Patterson rotation of the box */
+          pbvr_layered_shift r = pbvr_layered_pass_shift(p->seed, key, pass);
+          size_t got = pbvr_layered_choose_shifted(
+            p->pregen, &cell, &r, k, N_in, &rng, s->inside, s->chosen_set);
+          for (size_t j = 0; j < got; ++j)
+          {
+            double q[3];
+            pbvr_layered_shifted(p->pregen, &r, s->inside[j], q);
+            pbvr_layered_box_to_local(&cell, q, x);
+            emit(w, x, pbvr_tet_scalar(tet, x), pass);
+          }
+          shortage |= got < k;
+          for (size_t j = got; j < k; ++j) /* the shortage: rejection sampling */
+          {
+            draw_by_rejection(ctx, tet, rho_max, &rng, s, &npieces, tally, x, &v);
+            emit(w, x, v, pass);
+          }
+          break;
+        }
         if (!single_point)
         {
           size_t take = k < N_in ? k : N_in;

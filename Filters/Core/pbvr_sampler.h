@@ -20,7 +20,9 @@
  * Repeat level R: R independent sets of density ρ, one per ensemble pass;
  * equivalently one set of density R ρ whose particles each get a uniformly
  * random pass, which is what is drawn. LAYERED selects without replacement
- * within each pass, as the paper does for one set.
+ * within each pass, as the paper does for one set: from the same
+ * pre-generated set in every pass in the paper's mode, from a shifted one
+ * per (cell, pass) in the independent mode.
  *
  * Cell keys, and the index that lets a run skip the cells outside the TF's
  * support without reading their points: pbvr_mesh.h.
@@ -54,6 +56,13 @@ typedef enum pbvr_order
   PBVR_ORDER_CELL = 1  /* by cell: each cell's particles together (pass_offsets NULL) */
 } pbvr_order;
 
+/* LAYERED's two modes (pbvr_layered.h). */
+typedef enum pbvr_layered_mode
+{
+  PBVR_LAYERED_INDEPENDENT = 0, /* a shifted box per (cell, pass): independent passes */
+  PBVR_LAYERED_PAPER = 1        /* the paper's: every pass picks from the same box */
+} pbvr_layered_mode;
+
 typedef struct pbvr_params
 {
   pbvr_method method;
@@ -61,6 +70,7 @@ typedef struct pbvr_params
   uint64_t seed;
   double delta;              /* LAYERED: δ, normalised scalar units */
   const pbvr_pregen* pregen; /* LAYERED: the pre-generated particles */
+  pbvr_layered_mode layered; /* LAYERED: the mode (default independent) */
   int samples;               /* MONTECARLO: K points per cell */
   int threads;               /* 0: OpenMP's default */
   int compute_normals;

@@ -7,6 +7,8 @@ set(pbvr_core_tests
   test_layered_convergence
   test_exact_distribution
   test_layered_sampling
+  test_layered_paper
+  test_layered_independent
   test_threads
   test_previous_montecarlo
   test_degenerate
@@ -16,6 +18,8 @@ set(pbvr_core_tests
 set(pbvr_synthetic_tests
   test_exact_distribution
   test_layered_sampling
+  test_layered_paper
+  test_layered_independent
   test_threads
   test_culling)
 

@@ -24,10 +24,17 @@
  *   457: binary search) and by the alias table: inside, s consistent with
  *   the position, and u1, u2, u3 pass the same KS tests; the alias table's
  *   implied probabilities equal the pieces' shares to 1e-12.
+ * - LAYERED's independent mode on one cell with N = 100 pre-generated
+ *   particles and R = 30000 passes: each pass picks from its own shifted
+ *   box, so the particles follow the target density too (u1, u2, u3 pass
+ *   the KS test), although about 15 pre-generated particles fall in the
+ *   cell; the paper's mode, every pass picking from those same 15, fails
+ *   the test of u1 (the control).
  */
 #include "pbvr_density.h"
 #include "pbvr_error.h"
 #include "pbvr_exact.h"
+#include "pbvr_layered.h"
 #include "pbvr_sampler.h"
 #include "pbvr_synthetic.h"
 #include "pbvr_test.h"
@@ -225,9 +232,85 @@ static void test_direct_draws(void)
   }
 }
 
+/* The Rosenblatt transforms of one run of LAYERED on a one-cell mesh;
+ * returns the largest KS distance of the three, and the first's in *D1. */
+static double layered_ks(pbvr_layered_mode mode, double* D1, size_t* count)
+{
+  /* float-exact vertices and values: the core reads floats */
+  const float pts[12] = { 0, 0, 0, 1, 0, 0, 0.25f, 1, 0, 0.5f, 0.5f, 1 };
+  const float sv[4] = { 0.0f, 0.375f, 0.75f, 1.0f };
+  const int64_t ids[4] = { 0, 1, 2, 3 };
+  const double v[4][3] = { { 0, 0, 0 }, { 1, 0, 0 }, { 0.25, 1, 0 }, { 0.5, 0.5, 1 } };
+  const double S[4] = { 0.0, 0.375, 0.75, 1.0 };
+  const double x[] = { 0.0, 0.3, 0.5, 0.8, 1.0 };
+  const double a[] = { 0.05, 0.3, 0.9, 0.3, 0.6 };
+  pbvr_mesh mesh = { 4, 1, pts, PBVR_FLOAT32, sv, PBVR_FLOAT32, ids, NULL, NULL };
+  pbvr_density_table table;
+  CHECK_INT(pbvr_density_build(&table, x, a, 5, 0.0, 1.0, 1.0, 0.3, 64), PBVR_OK);
+  pbvr_pregen pre;
+  CHECK_INT(pbvr_pregen_make(&pre, &table, 100, 5), PBVR_OK);
+  pbvr_params p;
+  pbvr_params_default(&p);
+  p.method = PBVR_LAYERED;
+  p.layered = mode;
+  p.pregen = &pre;
+  p.repeat_level = 30000;
+  p.seed = 3;
+  pbvr_particles out;
+  pbvr_stats st;
+  CHECK_INT(pbvr_sample(&mesh, &table, &p, &out, &st), PBVR_OK);
+  pbvr_ref_tet r;
+  pbvr_ref_tet_init(&r, v, S, 0.0, 1.0);
+  pbvr_ref_cdf cdf;
+  pbvr_ref_cdf_init(&cdf, &table, &r);
+  ld ea[3], eb[3];
+  pbvr_ref_plane_basis(&r, ea, eb);
+  double* u[3];
+  for (int k = 0; k < 3; ++k)
+    u[k] = malloc(sizeof(double) * (out.count ? out.count : 1));
+  for (size_t i = 0; i < out.count; ++i)
+  {
+    double xo[3] = { out.xyz[3 * i], out.xyz[3 * i + 1], out.xyz[3 * i + 2] }, uu[3];
+    rosenblatt(&r, &cdf, ea, eb, xo, uu);
+    for (int k = 0; k < 3; ++k)
+      u[k][i] = uu[k];
+  }
+  double worst = 0.0;
+  for (int k = 0; k < 3; ++k)
+  {
+    double D = test_ks(u[k], out.count, NULL);
+    if (k == 0)
+      *D1 = D;
+    worst = fmax(worst, D);
+    free(u[k]);
+  }
+  *count = out.count;
+  pbvr_ref_cdf_free(&cdf);
+  pbvr_particles_free(&out);
+  pbvr_pregen_free(&pre);
+  pbvr_density_free(&table);
+  return worst;
+}
+
+static void test_layered_draws(void)
+{
+  double D1, D1_paper;
+  size_t n, n_paper;
+  double D = layered_ks(PBVR_LAYERED_INDEPENDENT, &D1, &n);
+  layered_ks(PBVR_LAYERED_PAPER, &D1_paper, &n_paper);
+  const double crit = PBVR_KS_CRIT_0001 / sqrt((double)n);
+  printf("LAYERED, one cell, N = 100, R = 30000: independent %zu particles, largest KS D %.5f "
+         "(critical %.5f); paper's mode D(u1) %.5f\n", n, D, crit, D1_paper);
+  CHECK(n > 10000);
+  CHECK_MSG(D < crit, "independent mode: KS D = %.5f >= %.5f", D, crit);
+  CHECK_MSG(D1_paper > PBVR_KS_CRIT_0001 / sqrt((double)n_paper),
+    "the paper's mode passes u1's KS test (D = %.5f): the control does not tell", D1_paper);
+}
+
 int main(void)
 {
   test_direct_draws();
+  test_layered_draws();
   pbvr_synthetic syn;
   CHECK_INT(pbvr_synthetic_make(&syn, 6, PBVR_FIELD_MARSCHNER_LOBB), 0);
   pbvr_mesh mesh = { syn.npoints, syn.ncells, syn.points, PBVR_FLOAT32, syn.scalars,

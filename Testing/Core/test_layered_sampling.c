@@ -8,7 +8,11 @@
  *   the N particles finds the same N_in, on every 60th cell);
  * - a cell's particles come in pass order; within a (cell, pass) they are
  *   distinct, and they are mapped pre-generated particles of that cell
- *   (exactly min(k, N_in) of the k particles of a pass);
+ *   (exactly min(k, N_in) of the k particles of a pass): in the paper's
+ *   mode the unshifted ones; in the independent mode the ones of that
+ *   pass's shifted box (pbvr_layered_pass_shift), inside the cell in that
+ *   box (min(k, N_in') of them, N_in' its own inside count), on every
+ *   `every`-th cell;
  * - the per-cell estimate is R times eq. 6's count, or R times the
  *   single-point count for cells thinner than δ; the δ path is taken
  *   (cells_delta > 0 with δ = 0.02) and not taken with δ = 0;
@@ -96,13 +100,36 @@ typedef struct summary
 {
   size_t particles, outside, not_pass_order, duplicates, wrong_selection, short_cells;
   size_t delta_cells, mapped_outside, mapped_checked, full_scans;
+  int partial; /* not every cell's selection checked: the shortage tally is not either */
   double worst_mapped, worst_output;
 } summary;
 
 /* Runs LAYERED on the mesh and checks every cell's slice; with map_all,
  * also maps every inside pre-generated particle of every cell back. */
+/* The positions the core writes for the particles of the shifted box inside
+ * the cell, sorted; returns N_in'. */
+static size_t shifted_inside(const pbvr_pregen* pre, const pbvr_layered_cell* cell,
+  const pbvr_tet* tet, const pbvr_layered_shift* r, fpos* where)
+{
+  size_t n = 0;
+  for (size_t i = 0; i < pre->N; ++i)
+  {
+    double q[3], xl[3];
+    pbvr_layered_shifted(pre, r, (uint32_t)i, q);
+    if (!pbvr_layered_inside(cell, q[0], q[1], q[2]))
+      continue;
+    pbvr_layered_box_to_local(cell, q, xl);
+    fpos f = { (float)(tet->v0[0] + xl[0]), (float)(tet->v0[1] + xl[1]),
+      (float)(tet->v0[2] + xl[2]) };
+    where[n++] = f;
+  }
+  qsort(where, n, sizeof(fpos), compare_fpos);
+  return n;
+}
+
 static summary check_run(const pbvr_mesh* mesh, const pbvr_density_table* table,
-  const pbvr_pregen* pre, int R, double delta, int map_all, pbvr_stats* st_out)
+  const pbvr_pregen* pre, int R, double delta, int map_all, pbvr_layered_mode mode, size_t every,
+  pbvr_stats* st_out)
 {
   summary sm;
   memset(&sm, 0, sizeof(sm));
@@ -110,6 +137,7 @@ static summary check_run(const pbvr_mesh* mesh, const pbvr_density_table* table,
   pbvr_params_default(&p);
   p.order = PBVR_ORDER_CELL; /* each cell's particles in one slice */
   p.method = PBVR_LAYERED;
+  p.layered = mode;
   p.pregen = pre;
   p.repeat_level = R;
   p.delta = delta;
@@ -132,6 +160,9 @@ static summary check_run(const pbvr_mesh* mesh, const pbvr_density_table* table,
   for (size_t c = 0; c < nc; ++c)
     maxc = counts[c] > maxc ? counts[c] : maxc;
   fpos* cellp = malloc(sizeof(fpos) * (maxc ? maxc : 1));
+  fpos* shifted = malloc(sizeof(fpos) * (pre->N ? pre->N : 1));
+  const int independent = mode == PBVR_LAYERED_INDEPENDENT;
+  sm.partial = independent && every > 1;
   for (size_t c = 0; c < nc && offsets[nc] == out.count; ++c)
   {
     double v[4][3], S[4];
@@ -207,7 +238,14 @@ static summary check_run(const pbvr_mesh* mesh, const pbvr_density_table* table,
         ++e;
       if (e < hi && out.pass[e] < pass)
         ++sm.not_pass_order;
-      size_t k = e - i, pregen = 0;
+      size_t k = e - i, pregen = 0, N_in_pass = N_in;
+      const int checked = !thin && (!independent || c % every == 0);
+      uint64_t key = pbvr_cell_key_from_points(v);
+      if (checked && independent)
+      {
+        pbvr_layered_shift r = pbvr_layered_pass_shift(p.seed, key, pass);
+        N_in_pass = shifted_inside(pre, &cell, &tet, &r, shifted);
+      }
       for (size_t j = i; j < e; ++j)
       {
         double xo[3] = { out.xyz[3 * j], out.xyz[3 * j + 1], out.xyz[3 * j + 2] }, lam[4];
@@ -218,28 +256,31 @@ static summary check_run(const pbvr_mesh* mesh, const pbvr_density_table* table,
         sm.outside += m < -1e-6;
         fpos f = { out.xyz[3 * j], out.xyz[3 * j + 1], out.xyz[3 * j + 2] };
         cellp[j - i] = f;
-        if (!thin)
+        if (checked && independent)
+          pregen += bsearch(&f, shifted, N_in_pass, sizeof(fpos), compare_fpos) != NULL;
+        else if (checked)
           pregen += (size_t)from_pregen(pre, &cell, &tet, &f);
       }
       qsort(cellp, k, sizeof(fpos), compare_fpos);
       for (size_t j = 1; j < k; ++j)
         sm.duplicates += compare_fpos(&cellp[j - 1], &cellp[j]) == 0;
-      if (!thin)
+      if (checked)
       {
-        size_t want = k < N_in ? k : N_in;
+        size_t want = k < N_in_pass ? k : N_in_pass;
         if (pregen != want)
         {
           if (sm.wrong_selection++ < 5)
             fprintf(stderr, "cell %zu pass %u: %zu of %zu particles are pre-generated, want %zu\n",
               c, pass, pregen, k, want);
         }
-        is_short |= k > N_in;
+        is_short |= k > N_in_pass;
       }
       i = e;
     }
     sm.short_cells += (size_t)is_short;
   }
   free(inside);
+  free(shifted);
   free(cellp);
   free(counts);
   free(est);
@@ -262,7 +303,8 @@ static void report(const char* what, const summary* sm, const pbvr_stats* st)
   CHECK_INT(sm->wrong_selection, 0);
   CHECK_INT(st->particles, sm->particles);
   CHECK_INT(st->cells_delta, sm->delta_cells);
-  CHECK_INT(st->cells_shortage, sm->short_cells);
+  if (!sm->partial)
+    CHECK_INT(st->cells_shortage, sm->short_cells);
 }
 
 int main(void)
@@ -280,8 +322,14 @@ int main(void)
   pbvr_pregen pre;
   CHECK_INT(pbvr_pregen_make(&pre, &table, 100000, 5), PBVR_OK);
   pbvr_stats st;
-  summary sm = check_run(&mesh, &table, &pre, 4, 1.0 / 1024.0, 1, &st);
-  report("N = 1e5, R = 4", &sm, &st);
+  summary sm = check_run(&mesh, &table, &pre, 4, 1.0 / 1024.0, 1, PBVR_LAYERED_PAPER, 1, &st);
+  report("paper, N = 1e5, R = 4", &sm, &st);
+  pbvr_stats sti;
+  summary si = check_run(&mesh, &table, &pre, 4, 1.0 / 1024.0, 0, PBVR_LAYERED_INDEPENDENT, 25, &sti);
+  report("independent, N = 1e5, R = 4 (every 25th cell)", &si, &sti);
+  /* The two modes count alike: the same N_in, the same rounding. */
+  CHECK_INT(sti.particles, st.particles);
+  CHECK_DBL(sti.estimate, st.estimate);
   CHECK(sm.particles > 10000);
 
   /* Against EXACT's total. */
@@ -301,12 +349,12 @@ int main(void)
 
   /* δ = 0.02: thin cells take single-point integration (N = 2e4 here). */
   CHECK_INT(pbvr_pregen_make(&pre, &table, 20000, 7), PBVR_OK);
-  summary sd = check_run(&mesh, &table, &pre, 4, 0.02, 0, &st);
+  summary sd = check_run(&mesh, &table, &pre, 4, 0.02, 0, PBVR_LAYERED_PAPER, 1, &st);
   report("delta = 0.02", &sd, &st);
   CHECK(st.cells_delta > 0);
   CHECK(st.cells_delta < mesh.ncells / 2);
   /* δ = 0: none (there are no flat cells). */
-  summary s0 = check_run(&mesh, &table, &pre, 4, 0.0, 0, &st);
+  summary s0 = check_run(&mesh, &table, &pre, 4, 0.0, 0, PBVR_LAYERED_PAPER, 1, &st);
   report("delta = 0", &s0, &st);
   CHECK_INT(st.cells_delta, 0);
   CHECK_INT(st.cells_flat, 0);
@@ -317,9 +365,12 @@ int main(void)
   pbvr_density_table big;
   CHECK_INT(pbvr_density_build(&big, x, a, 6, 0.0, 1.0, 1.0, 0.03, 64), PBVR_OK);
   CHECK_INT(pbvr_pregen_make(&pre, &big, 200, 6), PBVR_OK);
-  summary ss = check_run(&mesh, &big, &pre, 144, 1.0 / 1024.0, 1, &st);
-  report("N = 200, R = 144", &ss, &st);
+  summary ss = check_run(&mesh, &big, &pre, 144, 1.0 / 1024.0, 1, PBVR_LAYERED_PAPER, 1, &st);
+  report("paper, N = 200, R = 144", &ss, &st);
   CHECK(st.cells_shortage > 0);
+  summary sj = check_run(&mesh, &big, &pre, 144, 1.0 / 1024.0, 0, PBVR_LAYERED_INDEPENDENT, 1, &sti);
+  report("independent, N = 200, R = 144", &sj, &sti);
+  CHECK(sti.cells_shortage > 0);
   pbvr_pregen_free(&pre);
   pbvr_density_free(&big);
 

@@ -40,6 +40,11 @@ foreach(case_bound IN ITEMS "spx 0.05" "bluntfin 0.05")
   add_test(NAME render.raycaster.${case} COMMAND TestPBVRRayCaster ${PBVR_DATA} ${case} ${bound})
   set_tests_properties(render.raycaster.${case} PROPERTIES TIMEOUT 300 LABELS render SKIP_RETURN_CODE 77)
 endforeach()
+# LAYERED against EXACT on Blunt Fin: at most 1.2 times its RMSE at R = 144,
+# and falling from R = 16 to 144 at least 2.4 times (R^-1/2: 3).
+add_test(NAME render.raycaster.bluntfin.layered
+  COMMAND TestPBVRRayCaster ${PBVR_DATA} bluntfin 0.05 layered 1.2 2.4)
+set_tests_properties(render.raycaster.bluntfin.layered PROPERTIES TIMEOUT 300 LABELS render SKIP_RETURN_CODE 77)
 
 # The paper's isosurface case: no holes with LAYERED and EXACT, holes with
 # PREVIOUS (the bounds are measured fractions with a margin; docs/image-quality.md).
@@ -67,7 +72,14 @@ endforeach()
 
 pbvr_render_executable(TestPBVRConvergence TestPBVRConvergence.cxx)
 add_test(NAME render.convergence COMMAND TestPBVRConvergence 3.3 4.7)
-set_tests_properties(render.convergence PROPERTIES TIMEOUT 300 LABELS render)
+# LAYERED with N = 2,000 converges the same way; the paper's mode, whose
+# passes share each cell's pre-generated particles, does not (2.9 from 16 to
+# 64): the control that shows the test can tell.
+add_test(NAME render.convergence.layered COMMAND TestPBVRConvergence 3.3 4.7 layered 2000)
+add_test(NAME render.convergence.layered-paper COMMAND TestPBVRConvergence 3.3 4.7 layered-paper 2000)
+set_tests_properties(render.convergence.layered-paper PROPERTIES WILL_FAIL TRUE)
+set_tests_properties(render.convergence render.convergence.layered render.convergence.layered-paper
+  PROPERTIES TIMEOUT 300 LABELS render)
 
 # The rendering benchmarks (docs/rendering.md, docs/cpu-rendering.md); not tests.
 pbvr_render_executable(pbvr-render-bench pbvr_render_bench.cxx)

@@ -3,8 +3,12 @@
 // of the difference of their images over the covered pixels is 2 σ² / R for
 // pass variance σ², so it must fall by 4 from R = 4 to 16 and from 16 to 64.
 // Asserted: each ratio within [LOW, HIGH]. Usage: TestPBVRConvergence LOW HIGH
+// [METHOD [N]] (exact, the default; layered; layered-paper, whose passes
+// share one set of pre-generated particles per cell and so do not converge
+// so; N: LAYERED's pre-generated particles).
 #include "pbvr_particles.h"
 #include "pbvr_scene.h"
+#include "vtkPBVRLayeredSamplingFilter.h"
 #include "vtkPBVRParticleMapper.h"
 
 #include <vtkColorTransferFunction.h>
@@ -15,6 +19,7 @@
 
 #include <cstdio>
 #include <cstdlib>
+#include <string>
 
 int main(int argc, char* argv[])
 {
@@ -24,6 +29,11 @@ int main(int argc, char* argv[])
     return 2;
   }
   const double low = std::atof(argv[1]), high = std::atof(argv[2]);
+  const std::string method = argc > 3 ? argv[3] : "exact";
+  const int which = method == "layered" ? vtkPBVRLayeredSamplingFilter::LAYERED
+    : method == "layered-paper"         ? vtkPBVRLayeredSamplingFilter::LAYERED_PAPER
+                                        : vtkPBVRLayeredSamplingFilter::EXACT;
+  std::printf("method %s\n", method.c_str());
   pbvr_scene::Dataset data = pbvr_scene::distance_field(24);
   vtkNew<vtkColorTransferFunction> ctf;
   vtkNew<vtkPiecewiseFunction> pwf;
@@ -39,6 +49,8 @@ int main(int argc, char* argv[])
   for (int k = 0; k < 2; k++)
   {
     pbvr_particles::Sampling how;
+    how.method = which;
+    how.pregenerated = argc > 4 ? std::atoi(argv[4]) : 0;
     how.repeat = 64;
     how.resolution = 128;
     how.seed = 11 + k;

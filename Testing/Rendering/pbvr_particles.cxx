@@ -81,7 +81,7 @@ vtkSmartPointer<vtkPolyData> by_hand(const std::vector<float>& xyz, const unsign
 
 const char* method_name(int method)
 {
-  static const char* names[] = { "layered", "exact", "previous", "metropolis" };
-  return method >= 0 && method <= 3 ? names[method] : "unknown";
+  static const char* names[] = { "layered", "exact", "previous", "metropolis", "layered-paper" };
+  return method >= 0 && method <= 4 ? names[method] : "unknown";
 }
 }

@@ -69,7 +69,8 @@ int main(int argc, char* argv[])
       scene.ren->RemoveVolume(vol);
     }
     for (int method : { vtkPBVRLayeredSamplingFilter::EXACT, vtkPBVRLayeredSamplingFilter::LAYERED,
-           vtkPBVRLayeredSamplingFilter::PREVIOUS, vtkPBVRLayeredSamplingFilter::METROPOLIS })
+           vtkPBVRLayeredSamplingFilter::LAYERED_PAPER, vtkPBVRLayeredSamplingFilter::PREVIOUS,
+           vtkPBVRLayeredSamplingFilter::METROPOLIS })
     {
       pbvr_particles::Sampling how;
       how.method = method;

@@ -1,0 +1,221 @@
+#include "pbvr_layered_index.h"
+
+#include "pbvr_error.h"
+
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+static void swap3(double* q, size_t i, size_t j)
+{
+  for (int c = 0; c < 3; ++c)
+  {
+    double t = q[3 * i + c];
+    q[3 * i + c] = q[3 * j + c];
+    q[3 * j + c] = t;
+  }
+}
+
+/* Reorders q[b, e) so that the k-th along `axis` is in place, none before it
+ * greater and none after it smaller: quickselect with the median of three
+ * and a partition without branches (random keys would mispredict half of
+ * them). */
+static void select_kth(double* q, size_t b, size_t e, size_t k, int axis)
+{
+  while (e - b > 1)
+  {
+    size_t m = b + (e - b) / 2, last = e - 1;
+    double x = q[3 * b + axis], y = q[3 * m + axis], z = q[3 * last + axis];
+    size_t p = x < y ? (y < z ? m : (x < z ? last : b)) : (x < z ? b : (y < z ? last : m));
+    swap3(q, p, last);
+    const double pivot = q[3 * last + axis];
+    size_t i = b;
+    for (size_t j = b; j < last; ++j)
+    {
+      double t[3] = { q[3 * j], q[3 * j + 1], q[3 * j + 2] };
+      int less = t[axis] < pivot;
+      q[3 * j] = q[3 * i];
+      q[3 * j + 1] = q[3 * i + 1];
+      q[3 * j + 2] = q[3 * i + 2];
+      q[3 * i] = t[0];
+      q[3 * i + 1] = t[1];
+      q[3 * i + 2] = t[2];
+      i += (size_t)less;
+    }
+    swap3(q, i, last); /* [b, i) < pivot <= [i, e) */
+    if (k == i)
+      return;
+    if (k < i)
+      e = i;
+    else
+      b = i + 1;
+  }
+}
+
+static void build(pbvr_layered_index* ix, size_t node, size_t b, size_t e, double s_unit)
+{
+  double* box = ix->box + 6 * node;
+  for (int c = 0; c < 3; ++c)
+  {
+    box[c] = INFINITY;
+    box[3 + c] = -INFINITY;
+  }
+  for (size_t i = b; i < e; ++i)
+    for (int c = 0; c < 3; ++c)
+    {
+      double v = ix->q[3 * i + c];
+      box[c] = v < box[c] ? v : box[c];
+      box[3 + c] = v > box[3 + c] ? v : box[3 + c];
+    }
+  if (e - b <= PBVR_INDEX_LEAF)
+    return;
+  double w[3] = { box[3] - box[0], box[4] - box[1], (box[5] - box[2]) / s_unit };
+  int axis = w[0] >= w[1] ? (w[0] >= w[2] ? 0 : 2) : (w[1] >= w[2] ? 1 : 2);
+  size_t m = b + (e - b) / 2;
+  if (w[axis] > 0.0) /* else the particles coincide: any split will do */
+    select_kth(ix->q, b, e, m, axis);
+  build(ix, 2 * node + 1, b, m, s_unit);
+  build(ix, 2 * node + 2, m, e, s_unit);
+}
+
+int pbvr_layered_index_build(pbvr_layered_index* ix, const double* t1, const double* t2,
+  const double* s, size_t n, double s_unit)
+{
+  memset(ix, 0, sizeof(*ix));
+  if (n == 0)
+    return PBVR_OK;
+  size_t slots = 1;
+  for (size_t leaves = 1; n > PBVR_INDEX_LEAF * leaves; leaves *= 2)
+    slots = 2 * slots + 1;
+  /* Ranges at depth d hold at most ceil(n / 2^d) <= LEAF particles. */
+  ix->box = malloc(sizeof(double) * 6 * slots);
+  ix->q = malloc(sizeof(double) * 3 * n);
+  if (!ix->box || !ix->q)
+  {
+    pbvr_layered_index_free(ix);
+    return PBVR_ERR_MEMORY;
+  }
+  ix->n = n;
+  ix->nodes = slots;
+  for (size_t i = 0; i < n; ++i)
+  {
+    ix->q[3 * i] = t1[i];
+    ix->q[3 * i + 1] = t2[i];
+    ix->q[3 * i + 2] = s[i];
+  }
+  build(ix, 0, 0, n, s_unit > 0.0 ? s_unit : 1.0);
+  return PBVR_OK;
+}
+
+void pbvr_layered_index_free(pbvr_layered_index* ix)
+{
+  free(ix->box);
+  free(ix->q);
+  memset(ix, 0, sizeof(*ix));
+}
+
+#ifdef PBVR_INDEX_STATS
+#include <stdio.h>
+static size_t dbg_q, dbg_nodes, dbg_pts, dbg_in, dbg_inside_nodes;
+__attribute__((destructor)) static void dbg_print(void) { if (dbg_q) fprintf(stderr, "queries %zu nodes/q %.1f pts/q %.1f N_in/q %.1f insidenodes/q %.1f\n", dbg_q, (double)dbg_nodes/dbg_q, (double)dbg_pts/dbg_q, (double)dbg_in/dbg_q, (double)dbg_inside_nodes/dbg_q); }
+#define STAT(x) x
+#else
+#define STAT(x)
+#endif
+size_t pbvr_layered_index_count(const pbvr_layered_index* ix, const double K[3][3],
+  const double k0[3], double S_min, double S_max)
+{
+  if (ix->n == 0)
+    return 0;
+  /* The four coordinates as affine functions w q + c: rows of K, and
+   * 1 - (b0 + b1 + b2) for the fourth. */
+  double w[4][3], c[4];
+  for (int k = 0; k < 3; ++k)
+  {
+    for (int j = 0; j < 3; ++j)
+      w[k][j] = K[k][j];
+    c[k] = k0[k];
+  }
+  for (int j = 0; j < 3; ++j)
+    w[3][j] = -(K[0][j] + K[1][j] + K[2][j]);
+  c[3] = 1.0 - (k0[0] + k0[1] + k0[2]);
+  /* The margin: 1e-12 of the largest magnitude any term reaches in the
+   * root's box. */
+  const double* root = ix->box;
+  double Q[3];
+  for (int j = 0; j < 3; ++j)
+    Q[j] = fmax(fabs(root[j]), fabs(root[3 + j]));
+  double T = 1.0;
+  for (int k = 0; k < 3; ++k)
+    T += fabs(K[k][0]) * Q[0] + fabs(K[k][1]) * Q[1] + fabs(K[k][2]) * Q[2] + fabs(k0[k]);
+  const double margin = 1e-12 * T;
+
+  /* Each item carries the constraints its box may still break: bits 0-3 the
+   * coordinates, 4 and 5 the slab's ends. A box that meets one by more
+   * than the margin passes it on to none of its descendants. */
+  struct item
+  {
+    size_t node, b, e;
+    unsigned live;
+  } stack[160];
+  int top = 0;
+  stack[top++] = (struct item){ 0, 0, ix->n, 63u };
+  size_t N_in = 0;
+  while (top > 0)
+  {
+    struct item it = stack[--top];
+    STAT(++dbg_nodes);
+    const double* box = ix->box + 6 * it.node;
+    unsigned live = it.live;
+    if (live & 48u)
+    {
+      if (box[5] < S_min || box[2] >= S_max)
+        continue; /* outside the slab */
+      if (box[2] >= S_min)
+        live &= ~16u;
+      if (box[5] < S_max)
+        live &= ~32u;
+    }
+    double centre[3], half[3];
+    for (int j = 0; j < 3; ++j)
+    {
+      centre[j] = 0.5 * (box[j] + box[3 + j]);
+      half[j] = 0.5 * (box[3 + j] - box[j]);
+    }
+    int outside = 0;
+    for (int k = 0; k < 4; ++k)
+    {
+      if (!(live & (1u << k)))
+        continue;
+      double v = w[k][0] * centre[0] + w[k][1] * centre[1] + w[k][2] * centre[2] + c[k];
+      double r = fabs(w[k][0]) * half[0] + fabs(w[k][1]) * half[1] + fabs(w[k][2]) * half[2];
+      outside |= v + r < -margin;
+      if (v - r > margin)
+        live &= ~(1u << k);
+    }
+    if (outside)
+      continue;
+    if (!live)
+    {
+      N_in += it.e - it.b;
+      STAT(++dbg_inside_nodes);
+      continue;
+    }
+    if (it.e - it.b <= PBVR_INDEX_LEAF)
+    {
+      STAT(dbg_pts += it.e - it.b);
+      for (size_t i = it.b; i < it.e; ++i)
+      {
+        const double* q = ix->q + 3 * i;
+        N_in += (size_t)((q[2] >= S_min) & (q[2] < S_max) &
+          pbvr_barycentric_inside(K, k0, q[0], q[1], q[2]));
+      }
+      continue;
+    }
+    size_t m = it.b + (it.e - it.b) / 2;
+    stack[top++] = (struct item){ 2 * it.node + 2, m, it.e, live };
+    stack[top++] = (struct item){ 2 * it.node + 1, it.b, m, live };
+  }
+  STAT(++dbg_q; dbg_in += N_in);
+  return N_in;
+}
