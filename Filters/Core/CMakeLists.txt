@@ -18,3 +18,6 @@ set_target_properties(pbvr_core PROPERTIES POSITION_INDEPENDENT_CODE ON)
 if(CMAKE_C_COMPILER_ID MATCHES "GNU|Clang")
   target_compile_options(pbvr_core PRIVATE -Wall -Wextra -Wshadow -Wconversion -Wno-sign-conversion -fno-semantic-interposition)
 endif()
+# The index must count exactly as the scan does: the same expression, with
+# no fused multiply-add in one place and not the other.
+set_source_files_properties(pbvr_layered.c pbvr_layered_index.c PROPERTIES COMPILE_OPTIONS -ffp-contract=off)

@@ -204,12 +204,22 @@ size_t pbvr_layered_index_count(const pbvr_layered_index* ix, const double K[3][
     if (it.e - it.b <= PBVR_INDEX_LEAF)
     {
       STAT(dbg_pts += it.e - it.b);
-      for (size_t i = it.b; i < it.e; ++i)
+      const double* q = ix->q + 3 * it.b;
+      const size_t n = it.e - it.b;
+      /* The constraints the box meets hold for each of its particles too:
+       * where one coordinate alone is live, it alone is tested (computed as
+       * the full test computes it, so the count is the same). */
+      if (live == 1u || live == 2u || live == 4u)
       {
-        const double* q = ix->q + 3 * i;
-        N_in += (size_t)((q[2] >= S_min) & (q[2] < S_max) &
-          pbvr_barycentric_inside(K, k0, q[0], q[1], q[2]));
+        const int k = live == 1u ? 0 : (live == 2u ? 1 : 2);
+        const double a0 = K[k][0], a1 = K[k][1], a2 = K[k][2], c0 = k0[k];
+        for (size_t i = 0; i < n; ++i)
+          N_in += (size_t)(a0 * q[3 * i] + a1 * q[3 * i + 1] + a2 * q[3 * i + 2] + c0 >= 0.0);
+        continue;
       }
+      for (size_t i = 0; i < n; ++i)
+        N_in += (size_t)((q[3 * i + 2] >= S_min) & (q[3 * i + 2] < S_max) &
+          pbvr_barycentric_inside(K, k0, q[3 * i], q[3 * i + 1], q[3 * i + 2]));
       continue;
     }
     size_t m = it.b + (it.e - it.b) / 2;

@@ -3,8 +3,9 @@
 asserted on a few of its cases (the same runs as failure_study.py):
 EXACT stays exact on a 1e-5-wide spike, a sliver of aspect 1e6 and a tet
 1e7 from the origin; PREVIOUS misses a 1e-4-wide spike; LAYERED with δ = 0
-loses a 1e-8-thin cell and with the default δ does not; an all-zero TF
-makes nothing.
+loses a 1e-8-thin cell and with the default δ does not; on data beyond
+a narrow TF's range LAYERED's box covers them and the paper's loses most;
+an all-zero TF makes nothing.
 
   check_failure_study.py PBVR_BENCH
 """
@@ -47,6 +48,9 @@ sliver = ["--tet-points", "0,0,0,1,0,0,0,1,0,0.3,0.3,1e-6"] + values
 check(error(sliver, "EXACT") < 1e-12, "EXACT is exact on a sliver of aspect 1e6")
 far = ["--tet-points", ",".join(repr(v + 1e7) for v in study.UNIT_TET)] + values
 check(error(far, "EXACT") < 1e-12, "EXACT is exact 1e7 from the origin")
+narrow = ["--tet", "--tf", study.tf_file(out, "narrow", [(0.3, 0.0), (0.6, 0.5)])]
+check(error(narrow, "LAYERED N=1e5") < 0.01, "LAYERED's box covers the data beyond a narrow TF range")
+check(error(narrow, "LAYERED (paper) N=1e5") > 0.5, "the paper's LAYERED loses most of them")
 zero = study.tf_file(out, "zero", [(0, 0.0), (1, 0.0)])
 result, _ = study.run(bench, ["--tet", "--tf", zero] + dict(study.METHODS)["LAYERED N=1e3"])
 check(result is not None and result["estimate"] == 0.0, "an all-zero TF makes nothing")

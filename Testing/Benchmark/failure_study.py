@@ -23,6 +23,7 @@ METHODS = [  # (label, pbvr-bench arguments)
     ("LAYERED N=1e5", ["--method", "layered", "--pregen", "100000"]),
     ("LAYERED N=1e5 δ=1e-6", ["--method", "layered", "--pregen", "100000", "--delta", "1e-6"]),
     ("LAYERED N=1e5 δ=0", ["--method", "layered", "--pregen", "100000", "--delta", "0"]),
+    ("LAYERED (paper) N=1e5", ["--method", "layered-paper", "--pregen", "100000"]),
     ("PREVIOUS", ["--method", "previous"]),
     ("METROPOLIS", ["--method", "metropolis"]),
     ("Monte Carlo K=64", ["--method", "montecarlo", "--samples", "64"]),

@@ -29,7 +29,7 @@ static void usage(FILE* f)
 {
   fprintf(f,
     "usage: pbvr-bench (--input FILE.vtu [--array NAME] | --synthetic CUBES_PER_AXIS | --tet)\n"
-    "                  --method exact|layered|previous|metropolis|montecarlo[,...]\n"
+    "                  --method exact|layered|layered-paper|previous|metropolis|montecarlo[,...]\n"
     "                  [--pregen N[,N...]] [--samples K[,K...]] [--delta D] [--threads T[,T...]]\n"
     "                  [--seed S] [--trials T] [--repeat R] [--resolution P] [--unit-distance U]\n"
     "                  [--tf FILE.json] [--peak-width W] [--field marschner-lobb|distance]\n"
@@ -43,7 +43,8 @@ static void usage(FILE* f)
     "  --tet              one fixed tetrahedron with values 0, 0.35, 0.8, 1 (the paper's figure 2)\n"
     "  --tet-points X0,Y0,Z0,...,Z3  the single tetrahedron's 4 vertices instead (implies --tet)\n"
     "  --tet-values S0,S1,S2,S3      its 4 values instead (implies --tet)\n"
-    "  --method M,...     samplers to run, one row each\n"
+    "  --method M,...     samplers to run, one row each (layered: independent passes and a box\n"
+    "                     covering the data; layered-paper: the paper's layered sampling)\n"
     "  --pregen N,...     LAYERED: pre-generated particles (default 100000)\n"
     "  --samples K,...    MONTECARLO: points per cell (default 64)\n"
     "  --delta D          LAYERED: single-point threshold, normalised scalar units (default 1/1024)\n"
@@ -222,8 +223,9 @@ int main(int argc, char** argv)
       char* copy = strdup(v);
       for (char* tok = strtok(copy, ","); tok && nmethods < MAX_LIST; tok = strtok(NULL, ","))
       {
-        int m = pbvr_method_from_name(tok);
-        if (m < 0)
+        /* layered-paper: LAYERED in the paper's mode, with the paper's box */
+        int m = !strcmp(tok, "layered-paper") ? -1 : pbvr_method_from_name(tok);
+        if (m < 0 && strcmp(tok, "layered-paper"))
         {
           fprintf(stderr, "pbvr-bench: unknown method %s\n", tok);
           return 2;
@@ -472,7 +474,9 @@ int main(int argc, char** argv)
            "rejection_fallbacks,reference,index_seconds,cells_culled\n");
   for (int mi = 0; mi < nmethods; ++mi)
   {
-    pbvr_method method = (pbvr_method)methods[mi];
+    const int paper = methods[mi] < 0;
+    pbvr_method method = paper ? PBVR_LAYERED : (pbvr_method)methods[mi];
+    const char* name = paper ? "layered-paper" : pbvr_method_name(method);
     int nN = method == PBVR_LAYERED ? npregens : 1;
     int nK = method == PBVR_MONTECARLO ? nsamples : 1;
     for (int ni = 0; ni < nN; ++ni)
@@ -489,7 +493,8 @@ int main(int argc, char** argv)
             if (method == PBVR_LAYERED)
             {
               double t0 = omp_get_wtime();
-              err = pbvr_pregen_make(&pre, &table, N, s);
+              err = paper ? pbvr_pregen_make(&pre, &table, N, s)
+                          : pbvr_pregen_make_covering(&pre, &table, d.range[0], d.range[1], N, s);
               pregen_seconds = omp_get_wtime() - t0;
               if (err != PBVR_OK)
               {
@@ -500,6 +505,7 @@ int main(int argc, char** argv)
             pbvr_params p;
             pbvr_params_default(&p);
             p.method = method;
+            p.layered = paper ? PBVR_LAYERED_PAPER : PBVR_LAYERED_INDEPENDENT;
             p.repeat_level = repeat;
             p.seed = s;
             p.delta = delta;
@@ -514,7 +520,7 @@ int main(int argc, char** argv)
             double seconds = omp_get_wtime() - t0;
             if (err != PBVR_OK)
             {
-              fprintf(stderr, "pbvr-bench: %s: %s\n", pbvr_method_name(method), pbvr_strerror(err));
+              fprintf(stderr, "pbvr-bench: %s: %s\n", name, pbvr_strerror(err));
               return 1;
             }
             if (!count_only)
@@ -522,7 +528,7 @@ int main(int argc, char** argv)
             int used_threads = p.threads > 0 ? p.threads : omp_get_max_threads();
             double rel = exact > 0.0 ? fabs(st.estimate - exact) / exact : 0.0;
             printf("%s,%zu,%s,%zu,%d,%d,%.6g,%.6g,%zu,%.10g,%.10g,%.6g,%llu,%d,%g,%g,%zu,%zu,%zu,%s,%.6g,%zu\n",
-              d.name, d.mesh.ncells, pbvr_method_name(method), N, K, used_threads, seconds,
+              d.name, d.mesh.ncells, name, N, K, used_threads, seconds,
               pregen_seconds, st.particles, st.estimate, exact, rel, s, repeat, resolution,
               method == PBVR_LAYERED ? delta : 0.0, st.cells_delta, st.cells_shortage,
               st.rejection_fallbacks, reference, index_seconds, st.cells_culled);

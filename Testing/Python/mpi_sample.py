@@ -36,6 +36,7 @@ for path, array_name in cases:
         pbvr = PBVRLayeredSampling(Input=reader)
         pbvr.Scalars = ["POINTS", array_name]
         pbvr.SamplingMethod = method
+        pbvr.OpacityFunction = None  # the default ramp over the array's range, reduced over ranks
         pbvr.RepeatLevel = 16
         pbvr.ImageResolution = 256
         tagged = ProgrammableFilter(Input=pbvr)

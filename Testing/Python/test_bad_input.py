@@ -158,14 +158,15 @@ for R in (0, -3, 70000):
     check("RepeatLevel %d is outside [1, 65535]" % R in text and points(d) == 0,
           "RepeatLevel %d: error, no output" % R)
 
-# LAYERED on data beyond the TF's range, where the TF's end opacity is not
-# zero: its pre-generated particles do not reach there, and it says so.
-for method, warned in (("Layered", True), ("Exact", False)):
+# The paper's layered sampling on data beyond the TF's range, where the TF's
+# end opacity is not zero: its pre-generated particles do not reach there,
+# and it says so. Layered's box covers the data: no warning.
+for method, warned in (("Layered (paper)", True), ("Layered", False), ("Exact", False)):
     f = PBVRLayeredSampling(Input=producer(tets()), SamplingMethod=method, RepeatLevel=4, ImageResolution=128)
     f.Scalars = ["POINTS", "s"]
     f.OpacityFunction = CreatePiecewiseFunction(Points=[0.5, 0.0, 0.5, 0, 1.5, 0.6, 0.5, 0])
     text = messages(f.UpdatePipeline)
-    check(("LAYERED's pre-generated particles cover that range only" in text) == warned and
+    check(("pre-generates particles over that range only" in text) == warned and
           ("Widen the opacity function's range to the data's [0, 3]" in text) == warned,
           "%s on data beyond the TF's range: %s" % (method, "warned" if warned else "no warning"))
 
