@@ -19,6 +19,7 @@ void pbvr_pregen_free(pbvr_pregen* pre)
   free(pre->t1);
   free(pre->t2);
   free(pre->u);
+  free(pre->ttu);
   free(pre->s_box);
   free(pre->rho_box);
   free(pre->cum_box);
@@ -67,6 +68,15 @@ static int make_box(pbvr_pregen* pre, const pbvr_density_table* t, double lo, do
 
 static int make_lookups(pbvr_pregen* pre)
 {
+  pre->ttu = malloc(sizeof(double) * 3 * pre->N);
+  if (!pre->ttu)
+    return PBVR_ERR_MEMORY;
+  for (size_t i = 0; i < pre->N; ++i)
+  {
+    pre->ttu[3 * i] = pre->t1[i];
+    pre->ttu[3 * i + 1] = pre->t2[i];
+    pre->ttu[3 * i + 2] = pre->u[i];
+  }
   pre->nu = pre->N / 4 + 1;
   pre->u_first = malloc(sizeof(uint32_t) * (pre->nu + 1));
   pre->ninv = 4 * pre->n;
@@ -248,25 +258,35 @@ static double box_cdf(const pbvr_pregen* pre, double s)
   return fmin(1.0, fmax(0.0, mass / pre->M));
 }
 
-double pbvr_pregen_inverse(const pbvr_pregen* pre, double u)
+/* The interval of the box whose mass holds u M: cum_box[k] <= u M. */
+static int inverse_interval(const pbvr_pregen* pre, double u)
 {
   double T = u * pre->M;
-  /* the last interval whose mass starts at or below T: cum_box[lo] <= T */
   double jf = u * pre->ninv;
-  int j = jf <= 0.0 ? 0 : (jf >= pre->ninv ? pre->ninv : (int)jf);
-  int lo = pre->inv_first[j];
-  while (lo + 2 < pre->n && pre->cum_box[lo + 1] <= T)
-    ++lo;
-  double s0 = pre->s_box[lo], w = pre->s_box[lo + 1] - s0;
-  double r0 = pre->rho_box[lo], r1 = pre->rho_box[lo + 1];
-  double d = T - pre->cum_box[lo];
-  /* r0 x + (r1 - r0) x^2 / (2 w) = d, the root in [0, w], in the form without
-   * cancellation */
+  int k = pre->inv_first[jf <= 0.0 ? 0 : (jf >= pre->ninv ? pre->ninv : (int)jf)];
+  while (k + 2 < pre->n && pre->cum_box[k + 1] <= T)
+    ++k;
+  return k;
+}
+
+/* F^-1 within interval k: r0 x + (r1 - r0) x^2 / (2 w) = u M - cum_box[k],
+ * the root in [0, w], in the form without cancellation. */
+static double inverse_in(const pbvr_pregen* pre, int k, double u)
+{
+  double s0 = pre->s_box[k], w = pre->s_box[k + 1] - s0;
+  double r0 = pre->rho_box[k], r1 = pre->rho_box[k + 1];
+  double d = u * pre->M - pre->cum_box[k];
   double a = 0.5 * (r1 - r0) / w;
   double disc = r0 * r0 + 4.0 * a * d;
   double den = r0 + sqrt(disc > 0.0 ? disc : 0.0);
   double x = den > 0.0 ? 2.0 * d / den : 0.0;
-  return s0 + fmin(fmax(x, 0.0), w);
+  x = x > 0.0 ? x : 0.0;
+  return s0 + (x < w ? x : w);
+}
+
+double pbvr_pregen_inverse(const pbvr_pregen* pre, double u)
+{
+  return inverse_in(pre, inverse_interval(pre, u), u);
 }
 
 /* First index with s >= value. */
@@ -418,9 +438,10 @@ pbvr_layered_shift pbvr_layered_pass_shift(uint64_t seed, uint64_t key, int pass
 void pbvr_layered_shifted(
   const pbvr_pregen* pre, const pbvr_layered_shift* r, uint32_t i, double q[3])
 {
-  q[0] = wrap(pre->t1[i] + r->t1);
-  q[1] = wrap(pre->t2[i] + r->t2);
-  q[2] = pbvr_pregen_inverse(pre, wrap(pre->u[i] + r->u));
+  const double* p = pre->ttu + 3 * (size_t)i;
+  q[0] = wrap(p[0] + r->t1);
+  q[1] = wrap(p[1] + r->t2);
+  q[2] = pbvr_pregen_inverse(pre, wrap(p[2] + r->u)); /* as shifted_inside solves it */
 }
 
 /* The first particle with u >= x, and the first with u > x. */
@@ -487,12 +508,34 @@ static uint32_t run_index(const runs* R, size_t j)
   return (uint32_t)(j < first ? R->b[0] + j : R->b[1] + (j - first));
 }
 
+/* Whether shifted particle i is inside Tet''. Before its s is solved for,
+ * the interval of the box that holds it bounds s, and a coordinate that is
+ * negative over that whole interval (by more than a rounding margin) rules
+ * the particle out: most candidates outside go without the square root. */
 static int shifted_inside(const pbvr_pregen* pre, const pbvr_layered_cell* cell,
   const pbvr_layered_shift* r, uint32_t i)
 {
-  double q[3];
-  pbvr_layered_shifted(pre, r, i, q);
-  return pbvr_layered_inside(cell, q[0], q[1], q[2]);
+  const double* p = pre->ttu + 3 * (size_t)i;
+  const double t1 = wrap(p[0] + r->t1), t2 = wrap(p[1] + r->t2), u = wrap(p[2] + r->u);
+  const int k = inverse_interval(pre, u);
+  const double s_lo = pre->s_box[k], s_hi = pre->s_box[k + 1];
+  const double (*K)[3] = cell->K;
+  double sum_t = 0.0, sum_s = 0.0;
+  for (int c = 0; c < 3; ++c)
+  {
+    double v = K[c][0] * t1 + K[c][1] * t2 + cell->k0[c];
+    double m = 1e-9 * (fabs(K[c][0]) + fabs(K[c][1]) + fabs(K[c][2]) * fmax(fabs(s_lo), fabs(s_hi)) +
+      fabs(cell->k0[c]) + 1.0);
+    if (v + (K[c][2] > 0.0 ? K[c][2] * s_hi : K[c][2] * s_lo) < -m)
+      return 0;
+    sum_t += v;
+    sum_s += K[c][2];
+  }
+  /* the fourth: b0 + b1 + b2 <= 1 */
+  double low = sum_t + (sum_s > 0.0 ? sum_s * s_lo : sum_s * s_hi);
+  if (low > 1.0 + 1e-9 * (fabs(sum_t) + fabs(sum_s) * fmax(fabs(s_lo), fabs(s_hi)) + 1.0))
+    return 0;
+  return pbvr_layered_inside(cell, t1, t2, inverse_in(pre, k, u));
 }
 
 /* Inserts i into the open-addressed set (capacity mask + 1, empty slots
@@ -522,8 +565,8 @@ size_t pbvr_layered_choose_shifted(const pbvr_pregen* pre, const pbvr_layered_ce
     return 0;
   /* Uniform candidates from the shifted slab, kept if inside and new (a
    * uniform subset), at about take W / N_in tests; given up for the full
-   * list after four times that (N_in' may be short of take). */
-  if (2 * take <= N_in)
+   * list after eight times that (N_in' may be short of take). */
+  if (take <= N_in)
   {
     uint32_t mask = 0;
     if (take > PBVR_SHIFT_LINEAR)
@@ -535,7 +578,7 @@ size_t pbvr_layered_choose_shifted(const pbvr_pregen* pre, const pbvr_layered_ce
       memset(table, 0xff, sizeof(uint32_t) * cap);
     }
     double expected = (double)take * (double)R.W / (double)N_in;
-    size_t budget = 64 + (size_t)(4.0 * expected);
+    size_t budget = 64 + (size_t)(8.0 * expected);
     size_t found = 0;
     for (size_t tries = 0; tries < budget && found < take; ++tries)
     {

@@ -58,6 +58,7 @@ typedef struct pbvr_pregen
   double* t1;
   double* t2;
   double* u;  /* F(s) / M in [0, 1]: the particle's place in the box's mass */
+  double* ttu; /* (t1, t2, u) of each, together: a shifted pass reads them at random */
   double M;   /* ∫ ρ ds over the box */
   /* The box's density along s: knots s_box[0] = the box's low end ..
    * s_box[n-1] = its high end, ρ there, and F at each knot. */
@@ -153,8 +154,8 @@ void pbvr_layered_shifted(
 /* Chooses min(take, N_in') distinct particles of the shifted set inside
  * Tet'' (N_in' its inside count), uniformly, into chosen[] (room for N);
  * `N_in` is the unshifted count, the expected size of N_in'. `table` has
- * room for 2 N. Returns how many were chosen: fewer than take is a
- * shortage, for the caller to fill. */
+ * room for 2 N. Returns how many were chosen: fewer than take
+ * is a shortage, for the caller to fill. */
 size_t pbvr_layered_choose_shifted(const pbvr_pregen* pre, const pbvr_layered_cell* cell,
   const pbvr_layered_shift* r, size_t take, size_t N_in, pbvr_rng* rng, uint32_t* chosen,
   uint32_t* table);
