@@ -508,32 +508,56 @@ static uint32_t run_index(const runs* R, size_t j)
   return (uint32_t)(j < first ? R->b[0] + j : R->b[1] + (j - first));
 }
 
+/* The prefilter of shifted_inside: each coordinate b_c = w_c (t1, t2) +
+ * K_c2 s, with the rounding margin of the box's largest magnitudes. */
+typedef struct prefilter
+{
+  double w[4][3]; /* K_c0, K_c1, k0_c; the fourth is the sum */
+  double ks[4];   /* K_c2 */
+  double m[4];
+} prefilter;
+
+static void prefilter_make(prefilter* f, const pbvr_pregen* pre, const pbvr_layered_cell* cell)
+{
+  const double S = fmax(fabs(pre->s_box[0]), fabs(pre->s_box[pre->n - 1]));
+  for (int j = 0; j < 3; ++j)
+    f->w[3][j] = 0.0;
+  f->ks[3] = 0.0;
+  for (int c = 0; c < 3; ++c)
+  {
+    f->w[c][0] = cell->K[c][0];
+    f->w[c][1] = cell->K[c][1];
+    f->w[c][2] = cell->k0[c];
+    f->ks[c] = cell->K[c][2];
+    f->m[c] = 1e-9 * (fabs(f->w[c][0]) + fabs(f->w[c][1]) + fabs(f->ks[c]) * S + fabs(f->w[c][2]) + 1.0);
+    for (int j = 0; j < 3; ++j)
+      f->w[3][j] += f->w[c][j];
+    f->ks[3] += f->ks[c];
+  }
+  f->m[3] = f->m[0] + f->m[1] + f->m[2];
+}
+
 /* Whether shifted particle i is inside Tet''. Before its s is solved for,
  * the interval of the box that holds it bounds s, and a coordinate that is
  * negative over that whole interval (by more than a rounding margin) rules
  * the particle out: most candidates outside go without the square root. */
 static int shifted_inside(const pbvr_pregen* pre, const pbvr_layered_cell* cell,
-  const pbvr_layered_shift* r, uint32_t i)
+  const prefilter* f, const pbvr_layered_shift* r, uint32_t i)
 {
   const double* p = pre->ttu + 3 * (size_t)i;
   const double t1 = wrap(p[0] + r->t1), t2 = wrap(p[1] + r->t2), u = wrap(p[2] + r->u);
   const int k = inverse_interval(pre, u);
   const double s_lo = pre->s_box[k], s_hi = pre->s_box[k + 1];
-  const double (*K)[3] = cell->K;
-  double sum_t = 0.0, sum_s = 0.0;
+  int out = 0;
   for (int c = 0; c < 3; ++c)
   {
-    double v = K[c][0] * t1 + K[c][1] * t2 + cell->k0[c];
-    double m = 1e-9 * (fabs(K[c][0]) + fabs(K[c][1]) + fabs(K[c][2]) * fmax(fabs(s_lo), fabs(s_hi)) +
-      fabs(cell->k0[c]) + 1.0);
-    if (v + (K[c][2] > 0.0 ? K[c][2] * s_hi : K[c][2] * s_lo) < -m)
-      return 0;
-    sum_t += v;
-    sum_s += K[c][2];
+    double v = f->w[c][0] * t1 + f->w[c][1] * t2 + f->w[c][2];
+    out |= v + (f->ks[c] > 0.0 ? f->ks[c] * s_hi : f->ks[c] * s_lo) < -f->m[c];
   }
   /* the fourth: b0 + b1 + b2 <= 1 */
-  double low = sum_t + (sum_s > 0.0 ? sum_s * s_lo : sum_s * s_hi);
-  if (low > 1.0 + 1e-9 * (fabs(sum_t) + fabs(sum_s) * fmax(fabs(s_lo), fabs(s_hi)) + 1.0))
+  double v3 = f->w[3][0] * t1 + f->w[3][1] * t2 + f->w[3][2];
+  out |= v3 + (f->ks[3] > 0.0 ? f->ks[3] * s_lo : f->ks[3] * s_hi) > 1.0 + f->m[3];
+  if (out)
     return 0;
   return pbvr_layered_inside(cell, t1, t2, inverse_in(pre, k, u));
 }
@@ -563,6 +587,8 @@ size_t pbvr_layered_choose_shifted(const pbvr_pregen* pre, const pbvr_layered_ce
   runs R = shifted_slab(pre, cell, r->u);
   if (R.W == 0)
     return 0;
+  prefilter f;
+  prefilter_make(&f, pre, cell);
   /* Uniform candidates from the shifted slab, kept if inside and new (a
    * uniform subset), at about take W / N_in tests; given up for the full
    * list after eight times that (N_in' may be short of take). */
@@ -583,7 +609,7 @@ size_t pbvr_layered_choose_shifted(const pbvr_pregen* pre, const pbvr_layered_ce
     for (size_t tries = 0; tries < budget && found < take; ++tries)
     {
       uint32_t i = run_index(&R, pbvr_rng_below(rng, (uint32_t)R.W));
-      if (!shifted_inside(pre, cell, r, i))
+      if (!shifted_inside(pre, cell, &f, r, i))
         continue;
       int fresh = 1;
       if (take > PBVR_SHIFT_LINEAR)
@@ -602,7 +628,7 @@ size_t pbvr_layered_choose_shifted(const pbvr_pregen* pre, const pbvr_layered_ce
   size_t n = 0;
   for (int k = 0; k < 2; ++k)
     for (size_t i = R.b[k]; i < R.e[k]; ++i)
-      if (shifted_inside(pre, cell, r, (uint32_t)i))
+      if (shifted_inside(pre, cell, &f, r, (uint32_t)i))
         chosen[n++] = (uint32_t)i;
   size_t m = take < n ? take : n;
   for (size_t j = 0; j < m; ++j)
