@@ -114,10 +114,20 @@ void pbvr_layered_index_free(pbvr_layered_index* ix)
   memset(ix, 0, sizeof(*ix));
 }
 
+/* Built with -DPBVR_INDEX_STATS, the counts of one thread's queries are
+ * printed at exit: nodes visited, particles tested, N_in, nodes taken whole
+ * (docs/layered.md quotes them). Not thread-safe: for one thread only. */
 #ifdef PBVR_INDEX_STATS
 #include <stdio.h>
-static size_t dbg_q, dbg_nodes, dbg_pts, dbg_in, dbg_inside_nodes;
-__attribute__((destructor)) static void dbg_print(void) { if (dbg_q) fprintf(stderr, "queries %zu nodes/q %.1f pts/q %.1f N_in/q %.1f insidenodes/q %.1f\n", dbg_q, (double)dbg_nodes/dbg_q, (double)dbg_pts/dbg_q, (double)dbg_in/dbg_q, (double)dbg_inside_nodes/dbg_q); }
+static size_t stat_queries, stat_nodes, stat_tested, stat_inside, stat_whole;
+__attribute__((destructor)) static void stat_print(void)
+{
+  if (stat_queries)
+    fprintf(stderr, "index: %zu queries, per query %.1f nodes, %.1f particles tested, N_in %.1f, "
+      "%.1f nodes whole\n", stat_queries, (double)stat_nodes / stat_queries,
+      (double)stat_tested / stat_queries, (double)stat_inside / stat_queries,
+      (double)stat_whole / stat_queries);
+}
 #define STAT(x) x
 #else
 #define STAT(x)
@@ -164,7 +174,7 @@ size_t pbvr_layered_index_count(const pbvr_layered_index* ix, const double K[3][
   while (top > 0)
   {
     struct item it = stack[--top];
-    STAT(++dbg_nodes);
+    STAT(++stat_nodes);
     const double* box = ix->box + 6 * it.node;
     unsigned live = it.live;
     if (live & 48u)
@@ -198,12 +208,12 @@ size_t pbvr_layered_index_count(const pbvr_layered_index* ix, const double K[3][
     if (!live)
     {
       N_in += it.e - it.b;
-      STAT(++dbg_inside_nodes);
+      STAT(++stat_whole);
       continue;
     }
     if (it.e - it.b <= PBVR_INDEX_LEAF)
     {
-      STAT(dbg_pts += it.e - it.b);
+      STAT(stat_tested += it.e - it.b);
       const double* q = ix->q + 3 * it.b;
       const size_t n = it.e - it.b;
       /* The constraints the box meets hold for each of its particles too:
@@ -226,6 +236,6 @@ size_t pbvr_layered_index_count(const pbvr_layered_index* ix, const double K[3][
     stack[top++] = (struct item){ 2 * it.node + 2, m, it.e, live };
     stack[top++] = (struct item){ 2 * it.node + 1, it.b, m, live };
   }
-  STAT(++dbg_q; dbg_in += N_in);
+  STAT(++stat_queries; stat_inside += N_in);
   return N_in;
 }
