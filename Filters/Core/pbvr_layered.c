@@ -1,5 +1,6 @@
 #include "pbvr_layered.h"
 
+#include "pbvr_alloc.h"
 #include "pbvr_error.h"
 #include "pbvr_rng.h"
 
@@ -7,10 +8,52 @@
 #include <stdlib.h>
 #include <string.h>
 
-static int compare_double(const void* a, const void* b)
+/* Sorts a[0, n) ascending: quicksort with a three-way partition around the
+ * median of three, insertion sort below 16, the smaller side first. (The
+ * order of doubles is unique, so any correct sort gives the same array.) */
+static void sort_doubles(double* a, size_t n)
 {
-  double x = *(const double*)a, y = *(const double*)b;
-  return (x > y) - (x < y);
+  while (n > 16)
+  {
+    double x = a[0], y = a[n / 2], z = a[n - 1];
+    double pivot = x < y ? (y < z ? y : (x < z ? z : x)) : (x < z ? x : (y < z ? z : y));
+    size_t lt = 0, i = 0, gt = n; /* [0, lt) < pivot, [lt, i) == pivot, [gt, n) > pivot */
+    while (i < gt)
+    {
+      double v = a[i];
+      if (v < pivot)
+      {
+        a[i++] = a[lt];
+        a[lt++] = v;
+      }
+      else if (v > pivot)
+      {
+        a[i] = a[--gt];
+        a[gt] = v;
+      }
+      else
+        ++i;
+    }
+    if (lt < n - gt)
+    {
+      sort_doubles(a, lt);
+      a += gt;
+      n -= gt;
+    }
+    else
+    {
+      sort_doubles(a + gt, n - gt);
+      n = lt;
+    }
+  }
+  for (size_t i = 1; i < n; ++i)
+  {
+    double v = a[i];
+    size_t j = i;
+    for (; j > 0 && a[j - 1] > v; --j)
+      a[j] = a[j - 1];
+    a[j] = v;
+  }
 }
 
 void pbvr_pregen_free(pbvr_pregen* pre)
@@ -68,7 +111,7 @@ static int make_box(pbvr_pregen* pre, const pbvr_density_table* t, double lo, do
 
 static int make_lookups(pbvr_pregen* pre)
 {
-  pre->ttu = malloc(sizeof(double) * 3 * pre->N);
+  pre->ttu = pbvr_alloc_large(sizeof(double) * 3 * pre->N);
   if (!pre->ttu)
     return PBVR_ERR_MEMORY;
   for (size_t i = 0; i < pre->N; ++i)
@@ -117,10 +160,10 @@ static int make(pbvr_pregen* pre, const pbvr_density_table* t, double lo, double
     pbvr_pregen_free(pre);
     return err;
   }
-  pre->s = malloc(sizeof(double) * N);
-  pre->t1 = malloc(sizeof(double) * N);
-  pre->t2 = malloc(sizeof(double) * N);
-  pre->u = malloc(sizeof(double) * N);
+  pre->s = pbvr_alloc_large(sizeof(double) * N);
+  pre->t1 = pbvr_alloc_large(sizeof(double) * N);
+  pre->t2 = pbvr_alloc_large(sizeof(double) * N);
+  pre->u = pbvr_alloc_large(sizeof(double) * N);
   size_t intervals = (size_t)pre->n - 1;
   size_t* count = malloc(sizeof(size_t) * intervals);
   double* remainder = malloc(sizeof(double) * intervals);
@@ -174,7 +217,7 @@ static int make(pbvr_pregen* pre, const pbvr_density_table* t, double lo, double
       while (pbvr_rng_uniform(&rng) * top > r0 + f * (r1 - r0));
       pre->s[k++] = s0 + f * w;
     }
-    qsort(pre->s + first, count[i], sizeof(double), compare_double);
+    sort_doubles(pre->s + first, count[i]);
     for (size_t j = first; j < k; ++j)
     {
       double x = pre->s[j] - s0;

@@ -1,5 +1,6 @@
 #include "pbvr_layered_index.h"
 
+#include "pbvr_alloc.h"
 #include "pbvr_error.h"
 
 #include <math.h>
@@ -88,8 +89,8 @@ int pbvr_layered_index_build(pbvr_layered_index* ix, const double* t1, const dou
   for (size_t leaves = 1; n > PBVR_INDEX_LEAF * leaves; leaves *= 2)
     slots = 2 * slots + 1;
   /* Ranges at depth d hold at most ceil(n / 2^d) <= LEAF particles. */
-  ix->box = malloc(sizeof(double) * 6 * slots);
-  ix->q = malloc(sizeof(double) * 3 * n);
+  ix->box = pbvr_alloc_large(sizeof(double) * 6 * slots);
+  ix->q = pbvr_alloc_large(sizeof(double) * 3 * n);
   if (!ix->box || !ix->q)
   {
     pbvr_layered_index_free(ix);
@@ -104,6 +105,19 @@ int pbvr_layered_index_build(pbvr_layered_index* ix, const double* t1, const dou
     ix->q[3 * i + 2] = s[i];
   }
   build(ix, 0, 0, n, s_unit > 0.0 ? s_unit : 1.0);
+  /* Built on (t1, t2, s) triples; counted on separate arrays, which the
+   * leaves' loops read two at a time. */
+  double* soa = pbvr_alloc_large(sizeof(double) * 3 * n);
+  if (!soa)
+  {
+    pbvr_layered_index_free(ix);
+    return PBVR_ERR_MEMORY;
+  }
+  for (size_t i = 0; i < n; ++i)
+    for (int c = 0; c < 3; ++c)
+      soa[(size_t)c * n + i] = ix->q[3 * i + (size_t)c];
+  free(ix->q);
+  ix->q = soa;
   return PBVR_OK;
 }
 
@@ -149,6 +163,10 @@ size_t pbvr_layered_index_count(const pbvr_layered_index* ix, const double K[3][
   for (int j = 0; j < 3; ++j)
     w[3][j] = -(K[0][j] + K[1][j] + K[2][j]);
   c[3] = 1.0 - (k0[0] + k0[1] + k0[2]);
+  double aw[4][3];
+  for (int k = 0; k < 4; ++k)
+    for (int j = 0; j < 3; ++j)
+      aw[k][j] = fabs(w[k][j]);
   /* The margin: 1e-12 of the largest magnitude any term reaches in the
    * root's box. */
   const double* root = ix->box;
@@ -198,7 +216,7 @@ size_t pbvr_layered_index_count(const pbvr_layered_index* ix, const double K[3][
       if (!(live & (1u << k)))
         continue;
       double v = w[k][0] * centre[0] + w[k][1] * centre[1] + w[k][2] * centre[2] + c[k];
-      double r = fabs(w[k][0]) * half[0] + fabs(w[k][1]) * half[1] + fabs(w[k][2]) * half[2];
+      double r = aw[k][0] * half[0] + aw[k][1] * half[1] + aw[k][2] * half[2];
       outside |= v + r < -margin;
       if (v - r > margin)
         live &= ~(1u << k);
@@ -214,7 +232,9 @@ size_t pbvr_layered_index_count(const pbvr_layered_index* ix, const double K[3][
     if (it.e - it.b <= PBVR_INDEX_LEAF)
     {
       STAT(stat_tested += it.e - it.b);
-      const double* q = ix->q + 3 * it.b;
+      const double* x = ix->q + it.b;
+      const double* y = x + ix->n;
+      const double* z = y + ix->n;
       const size_t n = it.e - it.b;
       /* The constraints the box meets hold for each of its particles too:
        * where one coordinate alone is live, it alone is tested (computed as
@@ -223,13 +243,17 @@ size_t pbvr_layered_index_count(const pbvr_layered_index* ix, const double K[3][
       {
         const int k = live == 1u ? 0 : (live == 2u ? 1 : 2);
         const double a0 = K[k][0], a1 = K[k][1], a2 = K[k][2], c0 = k0[k];
+        double inside = 0.0; /* a sum of ones in double: exact, and it vectorises */
         for (size_t i = 0; i < n; ++i)
-          N_in += (size_t)(a0 * q[3 * i] + a1 * q[3 * i + 1] + a2 * q[3 * i + 2] + c0 >= 0.0);
+          inside += a0 * x[i] + a1 * y[i] + a2 * z[i] + c0 >= 0.0 ? 1.0 : 0.0;
+        N_in += (size_t)inside;
         continue;
       }
+      double inside = 0.0;
       for (size_t i = 0; i < n; ++i)
-        N_in += (size_t)((q[3 * i + 2] >= S_min) & (q[3 * i + 2] < S_max) &
-          pbvr_barycentric_inside(K, k0, q[3 * i], q[3 * i + 1], q[3 * i + 2]));
+        inside += (z[i] >= S_min) & (z[i] < S_max) & pbvr_barycentric_inside(K, k0, x[i], y[i], z[i])
+          ? 1.0 : 0.0;
+      N_in += (size_t)inside;
       continue;
     }
     size_t m = it.b + (it.e - it.b) / 2;

@@ -30,14 +30,14 @@ static inline int pbvr_barycentric_inside(
   return (b0 >= 0.0) & (b1 >= 0.0) & (b2 >= 0.0) & (b0 + b1 + b2 <= 1.0);
 }
 
-#define PBVR_INDEX_LEAF 32
+#define PBVR_INDEX_LEAF 64
 
 typedef struct pbvr_layered_index
 {
   size_t n;      /* particles */
   size_t nodes;  /* slots of the implicit tree: node i has children 2i+1, 2i+2 */
   double* box;   /* per node: low corner, high corner */
-  double* q;     /* the particles, permuted, (t1, t2, s) each */
+  double* q;     /* the particles, permuted: all t1, then all t2, then all s */
 } pbvr_layered_index;
 
 /* Returns 0 or PBVR_ERR_MEMORY. */

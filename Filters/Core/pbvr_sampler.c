@@ -1,5 +1,7 @@
 #include "pbvr_sampler.h"
 
+#include "pbvr_alloc.h"
+
 #include "pbvr_error.h"
 #include "pbvr_exact.h"
 #include "pbvr_montecarlo.h"
@@ -15,10 +17,6 @@
 #include <string.h>
 
 #include <omp.h>
-
-#if defined(__linux__)
-#include <sys/mman.h>
-#endif
 
 /* Cells per block: the unit of scheduling, of progress, of the ordered
  * partial sums and of the per-pass histograms that place the output in pass
@@ -63,24 +61,6 @@ void pbvr_params_default(pbvr_params* p)
   p->samples = 64;
 }
 
-/* Output arrays (and the per-cell counts): hundreds of megabytes written once. On Linux they are
- * asked for transparent huge pages, which cuts the first-touch page faults
- * (a quarter of the filling time on a virtual machine) by 512 times. The
- * memory is released with free(). */
-static void* alloc_output(size_t bytes)
-{
-  const size_t huge = (size_t)2 << 20;
-  if (bytes < 2 * huge)
-    return malloc(bytes);
-  void* p = NULL;
-  size_t rounded = (bytes + huge - 1) / huge * huge;
-  if (posix_memalign(&p, huge, rounded) != 0)
-    return NULL;
-#if defined(__linux__) && defined(MADV_HUGEPAGE)
-  madvise(p, rounded, MADV_HUGEPAGE);
-#endif
-  return p;
-}
 
 void pbvr_particles_free(pbvr_particles* p)
 {
@@ -727,9 +707,9 @@ static int run(const pbvr_mesh* mesh, const pbvr_density_table* table, const pbv
   const size_t B = ctx.block;
   size_t nblocks = (ncells + B - 1) / B;
   block_sums* blocks = calloc(nblocks ? nblocks : 1, sizeof(block_sums));
-  uint32_t* counts = out ? alloc_output(sizeof(uint32_t) * (ncells ? ncells : 1)) : NULL;
+  uint32_t* counts = out ? pbvr_alloc_large(sizeof(uint32_t) * (ncells ? ncells : 1)) : NULL;
   uint32_t* n_in = out && p->method == PBVR_LAYERED
-    ? alloc_output(sizeof(uint32_t) * (ncells ? ncells : 1)) : NULL;
+    ? pbvr_alloc_large(sizeof(uint32_t) * (ncells ? ncells : 1)) : NULL;
   /* hist[b buckets + r]: block b's particles in bucket r; then where they start. */
   size_t* hist = out ? malloc(sizeof(size_t) * (nblocks ? nblocks : 1) * ctx.buckets) : NULL;
   if (!blocks || (out && (!counts || !hist || (p->method == PBVR_LAYERED && !n_in))))
@@ -752,10 +732,10 @@ static int run(const pbvr_mesh* mesh, const pbvr_density_table* table, const pbv
    * the earlier blocks' of pass r (an exclusive scan, pass by pass). */
   size_t n = st->particles;
   size_t alloc = n ? n : 1;
-  out->xyz = alloc_output(sizeof(float) * 3 * alloc);
-  out->scalar = alloc_output(sizeof(float) * alloc);
-  out->pass = alloc_output(sizeof(uint16_t) * alloc);
-  out->normal = p->compute_normals ? alloc_output(sizeof(float) * 3 * alloc) : NULL;
+  out->xyz = pbvr_alloc_large(sizeof(float) * 3 * alloc);
+  out->scalar = pbvr_alloc_large(sizeof(float) * alloc);
+  out->pass = pbvr_alloc_large(sizeof(uint16_t) * alloc);
+  out->normal = p->compute_normals ? pbvr_alloc_large(sizeof(float) * 3 * alloc) : NULL;
   out->pass_offsets = by_pass ? malloc(sizeof(size_t) * ((size_t)R + 1)) : NULL;
   if (!out->xyz || !out->scalar || !out->pass || (by_pass && !out->pass_offsets) ||
     (p->compute_normals && !out->normal))
