@@ -635,14 +635,14 @@ size_t pbvr_layered_choose_shifted(const pbvr_pregen* pre, const pbvr_layered_ce
   /* Uniform candidates from the shifted slab, kept if inside and new (a
    * uniform subset), at about take W / N_in tests; given up for the full
    * list after eight times that (N_in' may be short of take). */
-  if (take <= N_in)
+  size_t cap = 1; /* the set of the chosen: a power of two, at least 2 take */
+  while (cap < 2 * take)
+    cap *= 2;
+  if (take <= N_in && (take <= PBVR_SHIFT_LINEAR || cap <= pre->N))
   {
     uint32_t mask = 0;
     if (take > PBVR_SHIFT_LINEAR)
     {
-      size_t cap = 1;
-      while (cap < 2 * take)
-        cap *= 2;
       mask = (uint32_t)(cap - 1);
       memset(table, 0xff, sizeof(uint32_t) * cap);
     }

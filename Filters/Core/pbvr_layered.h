@@ -154,7 +154,7 @@ void pbvr_layered_shifted(
 /* Chooses min(take, N_in') distinct particles of the shifted set inside
  * Tet'' (N_in' its inside count), uniformly, into chosen[] (room for N);
  * `N_in` is the unshifted count, the expected size of N_in'. `table` has
- * room for 2 N. Returns how many were chosen: fewer than take
+ * room for N. Returns how many were chosen: fewer than take
  * is a shortage, for the caller to fill. */
 size_t pbvr_layered_choose_shifted(const pbvr_pregen* pre, const pbvr_layered_cell* cell,
   const pbvr_layered_shift* r, size_t take, size_t N_in, pbvr_rng* rng, uint32_t* chosen,

@@ -61,7 +61,6 @@ void pbvr_params_default(pbvr_params* p)
   p->samples = 64;
 }
 
-
 void pbvr_particles_free(pbvr_particles* p)
 {
   free(p->xyz);
@@ -101,7 +100,7 @@ typedef struct scratch
   pbvr_exact_alias* alias;
   uint32_t* alias_work;
   uint32_t* inside; /* LAYERED: indices of the pre-generated particles in the cell */
-  uint32_t* chosen_set; /* LAYERED, independent: 2 N slots, the particles a pass chose */
+  uint32_t* chosen_set; /* LAYERED, independent: N slots, the particles a pass chose */
   uint16_t* passes;
   size_t passes_cap;
   size_t* pass_count; /* R counters, for cells with many particles */
@@ -120,7 +119,7 @@ static int scratch_init(scratch* s, const run_context* ctx)
   if (layered)
     s->inside = malloc(sizeof(uint32_t) * ctx->params->pregen->N);
   if (independent)
-    s->chosen_set = malloc(sizeof(uint32_t) * 2 * ctx->params->pregen->N);
+    s->chosen_set = malloc(sizeof(uint32_t) * ctx->params->pregen->N);
   int ok = s->pieces && s->alias && s->alias_work && s->pass_count && (s->inside || !layered) &&
     (s->chosen_set || !independent);
   return ok ? PBVR_OK : PBVR_ERR_MEMORY;

@@ -330,6 +330,18 @@ int main(void)
   /* The two modes count alike: the same N_in, the same rounding. */
   CHECK_INT(sti.particles, st.particles);
   CHECK_DBL(sti.estimate, st.estimate);
+  /* Dense passes (particles 5 times smaller: about 25 times as many, most
+   * passes of a cell above 32), whose picks go through the set of the chosen. */
+  pbvr_density_table dense;
+  CHECK_INT(pbvr_density_build(&dense, x, a, 6, 0.0, 1.0, 1.0, 0.002, 64), PBVR_OK);
+  pbvr_pregen dense_pre;
+  CHECK_INT(pbvr_pregen_make(&dense_pre, &dense, 100000, 5), PBVR_OK);
+  summary sdn =
+    check_run(&mesh, &dense, &dense_pre, 2, 1.0 / 1024.0, 0, PBVR_LAYERED_INDEPENDENT, 25, &sti);
+  report("independent, dense, N = 1e5, R = 2 (every 25th cell)", &sdn, &sti);
+  CHECK(sdn.particles > 20 * sm.particles / 2); /* sm: R = 4 at 25 times fewer per pass */
+  pbvr_pregen_free(&dense_pre);
+  pbvr_density_free(&dense);
   CHECK(sm.particles > 10000);
 
   /* Against EXACT's total. */
