@@ -14,7 +14,10 @@ independent seeds (the ensemble noise), and so must the RMSE between 1 and
 2 ranks with an opaque sphere (made on rank 0) cutting through the
 particles. Measured: 0.0294 (0.0282 with the sphere) against a noise of
 0.0771; averaging each rank's own particles and compositing gives 0.040
-(0.52 of the noise) and fails, dropping the particles fails by far. The
+(0.52 of the noise) and fails, dropping the particles fails by far. That
+difference is ParaView's FXAA, which smooths the composited image of
+several ranks and not the frame of one: with it off the 1-, 2- and 4-rank
+pictures must be identical, pixel for pixel (the sphere's too). The
 same bound holds between 1 and 2 ranks for the PBVR representation on the
 grid itself (mpi_render.py's "grid" mode: each rank samples its pieces inside
 the representation). Exits 77 (skip) without the datasets.
@@ -84,8 +87,10 @@ def rmse(a, b):
 
 render = os.path.join(os.path.dirname(os.path.abspath(__file__)), "mpi_render.py")
 pngs = {}
-for n, seed, extra in ((1, 1, ""), (1, 2, ""), (2, 1, ""), (4, 1, ""), (1, 1, "sphere"),
-                       (2, 1, "sphere"), (1, 1, "grid"), (1, 2, "grid"), (2, 1, "grid")):
+runs = ((1, 1, ""), (1, 2, ""), (2, 1, ""), (4, 1, ""), (1, 1, "sphere"), (2, 1, "sphere"),
+        (1, 1, "grid"), (1, 2, "grid"), (2, 1, "grid"), (1, 1, "nofxaa"), (2, 1, "nofxaa"),
+        (4, 1, "nofxaa"), (1, 1, "sphere-nofxaa"), (2, 1, "sphere-nofxaa"))
+for n, seed, extra in runs:
     png = os.path.join(out, "mpi-render-np%d-seed%d%s.png" % (n, seed, extra))
     if os.path.exists(png):
         os.remove(png)
@@ -98,7 +103,7 @@ for n, seed, extra in ((1, 1, ""), (1, 2, ""), (2, 1, ""), (4, 1, ""), (1, 1, "s
         failures.append("rendering on %d ranks failed" % n)
     else:
         pngs[(n, seed, extra)] = image(png)
-if len(pngs) == 9:
+if len(pngs) == len(runs):
     noise = rmse(pngs[(1, 1, "")], pngs[(1, 2, "")])
     e2, e4 = rmse(pngs[(1, 1, "")], pngs[(2, 1, "")]), rmse(pngs[(1, 1, "")], pngs[(4, 1, "")])
     es = rmse(pngs[(1, 1, "sphere")], pngs[(2, 1, "sphere")])
@@ -113,5 +118,15 @@ if len(pngs) == 9:
     print("the representation on the grid: RMSE 1 vs 2 ranks %.4f, two seeds on 1 rank %.4f" % (eg, grid_noise))
     if not (grid_noise > 0 and eg <= 0.45 * grid_noise):
         failures.append("the grid's PBVR picture depends on the number of ranks")
+    # ParaView's FXAA smooths the composited image of several ranks and not
+    # the frame of one: without it the pictures are the same, pixel for pixel.
+    nofxaa = [np.array_equal(pngs[(1, 1, "nofxaa")], pngs[(n, 1, "nofxaa")]) for n in (2, 4)]
+    e2n = rmse(pngs[(1, 1, "nofxaa")], pngs[(2, 1, "nofxaa")])
+    esn = rmse(pngs[(1, 1, "sphere-nofxaa")], pngs[(2, 1, "sphere-nofxaa")])
+    print("without FXAA: 1 vs 2 ranks RMSE %.4f (%s), 1 vs 4 ranks %s; with the sphere 1 vs 2 "
+          "ranks %.4f" % (e2n, "identical" if nofxaa[0] else "different",
+                          "identical" if nofxaa[1] else "different", esn))
+    if not all(nofxaa):
+        failures.append("without FXAA the pictures of 1, 2 and 4 ranks differ")
 print("FAIL " + "; ".join(failures) if failures else "PBVR_MPI_OK")
 sys.exit(1 if failures else 0)
