@@ -7,7 +7,8 @@
 # threads); SPX with N = 100,000 (2 threads); the KVS comparison (6,000 tets
 # of a distance field, a tent TF on [0.3, 0.7], N = 800,000, R = 1, one
 # thread); a distance field whose data reach beyond a TF with a non-zero end
-# (count only, against the reference quadrature).
+# (count only, against the reference quadrature); Blunt Fin with its smooth
+# ramp (R = 144, 2 threads), where Layered pays most for its independence.
 set -euo pipefail
 cd "$(dirname "$0")/../.."
 bench=build/Testing/Benchmark/pbvr-bench
@@ -26,3 +27,7 @@ $bench --no-header --synthetic 10 --field distance --tf "$tf/tent-0.3-0.7.json" 
   --method layered,layered-paper --pregen 800000 --repeat 1 --threads 1 --trials "$trials"
 $bench --no-header --synthetic 40 --field distance --tf "$tf/narrow-0.5-1.0.json" \
   --method exact,layered,layered-paper --pregen 100000 --threads 2 --trials "$trials" --count-only
+if [ -f "$data/bluntfin_tets.vtu" ]; then
+  $bench --no-header --input "$data/bluntfin_tets.vtu" --array Density --tf "$tf/bluntfin-smooth.json" \
+    --method exact,layered,layered-paper --threads 2 --trials "$trials" --reference exact
+fi
