@@ -131,7 +131,7 @@ def table(csv_path):
         med = secs[len(secs) // 2]
         r = rs[0]
         print("| %s | %s | %s | %s | %s | %s | %.3g | %.3g | %s | %.6g | %.6g | %.2e |" % (
-            r["dataset"], r["cells"], r["method"], r["pregen"] if r["method"] == "layered" else "",
+            r["dataset"], r["cells"], r["method"], r["pregen"] if r["method"].startswith("layered") else "",
             r["samples"] if r["method"] == "montecarlo" else "", r["threads"], med,
             float(r["pregen_seconds"]), r["particles"], float(r["estimate"]), float(r["exact"]),
             float(r["rel_error"])))
