@@ -674,12 +674,6 @@ size_t pbvr_layered_choose_shifted(const pbvr_pregen* pre, const pbvr_layered_ce
       if (shifted_inside(pre, cell, &f, r, (uint32_t)i))
         chosen[n++] = (uint32_t)i;
   size_t m = take < n ? take : n;
-  for (size_t j = 0; j < m; ++j)
-  {
-    size_t pick = j + pbvr_rng_below(rng, (uint32_t)(n - j));
-    uint32_t c = chosen[pick];
-    chosen[pick] = chosen[j];
-    chosen[j] = c;
-  }
+  pbvr_rng_choose(rng, chosen, n, m);
   return m;
 }

@@ -16,6 +16,7 @@
 #ifndef PBVR_RNG_H
 #define PBVR_RNG_H
 
+#include <stddef.h>
 #include <stdint.h>
 
 enum { PBVR_STREAM_COUNT = 1, PBVR_STREAM_PLACE = 2, PBVR_STREAM_PREGEN = 3, PBVR_STREAM_SHIFT = 4 };
@@ -70,6 +71,19 @@ static inline uint32_t pbvr_rng_below(pbvr_rng* r, uint32_t n)
     }
   }
   return (uint32_t)(m >> 32);
+}
+
+/* m of the n entries of a, uniformly without replacement, moved to a[0, m)
+ * (a partial Fisher-Yates shuffle; any order of a in, a uniform subset out). */
+static inline void pbvr_rng_choose(pbvr_rng* r, uint32_t* a, size_t n, size_t m)
+{
+  for (size_t j = 0; j < m; ++j)
+  {
+    size_t pick = j + pbvr_rng_below(r, (uint32_t)(n - j));
+    uint32_t c = a[pick];
+    a[pick] = a[j];
+    a[j] = c;
+  }
 }
 
 #endif

@@ -358,13 +358,10 @@ static void layered_select(const pbvr_params* p, const pbvr_layered_cell* cell, 
     pbvr_layered_insert(p->pregen, cell, s->inside);
     *list_built = 1;
   }
+  pbvr_rng_choose(rng, s->inside, N_in, take);
   for (size_t j = 0; j < take; ++j)
   {
-    size_t pick = j + pbvr_rng_below(rng, (uint32_t)(N_in - j));
-    uint32_t chosen = s->inside[pick];
-    s->inside[pick] = s->inside[j];
-    s->inside[j] = chosen;
-    pbvr_layered_to_local(p->pregen, cell, chosen, x);
+    pbvr_layered_to_local(p->pregen, cell, s->inside[j], x);
     emit(w, x, pbvr_tet_scalar(tet, x), pass);
   }
 }
