@@ -61,7 +61,6 @@ void pbvr_pregen_free(pbvr_pregen* pre)
   free(pre->s);
   free(pre->t1);
   free(pre->t2);
-  free(pre->u);
   free(pre->ttu);
   free(pre->s_box);
   free(pre->rho_box);
@@ -109,17 +108,16 @@ static int make_box(pbvr_pregen* pre, const pbvr_density_table* t, double lo, do
   return PBVR_OK;
 }
 
+/* The box's mass below s = S_k + x in interval k (0 <= x <= its width). */
+static double mass_below(const pbvr_pregen* pre, int k, double x)
+{
+  double w = pre->s_box[k + 1] - pre->s_box[k];
+  double r0 = pre->rho_box[k], r1 = pre->rho_box[k + 1];
+  return pre->cum_box[k] + (w > 0.0 ? x * (r0 + 0.5 * (r1 - r0) * x / w) : 0.0);
+}
+
 static int make_lookups(pbvr_pregen* pre)
 {
-  pre->ttu = pbvr_alloc_large(sizeof(double) * 3 * pre->N);
-  if (!pre->ttu)
-    return PBVR_ERR_MEMORY;
-  for (size_t i = 0; i < pre->N; ++i)
-  {
-    pre->ttu[3 * i] = pre->t1[i];
-    pre->ttu[3 * i + 1] = pre->t2[i];
-    pre->ttu[3 * i + 2] = pre->u[i];
-  }
   pre->nu = pre->N / 4 + 1;
   pre->u_first = malloc(sizeof(uint32_t) * (pre->nu + 1));
   pre->ninv = 4 * pre->n;
@@ -130,7 +128,7 @@ static int make_lookups(pbvr_pregen* pre)
   for (size_t j = 0; j <= pre->nu; ++j)
   {
     double x = (double)j / (double)pre->nu;
-    while (i < pre->N && pre->u[i] < x)
+    while (i < pre->N && pre->ttu[3 * i + 2] < x)
       ++i;
     pre->u_first[j] = (uint32_t)i;
   }
@@ -163,11 +161,11 @@ static int make(pbvr_pregen* pre, const pbvr_density_table* t, double lo, double
   pre->s = pbvr_alloc_large(sizeof(double) * N);
   pre->t1 = pbvr_alloc_large(sizeof(double) * N);
   pre->t2 = pbvr_alloc_large(sizeof(double) * N);
-  pre->u = pbvr_alloc_large(sizeof(double) * N);
+  pre->ttu = pbvr_alloc_large(sizeof(double) * 3 * N);
   size_t intervals = (size_t)pre->n - 1;
   size_t* count = malloc(sizeof(size_t) * intervals);
   double* remainder = malloc(sizeof(double) * intervals);
-  if (!pre->s || !pre->t1 || !pre->t2 || !pre->u || !count || !remainder)
+  if (!pre->s || !pre->t1 || !pre->t2 || !pre->ttu || !count || !remainder)
   {
     free(count);
     free(remainder);
@@ -219,16 +217,12 @@ static int make(pbvr_pregen* pre, const pbvr_density_table* t, double lo, double
     }
     sort_doubles(pre->s + first, count[i]);
     for (size_t j = first; j < k; ++j)
-    {
-      double x = pre->s[j] - s0;
-      double mass = pre->cum_box[i] + x * (r0 + 0.5 * (r1 - r0) * x / w);
-      pre->u[j] = fmin(1.0, fmax(0.0, mass / M));
-    }
+      pre->ttu[3 * j + 2] = fmin(1.0, fmax(0.0, mass_below(pre, (int)i, pre->s[j] - s0) / M));
   }
   for (size_t j = 0; j < N; ++j)
   {
-    pre->t1[j] = pbvr_rng_uniform(&rng);
-    pre->t2[j] = pbvr_rng_uniform(&rng);
+    pre->ttu[3 * j] = pre->t1[j] = pbvr_rng_uniform(&rng);
+    pre->ttu[3 * j + 1] = pre->t2[j] = pbvr_rng_uniform(&rng);
   }
   free(count);
   free(remainder);
@@ -296,9 +290,7 @@ static double box_cdf(const pbvr_pregen* pre, double s)
   int k = box_interval(pre, s);
   double s0 = pre->s_box[k], w = pre->s_box[k + 1] - s0;
   double x = fmin(fmax(s - s0, 0.0), w);
-  double r0 = pre->rho_box[k], r1 = pre->rho_box[k + 1];
-  double mass = pre->cum_box[k] + (w > 0.0 ? x * (r0 + 0.5 * (r1 - r0) * x / w) : 0.0);
-  return fmin(1.0, fmax(0.0, mass / pre->M));
+  return fmin(1.0, fmax(0.0, mass_below(pre, k, x) / pre->M));
 }
 
 /* The interval of the box whose mass holds u M: cum_box[k] <= u M. */
@@ -492,7 +484,7 @@ static size_t u_bound(const pbvr_pregen* pre, double x)
 {
   double jf = x * (double)pre->nu;
   size_t i = pre->u_first[jf <= 0.0 ? 0 : (jf >= (double)pre->nu ? pre->nu : (size_t)jf)];
-  while (i < pre->N && pre->u[i] < x)
+  while (i < pre->N && pre->ttu[3 * i + 2] < x)
     ++i;
   return i;
 }
@@ -500,7 +492,7 @@ static size_t u_bound(const pbvr_pregen* pre, double x)
 static size_t u_after(const pbvr_pregen* pre, double x)
 {
   size_t i = u_bound(pre, x);
-  while (i < pre->N && pre->u[i] <= x)
+  while (i < pre->N && pre->ttu[3 * i + 2] <= x)
     ++i;
   return i;
 }

@@ -57,8 +57,9 @@ typedef struct pbvr_pregen
   double* s;  /* sorted */
   double* t1;
   double* t2;
-  double* u;  /* F(s) / M in [0, 1]: the particle's place in the box's mass */
-  double* ttu; /* (t1, t2, u) of each, together: a shifted pass reads them at random */
+  /* (t1, t2, u) of each, together (a shifted pass reads them at random), u
+   * = F(s) / M in [0, 1] the particle's place in the box's mass, ascending */
+  double* ttu;
   double M;   /* ∫ ρ ds over the box */
   /* The box's density along s: knots s_box[0] = the box's low end ..
    * s_box[n-1] = its high end, ρ there, and F at each knot. */
