@@ -120,10 +120,36 @@ static double clamp01(ld x)
   return x < 0.0L ? 0.0 : x > 1.0L ? 1.0 : (double)x;
 }
 
-/* The Rosenblatt transform (u1, u2, u3) of an object-space position. */
-static void rosenblatt(
-  const pbvr_ref_tet* r, const pbvr_ref_cdf* cdf, const ld ea[3], const ld eb[3], const double xp[3], double u[3])
+/* One cell's reference: its long-double geometry, the CDF of ρ A in it
+ * and a basis of its planes s = const. Initialised in place (cdf points at
+ * r); freed with cell_reference_free. */
+typedef struct cell_reference
 {
+  pbvr_ref_tet r;
+  pbvr_ref_cdf cdf;
+  ld ea[3], eb[3];
+} cell_reference;
+
+static void cell_reference_init(cell_reference* c, const pbvr_density_table* table,
+  const double v[4][3], const double S[4])
+{
+  pbvr_ref_tet_init(&c->r, v, S, table->range_min, table->range_max);
+  pbvr_ref_cdf_init(&c->cdf, table, &c->r);
+  pbvr_ref_plane_basis(&c->r, c->ea, c->eb);
+}
+
+static void cell_reference_free(cell_reference* c)
+{
+  pbvr_ref_cdf_free(&c->cdf);
+}
+
+/* The Rosenblatt transform (u1, u2, u3) of an object-space position. */
+static void rosenblatt(const cell_reference* c, const double xp[3], double u[3])
+{
+  const pbvr_ref_tet* r = &c->r;
+  const pbvr_ref_cdf* cdf = &c->cdf;
+  const ld* ea = c->ea;
+  const ld* eb = c->eb;
   ld xl[3] = { xp[0], xp[1], xp[2] };
   long double s = r->t[0];
   for (int k = 0; k < 3; ++k)
@@ -183,12 +209,8 @@ static void test_direct_draws(void)
       CHECK_NEAR(implied[i], share, 1e-12);
     }
     free(implied);
-    pbvr_ref_tet r;
-    pbvr_ref_tet_init(&r, v, S, 0.0, 1.0);
-    pbvr_ref_cdf cdf;
-    pbvr_ref_cdf_init(&cdf, &table, &r);
-    ld ea[3], eb[3];
-    pbvr_ref_plane_basis(&r, ea, eb);
+    cell_reference ref;
+    cell_reference_init(&ref, &table, v, S);
     test_bary bary;
     test_bary_init(&bary, v);
     enum { ND = 50000 };
@@ -207,7 +229,7 @@ static void test_direct_draws(void)
         double xo[3] = { v[0][0] + xl[0], v[0][1] + xl[1], v[0][2] + xl[2] }, lam[4], uu[3];
         test_bary_eval(&bary, xo, lam);
         outside += fmin(fmin(lam[0], lam[1]), fmin(lam[2], lam[3])) < -1e-12;
-        rosenblatt(&r, &cdf, ea, eb, xo, uu);
+        rosenblatt(&ref, xo, uu);
         for (int k = 0; k < 3; ++k)
           u[k][n] = uu[k];
       }
@@ -224,7 +246,7 @@ static void test_direct_draws(void)
     printf("direct draws: %zu pieces, alias and search pass KS\n", np);
     for (int k = 0; k < 3; ++k)
       free(u[k]);
-    pbvr_ref_cdf_free(&cdf);
+    cell_reference_free(&ref);
     free(pieces);
     free(alias);
     free(work);
@@ -259,19 +281,15 @@ static double layered_ks(pbvr_layered_mode mode, double* D1, size_t* count)
   pbvr_particles out;
   pbvr_stats st;
   CHECK_INT(pbvr_sample(&mesh, &table, &p, &out, &st), PBVR_OK);
-  pbvr_ref_tet r;
-  pbvr_ref_tet_init(&r, v, S, 0.0, 1.0);
-  pbvr_ref_cdf cdf;
-  pbvr_ref_cdf_init(&cdf, &table, &r);
-  ld ea[3], eb[3];
-  pbvr_ref_plane_basis(&r, ea, eb);
+  cell_reference ref;
+  cell_reference_init(&ref, &table, v, S);
   double* u[3];
   for (int k = 0; k < 3; ++k)
     u[k] = malloc(sizeof(double) * (out.count ? out.count : 1));
   for (size_t i = 0; i < out.count; ++i)
   {
     double xo[3] = { out.xyz[3 * i], out.xyz[3 * i + 1], out.xyz[3 * i + 2] }, uu[3];
-    rosenblatt(&r, &cdf, ea, eb, xo, uu);
+    rosenblatt(&ref, xo, uu);
     for (int k = 0; k < 3; ++k)
       u[k][i] = uu[k];
   }
@@ -285,7 +303,7 @@ static double layered_ks(pbvr_layered_mode mode, double* D1, size_t* count)
     free(u[k]);
   }
   *count = out.count;
-  pbvr_ref_cdf_free(&cdf);
+  cell_reference_free(&ref);
   pbvr_particles_free(&out);
   pbvr_pregen_free(&pre);
   pbvr_density_free(&table);
@@ -401,13 +419,9 @@ int main(void)
       continue;
     double v[4][3], S[4];
     test_cell_data(&mesh, c, v, S);
-    pbvr_ref_tet r;
-    pbvr_ref_tet_init(&r, v, S, table.range_min, table.range_max);
-    pbvr_ref_cdf cdf;
-    pbvr_ref_cdf_init(&cdf, &table, &r);
-    ld ea[3], eb[3];
-    pbvr_ref_plane_basis(&r, ea, eb);
-    double gdata = (double)r.gnorm * (table.range_max - table.range_min);
+    cell_reference ref;
+    cell_reference_init(&ref, &table, v, S);
+    double gdata = (double)ref.r.gnorm * (table.range_max - table.range_min);
     for (size_t i = offsets[c]; i < offsets[c + 1]; ++i)
     {
       double xp[3] = { out.xyz[3 * i], out.xyz[3 * i + 1], out.xyz[3 * i + 2] };
@@ -427,17 +441,17 @@ int main(void)
             out.scalar[i], Si);
       }
       for (int k = 0; k < 3; ++k)
-        if (!(fabs(out.normal[3 * i + k] + (double)(r.g[k] / r.gnorm)) <= 1e-6))
+        if (!(fabs(out.normal[3 * i + k] + (double)(ref.r.g[k] / ref.r.gnorm)) <= 1e-6))
           ++bad_normal;
       if (out.pass[i] < R)
         pass_counts[out.pass[i]]++;
       double uu[3];
-      rosenblatt(&r, &cdf, ea, eb, xp, uu);
+      rosenblatt(&ref, xp, uu);
       u1[i] = uu[0];
       u2[i] = uu[1];
       u3[i] = uu[2];
     }
-    pbvr_ref_cdf_free(&cdf);
+    cell_reference_free(&ref);
   }
   printf("most negative barycentric coordinate %.3g\n", worst_lambda);
   CHECK_INT(outside, 0);
