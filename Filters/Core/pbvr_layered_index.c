@@ -97,7 +97,6 @@ int pbvr_layered_index_build(pbvr_layered_index* ix, const double* t1, const dou
     return PBVR_ERR_MEMORY;
   }
   ix->n = n;
-  ix->nodes = slots;
   for (size_t i = 0; i < n; ++i)
   {
     ix->q[3 * i] = t1[i];

@@ -35,8 +35,8 @@ static inline int pbvr_barycentric_inside(
 typedef struct pbvr_layered_index
 {
   size_t n;      /* particles */
-  size_t nodes;  /* slots of the implicit tree: node i has children 2i+1, 2i+2 */
-  double* box;   /* per node: low corner, high corner */
+  double* box;   /* per node of the implicit tree (node i has children 2i+1,
+                    2i+2): low corner, high corner */
   double* q;     /* the particles, permuted: all t1, then all t2, then all s */
 } pbvr_layered_index;
 
