@@ -78,6 +78,21 @@ if(PBVR_PARAVIEW)
     FAIL_REGULAR_EXPRESSION "PBVR_GUI_FAIL;Traceback;Success =  false;event FAILED;Couldn.t find object")
 endif()
 
+# The Sampling Method combo box in the properties panel, clicked to Layered
+# and to Layered (paper) by XML playback: each click samples again and draws.
+if(PBVR_PARAVIEW)
+  configure_file(gui_sampling_method.xml.in gui_sampling_method.xml @ONLY)
+  add_test(NAME gui.sampling_method
+    COMMAND ${PBVR_PARAVIEW} --dr --plugin-search-paths=$<TARGET_FILE_DIR:PBVR> --plugins=PBVR
+            --script=${CMAKE_CURRENT_SOURCE_DIR}/gui_pbvr_setup.py
+            --test-script=${CMAKE_CURRENT_BINARY_DIR}/gui_sampling_method.xml --exit)
+  set_tests_properties(gui.sampling_method PROPERTIES TIMEOUT 300 LABELS gui
+    ENVIRONMENT "PBVR_GUI_DATA=${PROJECT_SOURCE_DIR}/../shared/data/spx.vtu;PBVR_GUI_DIR=${CMAKE_CURRENT_BINARY_DIR}/gui_sampling_method"
+    PASS_REGULAR_EXPRESSION "PBVR_GUI_SAMPLING_OK"
+    SKIP_REGULAR_EXPRESSION "PBVR_GUI_SKIP"
+    FAIL_REGULAR_EXPRESSION "PBVR_GUI_FAIL;Traceback;Success =  false;event FAILED;Couldn.t find object")
+endif()
+
 # Distributed sampling and rendering under ParaView's MPI (pvbatch), 1, 2 and 4 ranks.
 find_program(PBVR_MPIEXEC mpiexec)
 if(PBVR_PVPYTHON AND PBVR_PVBATCH AND PBVR_MPIEXEC)
