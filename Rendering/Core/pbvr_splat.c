@@ -329,10 +329,11 @@ static int64_t draw(const frame* f, const pbvr_splat_block* b, int64_t first, in
   return touched;
 }
 
-/* Adds the pass (the particles of blocks[..].offsets[r] ..) to the sums and
+/* Adds the pass (the particles of blocks[..].offsets[r] ..) to the sums, or
+ * with `out` writes its kept pixels there (touched of them) instead, and
  * clears what it drew. */
 static void add_pass(const frame* f, const pbvr_splat_block* blocks, int nblocks, int r,
-  pass_image* im, int64_t touched)
+  pass_image* im, int64_t touched, pbvr_splat_hit* out)
 {
   for (int64_t t = 0; t < touched; t++)
   {
@@ -364,6 +365,17 @@ static void add_pass(const frame* f, const pbvr_splat_block* blocks, int nblocks
       j++;
     }
     const uint64_t c = shade(f, &blocks[j], blocks[j].offsets[r] + i);
+    im->key[q] = CLEARED;
+    if (out)
+    {
+      pbvr_splat_hit* h = out + t;
+      h->pixel = (uint32_t)q;
+      h->depth = (uint32_t)(k >> 32);
+      for (int e = 0; e < 3; e++)
+        h->rgb[e] = (uint16_t)((c >> (16 * e)) & 0xFFFF);
+      h->pass = (uint16_t)r;
+      continue;
+    }
     struct sums* s = im->sum + q;
     s->rgb[0] += (uint32_t)(c & 0xFFFF);
     s->rgb[1] += (uint32_t)((c >> 16) & 0xFFFF);
@@ -373,7 +385,6 @@ static void add_pass(const frame* f, const pbvr_splat_block* blocks, int nblocks
     const uint32_t zb = (uint32_t)(k >> 32);
     memcpy(&z, &zb, sizeof z);
     s->depth += (uint64_t)((double)z * DEPTH_ONE);
-    im->key[q] = CLEARED;
   }
 }
 
@@ -458,6 +469,211 @@ static int reserve(pbvr_splat_workspace* ws, int T, size_t pixels)
   return 0;
 }
 
+/* What a call draws with: the workspace (the caller's or its own), the
+ * table in float, the threads, the view in float. */
+typedef struct call
+{
+  pbvr_splat_workspace* ws;
+  int own_ws;
+  float* lut;
+  int T;
+  size_t pixels;
+  frame f;
+} call;
+
+static void end_call(call* c)
+{
+  free(c->lut);
+  if (c->own_ws)
+    pbvr_splat_workspace_free(c->ws);
+}
+
+static int begin_call(call* c, pbvr_splat_workspace* workspace, const pbvr_splat_view* view,
+  int threads)
+{
+  memset(c, 0, sizeof *c);
+  c->pixels = (size_t)view->width * (size_t)view->height;
+  c->ws = workspace ? workspace : pbvr_splat_workspace_new();
+  c->own_ws = !workspace;
+  int failed = c->ws == NULL;
+  if (!failed && view->lut && view->lut_size > 0)
+  {
+    c->lut = malloc(3 * (size_t)view->lut_size * sizeof *c->lut);
+    failed = c->lut == NULL;
+    for (int k = 0; c->lut && k < view->lut_size; k++)
+      for (int j = 0; j < 3; j++)
+        c->lut[3 * k + j] = view->lut[4 * k + j] * (1.0f / 255.0f);
+  }
+  /* Each thread's images take PIXEL_BYTES a pixel (36: 300 MB for a
+   * 3840 x 2160 frame): the threads are capped to IMAGE_MEMORY together,
+   * and fewer are tried when memory runs out. The frame is the same. */
+  const size_t PIXEL_BYTES = sizeof(uint64_t) + sizeof(int32_t) + sizeof(struct sums);
+  const size_t IMAGE_MEMORY = (size_t)1 << 30;
+  int T = threads > 0 ? threads : omp_get_max_threads();
+  const size_t cap = IMAGE_MEMORY / (c->pixels * PIXEL_BYTES);
+  if ((size_t)T > cap)
+    T = cap > 0 ? (int)cap : 1;
+  while (!failed && T > 1 && reserve(c->ws, T, c->pixels) != 0)
+    T /= 2;
+  failed = failed || reserve(c->ws, T, c->pixels) != 0;
+  c->T = T;
+  if (failed)
+  {
+    end_call(c);
+    return -1;
+  }
+  set_frame(&c->f, view, c->lut);
+  /* No scene depth test where nothing opaque was drawn (all 1). */
+  if (c->f.scene)
+  {
+    int any = 0;
+    for (size_t q = 0; q < c->pixels && !any; q++)
+      any = c->f.scene[q] < 1.0f;
+    if (!any)
+      c->f.scene = NULL;
+  }
+  return 0;
+}
+
+/* The kept pixels of one pass, or the sums: where add_pass puts a pass.
+ * With hits, pass r's touched pixels go to a new array hits[r - first]
+ * (counts[r - first] of them; NULL and 0 when it kept none or memory ran
+ * out, then *failed is set). */
+typedef struct sink
+{
+  int first;
+  pbvr_splat_hit** hits;
+  int64_t* counts;
+  int failed;
+} sink;
+
+static void finish_pass(const frame* f, const pbvr_splat_block* blocks, int nblocks, int r,
+  pass_image* im, int64_t touched, sink* out)
+{
+  pbvr_splat_hit* h = NULL;
+  if (out)
+  {
+    h = touched > 0 ? malloc((size_t)touched * sizeof *h) : NULL;
+    if (touched > 0 && !h)
+    {
+      out->failed = 1;
+      for (int64_t t = 0; t < touched; t++)
+        im->key[im->touched[t]] = CLEARED;
+      return;
+    }
+    out->hits[r - out->first] = h;
+    out->counts[r - out->first] = touched;
+    if (!h)
+      return;
+  }
+  add_pass(f, blocks, nblocks, r, im, touched, h);
+}
+
+/* Draws passes first .. first + count - 1 into the sums or into `out`;
+ * returns the particles drawn. */
+static int64_t draw_passes(call* c, const pbvr_splat_block* blocks, int nblocks, int first,
+  int count, sink* out)
+{
+  const frame* f = &c->f;
+  pbvr_splat_workspace* ws = c->ws;
+  int T = c->T;
+  int64_t drawn = 0;
+  if (count >= T)
+  {
+    /* A pass a thread, each into its own image. */
+#pragma omp parallel num_threads(T) reduction(+ : drawn)
+    {
+      pass_image* im = &ws->images[omp_get_thread_num()];
+#pragma omp for schedule(dynamic, 1)
+      for (int r = first; r < first + count; r++)
+      {
+        int64_t touched = 0;
+        uint32_t ordinal = 0;
+        for (int j = 0; j < nblocks; j++)
+        {
+          const pbvr_splat_block* b = &blocks[j];
+          touched = draw(f, b, b->offsets[r], b->offsets[r + 1], ordinal, im, touched);
+          ordinal += (uint32_t)(b->offsets[r + 1] - b->offsets[r]);
+          drawn += b->offsets[r + 1] - b->offsets[r];
+        }
+        finish_pass(f, blocks, nblocks, r, im, touched, out);
+      }
+    }
+    return drawn;
+  }
+  /* Fewer passes than threads (R = 1 above all): every thread draws a
+   * share of each pass into its own image, and the images are merged
+   * by their keys, the smallest (the nearest, then the first drawn)
+   * winning: the picture of the whole pass, whatever the shares. */
+  int64_t share[64];
+  T = T < 64 ? T : 64;
+  for (int r = first; r < first + count; r++)
+  {
+#pragma omp parallel num_threads(T) reduction(+ : drawn)
+    {
+      const int t = omp_get_thread_num(), nt = omp_get_num_threads();
+      pass_image* im = &ws->images[t];
+      int64_t touched = 0;
+      uint32_t ordinal = 0;
+      for (int j = 0; j < nblocks; j++)
+      {
+        const pbvr_splat_block* b = &blocks[j];
+        const int64_t n = b->offsets[r + 1] - b->offsets[r];
+        const int64_t lo = b->offsets[r] + n * t / nt, hi = b->offsets[r] + n * (t + 1) / nt;
+        touched = draw(f, b, lo, hi, ordinal + (uint32_t)(lo - b->offsets[r]), im, touched);
+        ordinal += (uint32_t)n;
+        drawn += hi - lo;
+      }
+      share[t] = touched;
+      if (t == 0)
+        for (int u = nt; u < T; u++)
+          share[u] = 0;
+    }
+    pass_image* head = &ws->images[0];
+    for (int t = 1; t < T; t++)
+    {
+      pass_image* im = &ws->images[t];
+      for (int64_t k = 0; k < share[t]; k++)
+      {
+        const int32_t q = im->touched[k];
+        const uint64_t key = im->key[q];
+        im->key[q] = CLEARED;
+        if (key < head->key[q])
+        {
+          if (head->key[q] == CLEARED)
+            head->touched[share[0]++] = q;
+          head->key[q] = key;
+        }
+      }
+    }
+    finish_pass(f, blocks, nblocks, r, head, share[0], out);
+  }
+  return drawn;
+}
+
+/* The passes a call can draw: at most every block's R. */
+static int drawable(const pbvr_splat_block* blocks, int nblocks, int passes)
+{
+  for (int j = 0; j < nblocks; j++)
+    passes = passes < blocks[j].R ? passes : blocks[j].R;
+  return passes;
+}
+
+void pbvr_splat_to_float(const uint64_t s[5], float* sum4, float* depth)
+{
+  for (int j = 0; j < 3; j++)
+    sum4[j] = (float)((double)s[j] / COLOR_ONE);
+  sum4[3] = (float)s[3];
+  *depth = (float)((double)s[4] / DEPTH_ONE);
+}
+
+uint64_t pbvr_splat_depth_units(uint32_t depth_bits)
+{
+  float z;
+  memcpy(&z, &depth_bits, sizeof z);
+  return (uint64_t)((double)z * DEPTH_ONE);
+}
+
 int pbvr_splat(pbvr_splat_workspace* workspace, const pbvr_splat_view* view,
   const pbvr_splat_block* blocks, int nblocks, int passes, int threads, float* sum,
   float* depth_sum, int64_t* particles)
@@ -467,155 +683,90 @@ int pbvr_splat(pbvr_splat_workspace* workspace, const pbvr_splat_view* view,
   memset(depth_sum, 0, pixels * sizeof *depth_sum);
   if (particles)
     *particles = 0;
+  passes = drawable(blocks, nblocks, passes);
   if (pixels == 0 || passes < 1)
     return 0;
-  for (int j = 0; j < nblocks; j++)
-    passes = passes < blocks[j].R ? passes : blocks[j].R;
-  if (passes < 1)
-    return 0;
-
-  pbvr_splat_workspace* ws = workspace ? workspace : pbvr_splat_workspace_new();
-  float* lut = NULL;
-  int failed = ws == NULL;
-  if (!failed && view->lut && view->lut_size > 0)
-  {
-    lut = malloc(3 * (size_t)view->lut_size * sizeof *lut);
-    failed = lut == NULL;
-    for (int k = 0; lut && k < view->lut_size; k++)
-      for (int j = 0; j < 3; j++)
-        lut[3 * k + j] = view->lut[4 * k + j] * (1.0f / 255.0f);
-  }
-  /* Each thread's images take PIXEL_BYTES a pixel (36: 300 MB for a
-   * 3840 x 2160 frame): the threads are capped to IMAGE_MEMORY together,
-   * and fewer are tried when memory runs out. The frame is the same. */
-  const size_t PIXEL_BYTES = sizeof(uint64_t) + sizeof(int32_t) + sizeof(struct sums);
-  const size_t IMAGE_MEMORY = (size_t)1 << 30;
-  int T = threads > 0 ? threads : omp_get_max_threads();
-  const size_t cap = IMAGE_MEMORY / (pixels * PIXEL_BYTES);
-  if ((size_t)T > cap)
-    T = cap > 0 ? (int)cap : 1;
-  while (!failed && T > 1 && reserve(ws, T, pixels) != 0)
-    T /= 2;
-  failed = failed || reserve(ws, T, pixels) != 0;
-  if (failed)
-  {
-    free(lut);
-    if (!workspace)
-      pbvr_splat_workspace_free(ws);
+  call c;
+  if (begin_call(&c, workspace, view, threads) != 0)
     return -1;
-  }
-  frame f;
-  set_frame(&f, view, lut);
-  /* No scene depth test where nothing opaque was drawn (all 1). */
-  if (f.scene)
-  {
-    int any = 0;
-    for (size_t q = 0; q < pixels && !any; q++)
-      any = f.scene[q] < 1.0f;
-    if (!any)
-      f.scene = NULL;
-  }
-
-  int64_t drawn = 0;
-  if (passes >= T)
-  {
-    /* A pass a thread, each into its own image. */
-#pragma omp parallel num_threads(T) reduction(+ : drawn)
-    {
-      pass_image* im = &ws->images[omp_get_thread_num()];
-#pragma omp for schedule(dynamic, 1)
-      for (int r = 0; r < passes; r++)
-      {
-        int64_t touched = 0;
-        uint32_t ordinal = 0;
-        for (int j = 0; j < nblocks; j++)
-        {
-          const pbvr_splat_block* b = &blocks[j];
-          touched = draw(&f, b, b->offsets[r], b->offsets[r + 1], ordinal, im, touched);
-          ordinal += (uint32_t)(b->offsets[r + 1] - b->offsets[r]);
-          drawn += b->offsets[r + 1] - b->offsets[r];
-        }
-        add_pass(&f, blocks, nblocks, r, im, touched);
-      }
-    }
-  }
-  else
-  {
-    /* Fewer passes than threads (R = 1 above all): every thread draws a
-     * share of each pass into its own image, and the images are merged
-     * by their keys, the smallest (the nearest, then the first drawn)
-     * winning: the picture of the whole pass, whatever the shares. */
-    int64_t share[64];
-    T = T < 64 ? T : 64;
-    for (int r = 0; r < passes; r++)
-    {
-#pragma omp parallel num_threads(T) reduction(+ : drawn)
-      {
-        const int t = omp_get_thread_num(), nt = omp_get_num_threads();
-        pass_image* im = &ws->images[t];
-        int64_t touched = 0;
-        uint32_t ordinal = 0;
-        for (int j = 0; j < nblocks; j++)
-        {
-          const pbvr_splat_block* b = &blocks[j];
-          const int64_t n = b->offsets[r + 1] - b->offsets[r];
-          const int64_t lo = b->offsets[r] + n * t / nt, hi = b->offsets[r] + n * (t + 1) / nt;
-          touched = draw(&f, b, lo, hi, ordinal + (uint32_t)(lo - b->offsets[r]), im, touched);
-          ordinal += (uint32_t)n;
-          drawn += hi - lo;
-        }
-        share[t] = touched;
-        if (t == 0)
-          for (int u = nt; u < T; u++)
-            share[u] = 0;
-      }
-      pass_image* first = &ws->images[0];
-      for (int t = 1; t < T; t++)
-      {
-        pass_image* im = &ws->images[t];
-        for (int64_t k = 0; k < share[t]; k++)
-        {
-          const int32_t q = im->touched[k];
-          const uint64_t key = im->key[q];
-          im->key[q] = CLEARED;
-          if (key < first->key[q])
-          {
-            if (first->key[q] == CLEARED)
-              first->touched[share[0]++] = q;
-            first->key[q] = key;
-          }
-        }
-      }
-      add_pass(&f, blocks, nblocks, r, first, share[0]);
-    }
-  }
+  const int64_t drawn = draw_passes(&c, blocks, nblocks, 0, passes, NULL);
   if (particles)
     *particles = drawn;
 
   /* The threads' integer sums, in any order (they are exact), zeroed for
    * the next call. */
   const int64_t P = (int64_t)pixels;
-  pass_image* images = ws->images;
+  pass_image* images = c.ws->images;
+  const int T = c.T;
 #pragma omp parallel for num_threads(T) schedule(static)
   for (int64_t q = 0; q < P; q++)
   {
-    uint64_t s4[4] = { 0, 0, 0, 0 }, d = 0;
+    uint64_t s5[5] = { 0, 0, 0, 0, 0 };
     for (int t = 0; t < T; t++)
     {
       struct sums* s = images[t].sum + q;
       for (int j = 0; j < 3; j++)
-        s4[j] += s->rgb[j];
-      s4[3] += s->hits;
-      d += s->depth;
+        s5[j] += s->rgb[j];
+      s5[3] += s->hits;
+      s5[4] += s->depth;
       memset(s, 0, sizeof *s);
     }
-    for (int j = 0; j < 3; j++)
-      sum[4 * q + j] = (float)((double)s4[j] / COLOR_ONE);
-    sum[4 * q + 3] = (float)s4[3];
-    depth_sum[q] = (float)((double)d / DEPTH_ONE);
+    pbvr_splat_to_float(s5, sum + 4 * q, depth_sum + q);
   }
-  free(lut);
-  if (!workspace)
-    pbvr_splat_workspace_free(ws);
+  end_call(&c);
+  return 0;
+}
+
+int pbvr_splat_hits(pbvr_splat_workspace* workspace, const pbvr_splat_view* view,
+  const pbvr_splat_block* blocks, int nblocks, int first, int count, int threads,
+  pbvr_splat_hit** hits, int64_t* nhits, int64_t* particles)
+{
+  *hits = NULL;
+  *nhits = 0;
+  if (particles)
+    *particles = 0;
+  const size_t pixels = (size_t)view->width * (size_t)view->height;
+  count = drawable(blocks, nblocks, first + count) - first;
+  if (pixels == 0 || count < 1)
+    return 0;
+  if (pixels > UINT32_MAX || first + count > 65536)
+    return -1;
+  call c;
+  if (begin_call(&c, workspace, view, threads) != 0)
+    return -1;
+  sink out = { first, calloc((size_t)count, sizeof(pbvr_splat_hit*)),
+    calloc((size_t)count, sizeof(int64_t)), 0 };
+  int failed = !out.hits || !out.counts;
+  if (!failed)
+  {
+    const int64_t drawn = draw_passes(&c, blocks, nblocks, first, count, &out);
+    if (particles)
+      *particles = drawn;
+    failed = out.failed;
+  }
+  /* The passes' hits, one after the other in pass order. */
+  int64_t n = 0;
+  for (int k = 0; !failed && k < count; k++)
+    n += out.counts[k];
+  pbvr_splat_hit* all = !failed && n > 0 ? malloc((size_t)n * sizeof *all) : NULL;
+  failed = failed || (n > 0 && !all);
+  int64_t at = 0;
+  for (int k = 0; out.hits && k < count; k++)
+  {
+    if (!failed && out.hits[k])
+      memcpy(all + at, out.hits[k], (size_t)out.counts[k] * sizeof *all);
+    at += out.counts ? out.counts[k] : 0;
+    free(out.hits[k]);
+  }
+  free(out.hits);
+  free(out.counts);
+  end_call(&c);
+  if (failed)
+  {
+    free(all);
+    return -1;
+  }
+  *hits = all;
+  *nhits = n;
   return 0;
 }

@@ -102,6 +102,34 @@ int pbvr_splat(pbvr_splat_workspace* ws, const pbvr_splat_view* view,
   const pbvr_splat_block* blocks, int nblocks, int passes, int threads, float* sum,
   float* depth_sum, int64_t* particles);
 
+/* One pixel that one pass kept: what a rank sends of its pass images to
+ * the rank that composites that pixel (16 bytes). */
+typedef struct pbvr_splat_hit
+{
+  uint32_t pixel;              /* y w + x */
+  uint32_t depth;              /* the window depth's float bits (< 1) */
+  uint16_t rgb[3];             /* the colour, 16-bit (65535 is 1) */
+  uint16_t pass;               /* the pass */
+} pbvr_splat_hit;
+
+/* Draws passes first .. first + count - 1 (at most each block's R) as
+ * pbvr_splat does, and instead of summing them returns every pixel each
+ * pass kept: *hits (malloc'ed, the caller frees; NULL when none), *nhits of
+ * them, pass after pass in pass order. pbvr_splat's sums are these hits
+ * added up (pbvr_composite.h adds several ranks' hits). The image holds
+ * fewer than 2^32 pixels and first + count <= 65536. Returns 0, or -1 when
+ * memory ran out (nothing returned). */
+int pbvr_splat_hits(pbvr_splat_workspace* ws, const pbvr_splat_view* view,
+  const pbvr_splat_block* blocks, int nblocks, int first, int count, int threads,
+  pbvr_splat_hit** hits, int64_t* nhits, int64_t* particles);
+
+/* A depth's float bits in the exact units pbvr_splat sums (depth · 2^32). */
+uint64_t pbvr_splat_depth_units(uint32_t depth_bits);
+
+/* Exact sums (Σ r, Σ g, Σ b in 16-bit units, hits, Σ depth in 2^-32) as
+ * pbvr_splat writes them: sum4 (4 floats) and *depth. */
+void pbvr_splat_to_float(const uint64_t s[5], float* sum4, float* depth);
+
 /* The hash of the rounding: a uniform number in [0, 1) from a position's
  * bits and the seed (the vertex shader's uniformHash). */
 float pbvr_splat_uniform(const float xyz[3], int seed);

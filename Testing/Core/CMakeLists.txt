@@ -44,3 +44,12 @@ if(CMAKE_C_COMPILER_ID MATCHES "GNU|Clang")
 endif()
 add_test(NAME core.test_splat COMMAND test_splat)
 set_tests_properties(core.test_splat PROPERTIES TIMEOUT 60 LABELS core)
+
+# Per-pass depth compositing of several ranks' pass images (Rendering/Core/pbvr_composite).
+add_executable(test_composite test_composite.c)
+target_link_libraries(test_composite PRIVATE pbvr_splat)
+if(CMAKE_C_COMPILER_ID MATCHES "GNU|Clang")
+  target_compile_options(test_composite PRIVATE -Wall -Wextra -Wshadow -Wno-unused-function)
+endif()
+add_test(NAME core.test_composite COMMAND test_composite)
+set_tests_properties(core.test_composite PROPERTIES TIMEOUT 60 LABELS core)
