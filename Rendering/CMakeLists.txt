@@ -2,6 +2,6 @@
 vtk_module_add_module(PBVR::Rendering
   FORCE_STATIC
   CLASSES vtkPBVRParticleMapper
-  SOURCES vtkPBVRParticleBlocks.cxx vtkPBVRParticleMapperGL.cxx
-  PRIVATE_HEADERS vtkPBVRParticleShaders.h vtkPBVRParticleBlocks.h vtkPBVRParticleMapperInternals.h)
+  SOURCES vtkPBVRParticleBlocks.cxx vtkPBVRParticleMapperGL.cxx vtkPBVRPassCompositor.cxx
+  PRIVATE_HEADERS vtkPBVRPassCompositor.h vtkPBVRParticleShaders.h vtkPBVRParticleBlocks.h vtkPBVRParticleMapperInternals.h)
 vtk_module_link(PBVR::Rendering PRIVATE pbvr_splat)

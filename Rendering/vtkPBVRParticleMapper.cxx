@@ -13,6 +13,7 @@
 #include "vtkInformation.h"
 #include "vtkLogger.h"
 #include "vtkMath.h"
+#include "vtkMultiProcessController.h"
 #include "vtkObjectFactory.h"
 #include "vtkOpenGLCamera.h"
 #include "vtkOpenGLError.h"
@@ -26,6 +27,7 @@
 #include "vtkVolume.h"
 
 #include <algorithm>
+#include <climits>
 #include <cmath>
 #include <cstdlib>
 #include <cstring>
@@ -58,6 +60,23 @@ vtkPBVRParticleMapper::~vtkPBVRParticleMapper()
 }
 
 vtkCxxSetObjectMacro(vtkPBVRParticleMapper, LookupTable, vtkScalarsToColors);
+
+void vtkPBVRParticleMapper::SetController(vtkMultiProcessController* c)
+{
+  const bool several = c && c->GetNumberOfProcesses() > 1;
+  if (several == (this->Impl->Compositor != nullptr))
+    return;
+  this->Impl->Compositor.reset(several ? new vtkPBVRPassCompositor(c) : nullptr);
+  this->Modified();
+}
+
+vtkIdType vtkPBVRParticleMapper::GetHeldParticleCount() const
+{
+  vtkIdType n = 0;
+  for (const auto& b : this->Impl->Blocks)
+    n += b->Count;
+  return n;
+}
 
 const char* vtkPBVRParticleMapper::GetLastRenderPathName() const
 {
@@ -104,6 +123,11 @@ vtkDataObject* UpdatedInput(vtkAlgorithm* mapper)
 double* vtkPBVRParticleMapper::GetBounds()
 {
   vtkMath::UninitializeBounds(this->Bounds);
+  if (vtkMath::AreBoundsInitialized(this->ParticleBounds))
+  {
+    std::copy(this->ParticleBounds, this->ParticleBounds + 6, this->Bounds);
+    return this->Bounds;
+  }
   for (auto& leaf : Leaves(UpdatedInput(this)))
   {
     if (leaf.first->GetNumberOfPoints() == 0)
@@ -274,8 +298,6 @@ void vtkPBVRParticleMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   }
   this->LastPassCount = 0;
   this->LastParticleCount = 0;
-  if (I.Blocks.empty())
-    return;
 
   /* Passes to draw. */
   int R = 0;
@@ -283,6 +305,20 @@ void vtkPBVRParticleMapper::Render(vtkRenderer* ren, vtkVolume* vol)
     R = R == 0 ? b->RepeatLevel() : std::min(R, b->RepeatLevel());
   vtkHardwareSelector* selector = ren->GetSelector();
   bool interactive = !selector && win->GetDesiredUpdateRate() >= 1.0;
+  /* Several ranks: every rank draws the frame, with the same passes, even
+   * one without particles (a selection is drawn by each alone). */
+  vtkPBVRPassCompositor* ranks = selector ? nullptr : I.Compositor.get();
+  if (ranks)
+  {
+    int mine[2] = { I.Blocks.empty() ? INT_MAX : R, interactive ? 0 : 1 }, all[2];
+    ranks->GetController()->AllReduce(mine, all, 2, vtkCommunicator::MIN_OP);
+    if (all[0] == INT_MAX)
+      return;
+    R = all[0];
+    interactive = all[1] == 0;
+  }
+  else if (I.Blocks.empty())
+    return;
   int passes = R;
   if (interactive)
     passes = this->InteractiveRepeatLevel > 0 ? this->InteractiveRepeatLevel : R / 16;
@@ -320,7 +356,8 @@ void vtkPBVRParticleMapper::Render(vtkRenderer* ren, vtkVolume* vol)
     I.MaxPointSize = range[1];
   }
 
-  const int path = selector ? OPENGL : this->ChoosePath();
+  const bool composite = ranks && this->CompositePasses;
+  const int path = selector ? OPENGL : composite ? CPU : this->ChoosePath();
   const bool uploading = path == OPENGL &&
     std::any_of(I.Blocks.begin(), I.Blocks.end(), [](const auto& b) { return !b->Uploaded; });
   for (auto& b : I.Blocks)
@@ -343,6 +380,8 @@ void vtkPBVRParticleMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   }
   if (!(path == CPU ? this->DrawPassesCPU(win, f, passes) : this->DrawPassesGL(win, f, passes)))
     return;
+  if (ranks && path == OPENGL && !this->KeepShownPixelsGL(win, f))
+    return;
   this->Resolve(win, f, passes);
   glFinish();
   timer->StopTimer();
@@ -352,14 +391,11 @@ void vtkPBVRParticleMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   this->TimeToDraw = this->LastRenderSeconds;
 }
 
-bool vtkPBVRParticleMapper::DrawPassesCPU(vtkOpenGLRenderWindow* win, const Frame& f, int passes)
+bool vtkPBVRParticleMapper::ReadSceneDepth(vtkOpenGLRenderWindow* win, const Frame& f)
 {
   Internals& I = *this->Impl;
-  const int w = f.Width, h = f.Height;
-  const size_t pixels = static_cast<size_t>(w) * h;
+  const size_t pixels = static_cast<size_t>(f.Width) * f.Height;
   vtkOpenGLState* ostate = win->GetState();
-
-  /* The scene's depth, read back once. */
   unsigned int frameFBO = 0, frameDrawBuffer = 0;
   ostate->GetCurrentDrawFramebufferState(frameFBO, frameDrawBuffer);
   I.HostDepth.resize(pixels);
@@ -369,11 +405,64 @@ bool vtkPBVRParticleMapper::DrawPassesCPU(vtkOpenGLRenderWindow* win, const Fram
   }
   ostate->vtkglBindFramebuffer(GL_READ_FRAMEBUFFER, frameFBO);
   ostate->vtkglPixelStorei(GL_PACK_ALIGNMENT, 4);
-  glReadPixels(f.X0, f.Y0, w, h, GL_DEPTH_COMPONENT, GL_FLOAT, I.HostDepth.data());
+  glReadPixels(f.X0, f.Y0, f.Width, f.Height, GL_DEPTH_COMPONENT, GL_FLOAT, I.HostDepth.data());
   const bool haveDepth = glGetError() == GL_NO_ERROR;
   ostate->PopFramebufferBindings();
   if (!haveDepth)
+  {
     vtkWarningMacro("Could not read the scene's depth: particles are not occluded by it.");
+    std::fill(I.HostDepth.begin(), I.HostDepth.end(), 1.0f);
+  }
+  /* Several ranks: the nearest scene of all, and the pixels this one shows. */
+  if (I.Compositor && !I.Compositor->ShareScene(I.HostDepth.data(), pixels))
+    return false;
+  return haveDepth;
+}
+
+/* The sums into the textures the resolve reads. */
+void vtkPBVRParticleMapper::UploadSums(vtkOpenGLRenderWindow* win, int w, int h)
+{
+  Internals& I = *this->Impl;
+  vtkPBVRGL::Size(I.Sum, win, w, h, false);
+  vtkPBVRGL::Size(I.DepthSum, win, w, h, false);
+  win->GetState()->vtkglPixelStorei(GL_UNPACK_ALIGNMENT, 4);
+  I.Sum->Activate();
+  glTexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, w, h, GL_RGBA, GL_FLOAT, I.HostSum.data());
+  I.Sum->Deactivate();
+  I.DepthSum->Activate();
+  glTexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, w, h, GL_RED, GL_FLOAT, I.HostDepthSum.data());
+  I.DepthSum->Deactivate();
+}
+
+bool vtkPBVRParticleMapper::KeepShownPixelsGL(vtkOpenGLRenderWindow* win, const Frame& f)
+{
+  /* The GPU's sums, read back, zeroed where another rank shows the pixel,
+   * and uploaded again (a few milliseconds a frame, under MPI only). */
+  Internals& I = *this->Impl;
+  const size_t pixels = static_cast<size_t>(f.Width) * f.Height;
+  this->ReadSceneDepth(win, f);
+  I.HostSum.resize(4 * pixels);
+  I.HostDepthSum.resize(pixels);
+  win->GetState()->vtkglPixelStorei(GL_PACK_ALIGNMENT, 4);
+  I.Sum->Activate();
+  glGetTexImage(GL_TEXTURE_2D, 0, GL_RGBA, GL_FLOAT, I.HostSum.data());
+  I.Sum->Deactivate();
+  I.DepthSum->Activate();
+  glGetTexImage(GL_TEXTURE_2D, 0, GL_RED, GL_FLOAT, I.HostDepthSum.data());
+  I.DepthSum->Deactivate();
+  I.Compositor->KeepShown(I.HostSum.data(), I.HostDepthSum.data());
+  this->UploadSums(win, f.Width, f.Height);
+  return true;
+}
+
+bool vtkPBVRParticleMapper::DrawPassesCPU(vtkOpenGLRenderWindow* win, const Frame& f, int passes)
+{
+  Internals& I = *this->Impl;
+  const int w = f.Width, h = f.Height;
+  const size_t pixels = static_cast<size_t>(w) * h;
+
+  /* The scene's depth, read back once. */
+  const bool haveDepth = this->ReadSceneDepth(win, f);
 
   /* The view, as the vertex shader takes it (GLSL's matrices are the
    * transposes of VTK's key matrices). */
@@ -424,24 +513,37 @@ bool vtkPBVRParticleMapper::DrawPassesCPU(vtkOpenGLRenderWindow* win, const Fram
   I.HostSum.resize(4 * pixels);
   I.HostDepthSum.resize(pixels);
   int64_t drawn = 0;
-  if (pbvr_splat(I.Splat.get(), &view, blocks.data(), static_cast<int>(blocks.size()), passes,
-        this->NumberOfThreads, I.HostSum.data(), I.HostDepthSum.data(), &drawn) != 0)
+  vtkPBVRPassCompositor* ranks = I.Compositor.get();
+  this->LastCompositeBytes = 0;
+  this->LastHitsSent = 0;
+  this->MostHeldParticles = this->GetHeldParticleCount();
+  if (ranks && this->CompositePasses)
   {
-    vtkErrorMacro("Out of memory for the CPU's pass images (" << w << " x " << h << ").");
-    return false;
+    const int rc = ranks->Composite(I.Splat.get(), view, blocks.data(), static_cast<int>(blocks.size()),
+      passes, this->NumberOfThreads, this->GetHeldParticleCount(), I.HostSum.data(),
+      I.HostDepthSum.data(), &drawn);
+    this->LastCompositeBytes = ranks->MostBytes;
+    this->MostHeldParticles = ranks->MostHeld;
+    this->LastHitsSent = ranks->LastHitsSent;
+    if (rc != 0)
+    {
+      vtkErrorMacro("Out of memory on a rank for compositing the passes (" << w << " x " << h << ").");
+      return false;
+    }
+  }
+  else
+  {
+    if (pbvr_splat(I.Splat.get(), &view, blocks.data(), static_cast<int>(blocks.size()), passes,
+          this->NumberOfThreads, I.HostSum.data(), I.HostDepthSum.data(), &drawn) != 0)
+    {
+      vtkErrorMacro("Out of memory for the CPU's pass images (" << w << " x " << h << ").");
+      return false;
+    }
+    if (ranks)
+      ranks->KeepShown(I.HostSum.data(), I.HostDepthSum.data());
   }
   this->LastParticleCount = drawn;
-
-  /* The sums into the textures the resolve reads. */
-  vtkPBVRGL::Size(I.Sum, win, w, h, false);
-  vtkPBVRGL::Size(I.DepthSum, win, w, h, false);
-  ostate->vtkglPixelStorei(GL_UNPACK_ALIGNMENT, 4);
-  I.Sum->Activate();
-  glTexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, w, h, GL_RGBA, GL_FLOAT, I.HostSum.data());
-  I.Sum->Deactivate();
-  I.DepthSum->Activate();
-  glTexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, w, h, GL_RED, GL_FLOAT, I.HostDepthSum.data());
-  I.DepthSum->Deactivate();
+  this->UploadSums(win, w, h);
   return true;
 }
 

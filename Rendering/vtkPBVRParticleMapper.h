@@ -50,6 +50,20 @@
  * which path drew the last frame; the choice and its reason are logged once
  * at TRACE verbosity.
  *
+ * Several ranks (SetController with more than one process): every frame
+ * is collective, every rank draws it. Each pixel is shown by one rank, the
+ * one whose own scene is nearest there (the lowest on a tie); the others
+ * draw no particles there, so the depth compositing of the ranks' images
+ * keeps the particles' mean over the scene that is really behind them,
+ * ties included. Where every rank holds every particle (gathered), each
+ * draws them all against its own scene. With CompositePasses each rank
+ * holds only its own: it draws their passes on the CPU against the
+ * nearest scene of all ranks, the ranks composite each pass by depth
+ * (vtkPBVRPassCompositor: only the pixels a pass hit travel) and the
+ * composited passes are averaged once, the frame of all the particles on
+ * one rank. ParticleBounds must then be every rank's particles' bounds (the
+ * renderer culls by them, and every rank must draw).
+ *
  * Selection (vtkHardwareSelector): every particle of the rendered passes is
  * drawn once, opaque, with the selector's colours (prop, composite block,
  * process, and particle index for point and cell id passes), no averaging,
@@ -63,6 +77,7 @@
 
 #include <memory>
 
+class vtkMultiProcessController;
 class vtkOpenGLRenderWindow;
 class vtkShaderProgram;
 class vtkScalarsToColors;
@@ -154,6 +169,28 @@ public:
   /// on the OpenGL path, uploading them; 0 when they were current).
   vtkGetMacro(LastUploadSeconds, double);
 
+  ///@{
+  /// The ranks that draw the frame together (null or one process: this
+  /// one alone); with CompositePasses each holds only its own particles.
+  void SetController(vtkMultiProcessController* c);
+  vtkSetMacro(CompositePasses, bool);
+  vtkGetMacro(CompositePasses, bool);
+  ///@}
+  /// The bounds of every rank's particles, when they are known before the
+  /// particles reach the mapper (GetBounds returns them; uninitialised,
+  /// the default: the input's): a camera reset before the first frame then
+  /// frames them, and every rank culls alike.
+  vtkSetVector6Macro(ParticleBounds, double);
+  /// The last frame drawn on the CPU: the most bytes its compositing held
+  /// at once on any rank beside the particles and the sums (0 without
+  /// compositing), the most particles any rank held to draw it (this
+  /// rank's without compositing), and the hits this rank sent to others.
+  vtkGetMacro(LastCompositeBytes, vtkIdType);
+  vtkGetMacro(MostHeldParticles, vtkIdType);
+  vtkGetMacro(LastHitsSent, vtkIdType);
+  /// The particles this rank holds (read from its input).
+  vtkIdType GetHeldParticleCount() const;
+
   /// The particles (vtkPolyData or a composite dataset of them).
   void SetInputData(vtkDataObject* particles) { this->SetInputDataInternal(0, particles); }
 
@@ -182,6 +219,11 @@ protected:
   vtkIdType LastParticleCount = 0;
   double LastRenderSeconds = 0.0;
   double LastUploadSeconds = 0.0;
+  bool CompositePasses = false;
+  double ParticleBounds[6] = { 1.0, -1.0, 1.0, -1.0, 1.0, -1.0 };
+  vtkIdType LastCompositeBytes = 0;
+  vtkIdType LastHitsSent = 0;
+  vtkIdType MostHeldParticles = 0;
 
 private:
   vtkPBVRParticleMapper(const vtkPBVRParticleMapper&) = delete;
@@ -197,6 +239,9 @@ private:
   void Select(vtkRenderer* ren, vtkOpenGLRenderWindow* win, const Frame& f, int passes);
   bool DrawPassesGL(vtkOpenGLRenderWindow* win, const Frame& f, int passes);
   bool DrawPassesCPU(vtkOpenGLRenderWindow* win, const Frame& f, int passes);
+  bool ReadSceneDepth(vtkOpenGLRenderWindow* win, const Frame& f);
+  bool KeepShownPixelsGL(vtkOpenGLRenderWindow* win, const Frame& f);
+  void UploadSums(vtkOpenGLRenderWindow* win, int w, int h);
   void Resolve(vtkOpenGLRenderWindow* win, const Frame& f, int passes);
 };
 

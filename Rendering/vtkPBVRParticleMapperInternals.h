@@ -9,6 +9,7 @@
 #include "vtkPBVRParticleMapper.h"
 
 #include "pbvr_splat.h"
+#include "vtkPBVRPassCompositor.h"
 
 #include "vtkMatrix3x3.h"
 #include "vtkMatrix4x4.h"
@@ -127,6 +128,8 @@ struct vtkPBVRParticleMapper::Internals
   vtkMTimeType LutTextureTime = 0;
   // The CPU path's images: the scene's depth read back, the sums.
   std::vector<float> HostDepth, HostSum, HostDepthSum;
+  // Several ranks: which pixels this one shows, their passes composited.
+  std::unique_ptr<vtkPBVRPassCompositor> Compositor;
   struct Workspace
   {
     void operator()(pbvr_splat_workspace* ws) const { pbvr_splat_workspace_free(ws); }

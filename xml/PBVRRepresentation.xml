@@ -118,6 +118,32 @@
         </EnumerationDomain>
         <Documentation>What draws the passes (the same picture either way). Automatic: the environment variable PBVR_RENDER_PATH (auto, gl or cpu) when it is set, otherwise the CPU under a software OpenGL such as Mesa's llvmpipe (10 or more times faster there) and OpenGL on a GPU.</Documentation>
       </IntVectorProperty>
+      <IntVectorProperty name="ParallelRendering" label="Parallel Rendering" command="SetParallelRendering"
+                         number_of_elements="1" default_values="0" panel_visibility="advanced">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="Automatic"/>
+          <Entry value="1" text="Gather"/>
+          <Entry value="2" text="Composite"/>
+        </EnumerationDomain>
+        <Documentation>Several ranks (pvbatch, pvserver under MPI): Gather gives every rank every particle and each draws them all; Composite keeps each rank's own and composites their passes by depth, pass by pass, on the CPU. Automatic chooses by a cost model: Composite past the Gather Budget, otherwise whichever costs less over the frames seen between data changes. The same picture either way.</Documentation>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="GatherBudget" label="Gather Budget (MiB)" command="SetGatherBudget"
+                            number_of_elements="1" default_values="1024" panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="0"/>
+        <Documentation>The most memory a rank gives to every rank's particles under Automatic Parallel Rendering: past it the ranks composite instead of gathering.</Documentation>
+      </DoubleVectorProperty>
+      <IntVectorProperty name="LastParallelRendering" command="GetLastParallelRendering" information_only="1">
+        <SimpleIntInformationHelper/>
+        <Documentation>What the last data change chose: 0 one rank, 1 gather, 2 composite.</Documentation>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="MostHeldParticles" command="GetMostHeldParticles" information_only="1">
+        <SimpleDoubleInformationHelper/>
+        <Documentation>The last frame drawn on the CPU: the most particles a rank held to draw it.</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="LastCompositeBytes" command="GetLastCompositeBytes" information_only="1">
+        <SimpleDoubleInformationHelper/>
+        <Documentation>The last frame drawn on the CPU: the most bytes a rank's compositing held beside its particles and sums (0 without compositing).</Documentation>
+      </DoubleVectorProperty>
       <IntVectorProperty name="NumberOfSamplings" command="GetNumberOfSamplings" information_only="1">
         <SimpleIntInformationHelper/>
         <Documentation>How many times the grid was sampled: a colour edit leaves it, an opacity edit adds one.</Documentation>
@@ -168,6 +194,8 @@
             <Property name="LambertAmbient"/>
             <Property name="LambertDiffuse"/>
             <Property name="RenderPath"/>
+            <Property name="ParallelRendering"/>
+            <Property name="GatherBudget"/>
             <Hints>
               <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="Representation" value="PBVR"/>
             </Hints>
@@ -179,6 +207,9 @@
           <Property name="LastParticleCount" panel_visibility="never"/>
           <Property name="LastUploadSeconds" panel_visibility="never"/>
           <Property name="LastRenderPath" panel_visibility="never"/>
+          <Property name="LastParallelRendering" panel_visibility="never"/>
+          <Property name="MostHeldParticles" panel_visibility="never"/>
+          <Property name="LastCompositeBytes" panel_visibility="never"/>
           <Property name="LastSamplingSeconds" panel_visibility="never"/>
         </ExposedProperties>
       </SubProxy>
@@ -212,6 +243,8 @@
             <Property name="LambertAmbient"/>
             <Property name="LambertDiffuse"/>
             <Property name="RenderPath"/>
+            <Property name="ParallelRendering"/>
+            <Property name="GatherBudget"/>
             <Hints>
               <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="Representation" value="PBVR"/>
             </Hints>
@@ -223,6 +256,9 @@
           <Property name="LastParticleCount" panel_visibility="never"/>
           <Property name="LastUploadSeconds" panel_visibility="never"/>
           <Property name="LastRenderPath" panel_visibility="never"/>
+          <Property name="LastParallelRendering" panel_visibility="never"/>
+          <Property name="MostHeldParticles" panel_visibility="never"/>
+          <Property name="LastCompositeBytes" panel_visibility="never"/>
           <Property name="LastSamplingSeconds" panel_visibility="never"/>
         </ExposedProperties>
       </SubProxy>

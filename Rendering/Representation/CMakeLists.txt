@@ -3,5 +3,5 @@
 vtk_module_add_module(PBVR::Representation
   FORCE_STATIC
   CLASSES vtkPBVRRepresentation vtkSMPBVRTransferFunctionDomain
-  SOURCES vtkPBVRGather.cxx
-  PRIVATE_HEADERS vtkPBVRGather.h vtkPBVRLeaves.h)
+  SOURCES vtkPBVRGather.cxx vtkPBVRParallelChoice.cxx
+  PRIVATE_HEADERS vtkPBVRGather.h vtkPBVRLeaves.h vtkPBVRParallelChoice.h)

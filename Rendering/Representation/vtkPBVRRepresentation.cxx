@@ -14,6 +14,8 @@
 #include "vtkObjectFactory.h"
 #include "vtkPBVRGather.h"
 #include "vtkPBVRLeaves.h"
+#include "vtkPBVRParallelChoice.h"
+#include "vtkLogger.h"
 #include "vtkPBVRLayeredSamplingFilter.h"
 #include "vtkPBVRParticleMapper.h"
 #include "vtkPVRenderView.h"
@@ -103,13 +105,38 @@ int vtkPBVRRepresentation::RequestData(
   else if (auto cd = vtkCompositeDataSet::SafeDownCast(input))
     cd->GetBounds(this->DataBounds);
   this->Particles = particles;
-  /* Several ranks: each gets every particle, to draw with its own opaque
-   * geometry (see ProcessViewRequest). */
+  /* Several ranks: gather every particle to every rank, or draw each
+   * rank's own and composite their passes (see ProcessViewRequest). */
   vtkMultiProcessController* c = vtkMultiProcessController::GetGlobalController();
   this->Gathered = nullptr;
-  if (c && c->GetNumberOfProcesses() > 1)
-    this->Gathered =
-      vtkPBVRGatherParticles(c, shown, this->Mapper->GetColorArrayName());
+  const bool several = c && c->GetNumberOfProcesses() > 1;
+  this->Mapper->SetController(several ? c : nullptr);
+  this->LastParallelRendering = 0;
+  /* The particles' bounds, every rank's: the camera is reset to them before
+   * the first frame, and every rank culls alike. */
+  double bounds[6];
+  vtkPBVRParticleBounds(shown, bounds);
+  this->Mapper->SetParticleBounds(bounds);
+  if (several)
+  {
+    auto view = vtkPVView::SafeDownCast(this->GetView());
+    const double pixels = view ? double(view->GetSize()[0]) * view->GetSize()[1] : 512.0 * 512.0;
+    const bool gpu = this->Mapper->GetLastRenderPath() == vtkPBVRParticleMapper::OPENGL;
+    const vtkPBVRParallelScene scene = vtkPBVRShareParallelScene(
+      c, shown, this->Mapper->GetColorArrayName(), pixels, this->FramesSinceChange, gpu);
+    const bool composite = vtkPBVRChooseComposite(
+      this->ParallelRendering, this->GatherBudget * 1048576.0, scene, &this->LastParallelReason);
+    this->LastParallelRendering = composite ? PBVR_PARALLEL_COMPOSITE : PBVR_PARALLEL_GATHER;
+    if (c->GetLocalProcessId() == 0)
+      vtkVLog(vtkLogger::VERBOSITY_TRACE,
+        "PBVR over " << scene.Ranks << " ranks, " << scene.Particles
+                     << " particles: " << this->LastParallelReason);
+    this->Mapper->SetCompositePasses(composite);
+    this->Mapper->SetParticleBounds(scene.Bounds);
+    if (!composite)
+      this->Gathered = vtkPBVRGatherParticles(c, shown, this->Mapper->GetColorArrayName());
+  }
+  this->FramesSinceChange = 0;
   return this->Superclass::RequestData(request, inputVector, outputVector);
 }
 
@@ -131,19 +158,23 @@ int vtkPBVRRepresentation::ProcessViewRequest(
   if (request_type == vtkPVView::REQUEST_UPDATE())
   {
     vtkPVRenderView::SetPiece(inInfo, this, this->Particles);
-    // Every rendering rank draws every particle (this->Gathered, gathered in
-    // RequestData): each then averages the same passes, depth-tested against
-    // its own opaque geometry, and writes the hits' mean depth, so depth
-    // compositing keeps the rank with the nearest surface (averaging each
-    // rank's own particles and then compositing is wrong; the README says
-    // where ties remain). ParaView still delivers the ranks' own pieces where
-    // it renders on the client.
+    // Several rendering ranks draw every frame together (the mapper's
+    // controller): gathered, each averages every particle's passes against
+    // its own opaque geometry; composited, each draws its own particles'
+    // passes and the ranks composite each pass by depth. Either way one rank
+    // shows each pixel, the one with the nearest geometry there, so depth
+    // compositing of the ranks' images keeps the right one, ties included.
+    // ParaView still delivers the ranks' own pieces where it renders on the
+    // client.
     vtkPVRenderView::SetGeometryBounds(inInfo, this, this->DataBounds, this->Volume->GetMatrix());
   }
   else if (request_type == vtkPVView::REQUEST_RENDER())
   {
+    this->FramesSinceChange++;
     if (this->Gathered)
       this->Mapper->SetInputData(this->Gathered);
+    else if (this->LastParallelRendering == PBVR_PARALLEL_COMPOSITE)
+      this->Mapper->SetInputData(this->Particles); /* this rank's own */
     else
       this->Mapper->SetInputConnection(vtkPVRenderView::GetPieceProducer(inInfo, this));
   }
@@ -318,6 +349,16 @@ double vtkPBVRRepresentation::GetLastRenderSeconds()
   return this->Mapper->GetLastRenderSeconds();
 }
 
+double vtkPBVRRepresentation::GetMostHeldParticles()
+{
+  return static_cast<double>(this->Mapper->GetMostHeldParticles());
+}
+
+double vtkPBVRRepresentation::GetLastCompositeBytes()
+{
+  return static_cast<double>(this->Mapper->GetLastCompositeBytes());
+}
+
 double vtkPBVRRepresentation::GetLastUploadSeconds()
 {
   return this->Mapper->GetLastUploadSeconds();
@@ -371,6 +412,18 @@ PBVR_SAMPLER_SETTING(Seed, int)
 void vtkPBVRRepresentation::SetParticleBudget(double v)
 {
   this->Sampler->SetParticleBudget(static_cast<vtkIdType>(std::max(0.0, v)));
+  this->MarkModified();
+}
+
+void vtkPBVRRepresentation::SetParallelRendering(int v)
+{
+  this->ParallelRendering = std::max(0, std::min(2, v));
+  this->MarkModified();
+}
+
+void vtkPBVRRepresentation::SetGatherBudget(double v)
+{
+  this->GatherBudget = std::max(0.0, v);
   this->MarkModified();
 }
 

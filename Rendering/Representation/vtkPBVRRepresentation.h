@@ -95,6 +95,26 @@ public:
   void SetRenderPath(int);
   ///@}
 
+  ///@{
+  /// Several ranks: 0 automatic (the cost model of vtkPBVRParallelChoice.h),
+  /// 1 gather (every rank holds and draws every particle), 2 composite
+  /// (each holds its own; the passes are composited by depth). The gather
+  /// budget, in MiB a rank: past it, automatic composites.
+  void SetParallelRendering(int);
+  vtkGetMacro(ParallelRendering, int);
+  void SetGatherBudget(double);
+  vtkGetMacro(GatherBudget, double);
+  /// What the last data change chose: 0 one rank, 1 gather, 2 composite;
+  /// and why, in words (also logged at TRACE verbosity).
+  vtkGetMacro(LastParallelRendering, int);
+  const char* GetLastParallelReason() const { return this->LastParallelReason.c_str(); }
+  /// The last frame drawn on the CPU: the most particles a rank held to
+  /// draw it, and the most bytes a rank's compositing held beside them and
+  /// the sums (0 without compositing).
+  double GetMostHeldParticles();
+  double GetLastCompositeBytes();
+  ///@}
+
   /// How many times this representation sampled its grid (0 on particles):
   /// a colour edit leaves it, an opacity edit adds one.
   vtkGetMacro(NumberOfSamplings, int);
@@ -139,6 +159,11 @@ private:
   vtkPiecewiseFunction* ScalarOpacityFunction = nullptr;
   vtkSmartPointer<vtkDataObject> Particles;
   vtkSmartPointer<vtkPolyData> Gathered; /* every rank's particles, with several ranks */
+  int ParallelRendering = 0;
+  double GatherBudget = 1024.0;    /* MiB a rank */
+  int LastParallelRendering = 0;
+  std::string LastParallelReason;
+  int FramesSinceChange = 0;       /* frames drawn since the last data change */
   double DataBounds[6];
   bool SamplesGrid = false;       /* the input is a grid, not particles */
   int ImageResolution = 0;        /* 0: the view's height */

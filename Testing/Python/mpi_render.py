@@ -7,7 +7,18 @@ is made on rank 0 only) cuts through the particles. With "grid", the grid
 itself is shown with the PBVR representation (no filter), which samples
 each rank's pieces with the same settings and the array's own opacity
 function set to the same ramp. With "nofxaa", the view's FXAA (ParaView's
-default: on) is turned off. MODES joins them with '-' (sphere-nofxaa)."""
+default: on) is turned off. "gather" and "composite" force the
+representation's Parallel Rendering; "budget" leaves it automatic with a
+Gather Budget of 1 MiB (the particles are over it). "plane" adds an opaque
+plane behind all the particles, facing the camera over the lower half of
+the view, made only by the last rank (a programmable source that fills
+only the last piece): where the particles are in front of it, every rank
+holding every particle would composite the same mean depth over
+different scenes, the tie that only the rank with the plane may win.
+"stats" prints, from every rank, the particles it holds and the bytes its
+compositing held ("rank R holds N particles, composite bytes B, hits sent
+H, chose M: why"); the script then runs on every rank (pvbatch
+--symmetric). MODES joins them with '-' (sphere-nofxaa)."""
 import sys
 
 from paraview.simple import *
@@ -50,6 +61,34 @@ else:
     display = Show(pbvr, view)
     display.SetRepresentationType("PBVR")
 display.Shading = 0
+if "gather" in modes:
+    display.ParallelRendering = "Gather"
+if "composite" in modes:
+    display.ParallelRendering = "Composite"
+if "budget" in modes:
+    display.GatherBudget = 1
+if "plane" in modes or "plane0" in modes:
+    b = reader.GetDataInformation().GetBounds()
+    plane = ProgrammableSource(OutputDataSetType="vtkPolyData")
+    plane.Script = """
+from vtkmodules.vtkFiltersSources import vtkPlaneSource
+from vtkmodules.vtkCommonExecutionModel import vtkStreamingDemandDrivenPipeline
+info = self.GetOutputInformation(0)
+piece = info.Get(vtkStreamingDemandDrivenPipeline.UPDATE_PIECE_NUMBER())
+pieces = info.Get(vtkStreamingDemandDrivenPipeline.UPDATE_NUMBER_OF_PIECES())
+if piece == %d %% pieces:
+    p = vtkPlaneSource()
+    p.SetOrigin(%r, %r, %r)
+    p.SetPoint1(%r, %r, %r)
+    p.SetPoint2(%r, %r, %r)
+    p.Update()
+    self.GetOutput().ShallowCopy(p.GetOutput())
+""" % ((0 if "plane0" in modes else -1),
+       b[0] - 1, b[2] - 1, b[4] - 0.05 * (b[5] - b[4]),
+       b[1] + 1, b[2] - 1, b[4] - 0.05 * (b[5] - b[4]),
+       b[0] - 1, (b[2] + b[3]) / 2, b[4] - 0.05 * (b[5] - b[4]))
+    plane_display = Show(plane, view)
+    plane_display.AmbientColor = plane_display.DiffuseColor = [0.3, 0.3, 0.9]
 if "sphere" in modes:
     b = reader.GetDataInformation().GetBounds()
     ball = Sphere(Center=[(b[0] + b[1]) / 2, (b[2] + b[3]) / 2, (b[4] + b[5]) / 2],
@@ -58,5 +97,14 @@ if "sphere" in modes:
     ball_display.AmbientColor = ball_display.DiffuseColor = [0.2, 0.9, 0.3]
 view.ResetCamera()
 SaveScreenshot(png, view, ImageResolution=[256, 256])
+if "stats" in modes:
+    sys.__stdout__.write("camera %s %s %s\n" % (view.CameraPosition, view.CameraFocalPoint, view.CameraViewAngle))
+if "stats" in modes:
+    display.UpdatePropertyInformation()
+    value = lambda name: display.GetProperty(name).GetData()
+    sys.__stdout__.write("most particles on a rank %d, most composite bytes %d, drawn %d, chose %d\n" % (
+        value("MostHeldParticles"), value("LastCompositeBytes"), value("LastParticleCount"),
+        value("LastParallelRendering")))
+    sys.__stdout__.flush()
 Delete(view)
 print("wrote " + png)

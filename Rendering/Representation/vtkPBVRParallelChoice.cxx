@@ -1,0 +1,153 @@
+#include "vtkPBVRParallelChoice.h"
+#include "vtkPBVRLeaves.h"
+
+#include "vtkCommunicator.h"
+#include "vtkDataArray.h"
+#include "vtkMultiProcessController.h"
+#include "vtkPointData.h"
+#include "vtkPoints.h"
+#include "vtkPolyData.h"
+
+#include "vtkFieldData.h"
+#include "vtkMath.h"
+
+#include <algorithm>
+#include <cstdio>
+
+namespace
+{
+/* Measured on the 2-core VM with one thread a rank (docs/parallel-rendering.md):
+ * the all-gather moves about 0.25 GB/s of particle arrays between two ranks,
+ * a CPU pass image costs 17 ns a particle on one thread, a GPU's is taken as
+ * 1 ns (not measured here), and a composited hit (drawn, sorted, sent,
+ * received, composited) 30 ns. */
+constexpr double GatherSecondsPerByte = 4.0e-9;
+constexpr double CpuSecondsPerParticle = 17e-9;
+constexpr double GpuSecondsPerParticle = 1e-9;
+constexpr double SecondsPerHit = 30e-9;
+}
+
+void vtkPBVRParticleBounds(vtkDataObject* particles, double bounds[6])
+{
+  vtkMath::UninitializeBounds(bounds);
+  for (vtkPolyData* leaf : vtkPBVRLeaves<vtkPolyData>(particles))
+  {
+    if (leaf->GetNumberOfPoints() == 0 || !leaf->GetPoints())
+      continue;
+    vtkDataArray* xyz = leaf->GetPoints()->GetData();
+    for (int k = 0; k < 3; k++)
+    {
+      double range[2];
+      xyz->GetRange(range, k);
+      const bool first = !vtkMath::AreBoundsInitialized(bounds) && k == 0;
+      if (first)
+        bounds[1] = bounds[3] = bounds[5] = -VTK_DOUBLE_MAX, bounds[0] = bounds[2] = bounds[4] = VTK_DOUBLE_MAX;
+      bounds[2 * k] = std::min(bounds[2 * k], range[0]);
+      bounds[2 * k + 1] = std::max(bounds[2 * k + 1], range[1]);
+    }
+  }
+}
+
+vtkPBVRParallelScene vtkPBVRShareParallelScene(vtkMultiProcessController* c, vtkDataObject* own,
+  const char* scalars, double pixels, double framesPerChange, bool gpu)
+{
+  vtkPBVRParallelScene s;
+  s.Ranks = c->GetNumberOfProcesses();
+  double n = 0, bytes = 0, R = 0;
+  for (vtkPolyData* leaf : vtkPBVRLeaves<vtkPolyData>(own))
+  {
+    if (leaf->GetNumberOfPoints() == 0)
+      continue;
+    n += static_cast<double>(leaf->GetNumberOfPoints());
+    double b = 12.0;
+    for (const char* name : { scalars, "Colors", "Normals", "PBVRPass" })
+      if (vtkDataArray* a = name ? leaf->GetPointData()->GetArray(name) : nullptr)
+        b += a->GetNumberOfComponents() * a->GetDataTypeSize();
+    bytes = std::max(bytes, b);
+    if (auto r = vtkDataArray::SafeDownCast(leaf->GetFieldData()->GetAbstractArray("PBVRRepeatLevel")))
+      if (r->GetNumberOfTuples() > 0)
+        R = std::max(R, r->GetTuple1(0));
+  }
+  double own_bounds[6];
+  vtkPBVRParticleBounds(own, own_bounds);
+  const bool any = vtkMath::AreBoundsInitialized(own_bounds);
+  double lo[3], hi[3];
+  for (int k = 0; k < 3; k++)
+  {
+    lo[k] = any ? own_bounds[2 * k] : VTK_DOUBLE_MAX;
+    hi[k] = any ? own_bounds[2 * k + 1] : -VTK_DOUBLE_MAX;
+  }
+  double sums[1] = { n }, total[1];
+  c->AllReduce(sums, total, 1, vtkCommunicator::SUM_OP);
+  double maxes[9] = { n, bytes, R, pixels, framesPerChange, gpu ? 1.0 : 0.0, -lo[0], -lo[1], -lo[2] },
+         most[9];
+  c->AllReduce(maxes, most, 9, vtkCommunicator::MAX_OP);
+  double his[3], top[3];
+  std::copy(hi, hi + 3, his);
+  c->AllReduce(his, top, 3, vtkCommunicator::MAX_OP);
+  s.Particles = total[0];
+  s.MostOnOneRank = most[0];
+  s.BytesPerParticle = most[1];
+  s.Passes = most[2];
+  s.Pixels = most[3];
+  s.FramesPerChange = std::max(1.0, most[4]);
+  s.GPU = most[5] > 0.5;
+  if (top[0] >= -most[6])
+    for (int k = 0; k < 3; k++)
+    {
+      s.Bounds[2 * k] = -most[6 + k];
+      s.Bounds[2 * k + 1] = top[k];
+    }
+  return s;
+}
+
+vtkPBVRParallelCost vtkPBVRParallelEstimate(const vtkPBVRParallelScene& s)
+{
+  vtkPBVRParallelCost cost;
+  const double draw = s.GPU ? GpuSecondsPerParticle : CpuSecondsPerParticle;
+  /* A gather moves every other rank's particles to each rank; each then
+   * draws all of them. Compositing draws a rank's own on the CPU and moves
+   * each pass's hits: at most a hit a particle and a pixel a pass, shared
+   * among the ranks' bands. */
+  cost.Gather = GatherSecondsPerByte * s.BytesPerParticle * (s.Particles - s.MostOnOneRank);
+  cost.GatheredFrame = draw * s.Particles;
+  const double hits = std::min(s.Particles, s.Passes * s.Pixels);
+  cost.CompositedFrame = CpuSecondsPerParticle * s.MostOnOneRank + SecondsPerHit * hits / s.Ranks;
+  return cost;
+}
+
+bool vtkPBVRChooseComposite(
+  int mode, double budgetBytes, const vtkPBVRParallelScene& s, std::string* why)
+{
+  char line[400];
+  const double gathered = s.Particles * s.BytesPerParticle;
+  const vtkPBVRParallelCost cost = vtkPBVRParallelEstimate(s);
+  const double F = s.FramesPerChange;
+  bool composite;
+  if (mode == PBVR_PARALLEL_GATHER || mode == PBVR_PARALLEL_COMPOSITE)
+  {
+    composite = mode == PBVR_PARALLEL_COMPOSITE;
+    std::snprintf(line, sizeof line, "%s: forced by Parallel Rendering",
+      composite ? "composite" : "gather");
+  }
+  else if (gathered > budgetBytes)
+  {
+    composite = true;
+    std::snprintf(line, sizeof line,
+      "composite: gathering would hold %.0f MiB of particles on every rank, over the gather "
+      "budget of %.0f MiB",
+      gathered / 1048576.0, budgetBytes / 1048576.0);
+  }
+  else
+  {
+    composite = F * cost.CompositedFrame < cost.Gather + F * cost.GatheredFrame;
+    std::snprintf(line, sizeof line,
+      "%s: over %.0f frame(s) a data change, compositing %.3g s a frame against a gather of "
+      "%.3g s and %.3g s a frame",
+      composite ? "composite" : "gather", F, cost.CompositedFrame, cost.Gather,
+      cost.GatheredFrame);
+  }
+  if (why)
+    *why = line;
+  return composite;
+}
