@@ -516,7 +516,7 @@ bool vtkPBVRParticleMapper::DrawPassesCPU(vtkOpenGLRenderWindow* win, const Fram
   vtkPBVRPassCompositor* ranks = I.Compositor.get();
   this->LastCompositeBytes = 0;
   this->LastHitsSent = 0;
-  this->MostHeldParticles = this->GetHeldParticleCount();
+  this->MostHeldParticles = this->TotalHeldParticles = this->GetHeldParticleCount();
   if (ranks && this->CompositePasses)
   {
     const int rc = ranks->Composite(I.Splat.get(), view, blocks.data(), static_cast<int>(blocks.size()),
@@ -524,6 +524,7 @@ bool vtkPBVRParticleMapper::DrawPassesCPU(vtkOpenGLRenderWindow* win, const Fram
       I.HostDepthSum.data(), &drawn);
     this->LastCompositeBytes = ranks->MostBytes;
     this->MostHeldParticles = ranks->MostHeld;
+    this->TotalHeldParticles = ranks->TotalHeld;
     this->LastHitsSent = ranks->LastHitsSent;
     if (rc != 0)
     {

@@ -183,10 +183,12 @@ public:
   vtkSetVector6Macro(ParticleBounds, double);
   /// The last frame drawn on the CPU: the most bytes its compositing held
   /// at once on any rank beside the particles and the sums (0 without
-  /// compositing), the most particles any rank held to draw it (this
-  /// rank's without compositing), and the hits this rank sent to others.
+  /// compositing), the most particles any rank held to draw it and all
+  /// ranks together (this rank's without compositing), and the hits this
+  /// rank sent to others.
   vtkGetMacro(LastCompositeBytes, vtkIdType);
   vtkGetMacro(MostHeldParticles, vtkIdType);
+  vtkGetMacro(TotalHeldParticles, vtkIdType);
   vtkGetMacro(LastHitsSent, vtkIdType);
   /// The particles this rank holds (read from its input).
   vtkIdType GetHeldParticleCount() const;
@@ -223,7 +225,7 @@ protected:
   double ParticleBounds[6] = { 1.0, -1.0, 1.0, -1.0, 1.0, -1.0 };
   vtkIdType LastCompositeBytes = 0;
   vtkIdType LastHitsSent = 0;
-  vtkIdType MostHeldParticles = 0;
+  vtkIdType MostHeldParticles = 0, TotalHeldParticles = 0;
 
 private:
   vtkPBVRParticleMapper(const vtkPBVRParticleMapper&) = delete;

@@ -7,7 +7,10 @@
 #include "vtkMPIController.h"
 #include "vtkMultiProcessController.h"
 
+#include "vtkLogger.h"
+
 #include <algorithm>
+#include <chrono>
 #include <cstring>
 
 namespace
@@ -140,12 +143,21 @@ int vtkPBVRPassCompositor::Composite(pbvr_splat_workspace* ws, pbvr_splat_view v
     pixels * int64_t(sizeof(unsigned long long) * 2 + sizeof(float) + sizeof(int32_t));
   int64_t peak = fixed;
   int ok = band != nullptr;
+  using Clock = std::chrono::steady_clock;
+  double seconds[5] = { 0, 0, 0, 0, 0 }; /* draw, sort, exchange, composite, shown */
+  auto lap = [&seconds](int k, Clock::time_point& t) {
+    const Clock::time_point now = Clock::now();
+    seconds[k] += std::chrono::duration<double>(now - t).count();
+    t = now;
+  };
+  Clock::time_point t = Clock::now();
   for (int first = 0; first < passes; first += batch)
   {
     pbvr_splat_hit* hits = nullptr;
     int64_t n = 0, particles = 0;
     if (ok && pbvr_splat_hits(ws, &view, blocks, nblocks, first, batch, threads, &hits, &n, &particles) != 0)
       ok = 0;
+    lap(0, t);
     *drawn += particles;
     /* Every rank goes on with the batch (the exchange is collective); a
      * rank out of memory sends nothing and says so at the end. */
@@ -157,7 +169,9 @@ int vtkPBVRPassCompositor::Composite(pbvr_splat_workspace* ws, pbvr_splat_view v
       this->LastHitsSent += n - counts[me];
     }
     free(hits);
+    lap(1, t);
     Exchange(c, sorted.data(), counts, recv, from);
+    lap(2, t);
     std::vector<const pbvr_splat_hit*> lists(P);
     int64_t at = 0;
     for (int k = 0; k < P; k++)
@@ -168,11 +182,15 @@ int vtkPBVRPassCompositor::Composite(pbvr_splat_workspace* ws, pbvr_splat_view v
     peak = std::max(peak, fixed + (2 * n + static_cast<int64_t>(recv.size())) * int64_t(sizeof(pbvr_splat_hit)));
     if (ok)
       pbvr_composite_add(band, lists.data(), from.data(), P);
+    lap(3, t);
   }
   /* Whether every rank composited, and the most any held. */
   double mine[3] = { ok ? 0.0 : 1.0, static_cast<double>(peak), static_cast<double>(held) }, most[3];
   c->AllReduce(mine, most, 3, vtkCommunicator::MAX_OP);
   const bool all = most[0] == 0.0;
+  long long heldHere = held, heldAll = 0;
+  c->AllReduce(&heldHere, &heldAll, 1, vtkCommunicator::SUM_OP);
+  this->TotalHeld = heldAll;
 
   /* The band's pixels that passes hit, to the ranks that show them. */
   std::vector<std::vector<Shown>> byOwner(P);
@@ -199,6 +217,13 @@ int vtkPBVRPassCompositor::Composite(pbvr_splat_workspace* ws, pbvr_splat_view v
     depth_sum[s.Pixel] = s.Depth;
   }
   peak = std::max(peak, fixed + static_cast<int64_t>((shown.size() + received.size()) * sizeof(Shown)));
+  lap(4, t);
+  vtkVLog(vtkLogger::VERBOSITY_TRACE,
+    "vtkPBVRPassCompositor: " << passes << " passes in batches of " << batch << ", " << *drawn
+                              << " particles, " << this->LastHitsSent << " hits sent: draw "
+                              << seconds[0] << " s, sort " << seconds[1] << " s, exchange "
+                              << seconds[2] << " s, composite " << seconds[3] << " s, shown "
+                              << seconds[4] << " s");
   this->LastBytes = peak;
   this->MostBytes = static_cast<int64_t>(most[1]);
   this->MostHeld = static_cast<int64_t>(most[2]);

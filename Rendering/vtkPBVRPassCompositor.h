@@ -47,9 +47,9 @@ public:
   /* The last Composite: the most bytes it held at once on this rank beside
    * the particles and the sums (hits drawn, sorted and received, the
    * band's state, the scene), the most on any rank, the most particles
-   * any rank held (`held`), the hits this rank sent to others, and the
-   * passes a batch. */
-  int64_t LastBytes = 0, MostBytes = 0, MostHeld = 0;
+   * any rank held (`held`) and all ranks together, the hits this rank sent
+   * to others, and the passes a batch. */
+  int64_t LastBytes = 0, MostBytes = 0, MostHeld = 0, TotalHeld = 0;
   int64_t LastHitsSent = 0;
   int LastBatch = 0;
 

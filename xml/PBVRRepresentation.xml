@@ -136,10 +136,22 @@
         <SimpleIntInformationHelper/>
         <Documentation>What the last data change chose: 0 one rank, 1 gather, 2 composite.</Documentation>
       </IntVectorProperty>
+      <DoubleVectorProperty name="ParticleCount" command="GetParticleCount" information_only="1">
+        <SimpleDoubleInformationHelper/>
+        <Documentation>The particles of the last data change, every rank's together.</Documentation>
+      </DoubleVectorProperty>
       <DoubleVectorProperty name="MostHeldParticles" command="GetMostHeldParticles" information_only="1">
         <SimpleDoubleInformationHelper/>
         <Documentation>The last frame drawn on the CPU: the most particles a rank held to draw it.</Documentation>
       </DoubleVectorProperty>
+      <DoubleVectorProperty name="TotalHeldParticles" command="GetTotalHeldParticles" information_only="1">
+        <SimpleDoubleInformationHelper/>
+        <Documentation>The last frame drawn on the CPU: the particles all ranks held to draw it, together.</Documentation>
+      </DoubleVectorProperty>
+      <StringVectorProperty name="LastParallelReason" command="GetLastParallelReason" information_only="1">
+        <SimpleStringInformationHelper/>
+        <Documentation>Why the last data change gathered or composited, in words.</Documentation>
+      </StringVectorProperty>
       <DoubleVectorProperty name="LastCompositeBytes" command="GetLastCompositeBytes" information_only="1">
         <SimpleDoubleInformationHelper/>
         <Documentation>The last frame drawn on the CPU: the most bytes a rank's compositing held beside its particles and sums (0 without compositing).</Documentation>
@@ -209,6 +221,9 @@
           <Property name="LastRenderPath" panel_visibility="never"/>
           <Property name="LastParallelRendering" panel_visibility="never"/>
           <Property name="MostHeldParticles" panel_visibility="never"/>
+          <Property name="TotalHeldParticles" panel_visibility="never"/>
+          <Property name="LastParallelReason" panel_visibility="never"/>
+          <Property name="ParticleCount" panel_visibility="never"/>
           <Property name="LastCompositeBytes" panel_visibility="never"/>
           <Property name="LastSamplingSeconds" panel_visibility="never"/>
         </ExposedProperties>
@@ -258,6 +273,9 @@
           <Property name="LastRenderPath" panel_visibility="never"/>
           <Property name="LastParallelRendering" panel_visibility="never"/>
           <Property name="MostHeldParticles" panel_visibility="never"/>
+          <Property name="TotalHeldParticles" panel_visibility="never"/>
+          <Property name="LastParallelReason" panel_visibility="never"/>
+          <Property name="ParticleCount" panel_visibility="never"/>
           <Property name="LastCompositeBytes" panel_visibility="never"/>
           <Property name="LastSamplingSeconds" panel_visibility="never"/>
         </ExposedProperties>

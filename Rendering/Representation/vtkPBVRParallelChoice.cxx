@@ -16,15 +16,16 @@
 
 namespace
 {
-/* Measured on the 2-core VM with one thread a rank (docs/parallel-rendering.md):
- * the all-gather moves about 0.25 GB/s of particle arrays between two ranks,
- * a CPU pass image costs 17 ns a particle on one thread, a GPU's is taken as
- * 1 ns (not measured here), and a composited hit (drawn, sorted, sent,
- * received, composited) 30 ns. */
-constexpr double GatherSecondsPerByte = 4.0e-9;
-constexpr double CpuSecondsPerParticle = 17e-9;
+/* Measured on the 2-core VM with one thread a rank, 2 ranks
+ * (docs/parallel-rendering.md): gathering costs 17 to 23 ns a byte of
+ * particle arrays moved (the all-gather and the mapper reading the
+ * gathered particles again); a CPU pass image 35 to 59 ns a particle; a
+ * composited hit (sorted, sent, received, composited) about 20 ns. A GPU
+ * draws a particle in about 1 ns (taken, not measured here). */
+constexpr double GatherSecondsPerByte = 20e-9;
+constexpr double CpuSecondsPerParticle = 40e-9;
 constexpr double GpuSecondsPerParticle = 1e-9;
-constexpr double SecondsPerHit = 30e-9;
+constexpr double SecondsPerHit = 20e-9;
 }
 
 void vtkPBVRParticleBounds(vtkDataObject* particles, double bounds[6])

@@ -117,6 +117,9 @@ int vtkPBVRRepresentation::RequestData(
   double bounds[6];
   vtkPBVRParticleBounds(shown, bounds);
   this->Mapper->SetParticleBounds(bounds);
+  this->ParticleCount = 0;
+  for (vtkPolyData* leaf : vtkPBVRLeaves<vtkPolyData>(shown))
+    this->ParticleCount += static_cast<double>(leaf->GetNumberOfPoints());
   if (several)
   {
     auto view = vtkPVView::SafeDownCast(this->GetView());
@@ -127,6 +130,7 @@ int vtkPBVRRepresentation::RequestData(
     const bool composite = vtkPBVRChooseComposite(
       this->ParallelRendering, this->GatherBudget * 1048576.0, scene, &this->LastParallelReason);
     this->LastParallelRendering = composite ? PBVR_PARALLEL_COMPOSITE : PBVR_PARALLEL_GATHER;
+    this->ParticleCount = scene.Particles;
     if (c->GetLocalProcessId() == 0)
       vtkVLog(vtkLogger::VERBOSITY_TRACE,
         "PBVR over " << scene.Ranks << " ranks, " << scene.Particles
@@ -352,6 +356,11 @@ double vtkPBVRRepresentation::GetLastRenderSeconds()
 double vtkPBVRRepresentation::GetMostHeldParticles()
 {
   return static_cast<double>(this->Mapper->GetMostHeldParticles());
+}
+
+double vtkPBVRRepresentation::GetTotalHeldParticles()
+{
+  return static_cast<double>(this->Mapper->GetTotalHeldParticles());
 }
 
 double vtkPBVRRepresentation::GetLastCompositeBytes()

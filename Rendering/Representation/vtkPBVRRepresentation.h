@@ -107,11 +107,14 @@ public:
   /// What the last data change chose: 0 one rank, 1 gather, 2 composite;
   /// and why, in words (also logged at TRACE verbosity).
   vtkGetMacro(LastParallelRendering, int);
-  const char* GetLastParallelReason() const { return this->LastParallelReason.c_str(); }
+  const char* GetLastParallelReason() { return this->LastParallelReason.c_str(); }
   /// The last frame drawn on the CPU: the most particles a rank held to
-  /// draw it, and the most bytes a rank's compositing held beside them and
-  /// the sums (0 without compositing).
+  /// draw it and all ranks together, and the most bytes a rank's
+  /// compositing held beside them and the sums (0 without compositing).
   double GetMostHeldParticles();
+  double GetTotalHeldParticles();
+  /// The particles of the last data change, every rank's together.
+  vtkGetMacro(ParticleCount, double);
   double GetLastCompositeBytes();
   ///@}
 
@@ -164,6 +167,7 @@ private:
   int LastParallelRendering = 0;
   std::string LastParallelReason;
   int FramesSinceChange = 0;       /* frames drawn since the last data change */
+  double ParticleCount = 0;        /* every rank's, at the last data change */
   double DataBounds[6];
   bool SamplesGrid = false;       /* the input is a grid, not particles */
   int ImageResolution = 0;        /* 0: the view's height */

@@ -15,10 +15,11 @@ the view, made only by the last rank (a programmable source that fills
 only the last piece): where the particles are in front of it, every rank
 holding every particle would composite the same mean depth over
 different scenes, the tie that only the rank with the plane may win.
-"stats" prints, from every rank, the particles it holds and the bytes its
-compositing held ("rank R holds N particles, composite bytes B, hits sent
-H, chose M: why"); the script then runs on every rank (pvbatch
---symmetric). MODES joins them with '-' (sphere-nofxaa)."""
+"stats" prints one line: "stats most_held M total_held T particles N
+composite_bytes B chose C reason WHY": the most particles a rank held to
+draw and all ranks together, every rank's particles, the most bytes a
+rank's compositing held, what the representation chose (0 one rank, 1
+gather, 2 composite) and why. MODES joins them with '-' (sphere-nofxaa)."""
 import sys
 
 from paraview.simple import *
@@ -98,13 +99,11 @@ if "sphere" in modes:
 view.ResetCamera()
 SaveScreenshot(png, view, ImageResolution=[256, 256])
 if "stats" in modes:
-    sys.__stdout__.write("camera %s %s %s\n" % (view.CameraPosition, view.CameraFocalPoint, view.CameraViewAngle))
-if "stats" in modes:
     display.UpdatePropertyInformation()
     value = lambda name: display.GetProperty(name).GetData()
-    sys.__stdout__.write("most particles on a rank %d, most composite bytes %d, drawn %d, chose %d\n" % (
-        value("MostHeldParticles"), value("LastCompositeBytes"), value("LastParticleCount"),
-        value("LastParallelRendering")))
+    sys.__stdout__.write("stats most_held %d total_held %d particles %d composite_bytes %d chose %d reason %s\n" % (
+        value("MostHeldParticles"), value("TotalHeldParticles"), value("ParticleCount"),
+        value("LastCompositeBytes"), value("LastParallelRendering"), value("LastParallelReason")))
     sys.__stdout__.flush()
 Delete(view)
 print("wrote " + png)

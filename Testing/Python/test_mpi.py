@@ -88,8 +88,15 @@ def rmse(a, b):
 render = os.path.join(os.path.dirname(os.path.abspath(__file__)), "mpi_render.py")
 pngs = {}
 runs = ((1, 1, ""), (1, 2, ""), (2, 1, ""), (4, 1, ""), (1, 1, "sphere"), (2, 1, "sphere"),
-        (1, 1, "grid"), (1, 2, "grid"), (2, 1, "grid"), (1, 1, "nofxaa"), (2, 1, "nofxaa"),
-        (4, 1, "nofxaa"), (1, 1, "sphere-nofxaa"), (2, 1, "sphere-nofxaa"))
+        (1, 1, "grid"), (1, 2, "grid"), (2, 1, "grid"), (1, 1, "nofxaa-stats"), (2, 1, "nofxaa"),
+        (4, 1, "nofxaa"), (1, 1, "sphere-nofxaa"), (2, 1, "sphere-nofxaa"),
+        # Parallel Rendering forced either way, the tie with split geometry, the budget.
+        (2, 1, "composite"), (2, 1, "nofxaa-composite-stats"), (4, 1, "nofxaa-composite-stats"),
+        (2, 1, "nofxaa-gather-stats"), (4, 1, "nofxaa-gather-stats"),
+        (2, 1, "sphere-nofxaa-composite"), (1, 1, "nofxaa-plane0"), (2, 1, "nofxaa-plane0-gather"),
+        (2, 1, "nofxaa-plane0-composite"), (1, 1, "nofxaa-plane"), (2, 1, "nofxaa-plane-gather"),
+        (4, 1, "nofxaa-plane-composite"), (2, 1, "nofxaa-budget-stats"))
+stats = {}
 for n, seed, extra in runs:
     png = os.path.join(out, "mpi-render-np%d-seed%d%s.png" % (n, seed, extra))
     if os.path.exists(png):
@@ -103,6 +110,10 @@ for n, seed, extra in runs:
         failures.append("rendering on %d ranks failed" % n)
     else:
         pngs[(n, seed, extra)] = image(png)
+    for l in run.stdout.splitlines():
+        if l.startswith("stats "):
+            f = l.split()
+            stats[(n, extra)] = dict(zip(f[1:10:2], map(int, f[2:11:2])), reason=l.split(" reason ", 1)[1])
 if len(pngs) == len(runs):
     noise = rmse(pngs[(1, 1, "")], pngs[(1, 2, "")])
     e2, e4 = rmse(pngs[(1, 1, "")], pngs[(2, 1, "")]), rmse(pngs[(1, 1, "")], pngs[(4, 1, "")])
@@ -120,13 +131,61 @@ if len(pngs) == len(runs):
         failures.append("the grid's PBVR picture depends on the number of ranks")
     # ParaView's FXAA smooths the composited image of several ranks and not
     # the frame of one: without it the pictures are the same, pixel for pixel.
-    nofxaa = [np.array_equal(pngs[(1, 1, "nofxaa")], pngs[(n, 1, "nofxaa")]) for n in (2, 4)]
-    e2n = rmse(pngs[(1, 1, "nofxaa")], pngs[(2, 1, "nofxaa")])
+    nofxaa = [np.array_equal(pngs[(1, 1, "nofxaa-stats")], pngs[(n, 1, "nofxaa")]) for n in (2, 4)]
+    e2n = rmse(pngs[(1, 1, "nofxaa-stats")], pngs[(2, 1, "nofxaa")])
     esn = rmse(pngs[(1, 1, "sphere-nofxaa")], pngs[(2, 1, "sphere-nofxaa")])
     print("without FXAA: 1 vs 2 ranks RMSE %.4f (%s), 1 vs 4 ranks %s; with the sphere 1 vs 2 "
           "ranks %.4f" % (e2n, "identical" if nofxaa[0] else "different",
                           "identical" if nofxaa[1] else "different", esn))
     if not all(nofxaa):
         failures.append("without FXAA the pictures of 1, 2 and 4 ranks differ")
+    # Gathered or composited, on 2 or 4 ranks: the 1-rank picture, pixel for
+    # pixel; with FXAA, compositing gives the gathered picture.
+    one = pngs[(1, 1, "nofxaa-stats")]
+    for key in [(n, 1, "nofxaa-%s-stats" % m) for n in (2, 4) for m in ("composite", "gather")] + \
+               [(2, 1, "nofxaa-budget-stats")]:
+        if not np.array_equal(one, pngs[key]):
+            failures.append("%d ranks, %s: not the 1-rank picture (RMSE %.4f)" % (key[0], key[2], rmse(one, pngs[key])))
+    if not np.array_equal(pngs[(2, 1, "")], pngs[(2, 1, "composite")]):
+        failures.append("with FXAA, compositing on 2 ranks differs from gathering")
+    # Opaque geometry on one rank only: a sphere cutting through the
+    # particles (rank 0), a plane behind all of them on rank 0 and on the last
+    # rank; over the plane every rank holding every particle writes the same
+    # mean depth over different scenes: the rank with the plane must show it.
+    for ref, others in (("sphere-nofxaa", [(2, "sphere-nofxaa-composite")]),
+                        ("nofxaa-plane0", [(2, "nofxaa-plane0-gather"), (2, "nofxaa-plane0-composite")]),
+                        ("nofxaa-plane", [(2, "nofxaa-plane-gather"), (4, "nofxaa-plane-composite")])):
+        for n, extra in others:
+            if not np.array_equal(pngs[(1, 1, ref)], pngs[(n, 1, extra)]):
+                failures.append("%d ranks, %s: not the 1-rank picture (RMSE %.4f)" % (
+                    n, extra, rmse(pngs[(1, 1, ref)], pngs[(n, 1, extra)])))
+    plane_lit = (np.abs(pngs[(1, 1, "nofxaa-plane0")] - one).max(axis=1) > 0.05).mean()
+    print("the plane changes %.1f %% of the picture" % (100 * plane_lit))
+    if not plane_lit > 0.1:
+        failures.append("the plane is not in the picture")
+# What each rank held: compositing, only its own particles (all ranks'
+# together are every particle) and images whose bytes follow the image, not
+# the particles; gathering, every particle.
+total = stats.get((1, "nofxaa-stats"), {}).get("particles", -1)
+pixels = 256 * 256
+for (n, extra), st in sorted(stats.items()):
+    print("%d ranks, %s: %s" % (n, extra, st))
+    if n == 1:
+        continue
+    if st["particles"] != total:
+        failures.append("%d ranks, %s: %d particles, 1 rank %d" % (n, extra, st["particles"], total))
+    if "gather" in extra:
+        if st["chose"] != 1 or st["most_held"] != total:
+            failures.append("%d ranks, gathered: a rank held %d of %d" % (n, st["most_held"], total))
+    else:
+        if st["chose"] != 2 or st["total_held"] != total or not st["most_held"] < total:
+            failures.append("%d ranks, %s: composite %d, ranks held %d together, at most %d, of %d"
+                            % (n, extra, st["chose"], st["total_held"], st["most_held"], total))
+        if not 0 < st["composite_bytes"] <= 160 * pixels:
+            failures.append("%d ranks, %s: compositing held %d bytes, over 160 a pixel" % (
+                n, extra, st["composite_bytes"]))
+budget = stats.get((2, "nofxaa-budget-stats"), {})
+if "over the gather budget" not in budget.get("reason", ""):
+    failures.append("a Gather Budget of 1 MiB did not make Automatic composite: %s" % budget.get("reason"))
 print("FAIL " + "; ".join(failures) if failures else "PBVR_MPI_OK")
 sys.exit(1 if failures else 0)
