@@ -21,7 +21,9 @@ One CSV row: case, ranks, threads, mode, chosen (1 gather, 2 composite, 0
 one rank), particles (all ranks), most_held (the most particles a rank
 held to draw), composite_mib (the most a rank's compositing held beside its
 particles and sums), first_s (opening to the first picture), edit_min_s,
-edit_median_s, frame_min_s, frame_median_s.
+edit_median_s, edit_sampling_s and edit_drawing_s (the first rank's
+sampling and the mapper's frame within an edit, medians), frame_min_s,
+frame_median_s.
 """
 import os
 import statistics
@@ -91,12 +93,14 @@ def info(name):
     return display.GetProperty(name).GetData()
 
 
-edits, frames = [], []
+edits, frames, sampling, drawing = [], [], [], []
 for k in range(runs):
     pwf.Points = [lo, 0.0, 0.5, 0.0, hi, top[(k + 1) % 2], 0.5, 0.0]
     t0 = time.perf_counter()
     Render(view)
     edits.append(time.perf_counter() - t0)
+    sampling.append(info("LastSamplingSeconds"))
+    drawing.append(info("LastRenderSeconds"))
 for k in range(runs):
     view.CameraPosition = view.CameraPosition  # a still frame, nothing changed
     t0 = time.perf_counter()
@@ -105,9 +109,10 @@ for k in range(runs):
 particles = info("LastParticleCount")
 if header:
     print("case,ranks,threads,mode,chosen,particles,most_held,composite_mib,first_s,edit_min_s,"
-          "edit_median_s,frame_min_s,frame_median_s")
-print("%s,%d,%d,%s,%d,%d,%d,%.1f,%.3f,%.3f,%.3f,%.3f,%.3f" % (
+          "edit_median_s,edit_sampling_s,edit_drawing_s,frame_min_s,frame_median_s")
+print("%s,%d,%d,%s,%d,%d,%d,%.1f,%.3f,%.3f,%.3f,%.3f,%.3f,%.3f,%.3f" % (
     os.path.basename(case), ranks, threads, mode, info("LastParallelRendering"),
     info("ParticleCount"),
     info("MostHeldParticles"), info("LastCompositeBytes") / 1048576.0, first, min(edits),
-    statistics.median(edits), min(frames), statistics.median(frames)))
+    statistics.median(edits), statistics.median(sampling), statistics.median(drawing), min(frames),
+    statistics.median(frames)))

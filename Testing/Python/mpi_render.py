@@ -15,6 +15,7 @@ the view, made only by the last rank (a programmable source that fills
 only the last piece): where the particles are in front of it, every rank
 holding every particle would composite the same mean depth over
 different scenes, the tie that only the rank with the plane may win.
+"gl" draws the passes with OpenGL (llvmpipe here) instead of the CPU.
 "stats" prints one line: "stats most_held M total_held T particles N
 composite_bytes B chose C reason WHY": the most particles a rank held to
 draw and all ranks together, every rank's particles, the most bytes a
@@ -62,6 +63,8 @@ else:
     display = Show(pbvr, view)
     display.SetRepresentationType("PBVR")
 display.Shading = 0
+if "gl" in modes:
+    display.RenderPath = "OpenGL"
 if "gather" in modes:
     display.ParallelRendering = "Gather"
 if "composite" in modes:

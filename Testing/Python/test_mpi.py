@@ -20,7 +20,24 @@ several ranks and not the frame of one: with it off the 1-, 2- and 4-rank
 pictures must be identical, pixel for pixel (the sphere's too). The
 same bound holds between 1 and 2 ranks for the PBVR representation on the
 grid itself (mpi_render.py's "grid" mode: each rank samples its pieces inside
-the representation). Exits 77 (skip) without the datasets.
+the representation).
+
+Parallel Rendering forced to Gather and to Composite, on 2 and 4 ranks,
+without FXAA: the 1-rank picture, pixel for pixel; with FXAA, Composite
+gives Gather's picture. Opaque geometry on one rank only, each against its
+1-rank picture pixel for pixel: the sphere (composited); a plane behind all
+the particles made on rank 0 (gathered and composited, and gathered with
+the OpenGL path) and on the last rank (gathered on 2, composited on 4).
+Over that plane every rank holding every particle writes the same mean
+depth over different scenes: the tie. Before each pixel was shown by the
+rank with the nearest scene, the plane on rank 0 gathered on 2 ranks gave
+an RMSE of 0.073 against 1 rank. What the ranks held ("stats"): composited,
+all ranks' particles together are the 1-rank particles and the most on
+one rank fewer, and compositing held at most 160 bytes a pixel beside
+them (measured 110 on 2 ranks, 70 on 4); gathered, a rank held every
+particle. A Gather Budget of 1 MiB (SPX's particles take 3 MiB) makes
+Automatic composite, with the budget as its reason, and the picture is
+the 1-rank picture. Exits 77 (skip) without the datasets.
 """
 import os
 import subprocess
@@ -95,7 +112,8 @@ runs = ((1, 1, ""), (1, 2, ""), (2, 1, ""), (4, 1, ""), (1, 1, "sphere"), (2, 1,
         (2, 1, "nofxaa-gather-stats"), (4, 1, "nofxaa-gather-stats"),
         (2, 1, "sphere-nofxaa-composite"), (1, 1, "nofxaa-plane0"), (2, 1, "nofxaa-plane0-gather"),
         (2, 1, "nofxaa-plane0-composite"), (1, 1, "nofxaa-plane"), (2, 1, "nofxaa-plane-gather"),
-        (4, 1, "nofxaa-plane-composite"), (2, 1, "nofxaa-budget-stats"))
+        (4, 1, "nofxaa-plane-composite"), (2, 1, "nofxaa-budget-stats"),
+        (1, 1, "nofxaa-plane0-gl"), (2, 1, "nofxaa-plane0-gather-gl"))
 stats = {}
 for n, seed, extra in runs:
     png = os.path.join(out, "mpi-render-np%d-seed%d%s.png" % (n, seed, extra))
@@ -154,7 +172,8 @@ if len(pngs) == len(runs):
     # mean depth over different scenes: the rank with the plane must show it.
     for ref, others in (("sphere-nofxaa", [(2, "sphere-nofxaa-composite")]),
                         ("nofxaa-plane0", [(2, "nofxaa-plane0-gather"), (2, "nofxaa-plane0-composite")]),
-                        ("nofxaa-plane", [(2, "nofxaa-plane-gather"), (4, "nofxaa-plane-composite")])):
+                        ("nofxaa-plane", [(2, "nofxaa-plane-gather"), (4, "nofxaa-plane-composite")]),
+                        ("nofxaa-plane0-gl", [(2, "nofxaa-plane0-gather-gl")])):
         for n, extra in others:
             if not np.array_equal(pngs[(1, 1, ref)], pngs[(n, 1, extra)]):
                 failures.append("%d ranks, %s: not the 1-rank picture (RMSE %.4f)" % (

@@ -7,7 +7,10 @@ port, connects, loads the plugin on the server, samples the pieces (EXACT,
 R = 16, P = 256) and checks that the particle count equals the builtin
 session's on the same file, and that the PBVR representation's screenshot
 shows the particles (more than 5 % of the pixels differ from the
-background). Exits 77 (skip) without SPX.
+background). Then, rendered on the server's ranks (RemoteRenderThreshold
+0), Parallel Rendering set from the client to Gather and to Composite: the
+server's ranks chose it (their TRACE log, --log), and the two screenshots
+are the same and show the particles. Exits 77 (skip) without SPX.
 """
 import os
 import socket
@@ -47,8 +50,14 @@ with socket.socket() as s:  # a free port
     s.bind(("localhost", 0))
     port = s.getsockname()[1]
 env = {k: v for k, v in os.environ.items() if not k.startswith(("OMPI_", "PMIX_", "OPAL_"))}
+# The server's TRACE log says what its ranks chose (the client's copy of the
+# representation, which information properties read, renders nothing).
+log = os.path.join(out, "pvserver-trace.txt")  # rank 0 writes log + ".0"
+for old in (log + ".0", log + ".1"):
+    if os.path.exists(old):
+        os.remove(old)
 server = subprocess.Popen([mpiexec, "--allow-run-as-root", "--oversubscribe", "-np", "2", pvserver,
-                           "--server-port=%d" % port], env=env, stdout=subprocess.PIPE,
+                           "--server-port=%d" % port, "--log=%s,TRACE" % log], env=env, stdout=subprocess.PIPE,
                           stderr=subprocess.STDOUT, text=True)
 failures = []
 try:
@@ -84,6 +93,24 @@ try:
         print("the PBVR representation covers %.1f %% of the server's picture" % (100 * drawn))
         if not drawn > 0.05:
             failures.append("the server's picture shows no particles")
+        # Rendered on the server's ranks (remote rendering forced): gathered
+        # and composited, the same picture.
+        view.RemoteRenderThreshold = 0
+        remote = {}
+        for mode in ("Gather", "Composite"):
+            display.ParallelRendering = mode
+            png = os.path.join(out, "pvserver-%s.png" % mode.lower())
+            SaveScreenshot(png, view, ImageResolution=[128, 128])
+            r.SetFileName(png)
+            r.Modified()
+            r.Update()
+            remote[mode] = vtk_to_numpy(r.GetOutput().GetPointData().GetScalars())[:, :3].astype(int)
+            print("rendered on the server, %s: %.1f %% of the picture drawn" % (
+                mode, 100 * (abs(remote[mode] - remote[mode][0]).max(axis=1) > 8).mean()))
+        if not (remote["Gather"] == remote["Composite"]).all():
+            failures.append("the server's gathered and composited pictures differ")
+        if not (abs(remote["Composite"] - remote["Composite"][0]).max(axis=1) > 8).mean() > 0.05:
+            failures.append("the server's composited picture shows no particles")
     Delete(view)
     Disconnect()
 finally:
@@ -92,5 +119,11 @@ finally:
         server.wait(timeout=30)
     except subprocess.TimeoutExpired:
         server.kill()
+chosen = [l.split("particles: ", 1)[1].strip() for l in open(log + ".0", errors="replace")
+          if "PBVR over 2 ranks" in l] if os.path.exists(log + ".0") else []
+print("the server's ranks chose: %s" % chosen)
+for mode in ("gather", "composite"):
+    if not any(c.startswith(mode + ": forced") for c in chosen):
+        failures.append("the server's ranks did not %s when the client asked" % mode)
 print("FAIL " + "; ".join(failures) if failures else "PBVR_PVSERVER_OK")
 sys.exit(1 if failures else 0)

@@ -1,0 +1,28 @@
+#!/usr/bin/env bash
+# Gathered against composited PBVR under MPI, one thread a rank: the
+# Wavelet case (about 9.5 M particles) and a pbvr-make-mesh mesh, on 1 rank
+# and on 2 ranks gathered, composited and automatic. CSV on stdout
+# (mpi_composite_bench.py's columns).
+#
+#   Testing/Benchmark/mpi_composite_bench.sh MESH.pvtu [WAVELET_RUNS] [MESH_RUNS]
+#
+# MESH.pvtu: e.g. `build/bin/pbvr-make-mesh /tmp/m10.pvtu 119 4` (10.1 M tets).
+# Needs a DISPLAY (Xvfb) and build/ (bash .ci/setup).
+set -euo pipefail
+cd "$(dirname "$0")/../.."
+mesh=${1:?usage: mpi_composite_bench.sh MESH.pvtu [WAVELET_RUNS] [MESH_RUNS]}
+wavelet_runs=${2:-5}
+mesh_runs=${3:-3}
+plugin=build/lib/paraview-plugins/PBVR/PBVR.so
+bench=Testing/Benchmark/mpi_composite_bench.py
+export OMP_NUM_THREADS=1
+header=""
+for spec in "wavelet $wavelet_runs" "$mesh $mesh_runs"; do
+  set -- $spec
+  for run in "1 Automatic" "2 Gather" "2 Composite" "2 Automatic"; do
+    set -- $spec $run
+    mpiexec -x OMP_NUM_THREADS --allow-run-as-root --oversubscribe -np "$3" pvbatch "$bench" "$plugin" \
+      "$1" --runs "$2" --mode "$4" $header 2>/dev/null | grep -E "^(case|[a-z0-9_]+(\.pvtu)?,)"
+    header=--no-header
+  done
+done
