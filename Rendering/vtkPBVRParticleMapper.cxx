@@ -357,7 +357,9 @@ void vtkPBVRParticleMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   }
 
   const bool composite = ranks && this->CompositePasses;
-  const int path = selector ? OPENGL : composite ? CPU : this->ChoosePath();
+  if (!selector)
+    this->ChosenRenderPath = this->ChoosePath();
+  const int path = selector ? OPENGL : composite ? CPU : this->ChosenRenderPath;
   const bool uploading = path == OPENGL &&
     std::any_of(I.Blocks.begin(), I.Blocks.end(), [](const auto& b) { return !b->Uploaded; });
   for (auto& b : I.Blocks)

@@ -132,6 +132,9 @@ public:
   ///@}
   /// The path that drew the last frame (OPENGL or CPU; AUTOMATIC before any).
   vtkGetMacro(LastRenderPath, int);
+  /// The path RenderPath chose for the last frame (OPENGL or CPU; AUTOMATIC
+  /// before any), also where compositing drew on the CPU instead.
+  vtkGetMacro(ChosenRenderPath, int);
   /// "OpenGL", "CPU" (or "none" before any frame) for LastRenderPath.
   const char* GetLastRenderPathName() const;
 
@@ -214,6 +217,7 @@ protected:
   int Seed = 0;
   int RenderPath = AUTOMATIC;
   int LastRenderPath = AUTOMATIC;
+  int ChosenRenderPath = AUTOMATIC;
   int NumberOfThreads = 0;
   vtkScalarsToColors* LookupTable = nullptr;
   char* ColorArrayName = nullptr;

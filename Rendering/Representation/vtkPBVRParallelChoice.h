@@ -28,7 +28,7 @@ struct vtkPBVRParallelScene
   double Passes = 0;            /* R */
   double Pixels = 0;            /* of the view */
   double FramesPerChange = 1;   /* frames drawn between the last two data changes */
-  bool GPU = false;             /* the last frame drew its passes with OpenGL on a GPU */
+  bool GPU = false;             /* RenderPath chose OpenGL for the last frame (a GPU) */
   double Bounds[6] = { 1, -1, 1, -1, 1, -1 }; /* every rank's particles' */
 };
 

@@ -124,7 +124,7 @@ int vtkPBVRRepresentation::RequestData(
   {
     auto view = vtkPVView::SafeDownCast(this->GetView());
     const double pixels = view ? double(view->GetSize()[0]) * view->GetSize()[1] : 512.0 * 512.0;
-    const bool gpu = this->Mapper->GetLastRenderPath() == vtkPBVRParticleMapper::OPENGL;
+    const bool gpu = this->Mapper->GetChosenRenderPath() == vtkPBVRParticleMapper::OPENGL;
     const vtkPBVRParallelScene scene = vtkPBVRShareParallelScene(
       c, shown, this->Mapper->GetColorArrayName(), pixels, this->FramesSinceChange, gpu);
     const bool composite = vtkPBVRChooseComposite(
