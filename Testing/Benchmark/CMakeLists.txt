@@ -36,6 +36,18 @@ if(ParaView_FOUND)
   endif()
 endif()
 
+# The MPI compositing benchmark (mpi_composite_bench.py) runs and reports
+# what the ranks held, on a small mesh.
+find_program(PBVR_BENCH_MPIEXEC mpiexec)
+if(ParaView_FOUND AND PBVR_BIG_MESH_PVBATCH AND PBVR_BENCH_MPIEXEC)
+  add_test(NAME bench.mpi_composite
+    COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_mpi_composite.py $<TARGET_FILE:pbvr-make-mesh>
+            ${PBVR_BENCH_MPIEXEC} ${PBVR_BIG_MESH_PVBATCH} $<TARGET_FILE:PBVR> ${CMAKE_CURRENT_SOURCE_DIR}
+            ${CMAKE_CURRENT_BINARY_DIR})
+  set_tests_properties(bench.mpi_composite PROPERTIES TIMEOUT 600 LABELS mpi
+    PASS_REGULAR_EXPRESSION "PBVR_MPI_COMPOSITE_BENCH_OK")
+endif()
+
 # The failure-mode study's stated findings, on a few of its cases.
 add_test(NAME bench.failure_study
   COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_failure_study.py $<TARGET_FILE:pbvr-bench>)

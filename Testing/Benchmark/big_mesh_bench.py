@@ -30,6 +30,8 @@ import time
 from paraview.simple import *
 from paraview import servermanager as sm
 
+from pbvr_bench_options import option
+
 TFS = {
     "everywhere": [0.0, 0.02, 0.5, 0.0, 1.0, 0.2, 0.5, 0.0],
     "narrow": [0.0, 0.0, 0.5, 0.0, 0.495, 0.0, 0.5, 0.0, 0.5, 0.5, 0.5, 0.0,
@@ -56,15 +58,6 @@ for _name, _v in _values.items():
     _a.InsertNextValue(_v)
     self.GetOutput().GetFieldData().AddArray(_a)
 """
-
-
-def option(args, name, default):
-    if name in args:
-        i = args.index(name)
-        value = args[i + 1]
-        del args[i:i + 2]
-        return value
-    return default
 
 
 def field_max(source, name):

@@ -33,14 +33,7 @@ import time
 from paraview.simple import *
 from paraview import servermanager as sm
 
-
-def option(args, name, default):
-    if name in args:
-        i = args.index(name)
-        value = args[i + 1]
-        del args[i:i + 2]
-        return value
-    return default
+from pbvr_bench_options import option
 
 
 args = sys.argv[1:]
