@@ -29,9 +29,9 @@ gives Gather's picture. Opaque geometry on one rank only, each against its
 the particles made on rank 0 (gathered and composited, and gathered with
 the OpenGL path) and on the last rank (gathered on 2, composited on 4).
 Over that plane every rank holding every particle writes the same mean
-depth over different scenes: the tie. Before each pixel was shown by the
-rank with the nearest scene, the plane on rank 0 gathered on 2 ranks gave
-an RMSE of 0.073 against 1 rank. What the ranks held ("stats"): composited,
+depth over different scenes: the tie. Without the rule that the rank with
+the nearest scene shows a pixel, the plane on rank 0 gathered on 2 ranks
+gives an RMSE of 0.073 against 1 rank. What the ranks held ("stats"): composited,
 all ranks' particles together are the 1-rank particles and the most on
 one rank fewer, and compositing held at most 160 bytes a pixel beside
 them (measured 110 on 2 ranks, 70 on 4); gathered, a rank held every
