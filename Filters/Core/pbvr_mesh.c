@@ -67,6 +67,7 @@ void pbvr_mesh_index_free(pbvr_mesh_index* index)
   free(index->point_keys);
   free(index->cell_range);
   free(index->chunk_range);
+  free(index->chunk_box);
   memset(index, 0, sizeof(*index));
 }
 
@@ -91,7 +92,8 @@ int pbvr_mesh_index_build(pbvr_mesh_index* ix, const pbvr_mesh* m, int threads)
   ix->point_keys = malloc(sizeof(uint64_t) * (m->npoints ? m->npoints : 1));
   ix->cell_range = malloc(sizeof(float) * 2 * (m->ncells ? m->ncells : 1));
   ix->chunk_range = malloc(sizeof(float) * 2 * (nchunks ? nchunks : 1));
-  if (!ix->point_keys || !ix->cell_range || !ix->chunk_range)
+  ix->chunk_box = malloc(sizeof(double) * 6 * (nchunks ? nchunks : 1));
+  if (!ix->point_keys || !ix->cell_range || !ix->chunk_range || !ix->chunk_box)
   {
     pbvr_mesh_index_free(ix);
     return PBVR_ERR_MEMORY;
@@ -113,6 +115,12 @@ int pbvr_mesh_index_build(pbvr_mesh_index* ix, const pbvr_mesh* m, int threads)
     for (size_t b = 0; b < nchunks; ++b)
     {
       float blo = INFINITY, bhi = -INFINITY;
+      double* box = ix->chunk_box + 6 * b;
+      for (int k = 0; k < 3; ++k)
+      {
+        box[k] = INFINITY;
+        box[3 + k] = -INFINITY;
+      }
       size_t end = (b + 1) * PBVR_CHUNK < m->ncells ? (b + 1) * PBVR_CHUNK : m->ncells;
       for (size_t c = b * PBVR_CHUNK; c < end; ++c)
       {
@@ -129,6 +137,12 @@ int pbvr_mesh_index_build(pbvr_mesh_index* ix, const pbvr_mesh* m, int threads)
           }
           double S = pbvr_read_value(m->scalars, m->scalars_type, (size_t)id);
           nan |= isnan(S);
+          for (int k = 0; k < 3; ++k)
+          {
+            const double x = pbvr_read_value(m->points, m->points_type, 3 * (size_t)id + (size_t)k);
+            box[k] = x < box[k] ? x : box[k];
+            box[3 + k] = x > box[3 + k] ? x : box[3 + k];
+          }
           lo = S < lo ? S : lo;
           hi = S > hi ? S : hi;
         }

@@ -9,13 +9,14 @@
  * but not on the transfer function, so a run after a TF edit reads less:
  *  - each point's hash, from which a cell key is four lookups and a sort;
  *  - each cell's range of data values [min, max] as floats rounded outward;
- *  - the range of each chunk of PBVR_CHUNK consecutive cells.
+ *  - the range of each chunk of PBVR_CHUNK consecutive cells, and the
+ *    bounding box of its cells' points (for the view planes, pbvr_sampler.h).
  * With an index, a chunk or a cell whose range lies surely outside the TF's
  * support is skipped without reading its points; "surely" allows for the
  * rounding of the floats and of the normalisation, and a cell near the edge
  * goes through the exact test of its four values, so the particles and the
  * statistics are those of a run without the index, bit for bit.
- * Memory: 8 bytes per point and 8 per cell (plus 8 per chunk).
+ * Memory: 8 bytes per point and 8 per cell (plus 56 per chunk).
  */
 #ifndef PBVR_MESH_H
 #define PBVR_MESH_H
@@ -37,6 +38,7 @@ typedef struct pbvr_mesh_index
   uint64_t* point_keys; /* 1 per point */
   float* cell_range;    /* 2 per cell: min, max (NaN in a value: -inf, inf) */
   float* chunk_range;   /* 2 per chunk of PBVR_CHUNK cells */
+  double* chunk_box;    /* 6 per chunk: min x, y, z, then max x, y, z of its cells' points */
 } pbvr_mesh_index;
 
 typedef struct pbvr_mesh

@@ -158,6 +158,53 @@ static int culled(const run_context* ctx, size_t c)
   return hi <= ctx->support_lo || lo >= ctx->support_hi;
 }
 
+/* 1 when the point (x, y, z) lies outside the plane pl (a x + b y + c z + d < 0). */
+static inline int below(const double* pl, double x, double y, double z)
+{
+  return pl[0] * x + pl[1] * y + pl[2] * z + pl[3] < 0.0;
+}
+
+/* 1 when cell c's four points all lie outside one view plane; 0 otherwise,
+ * or when a point id is out of range (load_cell reports that). */
+static int outside_view(const run_context* ctx, size_t c)
+{
+  const pbvr_mesh* m = ctx->mesh;
+  double v[4][3];
+  for (int i = 0; i < 4; ++i)
+  {
+    int64_t id = m->tets[4 * c + (size_t)i];
+    if (id < 0 || (uint64_t)id >= m->npoints)
+      return 0;
+    for (int k = 0; k < 3; ++k)
+      v[i][k] = pbvr_read_value(m->points, m->points_type, 3 * (size_t)id + (size_t)k);
+  }
+  const pbvr_params* p = ctx->params;
+  for (int j = 0; j < p->view_plane_count; ++j)
+  {
+    const double* pl = p->view_planes + 4 * j;
+    if (below(pl, v[0][0], v[0][1], v[0][2]) && below(pl, v[1][0], v[1][1], v[1][2]) &&
+      below(pl, v[2][0], v[2][1], v[2][2]) && below(pl, v[3][0], v[3][1], v[3][2]))
+      return 1;
+  }
+  return 0;
+}
+
+/* 1 when the box (min x y z, max x y z) lies outside one view plane: its
+ * corner farthest along the plane's normal does (rounding is monotonic, so
+ * every point of the box's cells then does too, by outside_view's test). */
+static int box_outside_view(const run_context* ctx, const double* box)
+{
+  const pbvr_params* p = ctx->params;
+  for (int j = 0; j < p->view_plane_count; ++j)
+  {
+    const double* pl = p->view_planes + 4 * j;
+    if (below(pl, pl[0] >= 0.0 ? box[3] : box[0], pl[1] >= 0.0 ? box[4] : box[1],
+          pl[2] >= 0.0 ? box[5] : box[2]))
+      return 1;
+  }
+  return 0;
+}
+
 /* 1 when the index says the range [lo, hi] lies surely outside the support. */
 static int surely_culled(const run_context* ctx, const float* range)
 {
@@ -529,7 +576,7 @@ static void set_error(run_context* ctx, int code)
 typedef struct block_sums
 {
   double estimate;
-  size_t particles, flat, zero_volume, invalid, delta, shortage, fallbacks, culled;
+  size_t particles, flat, zero_volume, invalid, delta, shortage, fallbacks, culled, outside;
 } block_sums;
 
 static int validate(const pbvr_mesh* mesh, const pbvr_density_table* table, const pbvr_params* p)
@@ -537,7 +584,8 @@ static int validate(const pbvr_mesh* mesh, const pbvr_density_table* table, cons
   if (!mesh || !table || !p || p->repeat_level < 1 || p->repeat_level > 65535 ||
     !(p->delta >= 0.0) || p->method < PBVR_EXACT || p->method > PBVR_MONTECARLO ||
     (p->method == PBVR_MONTECARLO && p->samples < 1) || p->threads < 0 ||
-    (p->order != PBVR_ORDER_PASS && p->order != PBVR_ORDER_CELL))
+    (p->order != PBVR_ORDER_PASS && p->order != PBVR_ORDER_CELL) || p->view_plane_count < 0 ||
+    (p->view_plane_count > 0 && !p->view_planes))
     return PBVR_ERR_ARGUMENT;
   if (mesh->ncells > 0 && (!mesh->tets || !mesh->points || !mesh->scalars))
     return PBVR_ERR_ARGUMENT;
@@ -592,9 +640,38 @@ static int counting_pass(run_context* ctx, uint32_t* counts, uint32_t* n_in, siz
           c += n - 1;
           continue;
         }
+        const int viewed = p->view_planes && p->view_plane_count > 0;
+        if (viewed && ix && c % PBVR_CHUNK == 0 && box_outside_view(ctx, ix->chunk_box + 6 * (c / PBVR_CHUNK)))
+        {
+          /* A whole chunk outside the view: its cells are counted as
+           * without the index (culled by the TF first, then outside). */
+          size_t n = end - c < PBVR_CHUNK ? end - c : PBVR_CHUNK;
+          for (size_t i = c; i < c + n; ++i)
+          {
+            if (ctx->cull && (surely_culled(ctx, ix->cell_range + 2 * i) || culled(ctx, i)))
+              sum.culled++;
+            else
+              sum.outside++;
+          }
+          if (n_in)
+            memset(n_in + c, 0, sizeof(uint32_t) * n);
+          if (counts)
+            memset(counts + c, 0, sizeof(uint32_t) * n);
+          c += n - 1;
+          continue;
+        }
         if (ctx->cull && ((ix && surely_culled(ctx, ix->cell_range + 2 * c)) || culled(ctx, c)))
         {
           sum.culled++;
+          if (n_in)
+            n_in[c] = 0;
+          if (counts)
+            counts[c] = 0;
+          continue;
+        }
+        if (viewed && outside_view(ctx, c))
+        {
+          sum.outside++;
           if (n_in)
             n_in[c] = 0;
           if (counts)
@@ -666,6 +743,7 @@ static void add_sums(pbvr_stats* st, const block_sums* blocks, size_t nblocks)
     st->cells_invalid += blocks[b].invalid;
     st->cells_delta += blocks[b].delta;
     st->cells_culled += blocks[b].culled;
+    st->cells_outside_view += blocks[b].outside;
   }
 }
 

@@ -25,7 +25,8 @@
  * per (cell, pass) in the independent mode.
  *
  * Cell keys, and the index that lets a run skip the cells outside the TF's
- * support without reading their points: pbvr_mesh.h.
+ * support without reading their points, and whole chunks of cells outside
+ * the view: pbvr_mesh.h.
  */
 #ifndef PBVR_SAMPLER_H
 #define PBVR_SAMPLER_H
@@ -76,6 +77,13 @@ typedef struct pbvr_params
   int compute_normals;
   size_t max_particles;      /* 0: no limit */
   pbvr_order order;          /* the output's order (default PBVR_ORDER_PASS) */
+  /* The view: view_plane_count planes (a, b, c, d), 4 doubles each, in the
+   * mesh's coordinates, inside where a x + b y + c z + d >= 0. A cell whose
+   * four points all lie outside one of them (< 0) makes no particle and is
+   * skipped (stats.cells_outside_view); every other cell makes the
+   * particles it makes without planes. NULL (the default): every cell. */
+  const double* view_planes;
+  int view_plane_count;
   /* Called now and then from one thread with the fraction done; a non-zero
    * return aborts the run (PBVR_ERR_ABORTED, no particles). */
   int (*progress)(void* user, double fraction);
@@ -102,7 +110,8 @@ typedef struct pbvr_stats
   size_t particles;   /* the integer total (also set when over max_particles) */
   size_t cells_culled; /* cells whose values all lie outside the TF's support: no particle,
                           skipped before their geometry is read */
-  size_t cells_flat, cells_zero_volume, cells_invalid; /* pbvr_tet.h, of the cells not culled */
+  size_t cells_outside_view; /* of the cells not culled: outside a view plane, skipped */
+  size_t cells_flat, cells_zero_volume, cells_invalid; /* pbvr_tet.h, of the cells kept */
   size_t cells_delta;          /* LAYERED: single-point cells, S_max - S_min < δ or flat */
   size_t cells_shortage;       /* LAYERED: cells with a pass short of pre-generated particles */
   size_t rejection_fallbacks;  /* rejection draws that gave up and drew exactly */
