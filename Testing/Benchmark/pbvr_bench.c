@@ -66,10 +66,12 @@ static void usage(FILE* f)
     "                     8 us per cell per core) or exact (EXACT's own integral); default\n"
     "                     quadrature up to 2,000,000 cells, exact above\n"
     "  --dataset NAME     the name in the dataset column\n"
+    "  --view-box X0,X1,Y0,Y1,Z0,Z1  sample only the cells not wholly outside this box, given\n"
+    "                     as fractions of the mesh's bounding box (view planes, pbvr_sampler.h)\n"
     "\n"
     "columns: dataset,cells,method,pregen,samples,threads,seconds,pregen_seconds,particles,\n"
     "         estimate,exact,rel_error,seed,repeat,resolution,delta,cells_delta,cells_shortage,\n"
-    "         rejection_fallbacks,reference,index_seconds,cells_culled\n"
+    "         rejection_fallbacks,reference,index_seconds,cells_culled,cells_outside_view\n"
     "  index_seconds: building the mesh's index (point keys, cell ranges), once per mesh,\n"
     "                 outside `seconds`; 0 with --no-index\n");
 }
@@ -89,6 +91,7 @@ typedef struct mesh_data
   pbvr_mesh mesh;
   char name[256];
   double diagonal;
+  double lo[3], hi[3]; /* the points' bounding box */
   double range[2];
   pbvr_synthetic synthetic;
 #ifdef PBVR_BENCH_HAVE_VTK
@@ -123,6 +126,8 @@ static void bounds_and_range(mesh_data* d)
   }
   d->diagonal = sqrt((hi[0] - lo[0]) * (hi[0] - lo[0]) + (hi[1] - lo[1]) * (hi[1] - lo[1]) +
     (hi[2] - lo[2]) * (hi[2] - lo[2]));
+  memcpy(d->lo, lo, sizeof lo);
+  memcpy(d->hi, hi, sizeof hi);
 }
 
 static const char* base_name(const char* path)
@@ -140,7 +145,8 @@ int main(int argc, char** argv)
   int synthetic = 0, single_tet = 0, trials = 1, repeat = 144, table_resolution = 256;
   double tet_points[MAX_LIST], tet_values[MAX_LIST];
   int have_tet_points = 0, have_tet_values = 0;
-  int count_only = 0, header = 1, use_index = 1;
+  int count_only = 0, header = 1, use_index = 1, use_view = 0;
+  double view_box[MAX_LIST] = { 0, 1, 0, 1, 0, 1 }, planes[24];
   const char* reference = NULL;
   pbvr_field field = PBVR_FIELD_MARSCHNER_LOBB;
   double methods[MAX_LIST], pregens[MAX_LIST] = { 100000 }, samples[MAX_LIST] = { 64 },
@@ -309,6 +315,16 @@ int main(int argc, char** argv)
       }
       reference = v;
     }
+    else if (!strcmp(a, "--view-box") && v)
+    {
+      if (parse_list(v, view_box) != 6)
+      {
+        fprintf(stderr, "pbvr-bench: --view-box takes 6 fractions\n");
+        return 2;
+      }
+      use_view = 1;
+      ++i;
+    }
     else if (!strcmp(a, "--count-only"))
       count_only = 1;
     else if (!strcmp(a, "--no-index"))
@@ -386,6 +402,19 @@ int main(int argc, char** argv)
   if (dataset)
     snprintf(d.name, sizeof(d.name), "%s", dataset);
   bounds_and_range(&d);
+  /* The view box's six planes, inside >= 0. */
+  for (int k = 0; k < 3; ++k)
+  {
+    const double x0 = d.lo[k] + view_box[2 * k] * (d.hi[k] - d.lo[k]);
+    const double x1 = d.lo[k] + view_box[2 * k + 1] * (d.hi[k] - d.lo[k]);
+    double* lower = planes + 8 * k;
+    double* upper = lower + 4;
+    memset(lower, 0, 8 * sizeof(double));
+    lower[k] = 1.0;
+    lower[3] = -x0;
+    upper[k] = -1.0;
+    upper[3] = x1;
+  }
   if (single_tet)
     d.diagonal = sqrt(3.0); /* the particle size of a unit-box scene */
 
@@ -471,7 +500,7 @@ int main(int argc, char** argv)
   if (header)
     printf("dataset,cells,method,pregen,samples,threads,seconds,pregen_seconds,particles,"
            "estimate,exact,rel_error,seed,repeat,resolution,delta,cells_delta,cells_shortage,"
-           "rejection_fallbacks,reference,index_seconds,cells_culled\n");
+           "rejection_fallbacks,reference,index_seconds,cells_culled,cells_outside_view\n");
   for (int mi = 0; mi < nmethods; ++mi)
   {
     const int paper = methods[mi] < 0;
@@ -512,6 +541,11 @@ int main(int argc, char** argv)
             p.pregen = &pre;
             p.samples = K > 0 ? K : 1;
             p.threads = (int)threads[ti];
+            if (use_view)
+            {
+              p.view_planes = planes;
+              p.view_plane_count = 6;
+            }
             pbvr_stats st;
             pbvr_particles out;
             double t0 = omp_get_wtime();
@@ -527,11 +561,12 @@ int main(int argc, char** argv)
               pbvr_particles_free(&out);
             int used_threads = p.threads > 0 ? p.threads : omp_get_max_threads();
             double rel = exact > 0.0 ? fabs(st.estimate - exact) / exact : 0.0;
-            printf("%s,%zu,%s,%zu,%d,%d,%.6g,%.6g,%zu,%.10g,%.10g,%.6g,%llu,%d,%g,%g,%zu,%zu,%zu,%s,%.6g,%zu\n",
+            printf("%s,%zu,%s,%zu,%d,%d,%.6g,%.6g,%zu,%.10g,%.10g,%.6g,%llu,%d,%g,%g,%zu,%zu,%zu,%s,%.6g,%zu,%zu\n",
               d.name, d.mesh.ncells, name, N, K, used_threads, seconds,
               pregen_seconds, st.particles, st.estimate, exact, rel, s, repeat, resolution,
               method == PBVR_LAYERED ? delta : 0.0, st.cells_delta, st.cells_shortage,
-              st.rejection_fallbacks, reference, index_seconds, st.cells_culled);
+              st.rejection_fallbacks, reference, index_seconds, st.cells_culled,
+              st.cells_outside_view);
             fflush(stdout);
             pbvr_pregen_free(&pre);
           }
