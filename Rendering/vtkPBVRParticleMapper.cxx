@@ -305,19 +305,38 @@ void vtkPBVRParticleMapper::Render(vtkRenderer* ren, vtkVolume* vol)
     R = R == 0 ? b->RepeatLevel() : std::min(R, b->RepeatLevel());
   vtkHardwareSelector* selector = ren->GetSelector();
   bool interactive = !selector && win->GetDesiredUpdateRate() >= 1.0;
+  Frame f;
+  ren->GetTiledSizeAndOrigin(&f.Width, &f.Height, &f.X0, &f.Y0);
   /* Several ranks: every rank draws the frame, with the same passes, even
-   * one without particles (a selection is drawn by each alone). */
+   * one without particles (a selection is drawn by each alone), on images
+   * of the same size (a tile display's ranks draw their own tiles: each
+   * then draws alone). */
   vtkPBVRPassCompositor* ranks = selector ? nullptr : I.Compositor.get();
   if (ranks)
   {
-    int mine[2] = { I.Blocks.empty() ? INT_MAX : R, interactive ? 0 : 1 }, all[2];
-    ranks->GetController()->AllReduce(mine, all, 2, vtkCommunicator::MIN_OP);
-    if (all[0] == INT_MAX)
+    int mine[4] = { I.Blocks.empty() ? INT_MAX : R, interactive ? 0 : 1, f.Width * f.Height,
+      -f.Width * f.Height },
+        all[4];
+    ranks->GetController()->AllReduce(mine, all, 4, vtkCommunicator::MIN_OP);
+    if (all[2] != -all[3])
+    {
+      if (!I.WarnedTiles)
+        vtkWarningMacro("The ranks draw images of different sizes (a tile display): each draws "
+                        "its own particles alone, without compositing or the rank that shows "
+                        "each pixel.");
+      I.WarnedTiles = true;
+      ranks = nullptr;
+    }
+    else if (all[0] == INT_MAX)
       return;
-    R = all[0];
-    interactive = all[1] == 0;
+    else
+    {
+      R = all[0];
+      interactive = all[1] == 0;
+    }
   }
-  else if (I.Blocks.empty())
+  I.FrameRanks = ranks;
+  if (!ranks && I.Blocks.empty())
     return;
   int passes = R;
   if (interactive)
@@ -326,8 +345,6 @@ void vtkPBVRParticleMapper::Render(vtkRenderer* ren, vtkVolume* vol)
     passes = this->RepeatLevel;
   passes = std::max(1, std::min(passes, R));
 
-  Frame f;
-  ren->GetTiledSizeAndOrigin(&f.Width, &f.Height, &f.X0, &f.Y0);
   if (f.Width < 1 || f.Height < 1)
     return;
 
@@ -416,7 +433,7 @@ bool vtkPBVRParticleMapper::ReadSceneDepth(vtkOpenGLRenderWindow* win, const Fra
     std::fill(I.HostDepth.begin(), I.HostDepth.end(), 1.0f);
   }
   /* Several ranks: the nearest scene of all, and the pixels this one shows. */
-  if (I.Compositor && !I.Compositor->ShareScene(I.HostDepth.data(), pixels))
+  if (I.FrameRanks && !I.FrameRanks->ShareScene(I.HostDepth.data(), pixels))
     return false;
   return haveDepth;
 }
@@ -452,7 +469,7 @@ bool vtkPBVRParticleMapper::KeepShownPixelsGL(vtkOpenGLRenderWindow* win, const 
   I.DepthSum->Activate();
   glGetTexImage(GL_TEXTURE_2D, 0, GL_RED, GL_FLOAT, I.HostDepthSum.data());
   I.DepthSum->Deactivate();
-  I.Compositor->KeepShown(I.HostSum.data(), I.HostDepthSum.data());
+  I.FrameRanks->KeepShown(I.HostSum.data(), I.HostDepthSum.data());
   this->UploadSums(win, f.Width, f.Height);
   return true;
 }
@@ -515,7 +532,7 @@ bool vtkPBVRParticleMapper::DrawPassesCPU(vtkOpenGLRenderWindow* win, const Fram
   I.HostSum.resize(4 * pixels);
   I.HostDepthSum.resize(pixels);
   int64_t drawn = 0;
-  vtkPBVRPassCompositor* ranks = I.Compositor.get();
+  vtkPBVRPassCompositor* ranks = I.FrameRanks;
   this->LastCompositeBytes = 0;
   this->LastHitsSent = 0;
   this->MostHeldParticles = this->TotalHeldParticles = this->GetHeldParticleCount();

@@ -130,6 +130,8 @@ struct vtkPBVRParticleMapper::Internals
   std::vector<float> HostDepth, HostSum, HostDepthSum;
   // Several ranks: which pixels this one shows, their passes composited.
   std::unique_ptr<vtkPBVRPassCompositor> Compositor;
+  vtkPBVRPassCompositor* FrameRanks = nullptr; // this frame's: null where this rank draws alone
+  bool WarnedTiles = false;
   struct Workspace
   {
     void operator()(pbvr_splat_workspace* ws) const { pbvr_splat_workspace_free(ws); }
