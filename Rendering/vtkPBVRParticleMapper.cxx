@@ -124,13 +124,18 @@ double* vtkPBVRParticleMapper::GetBounds()
 {
   vtkMath::UninitializeBounds(this->Bounds);
   if (vtkMath::AreBoundsInitialized(this->ParticleBounds))
-  {
     std::copy(this->ParticleBounds, this->ParticleBounds + 6, this->Bounds);
-    return this->Bounds;
-  }
-  for (auto& leaf : Leaves(UpdatedInput(this)))
+  else
+    ComputeParticleBounds(UpdatedInput(this), this->Bounds);
+  return this->Bounds;
+}
+
+void vtkPBVRParticleMapper::ComputeParticleBounds(vtkDataObject* particles, double bounds[6])
+{
+  vtkMath::UninitializeBounds(bounds);
+  for (auto& leaf : Leaves(particles))
   {
-    if (leaf.first->GetNumberOfPoints() == 0)
+    if (leaf.first->GetNumberOfPoints() == 0 || !leaf.first->GetPoints())
       continue;
     /* From the points' value ranges: the filter hands them over with the
      * array, so this costs nothing (the data set's own bounds are a scan of
@@ -139,15 +144,14 @@ double* vtkPBVRParticleMapper::GetBounds()
     vtkDataArray* xyz = leaf.first->GetPoints()->GetData();
     for (int c = 0; c < 3; c++)
       xyz->GetRange(b + 2 * c, c);
-    if (!vtkMath::AreBoundsInitialized(this->Bounds))
-      std::copy(b, b + 6, this->Bounds);
+    if (!vtkMath::AreBoundsInitialized(bounds))
+      std::copy(b, b + 6, bounds);
     for (int i = 0; i < 3; i++)
     {
-      this->Bounds[2 * i] = std::min(this->Bounds[2 * i], b[2 * i]);
-      this->Bounds[2 * i + 1] = std::max(this->Bounds[2 * i + 1], b[2 * i + 1]);
+      bounds[2 * i] = std::min(bounds[2 * i], b[2 * i]);
+      bounds[2 * i + 1] = std::max(bounds[2 * i + 1], b[2 * i + 1]);
     }
   }
-  return this->Bounds;
 }
 
 bool vtkPBVRParticleMapper::UpdateLookupTable()
@@ -399,8 +403,8 @@ void vtkPBVRParticleMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   }
   if (!(path == CPU ? this->DrawPassesCPU(win, f, passes) : this->DrawPassesGL(win, f, passes)))
     return;
-  if (ranks && path == OPENGL && !this->KeepShownPixelsGL(win, f))
-    return;
+  if (ranks && path == OPENGL)
+    this->KeepShownPixelsGL(win, f);
   this->Resolve(win, f, passes);
   glFinish();
   timer->StopTimer();
@@ -453,7 +457,7 @@ void vtkPBVRParticleMapper::UploadSums(vtkOpenGLRenderWindow* win, int w, int h)
   I.DepthSum->Deactivate();
 }
 
-bool vtkPBVRParticleMapper::KeepShownPixelsGL(vtkOpenGLRenderWindow* win, const Frame& f)
+void vtkPBVRParticleMapper::KeepShownPixelsGL(vtkOpenGLRenderWindow* win, const Frame& f)
 {
   /* The GPU's sums, read back, zeroed where another rank shows the pixel,
    * and uploaded again (a few milliseconds a frame, under MPI only). */
@@ -471,7 +475,6 @@ bool vtkPBVRParticleMapper::KeepShownPixelsGL(vtkOpenGLRenderWindow* win, const 
   I.DepthSum->Deactivate();
   I.FrameRanks->KeepShown(I.HostSum.data(), I.HostDepthSum.data());
   this->UploadSums(win, f.Width, f.Height);
-  return true;
 }
 
 bool vtkPBVRParticleMapper::DrawPassesCPU(vtkOpenGLRenderWindow* win, const Frame& f, int passes)
@@ -534,7 +537,6 @@ bool vtkPBVRParticleMapper::DrawPassesCPU(vtkOpenGLRenderWindow* win, const Fram
   int64_t drawn = 0;
   vtkPBVRPassCompositor* ranks = I.FrameRanks;
   this->LastCompositeBytes = 0;
-  this->LastHitsSent = 0;
   this->MostHeldParticles = this->TotalHeldParticles = this->GetHeldParticleCount();
   if (ranks && this->CompositePasses)
   {
@@ -544,7 +546,6 @@ bool vtkPBVRParticleMapper::DrawPassesCPU(vtkOpenGLRenderWindow* win, const Fram
     this->LastCompositeBytes = ranks->MostBytes;
     this->MostHeldParticles = ranks->MostHeld;
     this->TotalHeldParticles = ranks->TotalHeld;
-    this->LastHitsSent = ranks->LastHitsSent;
     if (rc != 0)
     {
       vtkErrorMacro("Out of memory on a rank for compositing the passes (" << w << " x " << h << ").");

@@ -184,15 +184,16 @@ public:
   /// the default: the input's): a camera reset before the first frame then
   /// frames them, and every rank culls alike.
   vtkSetVector6Macro(ParticleBounds, double);
+  /// The bounds of particles (a vtkPolyData or a composite of them) from
+  /// their points' value ranges; uninitialised without particles.
+  static void ComputeParticleBounds(vtkDataObject* particles, double bounds[6]);
   /// The last frame drawn on the CPU: the most bytes its compositing held
   /// at once on any rank beside the particles and the sums (0 without
-  /// compositing), the most particles any rank held to draw it and all
-  /// ranks together (this rank's without compositing), and the hits this
-  /// rank sent to others.
+  /// compositing), and the most particles any rank held to draw it and
+  /// all ranks together (this rank's without compositing).
   vtkGetMacro(LastCompositeBytes, vtkIdType);
   vtkGetMacro(MostHeldParticles, vtkIdType);
   vtkGetMacro(TotalHeldParticles, vtkIdType);
-  vtkGetMacro(LastHitsSent, vtkIdType);
   /// The particles this rank holds (read from its input).
   vtkIdType GetHeldParticleCount() const;
 
@@ -228,7 +229,6 @@ protected:
   bool CompositePasses = false;
   double ParticleBounds[6] = { 1.0, -1.0, 1.0, -1.0, 1.0, -1.0 };
   vtkIdType LastCompositeBytes = 0;
-  vtkIdType LastHitsSent = 0;
   vtkIdType MostHeldParticles = 0, TotalHeldParticles = 0;
 
 private:
@@ -246,7 +246,7 @@ private:
   bool DrawPassesGL(vtkOpenGLRenderWindow* win, const Frame& f, int passes);
   bool DrawPassesCPU(vtkOpenGLRenderWindow* win, const Frame& f, int passes);
   bool ReadSceneDepth(vtkOpenGLRenderWindow* win, const Frame& f);
-  bool KeepShownPixelsGL(vtkOpenGLRenderWindow* win, const Frame& f);
+  void KeepShownPixelsGL(vtkOpenGLRenderWindow* win, const Frame& f);
   void UploadSums(vtkOpenGLRenderWindow* win, int w, int h);
   void Resolve(vtkOpenGLRenderWindow* win, const Frame& f, int passes);
 };

@@ -168,16 +168,9 @@ static inline int below(const double* pl, double x, double y, double z)
  * or when a point id is out of range (load_cell reports that). */
 static int outside_view(const run_context* ctx, size_t c)
 {
-  const pbvr_mesh* m = ctx->mesh;
-  double v[4][3];
-  for (int i = 0; i < 4; ++i)
-  {
-    int64_t id = m->tets[4 * c + (size_t)i];
-    if (id < 0 || (uint64_t)id >= m->npoints)
-      return 0;
-    for (int k = 0; k < 3; ++k)
-      v[i][k] = pbvr_read_value(m->points, m->points_type, 3 * (size_t)id + (size_t)k);
-  }
+  double v[4][3], S[4];
+  if (!pbvr_mesh_cell(ctx->mesh, c, v, S))
+    return 0;
   const pbvr_params* p = ctx->params;
   for (int j = 0; j < p->view_plane_count; ++j)
   {
@@ -597,6 +590,15 @@ static int validate(const pbvr_mesh* mesh, const pbvr_density_table* table, cons
   return PBVR_OK;
 }
 
+/* Cells c .. c + n - 1 make nothing: their n_in and counts (where not NULL) are 0. */
+static void no_particles(uint32_t* n_in, uint32_t* counts, size_t c, size_t n)
+{
+  if (n_in)
+    memset(n_in + c, 0, sizeof(uint32_t) * n);
+  if (counts)
+    memset(counts + c, 0, sizeof(uint32_t) * n);
+}
+
 /* Counting pass: counts[c] (if not NULL), per-block sums, and (if not NULL)
  * hist[b R + r], the particles of block b in pass r. */
 static int counting_pass(run_context* ctx, uint32_t* counts, uint32_t* n_in, size_t* hist,
@@ -607,6 +609,7 @@ static int counting_pass(run_context* ctx, uint32_t* counts, uint32_t* n_in, siz
   size_t ncells = ctx->mesh->ncells;
   size_t done = 0;
   int threads = p->threads;
+  const int viewed = p->view_planes && p->view_plane_count > 0;
 #pragma omp parallel num_threads(threads > 0 ? threads : omp_get_max_threads())
   {
     scratch s;
@@ -633,14 +636,10 @@ static int counting_pass(run_context* ctx, uint32_t* counts, uint32_t* n_in, siz
           /* A whole chunk (blocks are whole chunks). */
           size_t n = end - c < PBVR_CHUNK ? end - c : PBVR_CHUNK;
           sum.culled += n;
-          if (n_in)
-            memset(n_in + c, 0, sizeof(uint32_t) * n);
-          if (counts)
-            memset(counts + c, 0, sizeof(uint32_t) * n);
+          no_particles(n_in, counts, c, n);
           c += n - 1;
           continue;
         }
-        const int viewed = p->view_planes && p->view_plane_count > 0;
         if (viewed && ix && c % PBVR_CHUNK == 0 && box_outside_view(ctx, ix->chunk_box + 6 * (c / PBVR_CHUNK)))
         {
           /* A whole chunk outside the view: its cells are counted as
@@ -653,29 +652,20 @@ static int counting_pass(run_context* ctx, uint32_t* counts, uint32_t* n_in, siz
             else
               sum.outside++;
           }
-          if (n_in)
-            memset(n_in + c, 0, sizeof(uint32_t) * n);
-          if (counts)
-            memset(counts + c, 0, sizeof(uint32_t) * n);
+          no_particles(n_in, counts, c, n);
           c += n - 1;
           continue;
         }
         if (ctx->cull && ((ix && surely_culled(ctx, ix->cell_range + 2 * c)) || culled(ctx, c)))
         {
           sum.culled++;
-          if (n_in)
-            n_in[c] = 0;
-          if (counts)
-            counts[c] = 0;
+          no_particles(n_in, counts, c, 1);
           continue;
         }
         if (viewed && outside_view(ctx, c))
         {
           sum.outside++;
-          if (n_in)
-            n_in[c] = 0;
-          if (counts)
-            counts[c] = 0;
+          no_particles(n_in, counts, c, 1);
           continue;
         }
         pbvr_tet tet;

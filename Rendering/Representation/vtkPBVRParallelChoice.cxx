@@ -28,29 +28,8 @@ constexpr double GpuSecondsPerParticle = 1e-9;
 constexpr double SecondsPerHit = 20e-9;
 }
 
-void vtkPBVRParticleBounds(vtkDataObject* particles, double bounds[6])
-{
-  vtkMath::UninitializeBounds(bounds);
-  for (vtkPolyData* leaf : vtkPBVRLeaves<vtkPolyData>(particles))
-  {
-    if (leaf->GetNumberOfPoints() == 0 || !leaf->GetPoints())
-      continue;
-    vtkDataArray* xyz = leaf->GetPoints()->GetData();
-    for (int k = 0; k < 3; k++)
-    {
-      double range[2];
-      xyz->GetRange(range, k);
-      const bool first = !vtkMath::AreBoundsInitialized(bounds) && k == 0;
-      if (first)
-        bounds[1] = bounds[3] = bounds[5] = -VTK_DOUBLE_MAX, bounds[0] = bounds[2] = bounds[4] = VTK_DOUBLE_MAX;
-      bounds[2 * k] = std::min(bounds[2 * k], range[0]);
-      bounds[2 * k + 1] = std::max(bounds[2 * k + 1], range[1]);
-    }
-  }
-}
-
 vtkPBVRParallelScene vtkPBVRShareParallelScene(vtkMultiProcessController* c, vtkDataObject* own,
-  const char* scalars, double pixels, double framesPerChange, bool gpu)
+  const double own_bounds[6], const char* scalars, double pixels, double framesPerChange, bool gpu)
 {
   vtkPBVRParallelScene s;
   s.Ranks = c->GetNumberOfProcesses();
@@ -69,8 +48,6 @@ vtkPBVRParallelScene vtkPBVRShareParallelScene(vtkMultiProcessController* c, vtk
       if (r->GetNumberOfTuples() > 0)
         R = std::max(R, r->GetTuple1(0));
   }
-  double own_bounds[6];
-  vtkPBVRParticleBounds(own, own_bounds);
   const bool any = vtkMath::AreBoundsInitialized(own_bounds);
   double lo[3], hi[3];
   for (int k = 0; k < 3; k++)
@@ -80,12 +57,11 @@ vtkPBVRParallelScene vtkPBVRShareParallelScene(vtkMultiProcessController* c, vtk
   }
   double sums[1] = { n }, total[1];
   c->AllReduce(sums, total, 1, vtkCommunicator::SUM_OP);
-  double maxes[9] = { n, bytes, R, pixels, framesPerChange, gpu ? 1.0 : 0.0, -lo[0], -lo[1], -lo[2] },
-         most[9];
-  c->AllReduce(maxes, most, 9, vtkCommunicator::MAX_OP);
-  double his[3], top[3];
-  std::copy(hi, hi + 3, his);
-  c->AllReduce(his, top, 3, vtkCommunicator::MAX_OP);
+  double maxes[12] = { n, bytes, R, pixels, framesPerChange, gpu ? 1.0 : 0.0, -lo[0], -lo[1], -lo[2],
+    hi[0], hi[1], hi[2] },
+         most[12];
+  c->AllReduce(maxes, most, 12, vtkCommunicator::MAX_OP);
+  const double* top = most + 9;
   s.Particles = total[0];
   s.MostOnOneRank = most[0];
   s.BytesPerParticle = most[1];

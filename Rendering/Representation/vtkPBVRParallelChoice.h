@@ -32,14 +32,11 @@ struct vtkPBVRParallelScene
   double Bounds[6] = { 1, -1, 1, -1, 1, -1 }; /* every rank's particles' */
 };
 
-/* The bounds of the particles (a vtkPolyData or a composite of them) from
- * their points' value ranges (uninitialised without particles). */
-void vtkPBVRParticleBounds(vtkDataObject* particles, double bounds[6]);
-
 /* Reduces this rank's particles (`own`: a vtkPolyData or a composite of
- * them) and the observed frames over the ranks. Collective. */
+ * them, with their bounds own_bounds) and the observed frames over the
+ * ranks. Collective. */
 vtkPBVRParallelScene vtkPBVRShareParallelScene(vtkMultiProcessController* c, vtkDataObject* own,
-  const char* scalars, double pixels, double framesPerChange, bool gpu);
+  const double own_bounds[6], const char* scalars, double pixels, double framesPerChange, bool gpu);
 
 /* The model's estimates, in seconds: a gather's one-time cost, and a frame
  * gathered or composited, on the slowest rank. */

@@ -115,7 +115,7 @@ int vtkPBVRRepresentation::RequestData(
   /* The particles' bounds, every rank's: the camera is reset to them before
    * the first frame, and every rank culls alike. */
   double bounds[6];
-  vtkPBVRParticleBounds(shown, bounds);
+  vtkPBVRParticleMapper::ComputeParticleBounds(shown, bounds);
   this->Mapper->SetParticleBounds(bounds);
   this->ParticleCount = 0;
   for (vtkPolyData* leaf : vtkPBVRLeaves<vtkPolyData>(shown))
@@ -126,7 +126,7 @@ int vtkPBVRRepresentation::RequestData(
     const double pixels = view ? double(view->GetSize()[0]) * view->GetSize()[1] : 512.0 * 512.0;
     const bool gpu = this->Mapper->GetChosenRenderPath() == vtkPBVRParticleMapper::OPENGL;
     const vtkPBVRParallelScene scene = vtkPBVRShareParallelScene(
-      c, shown, this->Mapper->GetColorArrayName(), pixels, this->FramesSinceChange, gpu);
+      c, shown, bounds, this->Mapper->GetColorArrayName(), pixels, this->FramesSinceChange, gpu);
     const bool composite = vtkPBVRChooseComposite(
       this->ParallelRendering, this->GatherBudget * 1048576.0, scene, &this->LastParallelReason);
     this->LastParallelRendering = composite ? PBVR_PARALLEL_COMPOSITE : PBVR_PARALLEL_GATHER;
