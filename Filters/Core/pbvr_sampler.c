@@ -71,6 +71,18 @@ void pbvr_particles_free(pbvr_particles* p)
   memset(p, 0, sizeof(*p));
 }
 
+int pbvr_sizing_level(const pbvr_sizing* z, double l, const double centroid[3])
+{
+  double depth = (centroid[0] - z->eye[0]) * z->dir[0] + (centroid[1] - z->eye[1]) * z->dir[1] +
+    (centroid[2] - z->eye[2]) * z->dir[2];
+  double p = z->per_depth * depth;
+  p = p > z->pixel ? p : z->pixel;
+  double j = nearbyint(2.0 * log2(l / p));
+  if (!(j > z->level_min)) /* NaN too */
+    return z->level_min;
+  return j < z->level_max ? (int)j : z->level_max;
+}
+
 /* ---- one cell ------------------------------------------------------------ */
 
 typedef struct run_context
@@ -88,7 +100,7 @@ typedef struct run_context
    * or starts above surely_hi (data units) is culled without the exact test. */
   float surely_lo, surely_hi;
   size_t block;   /* cells per block (block_cells) */
-  size_t buckets; /* output buckets: R in pass order, 1 in cell order */
+  size_t buckets; /* output buckets: K R in pass order (K levels), 1 in cell order */
   atomic_int error; /* first error seen by any thread */
   atomic_int abort;
 } run_context;
@@ -249,6 +261,18 @@ static int load_cell(const run_context* ctx, size_t c, pbvr_tet* tet, uint64_t* 
   return 1;
 }
 
+/* With sizing: the cell's level, from level_min (0 without sizing). */
+static int cell_level(const run_context* ctx, const pbvr_tet* tet)
+{
+  const pbvr_sizing* z = ctx->params->sizing;
+  if (!z)
+    return 0;
+  double centroid[3];
+  for (int c = 0; c < 3; ++c)
+    centroid[c] = tet->v0[c] + 0.25 * (tet->p[1][c] + tet->p[2][c] + tet->p[3][c]);
+  return pbvr_sizing_level(z, ctx->table->particle_side, centroid) - z->level_min;
+}
+
 static int layered_single_point(const pbvr_tet* tet, const pbvr_params* p)
 {
   return tet->status == PBVR_TET_FLAT || !(tet->d[3] >= p->delta);
@@ -325,8 +349,9 @@ typedef struct cell_tallies
 typedef struct writer
 {
   pbvr_particles* out;
-  size_t* next; /* per bucket (a pass, or one for cell order): where the next particle goes */
+  size_t* next; /* per bucket (a level's pass, or one for cell order): where the next goes */
   int by_pass;
+  size_t base; /* the cell's level's first bucket */
   const pbvr_tet* tet;
   double range_min, width;
   float normal[3];
@@ -334,7 +359,7 @@ typedef struct writer
 
 static void emit(writer* w, const double x[3], double s, uint16_t pass)
 {
-  size_t i = w->next[w->by_pass ? pass : 0]++;
+  size_t i = w->next[w->by_pass ? w->base + pass : 0]++;
   for (int c = 0; c < 3; ++c)
     w->out->xyz[3 * i + (size_t)c] = (float)(w->tet->v0[c] + x[c]);
   /* Data values beyond float32's range are written as its largest. */
@@ -580,6 +605,11 @@ static int validate(const pbvr_mesh* mesh, const pbvr_density_table* table, cons
     (p->order != PBVR_ORDER_PASS && p->order != PBVR_ORDER_CELL) || p->view_plane_count < 0 ||
     (p->view_plane_count > 0 && !p->view_planes))
     return PBVR_ERR_ARGUMENT;
+  const pbvr_sizing* z = p->sizing;
+  if (z && (z->level_max < z->level_min || z->level_max - z->level_min >= 64 ||
+             !(z->pixel > 0.0) || !(z->per_depth >= 0.0) || !isfinite(z->pixel) ||
+             !isfinite(z->per_depth) || !(table->particle_side > 0.0)))
+    return PBVR_ERR_ARGUMENT;
   if (mesh->ncells > 0 && (!mesh->tets || !mesh->points || !mesh->scalars))
     return PBVR_ERR_ARGUMENT;
   if (table->n > 0 && !(table->range_max > table->range_min))
@@ -682,6 +712,9 @@ static int counting_pass(run_context* ctx, uint32_t* counts, uint32_t* n_in, siz
         int delta_cell;
         size_t N_in;
         double n = cell_expected(ctx, &tet, &rng, &s, &delta_cell, &N_in);
+        const int level = cell_level(ctx, &tet);
+        if (p->sizing) /* ρ_j = 2^j ρ, exactly */
+          n = ldexp(n, level + p->sizing->level_min);
         if (n_in)
           n_in[c] = (uint32_t)N_in;
         double total = n * p->repeat_level;
@@ -699,8 +732,9 @@ static int counting_pass(run_context* ctx, uint32_t* counts, uint32_t* n_in, siz
         else if (h && k > 0)
         {
           pbvr_rng place = pbvr_rng_make(p->seed, key, PBVR_STREAM_PLACE);
+          size_t* hl = h + (size_t)level * (size_t)p->repeat_level;
           for (uint64_t j = 0; j < k; ++j)
-            ++h[draw_pass(&place, p->repeat_level)];
+            ++hl[draw_pass(&place, p->repeat_level)];
         }
         if (counts)
           counts[c] = (uint32_t)k;
@@ -766,7 +800,8 @@ static int run(const pbvr_mesh* mesh, const pbvr_density_table* table, const pbv
     return PBVR_ERR_ARGUMENT;
   const int R = p->repeat_level;
   const int by_pass = p->order == PBVR_ORDER_PASS;
-  ctx.buckets = by_pass ? (size_t)R : 1;
+  const size_t K = p->sizing ? (size_t)(p->sizing->level_max - p->sizing->level_min + 1) : 1;
+  ctx.buckets = by_pass ? K * (size_t)R : 1;
   ctx.block = block_cells(ncells, (int)ctx.buckets);
   const size_t B = ctx.block;
   size_t nblocks = (ncells + B - 1) / B;
@@ -791,16 +826,17 @@ static int run(const pbvr_mesh* mesh, const pbvr_density_table* table, const pbv
   if (err != PBVR_OK || !out)
     goto done;
 
-  /* The output is in pass order, and within a pass in block order: each
-   * block's particles of pass r start after all earlier passes' and after
-   * the earlier blocks' of pass r (an exclusive scan, pass by pass). */
+  /* The output is in pass order (level by level with sizing), and within a
+   * pass in block order: each block's particles of bucket r start after all
+   * earlier buckets' and after the earlier blocks' of bucket r (an
+   * exclusive scan, bucket by bucket). */
   size_t n = st->particles;
   size_t alloc = n ? n : 1;
   out->xyz = pbvr_alloc_large(sizeof(float) * 3 * alloc);
   out->scalar = pbvr_alloc_large(sizeof(float) * alloc);
   out->pass = pbvr_alloc_large(sizeof(uint16_t) * alloc);
   out->normal = p->compute_normals ? pbvr_alloc_large(sizeof(float) * 3 * alloc) : NULL;
-  out->pass_offsets = by_pass ? malloc(sizeof(size_t) * ((size_t)R + 1)) : NULL;
+  out->pass_offsets = by_pass ? malloc(sizeof(size_t) * (ctx.buckets + 1)) : NULL;
   if (!out->xyz || !out->scalar || !out->pass || (by_pass && !out->pass_offsets) ||
     (p->compute_normals && !out->normal))
   {
@@ -822,7 +858,7 @@ static int run(const pbvr_mesh* mesh, const pbvr_density_table* table, const pbv
     }
   }
   if (by_pass)
-    out->pass_offsets[R] = start;
+    out->pass_offsets[ctx.buckets] = start;
 
   double t1 = omp_get_wtime();
   size_t finished_blocks = 0;
@@ -841,7 +877,7 @@ static int run(const pbvr_mesh* mesh, const pbvr_density_table* table, const pbv
     {
       if (stopped(&ctx))
         continue;
-      writer w = { out, hist + b * ctx.buckets, by_pass, NULL, table->range_min,
+      writer w = { out, hist + b * ctx.buckets, by_pass, 0, NULL, table->range_min,
         table->range_max - table->range_min, { 0.0f, 0.0f, 0.0f } };
       cell_tallies tally = { 0, 0 };
       size_t end = (b + 1) * B < ncells ? (b + 1) * B : ncells;
@@ -854,6 +890,7 @@ static int run(const pbvr_mesh* mesh, const pbvr_density_table* table, const pbv
         pbvr_tet tet;
         uint64_t key;
         load_cell(&ctx, c, &tet, &key); /* ids were checked by the counting pass */
+        w.base = (size_t)cell_level(&ctx, &tet) * (size_t)R;
         int cerr = fill_cell(&ctx, &tet, key, counts[c], n_in ? n_in[c] : 0, &w, &s, &tally);
         if (cerr != PBVR_OK)
         {

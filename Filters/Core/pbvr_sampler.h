@@ -64,6 +64,25 @@ typedef enum pbvr_layered_mode
   PBVR_LAYERED_PAPER = 1        /* the paper's: every pass picks from the same box */
 } pbvr_layered_mode;
 
+/* Particles sized for a camera: each cell gets its own side, the table's l
+ * halved in area level by level, l_j = l 2^(-j/2), and with it the density
+ * ρ_j = 2^j ρ (ρ l² is kept, so the cell's expected opacity is the one of
+ * the table's side). Its level j is the one whose side is nearest (in
+ * ratio) to the size of a pixel at the cell's centroid,
+ *   p = max(pixel, per_depth (centroid - eye) . dir),
+ * clamped to [level_min, level_max]: j = round(2 log2(l / p)). A cell's
+ * particles depend on its level alone, not on the range: 2^j is exact. */
+typedef struct pbvr_sizing
+{
+  double eye[3], dir[3]; /* perspective: the camera's position, its unit view direction */
+  double per_depth;      /* a pixel's size per unit of depth (2 tan(angle / 2) / height); 0: parallel */
+  double pixel;          /* the size of a pixel: parallel, everywhere; perspective, the smallest */
+  int level_min, level_max; /* at most 64 levels */
+} pbvr_sizing;
+
+/* The level of a cell with this centroid under `sizing`, for a table of side l. */
+int pbvr_sizing_level(const pbvr_sizing* sizing, double l, const double centroid[3]);
+
 typedef struct pbvr_params
 {
   pbvr_method method;
@@ -84,6 +103,10 @@ typedef struct pbvr_params
    * particles it makes without planes. NULL (the default): every cell. */
   const double* view_planes;
   int view_plane_count;
+  /* NULL (the default): every particle of side l. Otherwise sizing per
+   * cell (pbvr_sizing); in pass order, the output is by level, then pass:
+   * K = level_max - level_min + 1 levels of R passes each. */
+  const pbvr_sizing* sizing;
   /* Called now and then from one thread with the fraction done; a non-zero
    * return aborts the run (PBVR_ERR_ABORTED, no particles). */
   int (*progress)(void* user, double fraction);
@@ -99,7 +122,9 @@ typedef struct pbvr_particles
   float* scalar;   /* data units (clamped to float32's range) */
   float* normal;   /* 3 per particle, -g/|g| (zero in flat cells); NULL unless asked */
   uint16_t* pass;  /* 0 .. R-1 */
-  size_t* pass_offsets; /* PBVR_ORDER_PASS: R + 1, pass r is [pass_offsets[r], pass_offsets[r+1]) */
+  size_t* pass_offsets; /* PBVR_ORDER_PASS: R + 1, pass r is [pass_offsets[r], pass_offsets[r+1]);
+                           with sizing K R + 1, pass r of level level_min + k starting at
+                           pass_offsets[k R + r] */
 } pbvr_particles;
 
 void pbvr_particles_free(pbvr_particles* particles);

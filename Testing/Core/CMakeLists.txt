@@ -12,7 +12,8 @@ set(pbvr_core_tests
   test_threads
   test_previous_montecarlo
   test_degenerate
-  test_culling)
+  test_culling
+  test_sizing)
 
 # Which tests need the synthetic meshes.
 set(pbvr_synthetic_tests
@@ -21,7 +22,8 @@ set(pbvr_synthetic_tests
   test_layered_paper
   test_layered_independent
   test_threads
-  test_culling)
+  test_culling
+  test_sizing)
 
 foreach(name IN LISTS pbvr_core_tests)
   add_executable(${name} ${name}.c)
