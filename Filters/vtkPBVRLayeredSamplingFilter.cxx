@@ -106,6 +106,9 @@ struct vtkPBVRLayeredSamplingFilter::Context
   int RepeatLevel = 0;       /* R used: RepeatLevel, or lower to fit ParticleBudget */
   std::vector<int> Reused;   /* per block: -1 not converted yet, else whether the kept mesh served */
   std::string ArrayName;     /* the sampled array's, for the particles' scalar */
+  bool Sized = false;        /* particles sized for a camera (Sizing) */
+  pbvr_sizing Sizing{};
+  int Levels() const { return this->Sized ? this->Sizing.level_max - this->Sizing.level_min + 1 : 1; }
   ~Context()
   {
     pbvr_density_free(&this->Table);
@@ -128,6 +131,44 @@ vtkPBVRLayeredSamplingFilter::~vtkPBVRLayeredSamplingFilter()
 }
 
 vtkCxxSetObjectMacro(vtkPBVRLayeredSamplingFilter, Controller, vtkMultiProcessController);
+
+void vtkPBVRLayeredSamplingFilter::SetViewPlanes(int n, const double* planes)
+{
+  std::vector<double> v(planes, planes + 4 * std::max(0, n));
+  if (v != this->ViewPlanes)
+  {
+    this->ViewPlanes.swap(v);
+    this->Modified();
+  }
+}
+
+void vtkPBVRLayeredSamplingFilter::SetCameraSizing(
+  const double eye[3], const double dir[3], double perDepth, double pixel)
+{
+  const double v[8] = { eye[0], eye[1], eye[2], dir[0], dir[1], dir[2], perDepth, pixel };
+  if (!this->UseCameraSizing || !std::equal(v, v + 8, this->Sizing))
+  {
+    std::copy(v, v + 8, this->Sizing);
+    this->UseCameraSizing = true;
+    this->Modified();
+  }
+}
+
+void vtkPBVRLayeredSamplingFilter::ClearCameraSizing()
+{
+  if (this->UseCameraSizing)
+  {
+    this->UseCameraSizing = false;
+    this->Modified();
+  }
+}
+
+void vtkPBVRLayeredSamplingFilter::ViewParams(pbvr_params& p, const Context& ctx) const
+{
+  p.view_planes = this->ViewPlanes.empty() ? nullptr : this->ViewPlanes.data();
+  p.view_plane_count = this->GetNumberOfViewPlanes();
+  p.sizing = ctx.Sized ? &ctx.Sizing : nullptr;
+}
 
 vtkMTimeType vtkPBVRLayeredSamplingFilter::GetMTime()
 {
@@ -550,6 +591,7 @@ int vtkPBVRLayeredSamplingFilter::FitRepeatLevel(
     p.method = PBVR_EXACT;
     p.repeat_level = 1;
     p.threads = this->NumberOfThreads;
+    this->ViewParams(p, ctx);
     pbvr_stats stats;
     if (pbvr_count(&m->Mesh, &ctx.Table, &p, &stats) == PBVR_OK)
       perPass += stats.estimate;
@@ -598,6 +640,7 @@ int vtkPBVRLayeredSamplingFilter::SampleBlock(size_t block, const std::string& w
   p.threads = this->NumberOfThreads;
   p.compute_normals = this->ComputeNormals ? 1 : 0;
   p.max_particles = static_cast<size_t>(std::max<vtkIdType>(0, this->MaximumNumberOfParticles));
+  this->ViewParams(p, ctx);
   std::pair<vtkAlgorithm*, double[2]> progress;
   progress.first = this;
   progress.second[0] = p0;
@@ -634,10 +677,10 @@ int vtkPBVRLayeredSamplingFilter::SampleBlock(size_t block, const std::string& w
    * (no copy); the colours are mapped in parallel. Every array's value ranges
    * are set as ParaView's data information reads them, so that it does not
    * scan the particles again (5 s per 10 million particles on this build). */
-  const int R = ctx.RepeatLevel;
+  const int R = ctx.RepeatLevel, K = ctx.Levels();
   const size_t n = parts.count;
-  std::vector<vtkIdType> offsets(static_cast<size_t>(R) + 1, 0);
-  for (int r = 0; r <= R; ++r)
+  std::vector<vtkIdType> offsets(static_cast<size_t>(K) * R + 1, 0); /* by level, then pass */
+  for (size_t r = 0; r < offsets.size(); ++r)
     offsets[r] = static_cast<vtkIdType>(parts.pass_offsets[r]);
   /* Each array's ranges, set once it is in the output (attaching may rename it). */
   struct Known
@@ -692,14 +735,28 @@ int vtkPBVRLayeredSamplingFilter::SampleBlock(size_t block, const std::string& w
     passOfParticle->SetName("PBVRPass");
     passOfParticle->SetArray(parts.pass, static_cast<vtkIdType>(n), 0, vtkAbstractArray::VTK_DATA_ARRAY_FREE);
     parts.pass = nullptr;
-    double passRange[2] = { 0.0, 0.0 }; /* the first and last pass with particles */
-    for (int r = R - 1; r >= 0; --r)
-      if (offsets[r + 1] > offsets[r])
-        passRange[0] = r;
-    for (int r = 0; r < R; ++r)
-      if (offsets[r + 1] > offsets[r])
-        passRange[1] = r;
+    double passRange[2] = { R - 1.0, 0.0 }; /* the first and last pass with particles */
+    for (int k = 0; k < K * R; ++k)
+      if (offsets[k + 1] > offsets[k])
+      {
+        passRange[0] = std::min(passRange[0], k % R + 0.0);
+        passRange[1] = std::max(passRange[1], k % R + 0.0);
+      }
+    if (n == 0)
+      passRange[0] = 0.0;
     known.push_back({ passOfParticle, { passRange[0], passRange[1] }, { 0.0, 0.0 } });
+  }
+  vtkSmartPointer<vtkUnsignedCharArray> levelOfParticle; /* the same, for the levels */
+  if (ctx.Distributed && ctx.Sized)
+  {
+    levelOfParticle = vtkSmartPointer<vtkUnsignedCharArray>::New();
+    levelOfParticle->SetName("PBVRLevel");
+    levelOfParticle->SetNumberOfTuples(static_cast<vtkIdType>(n));
+    for (int k = 0; k < K; ++k)
+      std::fill(levelOfParticle->GetPointer(offsets[k * R]),
+        levelOfParticle->GetPointer(0) + offsets[(k + 1) * R], static_cast<unsigned char>(k));
+    double levelRange[2] = { 0.0, K - 1.0 };
+    known.push_back({ levelOfParticle, { levelRange[0], levelRange[1] }, { 0.0, 0.0 } });
   }
   pbvr_particles_free(&parts);
   const double seconds[3] = { T1 - T0, T2 - T1, Now() - T2 };
@@ -712,6 +769,8 @@ int vtkPBVRLayeredSamplingFilter::SampleBlock(size_t block, const std::string& w
     output->GetPointData()->AddArray(rgb);
   if (passOfParticle)
     output->GetPointData()->AddArray(passOfParticle);
+  if (levelOfParticle)
+    output->GetPointData()->AddArray(levelOfParticle);
   if (normals)
     output->GetPointData()->SetNormals(normals);
   for (const Known& k : known)
@@ -729,7 +788,16 @@ int vtkPBVRLayeredSamplingFilter::SampleBlock(size_t block, const std::string& w
   method->SetName("PBVRMethod");
   method->InsertNextValue(MethodNames[this->SamplingMethod]);
   fd->AddArray(method);
-  addDouble("PBVRParticleSide", &ctx.ParticleSide, 1);
+  std::vector<double> sides; /* the levels' sides, coarsest first */
+  for (int k = 0; k < K; ++k)
+    sides.push_back(ctx.Sized ? ctx.ParticleSide * std::pow(2.0, -0.5 * (ctx.Sizing.level_min + k))
+                              : ctx.ParticleSide);
+  addDouble("PBVRParticleSide", sides.data(), 1);
+  if (ctx.Sized)
+    addDouble("PBVRLevelSides", sides.data(), K);
+  const double cellCounts[3] = { static_cast<double>(m->Mesh.ncells),
+    static_cast<double>(stats.cells_culled), static_cast<double>(stats.cells_outside_view) };
+  addDouble("PBVRCellCounts", cellCounts, 3);
   addDouble("PBVRUnitDistance", &ctx.UnitDistance, 1);
   double scalarRange[2] = { ctx.Table.range_min, ctx.Table.range_max };
   addDouble("PBVRScalarRange", scalarRange, 2);
@@ -763,7 +831,7 @@ int vtkPBVRLayeredSamplingFilter::SampleBlock(size_t block, const std::string& w
   fd->AddArray(pregen);
   vtkNew<vtkIdTypeArray> passes;
   passes->SetName("PBVRPassOffsets");
-  passes->SetNumberOfTuples(R + 1);
+  passes->SetNumberOfTuples(static_cast<vtkIdType>(offsets.size()));
   std::copy(offsets.begin(), offsets.end(), passes->GetPointer(0));
   fd->AddArray(passes);
   return 1;
@@ -907,6 +975,27 @@ int vtkPBVRLayeredSamplingFilter::RequestData(
   Context ctx;
   ctx.Distributed = this->Controller && this->Controller->GetNumberOfProcesses() > 1;
   ctx.ParticleSide = D / this->ImageResolution;
+  if (this->UseCameraSizing)
+  {
+    /* The ladder D 2^(-j/2): the levels of the scene's box. */
+    ctx.Sized = true;
+    ctx.ParticleSide = D;
+    pbvr_sizing& z = ctx.Sizing;
+    std::copy(this->Sizing, this->Sizing + 3, z.eye);
+    std::copy(this->Sizing + 3, this->Sizing + 6, z.dir);
+    z.per_depth = this->Sizing[6];
+    z.pixel = this->Sizing[7];
+    const double box[6] = { lo[0], lo[1], lo[2], hi[0], hi[1], hi[2] };
+    if (!(z.pixel > 0.0) || !(z.per_depth >= 0.0) || !std::isfinite(z.pixel) ||
+      !std::isfinite(z.per_depth))
+    {
+      vtkErrorMacro("The camera sizing needs a pixel size above 0 and a size per unit depth of "
+                    "0 or more (got "
+        << z.pixel << " and " << z.per_depth << ").");
+      return 0;
+    }
+    pbvr_sizing_fit(&z, D, box);
+  }
   ctx.UnitDistance = this->ScalarOpacityUnitDistance > 0.0
     ? this->ScalarOpacityUnitDistance
     : D / std::cbrt(static_cast<double>(cells));

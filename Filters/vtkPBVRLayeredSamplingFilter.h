@@ -31,7 +31,8 @@
  * pass r are [offsets[r], offsets[r+1]) ), and PBVRSeconds (the wall time of
  * the block's conversion to the core, of the sampling, and of the packing).
  * PBVRRequestedRepeatLevel (the R asked for; PBVRRepeatLevel is lower
- * when ParticleBudget lowered it). There are no vertex cells: 19 bytes per
+ * when ParticleBudget lowered it), PBVRCellCounts (the block's tets, those
+ * culled by the transfer function, those outside the view planes). There are no vertex cells: 19 bytes per
  * particle without normals, 31 with (4 fewer without Colors). With several processes (Controller) each particle also carries its
  * pass in a uint16 "PBVRPass" array, as ParaView appends the processes'
  * outputs before rendering them.
@@ -187,6 +188,28 @@ public:
   vtkGetObjectMacro(Controller, vtkMultiProcessController);
   ///@}
 
+  ///@{
+  /// Sampling for a view (the PBVR representation sets these from its
+  /// camera). n planes (a, b, c, d), inside where a x + b y + c z + d >= 0:
+  /// a cell wholly outside one makes no particle, every other cell the
+  /// particles it makes without them. n = 0 (default): every cell.
+  void SetViewPlanes(int n, const double* planes);
+  int GetNumberOfViewPlanes() const { return static_cast<int>(this->ViewPlanes.size() / 4); }
+  /// Particles sized for a camera instead of l = D / ImageResolution: each
+  /// cell's side is the l_j = D 2^(-j/2) nearest the size of a pixel at its
+  /// centroid, max(pixel, perDepth (centroid - eye) . dir), and its density
+  /// 2^j that of side D (pbvr_sizing in Filters/Core/pbvr_sampler.h). eye
+  /// and the unit view direction dir; perDepth a pixel's size per unit of
+  /// depth (2 tan(view angle / 2) / image height), 0 for a parallel camera;
+  /// pixel the smallest size (parallel: every pixel's). The particles of a
+  /// cell depend on its level alone. Output field data PBVRLevelSides (K
+  /// sides, coarsest first) and PBVRPassOffsets of K R + 1 offsets (by level,
+  /// then pass); with several processes each particle's level in PBVRLevel.
+  void SetCameraSizing(const double eye[3], const double dir[3], double perDepth, double pixel);
+  void ClearCameraSizing();
+  bool GetUseCameraSizing() const { return this->UseCameraSizing; }
+  ///@}
+
   /// Includes the transfer functions, so editing them re-executes the filter.
   vtkMTimeType GetMTime() override;
 
@@ -242,6 +265,11 @@ private:
   bool MapColors = true;
   vtkIdType ParticleBudget = 0;
   int LastFittedRepeatLevel = 0; /* warn once per change */
+  std::vector<double> ViewPlanes;   /* 4 a plane */
+  bool UseCameraSizing = false;
+  double Sizing[8] = { 0, 0, 0, 0, 0, 0, 0, 0 }; /* eye, dir, per depth, pixel */
+  /* The core's view settings for one execution, from the above. */
+  void ViewParams(struct pbvr_params& p, const Context& ctx) const;
 };
 
 #endif

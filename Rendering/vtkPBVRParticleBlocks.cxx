@@ -12,38 +12,63 @@
 
 namespace
 {
-/* Pass offsets from the field data; without them, one pass of all points. */
-std::vector<int64_t> PassOffsets(vtkPolyData* pd)
+/* The levels' sides (PBVRLevelSides, else the one PBVRParticleSide; empty
+ * without either). */
+std::vector<double> LevelSides(vtkPolyData* pd)
+{
+  vtkFieldData* fd = pd->GetFieldData();
+  auto levels = vtkDataArray::SafeDownCast(fd->GetAbstractArray("PBVRLevelSides"));
+  auto side = vtkDataArray::SafeDownCast(fd->GetAbstractArray("PBVRParticleSide"));
+  vtkDataArray* a = levels && levels->GetNumberOfTuples() > 0 ? levels : side;
+  std::vector<double> sides;
+  for (vtkIdType k = 0; a && k < a->GetNumberOfTuples(); k++)
+    sides.push_back(a->GetTuple1(k));
+  return sides;
+}
+
+/* Bucket offsets (K R + 1: by level, then pass) from the field data;
+ * without them, one pass of all points. */
+std::vector<int64_t> BucketOffsets(vtkPolyData* pd, size_t K)
 {
   auto a = vtkIdTypeArray::SafeDownCast(pd->GetFieldData()->GetAbstractArray("PBVRPassOffsets"));
   vtkIdType n = pd->GetNumberOfPoints();
-  if (a && a->GetNumberOfTuples() >= 2 && a->GetValue(a->GetNumberOfTuples() - 1) == n)
-    return std::vector<int64_t>(a->GetPointer(0), a->GetPointer(0) + a->GetNumberOfTuples());
+  const vtkIdType m = a ? a->GetNumberOfTuples() : 0;
+  if (m >= 2 && (m - 1) % static_cast<vtkIdType>(K) == 0 && a->GetValue(m - 1) == n)
+    return std::vector<int64_t>(a->GetPointer(0), a->GetPointer(0) + m);
   return { 0, n };
 }
 
-/* The order that sorts the particles by pass, when they are not (ParaView
- * appended several ranks' outputs) but carry their pass ("PBVRPass"): a
- * counting sort; offsets become the sorted pass offsets. Empty: in order. */
-std::vector<vtkIdType> PassOrder(vtkPolyData* pd, std::vector<int64_t>& offsets)
+/* The order that sorts the particles by level and pass, when they are not
+ * (ParaView appended several ranks' outputs) but carry their pass
+ * ("PBVRPass") and level ("PBVRLevel", else 0): a counting sort; offsets
+ * become the sorted K R + 1 offsets. Empty: in order. */
+std::vector<vtkIdType> BucketOrder(vtkPolyData* pd, size_t K, std::vector<int64_t>& offsets)
 {
   auto pass = vtkUnsignedShortArray::SafeDownCast(pd->GetPointData()->GetArray("PBVRPass"));
+  auto level = vtkUnsignedCharArray::SafeDownCast(pd->GetPointData()->GetArray("PBVRLevel"));
   vtkIdType n = pd->GetNumberOfPoints();
   if (!pass || pass->GetNumberOfTuples() != n)
     return {};
+  if (level && level->GetNumberOfTuples() != n)
+    level = nullptr;
   auto repeat = vtkDataArray::SafeDownCast(pd->GetFieldData()->GetAbstractArray("PBVRRepeatLevel"));
   int R = repeat && repeat->GetNumberOfTuples() > 0 ? static_cast<int>(repeat->GetTuple1(0)) : 0;
   const unsigned short* p = pass->GetPointer(0);
+  const unsigned char* lv = level ? level->GetPointer(0) : nullptr;
   for (vtkIdType i = 0; i < n; i++)
     R = std::max(R, p[i] + 1);
-  offsets.assign(R + 1, 0);
+  auto bucket = [&](vtkIdType i) {
+    const size_t k = lv ? std::min<size_t>(lv[i], K - 1) : 0;
+    return k * static_cast<size_t>(R) + p[i];
+  };
+  offsets.assign(K * R + 1, 0);
   for (vtkIdType i = 0; i < n; i++)
-    offsets[p[i] + 1]++;
-  for (int r = 0; r < R; r++)
+    offsets[bucket(i) + 1]++;
+  for (size_t r = 0; r < K * R; r++)
     offsets[r + 1] += offsets[r];
   std::vector<vtkIdType> cursor(offsets.begin(), offsets.end() - 1), order(n);
   for (vtkIdType i = 0; i < n; i++)
-    order[cursor[p[i]]++] = i;
+    order[cursor[bucket(i)]++] = i;
   return order;
 }
 
@@ -89,10 +114,12 @@ bool vtkPBVRParticleBlock::Gather(vtkPolyData* pd, const std::string& scalarsNam
   this->Data = pd;
   this->Count = pd->GetNumberOfPoints();
   const vtkIdType n = this->Count;
-  this->Offsets = PassOffsets(pd);
+  const std::vector<double> sides = LevelSides(pd);
+  const size_t K = std::max<size_t>(1, sides.size());
+  std::vector<int64_t> offsets = BucketOffsets(pd, K);
   std::vector<vtkIdType> order;
-  if (this->Offsets.size() == 2)
-    order = PassOrder(pd, this->Offsets);
+  if (offsets.size() == 2)
+    order = BucketOrder(pd, K, offsets);
   Floats(this->Points, pd->GetPoints()->GetData(), 3, n, order);
 
   vtkDataArray* scalars = mapScalars ? vtkPBVRColorScalars(pd, scalarsName) : nullptr;
@@ -124,12 +151,18 @@ bool vtkPBVRParticleBlock::Gather(vtkPolyData* pd, const std::string& scalarsNam
   this->HasNormals = normals && normals->GetNumberOfComponents() == 3;
   if (this->HasNormals)
     Floats(this->Normals, normals, 3, n, order);
-  vtkDataArray* side =
-    vtkDataArray::SafeDownCast(pd->GetFieldData()->GetAbstractArray("PBVRParticleSide"));
-  this->Side = side && side->GetNumberOfTuples() > 0 ? side->GetTuple1(0) : 0.0;
+  /* One level a side; K R + 1 offsets, or R + 1 for all the levels alike. */
+  const size_t R = (offsets.size() - 1) % K == 0 ? (offsets.size() - 1) / K : offsets.size() - 1;
+  const size_t levels = (offsets.size() - 1) % K == 0 ? K : 1;
+  this->Levels.assign(levels, Level());
+  for (size_t k = 0; k < levels; k++)
+  {
+    this->Levels[k].Side = sides.empty() ? 0.0 : sides[k];
+    this->Levels[k].Offsets.assign(offsets.begin() + k * R, offsets.begin() + (k + 1) * R + 1);
+  }
   this->GatherTime = pd->GetMTime();
   this->Uploaded = false;
-  if (this->Side <= 0.0)
+  if (sides.empty() || *std::min_element(sides.begin(), sides.end()) <= 0.0)
   {
     vtkErrorWithObjectMacro(self, "Particles without PBVRParticleSide field data: not made by the "
                                   "PBVR Layered Sampling filter?");

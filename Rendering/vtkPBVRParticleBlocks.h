@@ -36,8 +36,14 @@ struct vtkPBVRParticleBlock
   vtkPolyData* Data = nullptr; // not owned; identifies the block
   vtkMTimeType GatherTime = 0;
   unsigned int FlatIndex = 0;
-  double Side = 0.0;           // l, object space
-  std::vector<int64_t> Offsets; // R + 1
+  /* The particles of one side (one level of particles sized for a camera,
+   * else all of them): l in object space, and where each pass starts. */
+  struct Level
+  {
+    double Side = 0.0;
+    std::vector<int64_t> Offsets; // R + 1, into the block's arrays
+  };
+  std::vector<Level> Levels;
   vtkIdType Count = 0;
   vtkPBVRFloats Points, Scalars, Normals; // Scalars: the colour array's values
   bool HasScalars = false;     // coloured through the lookup table
@@ -58,7 +64,10 @@ struct vtkPBVRParticleBlock
   /* The buffers for OpenGL (once; false when an upload failed). */
   bool UploadGL();
   void ReleaseGL();
-  int RepeatLevel() const { return static_cast<int>(this->Offsets.size()) - 1; }
+  int RepeatLevel() const
+  {
+    return this->Levels.empty() ? 0 : static_cast<int>(this->Levels[0].Offsets.size()) - 1;
+  }
 };
 
 /* The array whose values the lookup table colours: the named point array,

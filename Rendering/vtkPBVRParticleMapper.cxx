@@ -519,19 +519,20 @@ bool vtkPBVRParticleMapper::DrawPassesCPU(vtkOpenGLRenderWindow* win, const Fram
   }
   std::vector<pbvr_splat_block> blocks;
   for (auto& b : I.Blocks)
-  {
-    pbvr_splat_block sb;
-    std::memset(&sb, 0, sizeof sb);
-    sb.xyz = b->Points.Data;
-    sb.scalar = useLut && b->HasScalars ? b->Scalars.Data : nullptr;
-    sb.rgb = !b->HasScalars && !b->Rgb.empty() ? b->Rgb.data() : nullptr;
-    sb.rgb_components = 3;
-    sb.normal = b->HasNormals ? b->Normals.Data : nullptr;
-    sb.offsets = b->Offsets.data();
-    sb.R = b->RepeatLevel();
-    sb.side_at_unit_w = static_cast<float>(b->Side * f.PixelsAtUnitW);
-    blocks.push_back(sb);
-  }
+    for (const vtkPBVRParticleBlock::Level& level : b->Levels) /* one splat block a side */
+    {
+      pbvr_splat_block sb;
+      std::memset(&sb, 0, sizeof sb);
+      sb.xyz = b->Points.Data;
+      sb.scalar = useLut && b->HasScalars ? b->Scalars.Data : nullptr;
+      sb.rgb = !b->HasScalars && !b->Rgb.empty() ? b->Rgb.data() : nullptr;
+      sb.rgb_components = 3;
+      sb.normal = b->HasNormals ? b->Normals.Data : nullptr;
+      sb.offsets = level.Offsets.data();
+      sb.R = b->RepeatLevel();
+      sb.side_at_unit_w = static_cast<float>(level.Side * f.PixelsAtUnitW);
+      blocks.push_back(sb);
+    }
   I.HostSum.resize(4 * pixels);
   I.HostDepthSum.resize(pixels);
   int64_t drawn = 0;

@@ -36,8 +36,7 @@ vtkShaderProgram* vtkPBVRParticleMapper::ReadyParticleProgram(
 namespace
 {
 /* The particle program's attributes for block b. */
-void BindBlock(vtkShaderProgram* prog, vtkPBVRParticleBlock& b, bool useLut, bool shading,
-  double pixelsAtUnitW)
+void BindBlock(vtkShaderProgram* prog, vtkPBVRParticleBlock& b, bool useLut, bool shading)
 {
   b.VAO->Bind();
   b.VAO->AddAttributeArray(
@@ -54,8 +53,24 @@ void BindBlock(vtkShaderProgram* prog, vtkPBVRParticleBlock& b, bool useLut, boo
   if (b.HasNormals)
     b.VAO->AddAttributeArray(
       prog, b.NormalBuffer, "normalMC", 0, 3 * sizeof(float), VTK_FLOAT, 3, false);
-  prog->SetUniformf("sidePixelsAtUnitW", static_cast<float>(b.Side * pixelsAtUnitW));
   prog->SetUniformi("shading", shading && b.HasNormals ? 1 : 0);
+}
+
+/* Each level's particles of passes [r0, r1) of a bound block, at their side. */
+vtkIdType DrawLevels(vtkShaderProgram* prog, const vtkPBVRParticleBlock& b, int r0, int r1,
+  double pixelsAtUnitW)
+{
+  vtkIdType drawn = 0;
+  for (const vtkPBVRParticleBlock::Level& level : b.Levels)
+  {
+    const vtkIdType first = level.Offsets[r0], count = level.Offsets[r1] - first;
+    if (count == 0)
+      continue;
+    prog->SetUniformf("sidePixelsAtUnitW", static_cast<float>(level.Side * pixelsAtUnitW));
+    glDrawArrays(GL_POINTS, static_cast<GLint>(first), static_cast<GLsizei>(count));
+    drawn += count;
+  }
+  return drawn;
 }
 }
 
@@ -96,15 +111,13 @@ void vtkPBVRParticleMapper::Select(
   selector->BeginRenderProp();
   for (auto& b : I.Blocks)
   {
-    const vtkIdType count = b->Offsets[passes];
-    selector->UpdateMaximumPointId(count);
-    selector->UpdateMaximumCellId(count);
+    selector->UpdateMaximumPointId(b->Count);
+    selector->UpdateMaximumCellId(b->Count);
     selector->RenderCompositeIndex(b->FlatIndex);
     prog->SetUniform3f("selectionColor", selector->GetPropColorValue());
-    BindBlock(prog, *b, useLut, false, f.PixelsAtUnitW);
-    glDrawArrays(GL_POINTS, 0, static_cast<GLsizei>(count));
+    BindBlock(prog, *b, useLut, false);
+    this->LastParticleCount += DrawLevels(prog, *b, 0, passes, f.PixelsAtUnitW);
     b->VAO->Release();
-    this->LastParticleCount += count;
   }
   selector->EndRenderProp();
   glDisable(GL_PROGRAM_POINT_SIZE);
@@ -244,13 +257,9 @@ bool vtkPBVRParticleMapper::DrawPassesGL(vtkOpenGLRenderWindow* win, const Frame
     prog->SetUniform2i("sceneDepthOrigin", depthOrigin);
     for (auto& b : I.Blocks)
     {
-      vtkIdType first = b->Offsets[r], count = b->Offsets[r + 1] - first;
-      if (count == 0)
-        continue;
-      BindBlock(prog, *b, useLut, this->Shading, f.PixelsAtUnitW);
-      glDrawArrays(GL_POINTS, static_cast<GLint>(first), static_cast<GLsizei>(count));
+      BindBlock(prog, *b, useLut, this->Shading);
+      this->LastParticleCount += DrawLevels(prog, *b, r, r + 1, f.PixelsAtUnitW);
       b->VAO->Release();
-      this->LastParticleCount += count;
     }
     if (r >= lag)
       accumulate((r - lag) % Internals::Slots);

@@ -11,7 +11,8 @@ add_library(pbvr_core STATIC
   pbvr_previous.c
   pbvr_rejection.c
   pbvr_sampler.c
-  pbvr_tet.c)
+  pbvr_tet.c
+  pbvr_view.c)
 target_include_directories(pbvr_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(pbvr_core PUBLIC OpenMP::OpenMP_C m)
 set_target_properties(pbvr_core PROPERTIES POSITION_INDEPENDENT_CODE ON)

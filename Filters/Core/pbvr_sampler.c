@@ -83,6 +83,30 @@ int pbvr_sizing_level(const pbvr_sizing* z, double l, const double centroid[3])
   return j < z->level_max ? (int)j : z->level_max;
 }
 
+void pbvr_sizing_fit(pbvr_sizing* z, double l, const double box[6])
+{
+  double lo = INFINITY, hi = -INFINITY; /* the depths of the corners */
+  for (int k = 0; k < 8; ++k)
+  {
+    double d = 0.0;
+    for (int c = 0; c < 3; ++c)
+      d += (box[(k >> c & 1) ? 3 + c : c] - z->eye[c]) * z->dir[c];
+    lo = d < lo ? d : lo;
+    hi = d > hi ? d : hi;
+  }
+  pbvr_sizing wide = *z;
+  wide.level_min = -100000;
+  wide.level_max = 100000;
+  const double at_lo[3] = { z->eye[0] + lo * z->dir[0], z->eye[1] + lo * z->dir[1],
+    z->eye[2] + lo * z->dir[2] };
+  const double at_hi[3] = { z->eye[0] + hi * z->dir[0], z->eye[1] + hi * z->dir[1],
+    z->eye[2] + hi * z->dir[2] };
+  z->level_min = pbvr_sizing_level(&wide, l, at_hi); /* far: the coarsest */
+  z->level_max = pbvr_sizing_level(&wide, l, at_lo);
+  if (z->level_max - z->level_min > 63)
+    z->level_max = z->level_min + 63;
+}
+
 /* ---- one cell ------------------------------------------------------------ */
 
 typedef struct run_context

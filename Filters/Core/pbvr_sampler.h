@@ -82,6 +82,10 @@ typedef struct pbvr_sizing
 
 /* The level of a cell with this centroid under `sizing`, for a table of side l. */
 int pbvr_sizing_level(const pbvr_sizing* sizing, double l, const double centroid[3]);
+/* Sets level_min and level_max to the levels of the points of the box
+ * (min x y z, max x y z): every cell inside it then has its own level. Past
+ * 64 levels the finest are dropped (the nearest cells get the finest kept). */
+void pbvr_sizing_fit(pbvr_sizing* sizing, double l, const double box[6]);
 
 typedef struct pbvr_params
 {

@@ -100,21 +100,39 @@ vtkSmartPointer<vtkPolyData> vtkPBVRGatherParticles(
   if (GatherArray<vtkFloatArray, float>(c, leaves, "Normals", 3, local, counts, out))
     out->GetPointData()->SetActiveNormals("Normals");
   GatherArray<vtkUnsignedShortArray, unsigned short>(c, leaves, "PBVRPass", 1, local, counts, out);
-  /* What the mapper reads of the filter's record: the particle side and R,
-   * the same on every rank that has particles (the largest over ranks). */
-  double mine[2] = { -1.0, -1.0 }, all[2];
+  GatherArray<vtkUnsignedCharArray, unsigned char>(c, leaves, "PBVRLevel", 1, local, counts, out);
+  /* What the mapper reads of the filter's record: the particle side, R and
+   * the levels' sides (particles sized for a camera, at most 64), the same
+   * on every rank that has particles (the largest over ranks). */
+  constexpr int MaxLevels = 64;
+  double mine[3 + MaxLevels], all[3 + MaxLevels];
+  std::fill(mine, mine + 3 + MaxLevels, -1.0);
   for (vtkPolyData* leaf : leaves)
   {
-    auto side = vtkDataArray::SafeDownCast(leaf->GetFieldData()->GetAbstractArray("PBVRParticleSide"));
-    auto R = vtkDataArray::SafeDownCast(leaf->GetFieldData()->GetAbstractArray("PBVRRepeatLevel"));
+    vtkFieldData* fd = leaf->GetFieldData();
+    auto side = vtkDataArray::SafeDownCast(fd->GetAbstractArray("PBVRParticleSide"));
+    auto R = vtkDataArray::SafeDownCast(fd->GetAbstractArray("PBVRRepeatLevel"));
+    auto levels = vtkDataArray::SafeDownCast(fd->GetAbstractArray("PBVRLevelSides"));
     if (leaf->GetNumberOfPoints() > 0 && side && R && side->GetNumberOfTuples() > 0 && R->GetNumberOfTuples() > 0)
     {
       mine[0] = side->GetTuple1(0);
       mine[1] = R->GetTuple1(0);
+      const vtkIdType K = levels ? std::min<vtkIdType>(levels->GetNumberOfTuples(), MaxLevels) : 0;
+      mine[2] = static_cast<double>(K);
+      for (vtkIdType k = 0; k < K; ++k)
+        mine[3 + k] = levels->GetTuple1(k);
       break;
     }
   }
-  c->AllReduce(mine, all, 2, vtkCommunicator::MAX_OP);
+  c->AllReduce(mine, all, 3 + MaxLevels, vtkCommunicator::MAX_OP);
+  if (all[2] > 0.0)
+  {
+    vtkNew<vtkDoubleArray> levels;
+    levels->SetName("PBVRLevelSides");
+    for (int k = 0; k < static_cast<int>(all[2]); ++k)
+      levels->InsertNextValue(all[3 + k]);
+    out->GetFieldData()->AddArray(levels);
+  }
   if (all[0] > 0.0 && all[1] >= 1.0)
   {
     vtkNew<vtkDoubleArray> side;

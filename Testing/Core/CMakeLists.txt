@@ -13,7 +13,8 @@ set(pbvr_core_tests
   test_previous_montecarlo
   test_degenerate
   test_culling
-  test_sizing)
+  test_sizing
+  test_view)
 
 # Which tests need the synthetic meshes.
 set(pbvr_synthetic_tests

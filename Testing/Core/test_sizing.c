@@ -14,6 +14,7 @@
  *   only: the same with a wider level range (the levels added are empty),
  *   and with 1 or 2 threads;
  * - a view and sizing together leave out what the view leaves out;
+ * - pbvr_sizing_fit's levels of the mesh's box hold every cell's;
  * - bad sizings are refused.
  */
 #include "pbvr_density.h"
@@ -119,6 +120,11 @@ int main(void)
       hi = level[c] > hi ? level[c] : hi;
     }
     CHECK(hi - lo >= 2);
+    pbvr_sizing fit = per;
+    const double box[6] = { -1, -1, -1, 1, 1, 1 };
+    pbvr_sizing_fit(&fit, l, box);
+    CHECK(fit.level_min <= lo && fit.level_min >= lo - 1 && fit.level_max >= hi &&
+      fit.level_max <= hi + 1);
     per.level_min = lo;
     per.level_max = hi;
     p.sizing = &per;

@@ -1,0 +1,186 @@
+#include "pbvr_view.h"
+
+#include <math.h>
+#include <string.h>
+
+static double dot(const double* a, const double* b)
+{
+  return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
+}
+
+static void cross(const double* a, const double* b, double* c)
+{
+  c[0] = a[1] * b[2] - a[2] * b[1];
+  c[1] = a[2] * b[0] - a[0] * b[2];
+  c[2] = a[0] * b[1] - a[1] * b[0];
+}
+
+static int normalize(double* a)
+{
+  double n = sqrt(dot(a, a));
+  if (!(n > 0.0) || !isfinite(n))
+    return 0;
+  for (int c = 0; c < 3; ++c)
+    a[c] /= n;
+  return 1;
+}
+
+/* The camera's unit frame: view direction, right and up. */
+static int frame(const pbvr_camera* cam, double dir[3], double right[3], double up[3])
+{
+  for (int c = 0; c < 3; ++c)
+    dir[c] = cam->focal[c] - cam->eye[c];
+  if (!normalize(dir))
+    return 0;
+  cross(dir, cam->up, right);
+  if (!normalize(right))
+    return 0;
+  cross(right, dir, up);
+  return cam->width > 0 && cam->height > 0;
+}
+
+/* Half the view's height at unit depth (perspective) or its half height (parallel). */
+static double half_height(const pbvr_camera* cam)
+{
+  return cam->parallel ? cam->parallel_scale : tan(0.5 * cam->view_angle * M_PI / 180.0);
+}
+
+int pbvr_camera_planes(const pbvr_camera* cam, double margin, double planes[16])
+{
+  double dir[3], right[3], up[3];
+  if (!frame(cam, dir, right, up))
+    return 0;
+  const double h = half_height(cam) * (1.0 + margin);
+  const double w = h * (double)cam->width / (double)cam->height;
+  if (!(h > 0.0) || !isfinite(h))
+    return 0;
+  /* Left, right, bottom, top: the inward normal n and a point of the plane. */
+  for (int k = 0; k < 4; ++k)
+  {
+    const double* axis = k < 2 ? right : up;
+    const double sign = (k % 2 == 0) ? 1.0 : -1.0;
+    const double extent = k < 2 ? w : h;
+    double* pl = planes + 4 * k;
+    double point[3];
+    for (int c = 0; c < 3; ++c)
+    {
+      if (cam->parallel)
+      {
+        pl[c] = sign * axis[c];                          /* n = ±axis */
+        point[c] = cam->eye[c] - sign * extent * axis[c]; /* the edge of the view */
+      }
+      else
+      {
+        pl[c] = extent * dir[c] + sign * axis[c]; /* through the eye, along dir ∓ extent axis */
+        point[c] = cam->eye[c];
+      }
+    }
+    pl[3] = -dot(pl, point);
+  }
+  return 1;
+}
+
+int pbvr_camera_sizing(const pbvr_camera* cam, pbvr_sizing* z)
+{
+  double dir[3], right[3], up[3];
+  memset(z, 0, sizeof(*z));
+  if (!frame(cam, dir, right, up))
+    return 0;
+  const double pixel = 2.0 * half_height(cam) / (double)cam->height;
+  for (int c = 0; c < 3; ++c)
+  {
+    z->eye[c] = cam->eye[c];
+    z->dir[c] = dir[c];
+  }
+  z->per_depth = cam->parallel ? 0.0 : pixel;
+  z->pixel = cam->parallel ? pixel : pixel * cam->near_depth;
+  return z->pixel > 0.0 && isfinite(z->pixel);
+}
+
+static int inside(const double* planes, int n, const double x[3], double tolerance)
+{
+  for (int j = 0; j < n; ++j)
+    if (dot(planes + 4 * j, x) + planes[4 * j + 3] < -tolerance)
+      return 0;
+  return 1;
+}
+
+/* The particle side in pixels now at x. */
+static double side_at(double l, const pbvr_sizing* sampled, const pbvr_sizing* now, const double x[3])
+{
+  double side = l;
+  if (sampled)
+    side = l * pow(2.0, -0.5 * pbvr_sizing_level(sampled, l, x));
+  double depth = (x[0] - now->eye[0]) * now->dir[0] + (x[1] - now->eye[1]) * now->dir[1] +
+    (x[2] - now->eye[2]) * now->dir[2];
+  double p = now->per_depth * depth;
+  return side / (p > now->pixel ? p : now->pixel);
+}
+
+void pbvr_view_compare(const double box[6], double l, const pbvr_sizing* sampled,
+  const double* sampled_planes, int n_sampled, const pbvr_camera* cam, pbvr_view_check* out)
+{
+  memset(out, 0, sizeof(*out));
+  out->side_min = INFINITY;
+  double view[16];
+  pbvr_sizing now;
+  if (!pbvr_camera_planes(cam, 0.0, view) || !pbvr_camera_sizing(cam, &now))
+    return;
+  /* The box and the view as ten planes; the corners of their intersection
+   * are the points where three of them meet inside all the others. */
+  double all[40];
+  memcpy(all, view, sizeof(view));
+  for (int c = 0; c < 3; ++c)
+  {
+    double* lo = all + 16 + 8 * c;
+    double* hi = lo + 4;
+    memset(lo, 0, 8 * sizeof(double));
+    lo[c] = 1.0;
+    lo[3] = -box[c];
+    hi[c] = -1.0;
+    hi[3] = box[3 + c];
+  }
+  double size = 0.0;
+  for (int c = 0; c < 3; ++c)
+    size += (box[3 + c] - box[c]) * (box[3 + c] - box[c]);
+  const double tolerance = 1e-9 * (sqrt(size) + fabs(box[0]) + fabs(box[1]) + fabs(box[2]));
+  for (int a = 0; a < 10; ++a)
+    for (int b = a + 1; b < 10; ++b)
+      for (int d = b + 1; d < 10; ++d)
+      {
+        const double *p = all + 4 * a, *q = all + 4 * b, *r = all + 4 * d;
+        double qr[3], rp[3], pq[3];
+        cross(q, r, qr);
+        cross(r, p, rp);
+        cross(p, q, pq);
+        const double det = dot(p, qr);
+        if (fabs(det) < 1e-12 * sqrt(dot(p, p) * dot(q, q) * dot(r, r)))
+          continue;
+        double x[3];
+        for (int c = 0; c < 3; ++c)
+          x[c] = -(p[3] * qr[c] + q[3] * rp[c] + r[3] * pq[c]) / det;
+        if (!inside(all, 10, x, tolerance * 10.0))
+          continue;
+        out->visible = 1;
+        if (n_sampled > 0 && !inside(sampled_planes, n_sampled, x, tolerance * 10.0))
+          out->entered = 1;
+        double s = side_at(l, sampled, &now, x);
+        out->side_max = s > out->side_max ? s : out->side_max;
+        out->side_min = s < out->side_min ? s : out->side_min;
+      }
+  for (int i = 0; i < 8; ++i)
+    for (int j = 0; j < 8; ++j)
+      for (int k = 0; k < 8; ++k)
+      {
+        const double x[3] = { box[0] + (box[3] - box[0]) * (i + 0.5) / 8.0,
+          box[1] + (box[4] - box[1]) * (j + 0.5) / 8.0, box[2] + (box[5] - box[2]) * (k + 0.5) / 8.0 };
+        if (!inside(view, 4, x, 0.0))
+          continue;
+        out->visible = 1;
+        double s = side_at(l, sampled, &now, x);
+        out->side_max = s > out->side_max ? s : out->side_max;
+        out->side_min = s < out->side_min ? s : out->side_min;
+      }
+  if (!out->visible)
+    out->side_min = 0.0;
+}
