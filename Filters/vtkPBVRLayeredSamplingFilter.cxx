@@ -951,6 +951,11 @@ int vtkPBVRLayeredSamplingFilter::RequestData(
     arrayRange[1] = -globalMins[7];
     this->Controller->AllReduce(&localCells, &cells, 1, vtkCommunicator::SUM_OP);
   }
+  for (int k = 0; k < 3; ++k)
+  {
+    this->SceneBounds[2 * k] = lo[k];
+    this->SceneBounds[2 * k + 1] = hi[k];
+  }
   if (cells == 0)
   {
     vtkWarningMacro("The input has no cells: there is nothing to sample.");

@@ -208,6 +208,9 @@ public:
   void SetCameraSizing(const double eye[3], const double dir[3], double perDepth, double pixel);
   void ClearCameraSizing();
   bool GetUseCameraSizing() const { return this->UseCameraSizing; }
+  /// The last execution's bounds of the whole scene (every block and
+  /// process): the box l and the levels were set from.
+  vtkGetVector6Macro(SceneBounds, double);
   ///@}
 
   /// Includes the transfer functions, so editing them re-executes the filter.
@@ -267,6 +270,7 @@ private:
   int LastFittedRepeatLevel = 0; /* warn once per change */
   std::vector<double> ViewPlanes;   /* 4 a plane */
   bool UseCameraSizing = false;
+  double SceneBounds[6] = { 0, -1, 0, -1, 0, -1 };
   double Sizing[8] = { 0, 0, 0, 0, 0, 0, 0, 0 }; /* eye, dir, per depth, pixel */
   /* The core's view settings for one execution, from the above. */
   void ViewParams(struct pbvr_params& p, const Context& ctx) const;

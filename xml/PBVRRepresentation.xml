@@ -61,8 +61,23 @@
       <IntVectorProperty name="ImageResolution" label="Image Resolution" command="SetImageResolution"
                          number_of_elements="1" default_values="0">
         <IntRangeDomain name="range" min="0" max="16384"/>
-        <Documentation>P: the particle side is l = D / P (D the diagonal of the bounds). 0 follows the view's height in pixels, sampling again when it changes by more than a quarter.</Documentation>
+        <Documentation>P: the particle side is l = D / P (D the diagonal of the bounds) everywhere. 0 (default): sized by the view, about one pixel at each cell's depth (Sample For View), or without it the view's height in pixels.</Documentation>
       </IntVectorProperty>
+      <IntVectorProperty name="SampleForView" label="Sample For View" command="SetSampleForView"
+                         number_of_elements="1" default_values="1">
+        <BooleanDomain name="bool"/>
+        <Documentation>The view decides what is sampled: cells outside the view (widened by the View Margin) are left out and the particles are sized to about one pixel at each cell's depth, so a zoom brings detail, not bigger squares, and keeps the brightness. Before a still frame the grid is sampled again when the camera needs it; frames while the camera moves draw the particles there are. Off: the whole grid, l = D / P.</Documentation>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="ViewMargin" label="View Margin" command="SetViewMargin"
+                            number_of_elements="1" default_values="0.25" panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="0" max="4"/>
+        <Documentation>The region sampled is the view widened by this fraction of its half width and height on each side: pans within it reuse the particles.</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="ResampleFactor" label="Resample Factor" command="SetResampleFactor"
+                            number_of_elements="1" default_values="2" panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="1" max="100"/>
+        <Documentation>The grid is sampled again when a particle in view would be drawn larger than this many pixels, or every one smaller than its inverse, or when cells enter the view.</Documentation>
+      </DoubleVectorProperty>
       <DoubleVectorProperty name="ParticleBudget" label="Particle Budget" command="SetParticleBudget"
                             number_of_elements="1" default_values="4000000">
         <DoubleRangeDomain name="range" min="0"/>
@@ -188,6 +203,19 @@
         <SimpleDoubleInformationHelper/>
         <Documentation>Particles drawn in the last frame.</Documentation>
       </DoubleVectorProperty>
+      <DoubleVectorProperty name="ParticlePixels" command="GetParticlePixels" information_only="1"
+                            number_of_elements="2" default_values="0 0">
+        <SimpleDoubleInformationHelper/>
+        <Documentation>The last still frame's particle sides in view, smallest and largest, in pixels (0 0 when the view does not decide).</Documentation>
+      </DoubleVectorProperty>
+      <StringVectorProperty name="LastSamplingReason" command="GetLastSamplingReason" information_only="1">
+        <SimpleStringInformationHelper/>
+        <Documentation>Why the grid was last sampled.</Documentation>
+      </StringVectorProperty>
+      <DoubleVectorProperty name="SampledCellFraction" command="GetSampledCellFraction" information_only="1">
+        <SimpleDoubleInformationHelper/>
+        <Documentation>Of the cells, the fraction the last sampling did not leave out as outside the view.</Documentation>
+      </DoubleVectorProperty>
     </RepresentationProxy>
 
     <Extension name="GeometryRepresentation">
@@ -226,6 +254,9 @@
           <Property name="ParticleCount" panel_visibility="never"/>
           <Property name="LastCompositeBytes" panel_visibility="never"/>
           <Property name="LastSamplingSeconds" panel_visibility="never"/>
+          <Property name="ParticlePixels" panel_visibility="never"/>
+          <Property name="LastSamplingReason" panel_visibility="never"/>
+          <Property name="SampledCellFraction" panel_visibility="never"/>
         </ExposedProperties>
       </SubProxy>
     </Extension>
@@ -243,6 +274,9 @@
             <Property name="SamplingMethod"/>
             <Property name="RepeatLevel"/>
             <Property name="ImageResolution"/>
+            <Property name="SampleForView"/>
+            <Property name="ViewMargin"/>
+            <Property name="ResampleFactor"/>
             <Property name="ParticleBudget"/>
             <Property name="Delta"/>
             <Property name="PregeneratedParticles"/>
@@ -278,6 +312,9 @@
           <Property name="ParticleCount" panel_visibility="never"/>
           <Property name="LastCompositeBytes" panel_visibility="never"/>
           <Property name="LastSamplingSeconds" panel_visibility="never"/>
+          <Property name="ParticlePixels" panel_visibility="never"/>
+          <Property name="LastSamplingReason" panel_visibility="never"/>
+          <Property name="SampledCellFraction" panel_visibility="never"/>
         </ExposedProperties>
       </SubProxy>
     </Extension>

@@ -11,6 +11,10 @@
 #ifndef PBVR_VIEW_H
 #define PBVR_VIEW_H
 
+#ifdef __cplusplus
+extern "C" {
+#endif
+
 #include "pbvr_sampler.h"
 
 typedef struct pbvr_camera
@@ -47,5 +51,9 @@ typedef struct pbvr_view_check
  * box in view and at the points of an 8 x 8 x 8 grid of the box in view. */
 void pbvr_view_compare(const double box[6], double l, const pbvr_sizing* sampled,
   const double* sampled_planes, int n_sampled, const pbvr_camera* now, pbvr_view_check* out);
+
+#ifdef __cplusplus
+}
+#endif
 
 #endif

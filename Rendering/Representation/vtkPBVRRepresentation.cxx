@@ -18,6 +18,8 @@
 #include "vtkLogger.h"
 #include "vtkPBVRLayeredSamplingFilter.h"
 #include "vtkPBVRParticleMapper.h"
+#include "vtkPBVRViewSampling.h"
+#include "vtkRenderWindow.h"
 #include "vtkPVRenderView.h"
 #include "vtkPiecewiseFunction.h"
 #include "vtkPointData.h"
@@ -43,6 +45,7 @@ void ForwardProgress(vtkObject*, unsigned long, void* self, void* data)
 }
 
 vtkPBVRRepresentation::vtkPBVRRepresentation()
+  : View(new vtkPBVRViewSampling)
 {
   this->Mapper = vtkPBVRParticleMapper::New();
   this->Volume = vtkVolume::New();
@@ -80,11 +83,6 @@ int vtkPBVRRepresentation::RequestData(
   vtkInformation* request, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
   vtkMath::UninitializeBounds(this->DataBounds);
-  // The view moves a multiblock on every process, whatever this one holds
-  // (a ParaView client holds no data, the server ranks hold the particles):
-  // the data type must agree everywhere, or client and server disagree on
-  // what is delivered.
-  auto particles = vtkSmartPointer<vtkMultiBlockDataSet>::New();
   vtkDataObject* input = inputVector[0]->GetNumberOfInformationObjects() == 1
     ? vtkDataObject::GetData(inputVector[0], 0)
     : nullptr;
@@ -93,6 +91,23 @@ int vtkPBVRRepresentation::RequestData(
   vtkDataObject* shown = input;
   if (this->SamplesGrid)
     shown = this->Sample(input) ? this->Sampler->GetOutputDataObject(0) : nullptr;
+  if (auto ds = vtkDataSet::SafeDownCast(input))
+    ds->GetBounds(this->DataBounds);
+  else if (auto cd = vtkCompositeDataSet::SafeDownCast(input))
+    cd->GetBounds(this->DataBounds);
+  this->ResampledAtRender = false;
+  this->Prepare(shown);
+  this->FramesSinceChange = 0;
+  return this->Superclass::RequestData(request, inputVector, outputVector);
+}
+
+void vtkPBVRRepresentation::Prepare(vtkDataObject* shown)
+{
+  // The view moves a multiblock on every process, whatever this one holds
+  // (a ParaView client holds no data, the server ranks hold the particles):
+  // the data type must agree everywhere, or client and server disagree on
+  // what is delivered.
+  auto particles = vtkSmartPointer<vtkMultiBlockDataSet>::New();
   if (shown && (vtkDataSet::SafeDownCast(shown) || vtkCompositeDataSet::SafeDownCast(shown)))
   {
     vtkSmartPointer<vtkDataObject> copy;
@@ -100,10 +115,6 @@ int vtkPBVRRepresentation::RequestData(
     copy->ShallowCopy(shown);
     particles->SetBlock(0, copy);
   }
-  if (auto ds = vtkDataSet::SafeDownCast(input))
-    ds->GetBounds(this->DataBounds);
-  else if (auto cd = vtkCompositeDataSet::SafeDownCast(input))
-    cd->GetBounds(this->DataBounds);
   this->Particles = particles;
   /* Several ranks: gather every particle to every rank, or draw each
    * rank's own and composite their passes (see ProcessViewRequest). */
@@ -140,8 +151,34 @@ int vtkPBVRRepresentation::RequestData(
     if (!composite)
       this->Gathered = vtkPBVRGatherParticles(c, shown, this->Mapper->GetColorArrayName());
   }
+}
+
+bool vtkPBVRRepresentation::FollowView()
+{
+  auto view = vtkPVRenderView::SafeDownCast(this->GetView());
+  if (!view || !this->SampleForView || !this->SamplesGrid || this->NumberOfSamplings == 0)
+    return false;
+  /* Frames while the camera moves, and selections, draw what there is. */
+  if (view->GetRenderWindow()->GetDesiredUpdateRate() >= 1.0 || view->GetRenderer()->GetSelector())
+    return false;
+  pbvr_camera now;
+  if (!vtkPBVRViewSampling::CameraOf(view, now))
+    return false;
+  this->View->See(now);
+  std::string why;
+  const bool sized = this->ImageResolution == 0;
+  if (!this->View->Stale(now, sized, this->ResampleFactor, why, this->ParticlePixels))
+    return false;
+  vtkDataObject* input = this->GetInputDataObject(0, 0);
+  if (!this->Sample(input))
+    return false;
+  this->LastSamplingReason = why;
+  vtkVLog(vtkLogger::VERBOSITY_TRACE, "PBVR sampled again: " << why);
+  this->Prepare(this->Sampler->GetOutputDataObject(0));
+  this->ResampledAtRender = true;
+  this->View->Sides(now, this->ParticlePixels); /* of the new particles */
   this->FramesSinceChange = 0;
-  return this->Superclass::RequestData(request, inputVector, outputVector);
+  return true;
 }
 
 int vtkPBVRRepresentation::ProcessViewRequest(
@@ -150,8 +187,9 @@ int vtkPBVRRepresentation::ProcessViewRequest(
   if (request_type == vtkPVView::REQUEST_UPDATE())
   {
     /* The opacity function is a proxy of its own: its edits reach the view,
-     * not this representation's pipeline. They, and a change of the view's
-     * height that P follows, are found here and sample again. */
+     * not this representation's pipeline. They, and (when the view does not
+     * decide) a change of the view's height that P follows, are found here
+     * and sample again. */
     if (auto view = vtkPVView::SafeDownCast(this->GetView()))
       this->ViewHeight = view->GetSize()[1];
     if (this->SamplingIsStale())
@@ -175,10 +213,11 @@ int vtkPBVRRepresentation::ProcessViewRequest(
   else if (request_type == vtkPVView::REQUEST_RENDER())
   {
     this->FramesSinceChange++;
+    this->FollowView();
     if (this->Gathered)
       this->Mapper->SetInputData(this->Gathered);
-    else if (this->LastParallelRendering == PBVR_PARALLEL_COMPOSITE)
-      this->Mapper->SetInputData(this->Particles); /* this rank's own */
+    else if (this->LastParallelRendering == PBVR_PARALLEL_COMPOSITE || this->ResampledAtRender)
+      this->Mapper->SetInputData(this->Particles); /* this rank's own, or made here */
     else
       this->Mapper->SetInputConnection(vtkPVRenderView::GetPieceProducer(inInfo, this));
   }
@@ -265,6 +304,8 @@ bool vtkPBVRRepresentation::SamplingIsStale() const
   if (this->ScalarOpacityFunction &&
     this->ScalarOpacityFunction->GetMTime() > this->SampledOpacityTime)
     return true;
+  if (this->SampleForView && this->ImageResolution == 0)
+    return false; /* the camera decides, before each still frame */
   const double P = this->WantedImageResolution(), sampled = this->SampledImageResolution;
   return sampled > 0 && std::max(P / sampled, sampled / P) > this->ResampleFactor;
 }
@@ -327,6 +368,13 @@ bool vtkPBVRRepresentation::Sample(vtkDataObject* input)
   this->Sampler->SetOpacityFunction(this->ScalarOpacityFunction);
   const int P = this->WantedImageResolution();
   this->Sampler->SetImageResolution(P);
+  if (this->SampleForView)
+    this->View->Apply(this->Sampler, this->ImageResolution == 0, this->ViewMargin);
+  else
+  {
+    this->Sampler->SetViewPlanes(0, nullptr);
+    this->Sampler->ClearCameraSizing();
+  }
   const vtkMTimeType before = this->Sampler->GetOutputDataObject(0)
     ? this->Sampler->GetOutputDataObject(0)->GetMTime()
     : 0;
@@ -336,8 +384,21 @@ bool vtkPBVRRepresentation::Sample(vtkDataObject* input)
     std::chrono::duration<double>(std::chrono::steady_clock::now() - T0).count();
   vtkDataObject* out = this->Sampler->GetOutputDataObject(0);
   if (out && out->GetMTime() != before)
+  {
     this->NumberOfSamplings++;
+    this->LastSamplingReason = this->NumberOfSamplings == 1 ? "first sampling" : "a setting changed";
+  }
   this->SampledImageResolution = P;
+  this->View->Sampled(this->Sampler, P);
+  double tets = 0.0, outside = 0.0;
+  for (vtkPolyData* block : vtkPBVRLeaves<vtkPolyData>(out))
+    if (auto counts = vtkDataArray::SafeDownCast(block->GetFieldData()->GetAbstractArray("PBVRCellCounts")))
+      if (counts->GetNumberOfTuples() == 3)
+      {
+        tets += counts->GetTuple1(0);
+        outside += counts->GetTuple1(2);
+      }
+  this->SampledCellFraction = tets > 0.0 ? 1.0 - outside / tets : 1.0;
   this->SampledRepeatLevel = 0; /* the R the blocks were sampled with (the same for all) */
   for (vtkPolyData* block : vtkPBVRLeaves<vtkPolyData>(out))
     if (auto R = vtkDataArray::SafeDownCast(block->GetFieldData()->GetAbstractArray("PBVRRepeatLevel")))
@@ -434,6 +495,25 @@ void vtkPBVRRepresentation::SetGatherBudget(double v)
 {
   this->GatherBudget = std::max(0.0, v);
   this->MarkModified();
+}
+
+void vtkPBVRRepresentation::SetSampleForView(bool v)
+{
+  if (v != this->SampleForView)
+  {
+    this->SampleForView = v;
+    this->MarkModified();
+  }
+}
+
+void vtkPBVRRepresentation::SetViewMargin(double v)
+{
+  v = std::max(0.0, std::min(4.0, v));
+  if (v != this->ViewMargin)
+  {
+    this->ViewMargin = v;
+    this->MarkModified();
+  }
 }
 
 void vtkPBVRRepresentation::SetImageResolution(int v)

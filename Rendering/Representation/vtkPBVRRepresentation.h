@@ -13,9 +13,17 @@
  * colours through LookupTable at draw time, so that:
  *  - a colour-map edit (colours, range, preset) redraws without sampling;
  *  - an opacity edit samples again, with the mesh and its index kept;
- *  - the particle side follows the view: P (l = D / P) is the view's height
- *    in pixels unless ImageResolution is set, and the grid is sampled again
- *    when the height changes by more than ResampleFactor.
+ *  - the view decides what is sampled (SampleForView, vtkPBVRViewSampling.h):
+ *    the cells outside the camera's view (widened by ViewMargin) are left
+ *    out, and each cell's particles are sized to about one pixel at its
+ *    depth, their density following (ρ l² kept), so the zoom changes the
+ *    detail, not the brightness. Before a still frame the camera is checked
+ *    against what was sampled: the grid is sampled again when a particle in
+ *    view would be drawn larger than ResampleFactor pixels or every one
+ *    smaller than 1 / ResampleFactor, or when cells enter the view; frames
+ *    while the camera moves draw the particles there are. Off, or with
+ *    ImageResolution set: l = D / P, P the view's height in pixels unless
+ *    ImageResolution is set.
  * A ParticleBudget lowers R when the expected count is above it.
  *
  * On particles (vtkPolyData made by the PBVR filter, or a composite of them)
@@ -33,10 +41,12 @@
 #include "vtkPVDataRepresentation.h"
 #include "vtkSmartPointer.h"
 
+#include <memory>
 #include <string>
 
 class vtkPBVRLayeredSamplingFilter;
 class vtkPBVRParticleMapper;
+class vtkPBVRViewSampling;
 class vtkPiecewiseFunction;
 class vtkPolyData;
 class vtkScalarsToColors;
@@ -77,10 +87,29 @@ public:
   void SetParticleBudget(double);
   ///@}
 
-  /// The view's height is followed within this factor (default 1.25): a
-  /// height h sampled at P is sampled again when h / P or P / h exceeds it.
+  /// The view decides what is sampled (default on); off: the whole grid at
+  /// l = D / P, sampled again when the view's height moves past
+  /// ResampleFactor from P.
+  void SetSampleForView(bool);
+  vtkGetMacro(SampleForView, bool);
+  /// The region sampled: the view widened by this fraction of its half
+  /// width and height on each side (default 0.25), so that pans within it
+  /// reuse the particles.
+  void SetViewMargin(double);
+  vtkGetMacro(ViewMargin, double);
+  /// How far the particles may drift from one pixel before the grid is
+  /// sampled again (default 2): past ResampleFactor pixels, or all under
+  /// 1 / ResampleFactor.
   vtkSetClampMacro(ResampleFactor, double, 1.0, 100.0);
   vtkGetMacro(ResampleFactor, double);
+  /// The last still frame's particle sides in view, smallest and largest,
+  /// in pixels (0 0 when none is in view or the view does not decide).
+  vtkGetVector2Macro(ParticlePixels, double);
+  /// Why the grid was last sampled again, in words.
+  const char* GetLastSamplingReason() { return this->LastSamplingReason.c_str(); }
+  /// Of this process's cells, the fraction the last sampling did not leave
+  /// out as outside the view (1 without a view).
+  vtkGetMacro(SampledCellFraction, double);
 
   ///@{
   /// Drawing (the mapper's): passes in a still frame (0: all R) and while
@@ -151,6 +180,11 @@ private:
 
   /* Samples the grid input; false with a message when it cannot. */
   bool Sample(vtkDataObject* input);
+  /* What the particles `shown` need before they are drawn: their bounds,
+   * and with several ranks the choice of gathering or compositing. */
+  void Prepare(vtkDataObject* shown);
+  /* Before a still frame: samples again when the camera needs it (true). */
+  bool FollowView();
   /* The P a sampling would use now. */
   int WantedImageResolution() const;
   /* Whether the opacity function or the view's height moved past what was sampled. */
@@ -176,7 +210,14 @@ private:
   int SampledRepeatLevel = 0;     /* R of the last sampling */
   double LastSamplingSeconds = 0.0;
   vtkMTimeType SampledOpacityTime = 0;
-  double ResampleFactor = 1.25;
+  double ResampleFactor = 2.0;
+  bool SampleForView = true;
+  double ViewMargin = 0.25;
+  double ParticlePixels[2] = { 0.0, 0.0 };
+  std::string LastSamplingReason;
+  double SampledCellFraction = 1.0;
+  bool ResampledAtRender = false; /* the particles were made by FollowView, not delivered */
+  std::unique_ptr<vtkPBVRViewSampling> View;
   int NumberOfSamplings = 0;
   bool WarnedNoArray = false;
   std::string WarnedConstant; /* the constant array last warned about */
