@@ -157,7 +157,10 @@ bool vtkPBVRRepresentation::FollowView()
 {
   auto view = vtkPVRenderView::SafeDownCast(this->GetView());
   if (!view || !this->SampleForView || !this->SamplesGrid || this->NumberOfSamplings == 0)
+  {
+    this->ParticlePixels[0] = this->ParticlePixels[1] = 0.0;
     return false;
+  }
   /* Frames while the camera moves, and selections, draw what there is. */
   if (view->GetRenderWindow()->GetDesiredUpdateRate() >= 1.0 || view->GetRenderer()->GetSelector())
     return false;

@@ -31,6 +31,16 @@ foreach(exe IN ITEMS PVPYTHON PVBATCH)
   endif()
 endforeach()
 
+# The view deciding what is sampled: orbits, zooms, pans, one eighth, and
+# SPX's brightness across zooms (skipped without ../shared/data).
+if(PBVR_PVPYTHON)
+  add_test(NAME representation.view
+    COMMAND ${PBVR_PVPYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/test_view_sampling.py
+            $<TARGET_FILE:PBVR> ${CMAKE_CURRENT_BINARY_DIR} ${PROJECT_SOURCE_DIR}/../shared/data)
+  set_tests_properties(representation.view PROPERTIES TIMEOUT 300 LABELS render
+    PASS_REGULAR_EXPRESSION "PBVR_VIEW_SAMPLING_OK" FAIL_REGULAR_EXPRESSION "FAIL ;Traceback")
+endif()
+
 if(PBVR_PVPYTHON AND PBVR_PVBATCH)
   add_test(NAME main.picture
     COMMAND ${PBVR_PVPYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/test_picture.py
@@ -89,6 +99,21 @@ if(PBVR_PARAVIEW)
   set_tests_properties(gui.sampling_method PROPERTIES TIMEOUT 300 LABELS gui
     ENVIRONMENT "PBVR_GUI_DATA=${PROJECT_SOURCE_DIR}/../shared/data/spx.vtu;PBVR_GUI_DIR=${CMAKE_CURRENT_BINARY_DIR}/gui_sampling_method"
     PASS_REGULAR_EXPRESSION "PBVR_GUI_SAMPLING_OK"
+    SKIP_REGULAR_EXPRESSION "PBVR_GUI_SKIP"
+    FAIL_REGULAR_EXPRESSION "PBVR_GUI_FAIL;Traceback;Success =  false;event FAILED;Couldn.t find object")
+endif()
+
+# The mouse in the render view: a right-button drag zooms in and the still
+# frame samples for the view; a left-button drag orbits and samples nothing.
+if(PBVR_PARAVIEW)
+  configure_file(gui_view_zoom.xml.in gui_view_zoom.xml @ONLY)
+  add_test(NAME gui.view_zoom
+    COMMAND ${PBVR_PARAVIEW} --dr --plugin-search-paths=$<TARGET_FILE_DIR:PBVR> --plugins=PBVR
+            --script=${CMAKE_CURRENT_SOURCE_DIR}/gui_pbvr_setup.py
+            --test-script=${CMAKE_CURRENT_BINARY_DIR}/gui_view_zoom.xml --exit)
+  set_tests_properties(gui.view_zoom PROPERTIES TIMEOUT 300 LABELS gui
+    ENVIRONMENT "PBVR_GUI_DATA=${PROJECT_SOURCE_DIR}/../shared/data/spx.vtu;PBVR_GUI_DIR=${CMAKE_CURRENT_BINARY_DIR}/gui_view_zoom"
+    PASS_REGULAR_EXPRESSION "PBVR_GUI_VIEW_OK"
     SKIP_REGULAR_EXPRESSION "PBVR_GUI_SKIP"
     FAIL_REGULAR_EXPRESSION "PBVR_GUI_FAIL;Traceback;Success =  false;event FAILED;Couldn.t find object")
 endif()
