@@ -189,16 +189,18 @@ check(info(grid, "NumberOfSamplings") == n0 + 1 and rmse(opaque, rescaled) > 0.0
       "an opacity edit samples once more (%d) and changes the picture (RMSE %.3f)"
       % (info(grid, "NumberOfSamplings"), rmse(opaque, rescaled)))
 
-# The particle size follows the view's height beyond a factor 1.25.
+# The particle size follows the view's height: sampled again when the
+# particles would be drawn larger than Resample Factor (2) pixels.
 n1 = info(grid, "NumberOfSamplings")
-view.ViewSize = [270, 270]
-Render(view)
-check(info(grid, "NumberOfSamplings") == n1, "a 5 %% taller view keeps the particles (P %d)"
-      % info(grid, "SampledImageResolution"))
 view.ViewSize = [400, 400]
 Render(view)
-check(info(grid, "NumberOfSamplings") == n1 + 1 and info(grid, "SampledImageResolution") == 400,
-      "a 1.56 times taller view samples again at P = 400 (%d)" % info(grid, "SampledImageResolution"))
+check(info(grid, "NumberOfSamplings") == n1, "a 1.56 times taller view keeps the particles (%.2f to %.2f pixels)"
+      % tuple(info(grid, "ParticlePixels")))
+view.ViewSize = [640, 640]
+Render(view)
+sides = info(grid, "ParticlePixels")
+check(info(grid, "NumberOfSamplings") == n1 + 1 and 0.7 <= sides[0] <= sides[1] <= 1.5,
+      "a 2.5 times taller view samples again, its particles %.2f to %.2f pixels" % tuple(sides))
 grid.ImageResolution = 128
 Render(view)
 check(info(grid, "SampledImageResolution") == 128, "an explicit ImageResolution overrides the view")
