@@ -570,9 +570,8 @@ std::string vtkPBVRLayeredSamplingFilter::NoArrayMessage(
 }
 
 /* EXACT's expected count per pass over every block and process (a counting
- * pass, no placement), and the largest R <= RepeatLevel whose count fits the
- * budget. Every process calls it (one all-reduce). */
-int vtkPBVRLayeredSamplingFilter::FitRepeatLevel(
+ * pass, no placement). Every process calls it (one all-reduce). */
+double vtkPBVRLayeredSamplingFilter::CountPerPass(
   const std::vector<vtkUnstructuredGrid*>& grids, Context& ctx)
 {
   double perPass = 0.0;
@@ -602,16 +601,51 @@ int vtkPBVRLayeredSamplingFilter::FitRepeatLevel(
     this->Controller->AllReduce(&perPass, &all, 1, vtkCommunicator::SUM_OP);
     perPass = all;
   }
+  return perPass;
+}
+
+/* The largest R <= RepeatLevel whose expected count fits the budget; with
+ * particles sized for a camera and R = 1 still over it, the particles are
+ * coarsened by whole levels (each halves the density) until they fit. */
+int vtkPBVRLayeredSamplingFilter::FitRepeatLevel(
+  const std::vector<vtkUnstructuredGrid*>& grids, Context& ctx)
+{
+  double perPass = this->CountPerPass(grids, ctx);
+  const double wanted = perPass * this->RepeatLevel;
   int R = this->RepeatLevel;
   if (perPass * R > static_cast<double>(this->ParticleBudget))
     R = static_cast<int>(std::max(1.0, std::floor(this->ParticleBudget / perPass)));
-  if (R < this->RepeatLevel && R != this->LastFittedRepeatLevel)
-    vtkWarningMacro("About " << static_cast<vtkIdType>(perPass * this->RepeatLevel)
-                             << " particles at RepeatLevel " << this->RepeatLevel
-                             << " are above the ParticleBudget of " << this->ParticleBudget
-                             << ": sampled with RepeatLevel " << R
-                             << " (noisier). Raise the budget, or lower ImageResolution.");
+  int coarsened = 0;
+  while (ctx.Sized && perPass > static_cast<double>(this->ParticleBudget) && coarsened < 16)
+  {
+    /* One level coarser: every cell's side 2^(1/2) larger, as for pixels 2^(1/2) larger. */
+    ctx.Sizing.per_depth *= std::sqrt(2.0);
+    ctx.Sizing.pixel *= std::sqrt(2.0);
+    ctx.Sizing.level_min -= 1;
+    ctx.Sizing.level_max -= 1;
+    ++coarsened;
+    perPass = this->CountPerPass(grids, ctx);
+  }
+  this->LastCoarsening = coarsened;
+  if ((R < this->RepeatLevel || coarsened > 0) &&
+    (R != this->LastFittedRepeatLevel || coarsened != this->LastWarnedCoarsening))
+  {
+    if (coarsened > 0)
+      vtkWarningMacro("About " << static_cast<vtkIdType>(wanted) << " particles at RepeatLevel "
+                               << this->RepeatLevel << " are above the ParticleBudget of "
+                               << this->ParticleBudget
+                               << " even at RepeatLevel 1: sampled with RepeatLevel 1 and "
+                                  "particles "
+                               << std::pow(2.0, 0.5 * coarsened)
+                               << " times larger (coarser). Raise the budget, or zoom out.");
+    else
+      vtkWarningMacro("About " << static_cast<vtkIdType>(wanted) << " particles at RepeatLevel "
+                               << this->RepeatLevel << " are above the ParticleBudget of "
+                               << this->ParticleBudget << ": sampled with RepeatLevel " << R
+                               << " (noisier). Raise the budget, or lower ImageResolution.");
+  }
   this->LastFittedRepeatLevel = R;
+  this->LastWarnedCoarsening = coarsened;
   return R;
 }
 
@@ -1085,6 +1119,7 @@ int vtkPBVRLayeredSamplingFilter::RequestData(
 
   this->Meshes.resize(grids.size()); /* blocks no longer there are released */
   ctx.ArrayName = arrayName;
+  this->LastCoarsening = 0;
   ctx.RepeatLevel = this->ParticleBudget > 0 ? this->FitRepeatLevel(grids, ctx) : this->RepeatLevel;
   /* Each block, with its share of the progress bar by cells. */
   vtkIdType done = 0;

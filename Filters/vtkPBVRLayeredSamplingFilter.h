@@ -166,7 +166,8 @@ public:
   /// A particle budget for the whole scene (all blocks and processes); 0
   /// (default): none. When the expected count at RepeatLevel is above it,
   /// R is lowered to fit (at least 1) with a warning, and PBVRRepeatLevel
-  /// records the R used. The expected count is EXACT's analytic one
+  /// records the R used; particles sized for a camera still over it at R = 1
+  /// are made coarser, level by level (GetLastCoarsening). The expected count is EXACT's analytic one
   /// whatever the method, made by a counting pass without placing.
   vtkSetMacro(ParticleBudget, vtkIdType);
   vtkGetMacro(ParticleBudget, vtkIdType);
@@ -211,6 +212,9 @@ public:
   /// The last execution's bounds of the whole scene (every block and
   /// process): the box l and the levels were set from.
   vtkGetVector6Macro(SceneBounds, double);
+  /// How many levels (each 2^(1/2) in side) the ParticleBudget coarsened the
+  /// last execution's camera-sized particles by, R being 1 already (0: none).
+  int GetLastCoarsening() const { return this->LastCoarsening; }
   ///@}
 
   /// Includes the transfer functions, so editing them re-executes the filter.
@@ -240,8 +244,10 @@ private:
   int SampleBlock(size_t block, const std::string& where, vtkUnstructuredGrid* input,
     vtkPolyData* output, Context& ctx, double progressStart, double progressEnd);
   std::string NoArrayMessage(const std::vector<vtkUnstructuredGrid*>& grids);
-  /* The repeat level that keeps the expected count within ParticleBudget. */
+  /* The repeat level that keeps the expected count within ParticleBudget
+   * (coarsening camera-sized particles when R = 1 is still over it). */
   int FitRepeatLevel(const std::vector<vtkUnstructuredGrid*>& grids, Context& ctx);
+  double CountPerPass(const std::vector<vtkUnstructuredGrid*>& grids, Context& ctx);
   /* The block's array and its mesh; nullptr (with an error) when it has none. */
   CoreMesh* BlockMesh(size_t block, const std::string& where, vtkUnstructuredGrid* input,
     Context& ctx, vtkDataArray** array);
@@ -268,6 +274,8 @@ private:
   bool MapColors = true;
   vtkIdType ParticleBudget = 0;
   int LastFittedRepeatLevel = 0; /* warn once per change */
+  int LastWarnedCoarsening = 0;
+  int LastCoarsening = 0; /* levels the budget coarsened the last execution's particles by */
   std::vector<double> ViewPlanes;   /* 4 a plane */
   bool UseCameraSizing = false;
   double SceneBounds[6] = { 0, -1, 0, -1, 0, -1 };

@@ -61,6 +61,7 @@ void vtkPBVRViewSampling::Sampled(vtkPBVRLayeredSamplingFilter* f, int P)
     this->Box[3 + k] = b[2 * k + 1];
   }
   this->HasSampled = b[1] >= b[0] && P > 0;
+  this->Coarsening = 0;
   const double D = std::sqrt((b[1] - b[0]) * (b[1] - b[0]) + (b[3] - b[2]) * (b[3] - b[2]) +
     (b[5] - b[4]) * (b[5] - b[4]));
   this->Side = D / std::max(1, P);
@@ -70,6 +71,15 @@ void vtkPBVRViewSampling::Sampled(vtkPBVRLayeredSamplingFilter* f, int P)
     this->Side = D;
     pbvr_camera_sizing(&this->Camera, &this->Sizing);
     pbvr_sizing_fit(&this->Sizing, this->Side, this->Box);
+    /* The budget's coarsening, as the filter made it. */
+    this->Coarsening = f->GetLastCoarsening();
+    for (int k = 0; k < this->Coarsening; ++k)
+    {
+      this->Sizing.per_depth *= std::sqrt(2.0);
+      this->Sizing.pixel *= std::sqrt(2.0);
+      this->Sizing.level_min -= 1;
+      this->Sizing.level_max -= 1;
+    }
   }
 }
 
@@ -111,7 +121,7 @@ bool vtkPBVRViewSampling::Stale(
     s << "cells entered the view";
   else if (!sized)
     return false;
-  else if (v.side_max > factor)
+  else if (v.side_max > factor * std::pow(2.0, 0.5 * this->Coarsening)) /* the budget's allowance */
     s << "particles in view up to " << v.side_max << " pixels";
   else if (v.side_max < 1.0 / factor)
     s << "particles in view under " << v.side_max << " pixels";

@@ -61,6 +61,7 @@ private:
   double Box[6] = { 0, 0, 0, 0, 0, 0 };
   double Side = 0.0; /* the table's side: D with sizing, else l */
   pbvr_sizing Sizing{};
+  int Coarsening = 0; /* levels the budget coarsened the particles by: they may be that much larger */
 };
 
 #endif

@@ -16,6 +16,10 @@ only the last piece): where the particles are in front of it, every rank
 holding every particle would composite the same mean depth over
 different scenes, the tie that only the rank with the plane may win.
 "gl" draws the passes with OpenGL (llvmpipe here) instead of the CPU.
+"zoom" (with "grid") lets the view size the particles (Image Resolution 0),
+draws the full view, then zooms 3 times about its centre, so the still
+frame samples again for the view on every rank, and prints "view samplings
+N side_min A side_max B".
 "stats" prints one line: "stats most_held M total_held T particles N
 composite_bytes B chose C reason WHY": the most particles a rank held to
 draw and all ranks together, every rank's particles, the most bytes a
@@ -56,7 +60,7 @@ if "grid" in modes:
     display.SetRepresentationType("PBVR")
     display.SamplingMethod = "Exact"
     display.RepeatLevel = 32
-    display.ImageResolution = 256
+    display.ImageResolution = 0 if "zoom" in modes else 256
     display.ParticleBudget = 0
     display.Seed = int(seed)
 else:
@@ -100,7 +104,18 @@ if "sphere" in modes:
     ball_display = Show(ball, view)
     ball_display.AmbientColor = ball_display.DiffuseColor = [0.2, 0.9, 0.3]
 view.ResetCamera()
+if "zoom" in modes:
+    import math
+    Render(view)
+    cam = view.GetActiveCamera()
+    cam.SetViewAngle(2 * math.degrees(math.atan(math.tan(math.radians(cam.GetViewAngle() / 2)) / 3)))
 SaveScreenshot(png, view, ImageResolution=[256, 256])
+if "zoom" in modes:
+    display.UpdatePropertyInformation()
+    sides = display.GetProperty("ParticlePixels").GetData()
+    sys.__stdout__.write("view samplings %d side_min %.3f side_max %.3f\n" % (
+        display.GetProperty("NumberOfSamplings").GetData(), sides[0], sides[1]))
+    sys.__stdout__.flush()
 if "stats" in modes:
     display.UpdatePropertyInformation()
     value = lambda name: display.GetProperty(name).GetData()

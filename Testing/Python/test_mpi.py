@@ -37,7 +37,11 @@ one rank fewer, and compositing held at most 160 bytes a pixel beside
 them (measured 110 on 2 ranks, 70 on 4); gathered, a rank held every
 particle. A Gather Budget of 1 MiB (SPX's particles take 3 MiB) makes
 Automatic composite, with the budget as its reason, and the picture is
-the 1-rank picture. Exits 77 (skip) without the datasets.
+the 1-rank picture. The grid zoomed 3 times with the view sizing the
+particles ("grid-zoom"): every rank samples once more for the view, with
+particles of 0.7 to 1.5 pixels, and the 2-rank picture, composited or
+gathered, is the 1-rank picture pixel for pixel. Exits 77 (skip) without
+the datasets.
 """
 import os
 import subprocess
@@ -113,8 +117,11 @@ runs = ((1, 1, ""), (1, 2, ""), (2, 1, ""), (4, 1, ""), (1, 1, "sphere"), (2, 1,
         (2, 1, "sphere-nofxaa-composite"), (1, 1, "nofxaa-plane0"), (2, 1, "nofxaa-plane0-gather"),
         (2, 1, "nofxaa-plane0-composite"), (1, 1, "nofxaa-plane"), (2, 1, "nofxaa-plane-gather"),
         (4, 1, "nofxaa-plane-composite"), (2, 1, "nofxaa-budget-stats"),
-        (1, 1, "nofxaa-plane0-gl"), (2, 1, "nofxaa-plane0-gather-gl"))
+        (1, 1, "nofxaa-plane0-gl"), (2, 1, "nofxaa-plane0-gather-gl"),
+        # The view deciding what is sampled, on every rank alike.
+        (1, 1, "grid-zoom-nofxaa"), (2, 1, "grid-zoom-nofxaa-composite"), (2, 1, "grid-zoom-nofxaa-gather"))
 stats = {}
+views = {}
 for n, seed, extra in runs:
     png = os.path.join(out, "mpi-render-np%d-seed%d%s.png" % (n, seed, extra))
     if os.path.exists(png):
@@ -129,6 +136,8 @@ for n, seed, extra in runs:
     else:
         pngs[(n, seed, extra)] = image(png)
     for l in run.stdout.splitlines():
+        if l.startswith("view "):
+            views[(n, extra)] = l
         if l.startswith("stats "):
             f = l.split()
             stats[(n, extra)] = dict(zip(f[1:10:2], map(int, f[2:11:2])), reason=l.split(" reason ", 1)[1])
@@ -178,6 +187,19 @@ if len(pngs) == len(runs):
             if not np.array_equal(pngs[(1, 1, ref)], pngs[(n, 1, extra)]):
                 failures.append("%d ranks, %s: not the 1-rank picture (RMSE %.4f)" % (
                     n, extra, rmse(pngs[(1, 1, ref)], pngs[(n, 1, extra)])))
+    # Zoomed 3 times: every rank sampled again for the view, with the
+    # particles of 1 rank (keys from the points), composited or gathered.
+    for n, extra in ((2, "grid-zoom-nofxaa-composite"), (2, "grid-zoom-nofxaa-gather")):
+        if not np.array_equal(pngs[(1, 1, "grid-zoom-nofxaa")], pngs[(n, 1, extra)]):
+            failures.append("%d ranks, %s: not the 1-rank picture (RMSE %.4f)" % (
+                n, extra, rmse(pngs[(1, 1, "grid-zoom-nofxaa")], pngs[(n, 1, extra)])))
+    for key, line in sorted(views.items()):
+        print("%d ranks, %s: %s" % (key[0], key[1], line))
+        f = line.split()
+        if int(f[2]) != 2 or not 0.7 <= float(f[4]) <= float(f[6]) <= 1.5:
+            failures.append("%d ranks, %s: the zoom did not sample once more for the view (%s)" % (key[0], key[1], line))
+    if len(views) != 3:
+        failures.append("the zoomed runs printed %d view lines of 3" % len(views))
     plane_lit = (np.abs(pngs[(1, 1, "nofxaa-plane0")] - one).max(axis=1) > 0.05).mean()
     print("the plane changes %.1f %% of the picture" % (100 * plane_lit))
     if not plane_lit > 0.1:
