@@ -618,11 +618,7 @@ int vtkPBVRLayeredSamplingFilter::FitRepeatLevel(
   int coarsened = 0;
   while (ctx.Sized && perPass > static_cast<double>(this->ParticleBudget) && coarsened < 16)
   {
-    /* One level coarser: every cell's side 2^(1/2) larger, as for pixels 2^(1/2) larger. */
-    ctx.Sizing.per_depth *= std::sqrt(2.0);
-    ctx.Sizing.pixel *= std::sqrt(2.0);
-    ctx.Sizing.level_min -= 1;
-    ctx.Sizing.level_max -= 1;
+    pbvr_sizing_coarsen(&ctx.Sizing, 1); /* every cell's side 2^(1/2) larger */
     ++coarsened;
     perPass = this->CountPerPass(grids, ctx);
   }

@@ -107,6 +107,15 @@ void pbvr_sizing_fit(pbvr_sizing* z, double l, const double box[6])
     z->level_max = z->level_min + 63;
 }
 
+void pbvr_sizing_coarsen(pbvr_sizing* z, int levels)
+{
+  const double f = pow(2.0, 0.5 * levels);
+  z->per_depth *= f;
+  z->pixel *= f;
+  z->level_min -= levels;
+  z->level_max -= levels;
+}
+
 /* ---- one cell ------------------------------------------------------------ */
 
 typedef struct run_context

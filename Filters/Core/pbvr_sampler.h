@@ -86,6 +86,9 @@ int pbvr_sizing_level(const pbvr_sizing* sizing, double l, const double centroid
  * (min x y z, max x y z): every cell inside it then has its own level. Past
  * 64 levels the finest are dropped (the nearest cells get the finest kept). */
 void pbvr_sizing_fit(pbvr_sizing* sizing, double l, const double box[6]);
+/* Makes every cell's particles `levels` levels coarser (2^(levels/2) times
+ * the side): as for pixels that much larger, the level range moved along. */
+void pbvr_sizing_coarsen(pbvr_sizing* sizing, int levels);
 
 typedef struct pbvr_params
 {

@@ -73,13 +73,7 @@ void vtkPBVRViewSampling::Sampled(vtkPBVRLayeredSamplingFilter* f, int P)
     pbvr_sizing_fit(&this->Sizing, this->Side, this->Box);
     /* The budget's coarsening, as the filter made it. */
     this->Coarsening = f->GetLastCoarsening();
-    for (int k = 0; k < this->Coarsening; ++k)
-    {
-      this->Sizing.per_depth *= std::sqrt(2.0);
-      this->Sizing.pixel *= std::sqrt(2.0);
-      this->Sizing.level_min -= 1;
-      this->Sizing.level_max -= 1;
-    }
+    pbvr_sizing_coarsen(&this->Sizing, this->Coarsening);
   }
 }
 
@@ -105,8 +99,10 @@ bool vtkPBVRViewSampling::Stale(
   const pbvr_camera& now, bool sized, double factor, std::string& why, double sides[2]) const
 {
   pbvr_view_check v;
-  this->Sides(now, sides);
-  if (!this->Compare(now, v))
+  const bool seen = this->Compare(now, v);
+  sides[0] = seen ? v.side_min : 0.0;
+  sides[1] = seen ? v.side_max : 0.0;
+  if (!seen)
     return false;
   std::ostringstream s;
   s.precision(3);

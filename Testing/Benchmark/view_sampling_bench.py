@@ -12,7 +12,7 @@ zoom's time). For every view, in one invocation:
 
   view_sampled  the still frame with Sample For View (the default): its wall
                 time from the camera change to the picture (sampling and
-                drawing), the particles, R, the particle sides in view in
+                drawing; the first picture's from Show, the file read), the particles, R, the particle sides in view in
                 pixels, the fraction of cells sampled;
   whole_grid    the same camera with Sample For View off (the particle side
                 l = D / P of the full view, the whole grid): its picture's
@@ -84,6 +84,7 @@ def setup(follow, no_budget):
     view.Background = [0, 0, 0]
     reader = XMLUnstructuredGridReader(FileName=[mesh])  # noqa: F405
     setup.reader = reader
+    t0 = time.time()  # from Show: picking PBVR may already sample
     d = Show(reader, view)  # noqa: F405
     ColorBy(d, ("POINTS", array))  # noqa: F405
     d.RescaleTransferFunctionToDataRange(True)
@@ -97,7 +98,6 @@ def setup(follow, no_budget):
     elif budget is not None:
         d.ParticleBudget = float(budget)
     view.ResetCamera()
-    t0 = time.time()
     Render(view)  # noqa: F405
     return view, d, time.time() - t0
 
@@ -196,15 +196,17 @@ if chart:
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
     fig, ax = plt.subplots(1, 2, figsize=(9, 3.6))
-    for case, style in (("view_sampled", "o-"), ("whole_grid", "s--")):
+    for case, style in (("view_sampled", "o-"), ("whole_grid", "s--"), ("view_sampled_again", "x"),
+                        ("whole_grid_again", "+")):
         for run in range(runs):
             sel = [r for r in rows if r[0] == case and r[2] == run]
-            ax[0].plot([r[3] for r in sel], [r[4] for r in sel], style, color="C0" if case == "view_sampled" else "C1",
+            ax[0].plot([r[3] for r in sel], [r[4] for r in sel], style, color="C0" if case.startswith("view") else "C1",
                        label=case if run == 0 else None)
-            ax[1].plot([r[3] for r in sel], [r[10] for r in sel], style, color="C0" if case == "view_sampled" else "C1",
+            ax[1].plot([r[3] for r in sel], [r[10] for r in sel], style, color="C0" if case.startswith("view") else "C1",
                        label=case if run == 0 else None)
     ax[0].set_xlabel("zoom")
     ax[0].set_ylabel("seconds to the still picture")
+    ax[0].set_title("zoom 1: the first picture (file read); x, +: back at zoom 1", fontsize=8)
     ax[1].set_xlabel("zoom")
     ax[1].set_ylabel("largest particle side in view, pixels")
     for a in ax:

@@ -7,6 +7,7 @@
  *   every cell one level;
  * - one level for every cell: the estimate is exactly 2^j times the one
  *   without sizing (ρ_j = 2^j ρ, exactly), and the output has R + 1 offsets;
+ *   coarsened by j levels (pbvr_sizing_coarsen) it is the unsized one;
  * - a perspective camera spreads the cells over several levels; each
  *   level's particles, for Exact, Layered and Previous, are byte-identical
  *   to those of a mesh made of that level's cells alone (counted here from
@@ -106,6 +107,16 @@ int main(void)
     CHECK_MSG(one.estimate == ldexp(plain.estimate, 2), "%s: the estimate is not 4 times", name);
     CHECK(single.pass_offsets[R] == single.count);
     pbvr_particles_free(&single);
+    /* Coarsened by 2 levels: level 0, the estimate without sizing. */
+    pbvr_sizing coarse = par;
+    pbvr_sizing_coarsen(&coarse, 2);
+    CHECK_INT(coarse.level_min, 0);
+    CHECK_INT(pbvr_sizing_level(&coarse, l, anywhere), 0);
+    p.sizing = &coarse;
+    pbvr_stats sc;
+    CHECK_INT(pbvr_count(&mesh, &table, &p, &sc), PBVR_OK);
+    CHECK_MSG(sc.estimate == plain.estimate, "%s: coarsened to level 0, not the unsized estimate", name);
+    p.sizing = &par;
 
     /* A perspective camera close to the mesh: several levels. */
     pbvr_sizing per = { { 0.2, 0.1, -3 }, { 0, 0, 1 }, 0.01, 1e-6, -8, 8 };

@@ -7,7 +7,7 @@
 # the screenshot with xwd.
 #   bash Testing/Python/gui_figures.sh [BUILD_DIR=build] [DATA_DIR=../shared/data]
 # Needs x11-apps (xwd) and imagemagick (/usr/bin/convert); writes
-# docs/figures/gui-pbvr-render-path.png.
+# docs/figures/gui-pbvr-render-path.png and docs/figures/gui-pbvr-zoomed.png.
 set -euo pipefail
 cd "$(dirname "$0")/../.."
 build=${1:-build}
@@ -42,4 +42,42 @@ DISPLAY=:77 PBVR_GUI_DATA="$data/spx.vtu" PBVR_GUI_DIR="$work/gui" \
   grep -E "Traceback|Error|FAILED" || true
 cat "$work/result.txt"
 grep -q ": ok" "$work/result.txt"
+echo "wrote $out"
+
+# The README's GUI screenshot of a zoom: the same opening, PBVR picked, then
+# a right-button drag in the render view (ParaView's zoom in) by XML
+# playback; the still frame at the release samples for the view. The Python
+# shell checks that it sampled again with particles of at most 1.5 pixels
+# and takes the screenshot. Writes docs/figures/gui-pbvr-zoomed.png.
+out=$PWD/docs/figures/gui-pbvr-zoomed.png
+cat > "$work/zoom.py" <<EOF2
+import subprocess
+from paraview.simple import *
+d = GetDisplayProperties(GetActiveSource(), GetActiveView())
+d.UpdatePropertyInformation()
+n = d.GetProperty("NumberOfSamplings").GetData()
+sides = d.GetProperty("ParticlePixels").GetData()
+subprocess.run(["sh", "-c", "xwd -root -display :77 -out $work/z.xwd && /usr/bin/convert xwd:$work/z.xwd -trim +repage $out"], check=True)
+ok = n == 2 and 0.7 <= sides[0] <= sides[1] <= 1.5
+open("$work/zoom.txt", "w").write("NumberOfSamplings %d, particles %.2f to %.2f pixels: %s\\n" % (n, sides[0], sides[1], "ok" if ok else "FAILED"))
+EOF2
+viewport=pqClientMainWindow/centralwidget/MultiViewWidget/CoreWidget/qt_tabwidget_stackedwidget/MultiViewWidget1/Container/Frame.0/CentralWidgetFrame/Viewport
+{
+  echo '<?xml version="1.0" ?>'
+  echo '<pqevents>'
+  echo '  <pqevent object="pqClientMainWindow/representationToolbar/displayRepresentation/comboBox" command="activated" arguments="PBVR" />'
+  echo "  <pqevent object=\"$viewport\" command=\"mousePress\" arguments=\"(0.5,0.5,2,2,0)\" />"
+  for y in 0.5 0.55 0.6 0.65 0.7 0.75 0.8; do
+    echo "  <pqevent object=\"$viewport\" command=\"mouseMove\" arguments=\"(0.5,$y,2,0,0)\" />"
+  done
+  echo "  <pqevent object=\"$viewport\" command=\"mouseRelease\" arguments=\"(0.5,0.8,2,2,0)\" />"
+  echo "  <pqevent object=\"pqClientMainWindow/pythonShellDock/pythonShell/consoleWidget\" command=\"executeCommand\" arguments=\"import runpy; runpy.run_path('$work/zoom.py')\" />"
+  echo '</pqevents>'
+} > "$work/zoom.xml"
+DISPLAY=:77 PBVR_GUI_DATA="$data/spx.vtu" PBVR_GUI_DIR="$work/gui" \
+  paraview --dr --plugin-search-paths="$build/lib/paraview-plugins/PBVR" --plugins=PBVR \
+  --script=Testing/Python/gui_pbvr_setup.py --test-script="$work/zoom.xml" --exit 2>&1 |
+  grep -E "Traceback|Error|FAILED" || true
+cat "$work/zoom.txt"
+grep -q ": ok" "$work/zoom.txt"
 echo "wrote $out"
