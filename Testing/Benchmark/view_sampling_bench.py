@@ -118,6 +118,17 @@ def aim(view, k):
 
 
 rows = []
+
+
+def report(case, run, k, seconds, d, sides, brightness):
+    row = (case, name, run, k, seconds, info(d, "LastSamplingSeconds"), info(d, "LastRenderSeconds"),
+           info(d, "ParticleCount"), info(d, "SampledRepeatLevel"), sides[0], sides[1],
+           info(d, "SampledCellFraction"), brightness)
+    rows.append(row)
+    print("%s,%s,%d,%d,%.3f,%.3f,%.3f,%d,%d,%.3f,%.3f,%.4f,%.4f" % row)
+    sys.stdout.flush()
+
+
 print("case,mesh,run,zoom,seconds,sampling_seconds,frame_seconds,particles,R,side_min_px,side_max_px,cells_sampled,brightness_ratio")
 for run in range(runs):
     for follow in (1, 0):
@@ -136,12 +147,7 @@ for run in range(runs):
                 full_sides = list(sides)
             if not follow:  # the full view's particles, seen k times larger
                 sides = [k * v for v in full_sides]
-            row = (case if step < 3 else case + "_again", name, run, k, seconds, info(d, "LastSamplingSeconds"),
-                   info(d, "LastRenderSeconds"), info(d, "ParticleCount"), info(d, "SampledRepeatLevel"),
-                   sides[0], sides[1], info(d, "SampledCellFraction"), float("nan"))
-            rows.append(row)
-            print("%s,%s,%d,%d,%.3f,%.3f,%.3f,%d,%d,%.3f,%.3f,%.4f,%s" % row)
-            sys.stdout.flush()
+            report(case if step < 3 else case + "_again", run, k, seconds, d, sides, float("nan"))
         Delete(d)  # noqa: F405
         Delete(view)  # noqa: F405
     # brightness across zooms at R = 144
@@ -157,12 +163,7 @@ for run in range(runs):
         y0 = int(round((1 - region[1]) * size - n / 2))  # image rows run downwards
         ref = full[y0:y0 + n, x0:x0 + n].mean()
         sides = info(d, "ParticlePixels")
-        row = ("brightness", name, run, k, float("nan"), info(d, "LastSamplingSeconds"), info(d, "LastRenderSeconds"),
-               info(d, "ParticleCount"), info(d, "SampledRepeatLevel"), sides[0], sides[1],
-               info(d, "SampledCellFraction"), img.mean() / ref)
-        rows.append(row)
-        print("%s,%s,%d,%d,%s,%.3f,%.3f,%d,%d,%.3f,%.3f,%.4f,%.4f" % row)
-        sys.stdout.flush()
+        report("brightness", run, k, float("nan"), d, sides, img.mean() / ref)
     Delete(d)  # noqa: F405
     Delete(view)  # noqa: F405
 
@@ -183,11 +184,7 @@ for margin in (0.25, 0.0):
         cam.SetPosition(x, y, cz + distance)
         t0 = time.time()
         Render(view)  # noqa: F405
-        sides = info(d, "ParticlePixels")
-        print("eighth_margin_%g,%s,0,%d,%.3f,%.3f,%.3f,%d,%d,%.3f,%.3f,%.4f,nan" % (margin, name, i, time.time() - t0,
-              info(d, "LastSamplingSeconds"), info(d, "LastRenderSeconds"), info(d, "ParticleCount"),
-              info(d, "SampledRepeatLevel"), sides[0], sides[1], info(d, "SampledCellFraction")))
-        sys.stdout.flush()
+        report("eighth_margin_%g" % margin, 0, i, time.time() - t0, d, info(d, "ParticlePixels"), float("nan"))
 Delete(d)  # noqa: F405
 Delete(view)  # noqa: F405
 

@@ -17,6 +17,16 @@ trap 'kill $xvfb 2>/dev/null; rm -rf "$work"' EXIT
 Xvfb :77 -screen 0 1600x1000x24 -nolisten tcp -noreset &
 xvfb=$!
 sleep 2
+# ParaView on spx.vtu playing $work/$1.xml; the check wrote $work/$2.txt.
+play() {
+  DISPLAY=:77 PBVR_GUI_DATA="$data/spx.vtu" PBVR_GUI_DIR="$work/gui" \
+    paraview --dr --plugin-search-paths="$build/lib/paraview-plugins/PBVR" --plugins=PBVR \
+    --script=Testing/Python/gui_pbvr_setup.py --test-script="$work/$1.xml" --exit 2>&1 |
+    grep -E "Traceback|Error|FAILED" || true
+  cat "$work/$2.txt"
+  grep -q ": ok" "$work/$2.txt"
+  echo "wrote $out"
+}
 out=$PWD/docs/figures/gui-pbvr-render-path.png
 cat > "$work/shot.py" <<EOF
 import subprocess
@@ -36,13 +46,7 @@ cat > "$work/shot.xml" <<EOF
   <pqevent object="pqClientMainWindow/pythonShellDock/pythonShell/consoleWidget" command="executeCommand" arguments="import runpy; runpy.run_path('$work/shot.py')" />
 </pqevents>
 EOF
-DISPLAY=:77 PBVR_GUI_DATA="$data/spx.vtu" PBVR_GUI_DIR="$work/gui" \
-  paraview --dr --plugin-search-paths="$build/lib/paraview-plugins/PBVR" --plugins=PBVR \
-  --script=Testing/Python/gui_pbvr_setup.py --test-script="$work/shot.xml" --exit 2>&1 |
-  grep -E "Traceback|Error|FAILED" || true
-cat "$work/result.txt"
-grep -q ": ok" "$work/result.txt"
-echo "wrote $out"
+play shot result
 
 # The README's GUI screenshot of a zoom: the same opening, PBVR picked, then
 # a right-button drag in the render view (ParaView's zoom in) by XML
@@ -74,10 +78,4 @@ viewport=pqClientMainWindow/centralwidget/MultiViewWidget/CoreWidget/qt_tabwidge
   echo "  <pqevent object=\"pqClientMainWindow/pythonShellDock/pythonShell/consoleWidget\" command=\"executeCommand\" arguments=\"import runpy; runpy.run_path('$work/zoom.py')\" />"
   echo '</pqevents>'
 } > "$work/zoom.xml"
-DISPLAY=:77 PBVR_GUI_DATA="$data/spx.vtu" PBVR_GUI_DIR="$work/gui" \
-  paraview --dr --plugin-search-paths="$build/lib/paraview-plugins/PBVR" --plugins=PBVR \
-  --script=Testing/Python/gui_pbvr_setup.py --test-script="$work/zoom.xml" --exit 2>&1 |
-  grep -E "Traceback|Error|FAILED" || true
-cat "$work/zoom.txt"
-grep -q ": ok" "$work/zoom.txt"
-echo "wrote $out"
+play zoom zoom
