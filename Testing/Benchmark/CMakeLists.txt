@@ -48,6 +48,16 @@ if(ParaView_FOUND AND PBVR_BIG_MESH_PVBATCH AND PBVR_BENCH_MPIEXEC)
     PASS_REGULAR_EXPRESSION "PBVR_MPI_COMPOSITE_BENCH_OK")
 endif()
 
+# The view-sampling benchmark (view_sampling_bench.py) runs and measures what
+# it states, on a small mesh.
+if(ParaView_FOUND AND PBVR_BIG_MESH_PVBATCH)
+  add_test(NAME bench.view_sampling
+    COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_view_sampling.py $<TARGET_FILE:pbvr-make-mesh>
+            ${PBVR_BIG_MESH_PVBATCH} $<TARGET_FILE:PBVR> ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR})
+  set_tests_properties(bench.view_sampling PROPERTIES TIMEOUT 600 LABELS render
+    PASS_REGULAR_EXPRESSION "PBVR_VIEW_BENCH_OK")
+endif()
+
 # The failure-mode study's stated findings, on a few of its cases.
 add_test(NAME bench.failure_study
   COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_failure_study.py $<TARGET_FILE:pbvr-bench>)

@@ -1,6 +1,6 @@
 """The view deciding what PBVR samples, timed and measured: CSV on stdout.
 
-  pvbatch view_sampling_bench.py PLUGIN.so MESH.vtu ARRAY [--runs N] [--size S]
+  pvbatch view_sampling_bench.py PLUGIN.so MESH ARRAY [--runs N] [--size S]
           [--region X,Y] [--budget B] [--opacity-scale F] [--chart OUT.png]
 
 The mesh shown with PBVR and every default (512 x 512 unless --size), the
@@ -82,7 +82,7 @@ def setup(follow, no_budget):
     view.UseFXAA = 0
     view.UseColorPaletteForBackground = 0
     view.Background = [0, 0, 0]
-    reader = XMLUnstructuredGridReader(FileName=[mesh])  # noqa: F405
+    reader = OpenDataFile(mesh)  # noqa: F405
     setup.reader = reader
     t0 = time.time()  # from Show: picking PBVR may already sample
     d = Show(reader, view)  # noqa: F405
