@@ -618,8 +618,13 @@ int vtkPBVRLayeredSamplingFilter::FitRepeatLevel(
   int coarsened = 0;
   while (ctx.Sized && perPass > static_cast<double>(this->ParticleBudget) && coarsened < 16)
   {
-    pbvr_sizing_coarsen(&ctx.Sizing, 1); /* every cell's side 2^(1/2) larger */
-    ++coarsened;
+    /* Each level halves the density (cells clamped at the coarsest level
+     * do not shrink): a first guess of log2 of the excess, then level by level. */
+    const int step = coarsened == 0
+      ? std::max(1, static_cast<int>(std::ceil(std::log2(perPass / this->ParticleBudget))))
+      : 1;
+    pbvr_sizing_coarsen(&ctx.Sizing, step); /* every cell's side 2^(step/2) larger */
+    coarsened += step;
     perPass = this->CountPerPass(grids, ctx);
   }
   this->LastCoarsening = coarsened;

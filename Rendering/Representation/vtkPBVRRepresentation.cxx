@@ -2,6 +2,7 @@
 
 #include "vtkCallbackCommand.h"
 #include "vtkCommand.h"
+#include "vtkCommunicator.h"
 #include "vtkCompositeDataSet.h"
 #include "vtkDataSet.h"
 #include "vtkDataSetAttributes.h"
@@ -156,7 +157,7 @@ void vtkPBVRRepresentation::Prepare(vtkDataObject* shown)
 bool vtkPBVRRepresentation::FollowView()
 {
   auto view = vtkPVRenderView::SafeDownCast(this->GetView());
-  if (!view || !this->SampleForView || !this->SamplesGrid || this->NumberOfSamplings == 0)
+  if (!view || !this->SampleForView || !this->GetVisibility())
   {
     this->ParticlePixels[0] = this->ParticlePixels[1] = 0.0;
     return false;
@@ -164,19 +165,35 @@ bool vtkPBVRRepresentation::FollowView()
   /* Frames while the camera moves, and selections, draw what there is. */
   if (view->GetRenderWindow()->GetDesiredUpdateRate() >= 1.0 || view->GetRenderer()->GetSelector())
     return false;
-  pbvr_camera now;
-  if (!vtkPBVRViewSampling::CameraOf(view, now))
+  /* With several ranks every one decides alike, on rank 0's camera: the
+   * others get it only when the frame starts, after this request. The
+   * choice is all-reduced too, since sampling is collective. */
+  pbvr_camera now{};
+  int seen = vtkPBVRViewSampling::CameraOf(view, now) ? 1 : 0;
+  vtkMultiProcessController* c = vtkMultiProcessController::GetGlobalController();
+  const bool several = c && c->GetNumberOfProcesses() > 1;
+  if (several)
+    vtkPBVRViewSampling::Share(c, now, seen);
+  if (!seen)
     return false;
   this->View->See(now);
   std::string why;
   const bool sized = this->ImageResolution == 0;
-  if (!this->View->Stale(now, sized, this->ResampleFactor, why, this->ParticlePixels))
+  int stale = this->SamplesGrid && this->NumberOfSamplings > 0 &&
+    this->View->Stale(now, sized, this->ResampleFactor, why, this->ParticlePixels);
+  if (several)
+  {
+    int any = 0;
+    c->AllReduce(&stale, &any, 1, vtkCommunicator::MAX_OP);
+    stale = any;
+  }
+  if (!stale)
     return false;
   vtkDataObject* input = this->GetInputDataObject(0, 0);
   if (!this->Sample(input))
     return false;
-  this->LastSamplingReason = why;
-  vtkVLog(vtkLogger::VERBOSITY_TRACE, "PBVR sampled again: " << why);
+  this->LastSamplingReason = why.empty() ? "another rank's view" : why;
+  vtkVLog(vtkLogger::VERBOSITY_TRACE, "PBVR sampled again: " << this->LastSamplingReason);
   this->Prepare(this->Sampler->GetOutputDataObject(0));
   this->ResampledAtRender = true;
   this->View->Sides(now, this->ParticlePixels); /* of the new particles */

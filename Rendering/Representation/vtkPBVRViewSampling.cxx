@@ -1,6 +1,7 @@
 #include "vtkPBVRViewSampling.h"
 
 #include "vtkCamera.h"
+#include "vtkMultiProcessController.h"
 #include "vtkPBVRLayeredSamplingFilter.h"
 #include "vtkPVRenderView.h"
 #include "vtkRenderer.h"
@@ -27,6 +28,33 @@ bool vtkPBVRViewSampling::CameraOf(vtkPVRenderView* view, pbvr_camera& c)
   c.height = view->GetSize()[1];
   double planes[16];
   return c.width > 0 && c.height > 0 && pbvr_camera_planes(&c, 0.0, planes);
+}
+
+void vtkPBVRViewSampling::Share(vtkMultiProcessController* c, pbvr_camera& cam, int& seen)
+{
+  double v[17];
+  std::copy(cam.eye, cam.eye + 3, v);
+  std::copy(cam.focal, cam.focal + 3, v + 3);
+  std::copy(cam.up, cam.up + 3, v + 6);
+  v[9] = cam.parallel;
+  v[10] = cam.view_angle;
+  v[11] = cam.parallel_scale;
+  v[12] = cam.near_depth;
+  v[13] = cam.width;
+  v[14] = cam.height;
+  v[15] = seen;
+  v[16] = 0.0;
+  c->Broadcast(v, 17, 0);
+  std::copy(v, v + 3, cam.eye);
+  std::copy(v + 3, v + 6, cam.focal);
+  std::copy(v + 6, v + 9, cam.up);
+  cam.parallel = static_cast<int>(v[9]);
+  cam.view_angle = v[10];
+  cam.parallel_scale = v[11];
+  cam.near_depth = v[12];
+  cam.width = static_cast<int>(v[13]);
+  cam.height = static_cast<int>(v[14]);
+  seen = static_cast<int>(v[15]);
 }
 
 void vtkPBVRViewSampling::Apply(vtkPBVRLayeredSamplingFilter* f, bool sized, double margin)

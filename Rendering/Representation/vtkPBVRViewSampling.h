@@ -19,6 +19,7 @@
 #include <string>
 #include <vector>
 
+class vtkMultiProcessController;
 class vtkPBVRLayeredSamplingFilter;
 class vtkPVRenderView;
 
@@ -27,6 +28,8 @@ class vtkPBVRViewSampling
 public:
   /* The view's camera and image as the core reads them; false when it has none. */
   static bool CameraOf(vtkPVRenderView* view, pbvr_camera& camera);
+  /* Rank 0's camera (and whether it has one) on every rank of c. */
+  static void Share(vtkMultiProcessController* c, pbvr_camera& camera, int& seen);
 
   /* The camera of the last still frame, for the next sampling. */
   void See(const pbvr_camera& camera)
