@@ -154,6 +154,11 @@ void vtkPBVRRepresentation::Prepare(vtkDataObject* shown)
   }
 }
 
+void vtkPBVRRepresentation::OnRenderStart(vtkObject*, unsigned long, void* self, void*)
+{
+  static_cast<vtkPBVRRepresentation*>(self)->FollowView();
+}
+
 bool vtkPBVRRepresentation::FollowView()
 {
   auto view = vtkPVRenderView::SafeDownCast(this->GetView());
@@ -165,9 +170,8 @@ bool vtkPBVRRepresentation::FollowView()
   /* Frames while the camera moves, and selections, draw what there is. */
   if (view->GetRenderWindow()->GetDesiredUpdateRate() >= 1.0 || view->GetRenderer()->GetSelector())
     return false;
-  /* With several ranks every one decides alike, on rank 0's camera: the
-   * others get it only when the frame starts, after this request. The
-   * choice is all-reduced too, since sampling is collective. */
+  /* With several ranks every one decides alike, on rank 0's camera, and
+   * the choice is all-reduced: sampling is collective. */
   pbvr_camera now{};
   int seen = vtkPBVRViewSampling::CameraOf(view, now) ? 1 : 0;
   vtkMultiProcessController* c = vtkMultiProcessController::GetGlobalController();
@@ -196,6 +200,10 @@ bool vtkPBVRRepresentation::FollowView()
   vtkVLog(vtkLogger::VERBOSITY_TRACE, "PBVR sampled again: " << this->LastSamplingReason);
   this->Prepare(this->Sampler->GetOutputDataObject(0));
   this->ResampledAtRender = true;
+  if (this->Gathered)
+    this->Mapper->SetInputData(this->Gathered);
+  else
+    this->Mapper->SetInputData(this->Particles); /* this rank's own, made here */
   this->View->Sides(now, this->ParticlePixels); /* of the new particles */
   this->FramesSinceChange = 0;
   return true;
@@ -233,7 +241,6 @@ int vtkPBVRRepresentation::ProcessViewRequest(
   else if (request_type == vtkPVView::REQUEST_RENDER())
   {
     this->FramesSinceChange++;
-    this->FollowView();
     if (this->Gathered)
       this->Mapper->SetInputData(this->Gathered);
     else if (this->LastParallelRendering == PBVR_PARALLEL_COMPOSITE || this->ResampledAtRender)
@@ -256,6 +263,13 @@ bool vtkPBVRRepresentation::AddToView(vtkView* view)
     return false;
   rview->GetRenderer()->AddVolume(this->Volume);
   rview->RegisterPropForHardwareSelection(this, this->Volume);
+  /* After the renderer's start has synchronised the camera (ParaView's own
+   * observers, at priority 0, bring the client's or rank 0's camera): the
+   * camera the frame is drawn with. */
+  vtkNew<vtkCallbackCommand> start;
+  start->SetCallback(vtkPBVRRepresentation::OnRenderStart);
+  start->SetClientData(this);
+  this->RenderStartObserver = rview->GetRenderer()->AddObserver(vtkCommand::StartEvent, start, -1.0f);
   return this->Superclass::AddToView(view);
 }
 
@@ -266,6 +280,8 @@ bool vtkPBVRRepresentation::RemoveFromView(vtkView* view)
     return false;
   rview->GetRenderer()->RemoveVolume(this->Volume);
   rview->UnRegisterPropForHardwareSelection(this, this->Volume);
+  rview->GetRenderer()->RemoveObserver(this->RenderStartObserver);
+  this->RenderStartObserver = 0;
   return this->Superclass::RemoveFromView(view);
 }
 

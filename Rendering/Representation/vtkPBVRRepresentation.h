@@ -47,6 +47,7 @@
 class vtkPBVRLayeredSamplingFilter;
 class vtkPBVRParticleMapper;
 class vtkPBVRViewSampling;
+class vtkObject;
 class vtkPiecewiseFunction;
 class vtkPolyData;
 class vtkScalarsToColors;
@@ -183,8 +184,12 @@ private:
   /* What the particles `shown` need before they are drawn: their bounds,
    * and with several ranks the choice of gathering or compositing. */
   void Prepare(vtkDataObject* shown);
-  /* Before a still frame: samples again when the camera needs it (true). */
+  /* Before a still frame is drawn: samples again when the camera needs it
+   * (true), and gives the mapper the new particles. Called at the start of
+   * the renderer's frame (OnRenderStart). */
   bool FollowView();
+  static void OnRenderStart(vtkObject*, unsigned long, void* self, void*);
+  unsigned long RenderStartObserver = 0;
   /* The P a sampling would use now. */
   int WantedImageResolution() const;
   /* Whether the opacity function or the view's height moved past what was sampled. */

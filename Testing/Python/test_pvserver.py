@@ -10,7 +10,10 @@ shows the particles (more than 5 % of the pixels differ from the
 background). Then, rendered on the server's ranks (RemoteRenderThreshold
 0), Parallel Rendering set from the client to Gather and to Composite: the
 server's ranks chose it (their TRACE log, --log), and the two screenshots
-are the same and show the particles. Exits 77 (skip) without SPX.
+are the same and show the particles. The grid shown with PBVR, rendered
+on the server, zoomed 4 times by the client's camera: the first still
+frame samples again for the view, with particles of 0.7 to 1.5 pixels.
+Exits 77 (skip) without SPX.
 """
 import os
 import socket
@@ -111,6 +114,33 @@ try:
             failures.append("the server's gathered and composited pictures differ")
         if not (abs(remote["Composite"] - remote["Composite"][0]).max(axis=1) > 8).mean() > 0.05:
             failures.append("the server's composited picture shows no particles")
+    Delete(view)
+    # The grid itself, rendered on the server's ranks, zoomed 4 times by the
+    # client's camera as the mouse would (the servers get the camera only
+    # when the frame starts): the first still frame samples for the view.
+    reader = FindSource("reader") or XMLPartitionedUnstructuredGridReader(FileName=[pvtu])
+    view = CreateRenderView()
+    view.ViewSize = [128, 128]
+    view.RemoteRenderThreshold = 0
+    grid = Show(reader, view)
+    ColorBy(grid, ("POINTS", "density"))
+    grid.SetRepresentationType("PBVR")
+    view.ResetCamera()
+    Render(view)
+    def resampled():  # the server's rank 0 logs each sampling for the view (TRACE)
+        return [l.split("PBVR sampled again: ", 1)[1].strip() for l in open(log + ".0", errors="replace")
+                if "PBVR sampled again: " in l] if os.path.exists(log + ".0") else []
+    n0 = len(resampled())
+    cam = view.GetActiveCamera()
+    import math
+    cam.SetViewAngle(2 * math.degrees(math.atan(math.tan(math.radians(cam.GetViewAngle() / 2)) / 4)))
+    Render(view)
+    time.sleep(1)  # the log is the server's
+    after = resampled()
+    print("the grid on the server, zoomed 4 times: sampled again for the view %d time(s) at the first "
+          "still frame (%s)" % (len(after) - n0, "; ".join(after[n0:])))
+    if len(after) != n0 + 1 or "pixels" not in after[-1]:
+        failures.append("the server did not sample for the zoomed view at its first still frame")
     Delete(view)
     Disconnect()
 finally:
