@@ -17,7 +17,7 @@
  *    the cells outside the camera's view (widened by ViewMargin) are left
  *    out, and each cell's particles are sized to about one pixel at its
  *    depth, their density following (ρ l² kept), so the zoom changes the
- *    detail, not the brightness. Before a still frame the camera is checked
+ *    detail, not the brightness. At each still frame's start the camera is checked
  *    against what was sampled: the grid is sampled again when a particle in
  *    view would be drawn larger than ResampleFactor pixels or every one
  *    smaller than 1 / ResampleFactor, or when cells enter the view; frames

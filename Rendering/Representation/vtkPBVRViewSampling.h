@@ -1,6 +1,6 @@
 /* What the view asks of the PBVR representation's sampling (private to it).
  *
- * Before a still frame the representation compares what was sampled with
+ * At the start of a still frame the representation compares what was sampled with
  * what the camera needs (pbvr_view.h): the grid is sampled again when a
  * particle in view is drawn larger than Factor pixels, when every one in
  * view is smaller than 1 / Factor pixels (the view zoomed out), or when
