@@ -15,6 +15,8 @@ On a tetrahedralised Wavelet (made here), shown with PBVR at 256 x 256:
     the camera, not on its history);
   - a camera framing one eighth of the grid samples at most 45 % of its
     cells (the view's column through the grid, with its margin);
+  - the camera close in (particles of several levels): the OpenGL and the
+    CPU pictures agree within RMSE 0.01;
   - Sample For View off: the whole grid, and the zoom samples nothing.
 With DATA_DIR/spx.vtu (the SPX mesh; skipped with a message without it):
 zoomed 2 and 4 times at R = 144, the region's mean brightness is within 2 %
@@ -145,6 +147,25 @@ Render(view)
 fraction = info(d, "SampledCellFraction")
 print("a view of one eighth: cells sampled %.3f" % fraction)
 check(fraction <= 0.30, "a view of one eighth samples at most 30 %% of the cells (%.1f %%)" % (100 * fraction))
+
+# The camera close in (a dolly of 3 from the full view): the particles come
+# in several levels, drawn alike by the CPU and with OpenGL.
+view.ResetCamera()
+Render(view)
+n2 = info(d, "NumberOfSamplings")
+cam.Dolly(3)
+Render(view)
+sides = info(d, "ParticlePixels")
+check(info(d, "NumberOfSamplings") == n2 + 1, "a dolly of 3 samples again")
+cpu = shot(view, "dolly-cpu")
+d.RenderPath = "OpenGL"
+Render(view)
+gl = shot(view, "dolly-gl")
+path = info(d, "LastRenderPath")
+d.RenderPath = "Automatic"
+diff = float(np.sqrt((((cpu - gl) / 255.0) ** 2).mean()))
+print("dolly 3: particles %.2f to %.2f pixels, OpenGL against CPU RMSE %.4f" % (sides[0], sides[1], diff))
+check(path == 1 and diff < 0.01, "particles of several levels: the OpenGL and the CPU pictures agree (RMSE %.4f)" % diff)
 
 d.SampleForView = 0
 view.ResetCamera()
