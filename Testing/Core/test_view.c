@@ -15,6 +15,7 @@
 #include "pbvr_view.h"
 
 #include <math.h>
+#include <omp.h>
 
 static int in(const double* planes, int n, double x, double y, double z)
 {
@@ -52,6 +53,12 @@ int main(void)
   printf("same camera: sides %.3f to %.3f pixels\n", v.side_min, v.side_max);
   CHECK(v.visible && !v.entered);
   CHECK(v.side_max <= pow(2.0, 0.25) + 1e-9 && v.side_min >= pow(2.0, -0.25) - 1e-9);
+
+  /* What the check costs (printed, not asserted: it runs once a still frame). */
+  const double t0 = omp_get_wtime();
+  for (int k = 0; k < 1000; ++k)
+    pbvr_view_compare(box, l, &z, wide, 4, &cam, &v);
+  printf("pbvr_view_compare: %.1f microseconds a call\n", (omp_get_wtime() - t0) * 1e3);
 
   /* Zoomed 4 times. */
   pbvr_camera zoom = cam;
