@@ -996,8 +996,8 @@ int vtkPBVRLayeredSamplingFilter::RequestData(
     vtkWarningMacro("The input has no cells: there is nothing to sample.");
     return 1;
   }
-  if (localCells == 0)
-    return 1; /* nothing to sample on this process: empty output */
+  /* A process without cells goes on with empty blocks: the budget's count
+   * below is an all-reduce every process makes. */
   const double D = std::sqrt((hi[0] - lo[0]) * (hi[0] - lo[0]) + (hi[1] - lo[1]) * (hi[1] - lo[1]) +
     (hi[2] - lo[2]) * (hi[2] - lo[2]));
   if (!std::isfinite(D))

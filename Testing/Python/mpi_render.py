@@ -19,7 +19,8 @@ different scenes, the tie that only the rank with the plane may win.
 "zoom" (with "grid") lets the view size the particles (Image Resolution 0),
 draws the full view, then zooms 3 times about its centre, so the still
 frame samples again for the view on every rank, and prints "view samplings
-N side_min A side_max B".
+N side_min A side_max B". "defaultbudget" (with "grid") keeps the
+representation's Particle Budget instead of none.
 "stats" prints one line: "stats most_held M total_held T particles N
 composite_bytes B chose C reason WHY": the most particles a rank held to
 draw and all ranks together, every rank's particles, the most bytes a
@@ -61,7 +62,8 @@ if "grid" in modes:
     display.SamplingMethod = "Exact"
     display.RepeatLevel = 32
     display.ImageResolution = 0 if "zoom" in modes else 256
-    display.ParticleBudget = 0
+    if "defaultbudget" not in modes:
+        display.ParticleBudget = 0
     display.Seed = int(seed)
 else:
     display = Show(pbvr, view)

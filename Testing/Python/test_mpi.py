@@ -40,7 +40,9 @@ Automatic composite, with the budget as its reason, and the picture is
 the 1-rank picture. The grid zoomed 3 times with the view sizing the
 particles ("grid-zoom"): every rank samples once more for the view, with
 particles of 0.7 to 1.5 pixels, and the 2-rank picture, composited or
-gathered, is the 1-rank picture pixel for pixel. Exits 77 (skip) without
+gathered, is the 1-rank picture pixel for pixel; so is the 5-rank one of
+SPX's 4 pieces (a rank with no cells) under the default Particle Budget,
+whose count is an all-reduce every rank makes. Exits 77 (skip) without
 the datasets.
 """
 import os
@@ -119,7 +121,9 @@ runs = ((1, 1, ""), (1, 2, ""), (2, 1, ""), (4, 1, ""), (1, 1, "sphere"), (2, 1,
         (4, 1, "nofxaa-plane-composite"), (2, 1, "nofxaa-budget-stats"),
         (1, 1, "nofxaa-plane0-gl"), (2, 1, "nofxaa-plane0-gather-gl"),
         # The view deciding what is sampled, on every rank alike.
-        (1, 1, "grid-zoom-nofxaa"), (2, 1, "grid-zoom-nofxaa-composite"), (2, 1, "grid-zoom-nofxaa-gather"))
+        (1, 1, "grid-zoom-nofxaa"), (2, 1, "grid-zoom-nofxaa-composite"), (2, 1, "grid-zoom-nofxaa-gather"),
+        # More ranks than pieces (a rank with no cells) under the default budget.
+        (1, 1, "grid-zoom-nofxaa-defaultbudget"), (5, 1, "grid-zoom-nofxaa-composite-defaultbudget"))
 stats = {}
 views = {}
 for n, seed, extra in runs:
@@ -189,17 +193,19 @@ if len(pngs) == len(runs):
                     n, extra, rmse(pngs[(1, 1, ref)], pngs[(n, 1, extra)])))
     # Zoomed 3 times: every rank sampled again for the view, with the
     # particles of 1 rank (keys from the points), composited or gathered.
-    for n, extra in ((2, "grid-zoom-nofxaa-composite"), (2, "grid-zoom-nofxaa-gather")):
-        if not np.array_equal(pngs[(1, 1, "grid-zoom-nofxaa")], pngs[(n, 1, extra)]):
+    for ref, n, extra in (("grid-zoom-nofxaa", 2, "grid-zoom-nofxaa-composite"),
+                          ("grid-zoom-nofxaa", 2, "grid-zoom-nofxaa-gather"),
+                          ("grid-zoom-nofxaa-defaultbudget", 5, "grid-zoom-nofxaa-composite-defaultbudget")):
+        if not np.array_equal(pngs[(1, 1, ref)], pngs[(n, 1, extra)]):
             failures.append("%d ranks, %s: not the 1-rank picture (RMSE %.4f)" % (
-                n, extra, rmse(pngs[(1, 1, "grid-zoom-nofxaa")], pngs[(n, 1, extra)])))
+                n, extra, rmse(pngs[(1, 1, ref)], pngs[(n, 1, extra)])))
     for key, line in sorted(views.items()):
         print("%d ranks, %s: %s" % (key[0], key[1], line))
         f = line.split()
         if int(f[2]) != 2 or not 0.7 <= float(f[4]) <= float(f[6]) <= 1.5:
             failures.append("%d ranks, %s: the zoom did not sample once more for the view (%s)" % (key[0], key[1], line))
-    if len(views) != 3:
-        failures.append("the zoomed runs printed %d view lines of 3" % len(views))
+    if len(views) != 5:
+        failures.append("the zoomed runs printed %d view lines of 5" % len(views))
     plane_lit = (np.abs(pngs[(1, 1, "nofxaa-plane0")] - one).max(axis=1) > 0.05).mean()
     print("the plane changes %.1f %% of the picture" % (100 * plane_lit))
     if not plane_lit > 0.1:
