@@ -47,6 +47,7 @@ extern "C"
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -631,19 +632,16 @@ int vtkPBVRLayeredSamplingFilter::FitRepeatLevel(
   if ((R < this->RepeatLevel || coarsened > 0) &&
     (R != this->LastFittedRepeatLevel || coarsened != this->LastWarnedCoarsening))
   {
+    std::ostringstream what;
+    what << "About " << static_cast<vtkIdType>(wanted) << " particles at RepeatLevel "
+         << this->RepeatLevel << " are above the ParticleBudget of " << this->ParticleBudget;
     if (coarsened > 0)
-      vtkWarningMacro("About " << static_cast<vtkIdType>(wanted) << " particles at RepeatLevel "
-                               << this->RepeatLevel << " are above the ParticleBudget of "
-                               << this->ParticleBudget
-                               << " even at RepeatLevel 1: sampled with RepeatLevel 1 and "
-                                  "particles "
-                               << std::pow(2.0, 0.5 * coarsened)
-                               << " times larger (coarser). Raise the budget, or zoom out.");
+      what << " even at RepeatLevel 1: sampled with RepeatLevel 1 and particles "
+           << std::pow(2.0, 0.5 * coarsened) << " times larger (coarser). Raise the budget, or zoom out.";
     else
-      vtkWarningMacro("About " << static_cast<vtkIdType>(wanted) << " particles at RepeatLevel "
-                               << this->RepeatLevel << " are above the ParticleBudget of "
-                               << this->ParticleBudget << ": sampled with RepeatLevel " << R
-                               << " (noisier). Raise the budget, or lower ImageResolution.");
+      what << ": sampled with RepeatLevel " << R
+           << " (noisier). Raise the budget, or lower ImageResolution.";
+    vtkWarningMacro(<< what.str());
   }
   this->LastFittedRepeatLevel = R;
   this->LastWarnedCoarsening = coarsened;

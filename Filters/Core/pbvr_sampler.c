@@ -71,16 +71,31 @@ void pbvr_particles_free(pbvr_particles* p)
   memset(p, 0, sizeof(*p));
 }
 
-int pbvr_sizing_level(const pbvr_sizing* z, double l, const double centroid[3])
+/* A pixel's size at depth d along the view. */
+static double pixel_at_depth(const pbvr_sizing* z, double d)
 {
-  double depth = (centroid[0] - z->eye[0]) * z->dir[0] + (centroid[1] - z->eye[1]) * z->dir[1] +
-    (centroid[2] - z->eye[2]) * z->dir[2];
-  double p = z->per_depth * depth;
-  p = p > z->pixel ? p : z->pixel;
+  const double p = z->per_depth * d;
+  return p > z->pixel ? p : z->pixel;
+}
+
+double pbvr_sizing_pixel(const pbvr_sizing* z, const double x[3])
+{
+  return pixel_at_depth(z, (x[0] - z->eye[0]) * z->dir[0] + (x[1] - z->eye[1]) * z->dir[1] +
+      (x[2] - z->eye[2]) * z->dir[2]);
+}
+
+/* The level of side nearest p, clamped to the sizing's range. */
+static int level_of_pixel(const pbvr_sizing* z, double l, double p)
+{
   double j = nearbyint(2.0 * log2(l / p));
   if (!(j > z->level_min)) /* NaN too */
     return z->level_min;
   return j < z->level_max ? (int)j : z->level_max;
+}
+
+int pbvr_sizing_level(const pbvr_sizing* z, double l, const double centroid[3])
+{
+  return level_of_pixel(z, l, pbvr_sizing_pixel(z, centroid));
 }
 
 void pbvr_sizing_fit(pbvr_sizing* z, double l, const double box[6])
@@ -97,12 +112,8 @@ void pbvr_sizing_fit(pbvr_sizing* z, double l, const double box[6])
   pbvr_sizing wide = *z;
   wide.level_min = -100000;
   wide.level_max = 100000;
-  const double at_lo[3] = { z->eye[0] + lo * z->dir[0], z->eye[1] + lo * z->dir[1],
-    z->eye[2] + lo * z->dir[2] };
-  const double at_hi[3] = { z->eye[0] + hi * z->dir[0], z->eye[1] + hi * z->dir[1],
-    z->eye[2] + hi * z->dir[2] };
-  z->level_min = pbvr_sizing_level(&wide, l, at_hi); /* far: the coarsest */
-  z->level_max = pbvr_sizing_level(&wide, l, at_lo);
+  z->level_min = level_of_pixel(&wide, l, pixel_at_depth(z, hi)); /* far: the coarsest */
+  z->level_max = level_of_pixel(&wide, l, pixel_at_depth(z, lo));
   if (z->level_max - z->level_min > 63)
     z->level_max = z->level_min + 63;
 }

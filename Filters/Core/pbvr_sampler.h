@@ -80,6 +80,8 @@ typedef struct pbvr_sizing
   int level_min, level_max; /* at most 64 levels */
 } pbvr_sizing;
 
+/* The size of a pixel at x under `sizing`. */
+double pbvr_sizing_pixel(const pbvr_sizing* sizing, const double x[3]);
 /* The level of a cell with this centroid under `sizing`, for a table of side l. */
 int pbvr_sizing_level(const pbvr_sizing* sizing, double l, const double centroid[3]);
 /* Sets level_min and level_max to the levels of the points of the box

@@ -108,13 +108,18 @@ static int inside(const double* planes, int n, const double x[3], double toleran
 /* The particle side in pixels now at x. */
 static double side_at(double l, const pbvr_sizing* sampled, const pbvr_sizing* now, const double x[3])
 {
-  double side = l;
-  if (sampled)
-    side = l * pow(2.0, -0.5 * pbvr_sizing_level(sampled, l, x));
-  double depth = (x[0] - now->eye[0]) * now->dir[0] + (x[1] - now->eye[1]) * now->dir[1] +
-    (x[2] - now->eye[2]) * now->dir[2];
-  double p = now->per_depth * depth;
-  return side / (p > now->pixel ? p : now->pixel);
+  const double side = sampled ? l * pow(2.0, -0.5 * pbvr_sizing_level(sampled, l, x)) : l;
+  return side / pbvr_sizing_pixel(now, x);
+}
+
+/* x is in view now: counted, with its particle side. */
+static void seen_at(pbvr_view_check* out, double l, const pbvr_sizing* sampled,
+  const pbvr_sizing* now, const double x[3])
+{
+  const double s = side_at(l, sampled, now, x);
+  out->visible = 1;
+  out->side_max = s > out->side_max ? s : out->side_max;
+  out->side_min = s < out->side_min ? s : out->side_min;
 }
 
 void pbvr_view_compare(const double box[6], double l, const pbvr_sizing* sampled,
@@ -143,7 +148,7 @@ void pbvr_view_compare(const double box[6], double l, const pbvr_sizing* sampled
   double size = 0.0;
   for (int c = 0; c < 3; ++c)
     size += (box[3 + c] - box[c]) * (box[3 + c] - box[c]);
-  const double tolerance = 1e-9 * (sqrt(size) + fabs(box[0]) + fabs(box[1]) + fabs(box[2]));
+  const double tolerance = 1e-8 * (sqrt(size) + fabs(box[0]) + fabs(box[1]) + fabs(box[2]));
   for (int a = 0; a < 10; ++a)
     for (int b = a + 1; b < 10; ++b)
       for (int d = b + 1; d < 10; ++d)
@@ -159,14 +164,11 @@ void pbvr_view_compare(const double box[6], double l, const pbvr_sizing* sampled
         double x[3];
         for (int c = 0; c < 3; ++c)
           x[c] = -(p[3] * qr[c] + q[3] * rp[c] + r[3] * pq[c]) / det;
-        if (!inside(all, 10, x, tolerance * 10.0))
+        if (!inside(all, 10, x, tolerance))
           continue;
-        out->visible = 1;
-        if (n_sampled > 0 && !inside(sampled_planes, n_sampled, x, tolerance * 10.0))
+        if (n_sampled > 0 && !inside(sampled_planes, n_sampled, x, tolerance))
           out->entered = 1;
-        double s = side_at(l, sampled, &now, x);
-        out->side_max = s > out->side_max ? s : out->side_max;
-        out->side_min = s < out->side_min ? s : out->side_min;
+        seen_at(out, l, sampled, &now, x);
       }
   for (int i = 0; i < 8; ++i)
     for (int j = 0; j < 8; ++j)
@@ -174,12 +176,8 @@ void pbvr_view_compare(const double box[6], double l, const pbvr_sizing* sampled
       {
         const double x[3] = { box[0] + (box[3] - box[0]) * (i + 0.5) / 8.0,
           box[1] + (box[4] - box[1]) * (j + 0.5) / 8.0, box[2] + (box[5] - box[2]) * (k + 0.5) / 8.0 };
-        if (!inside(view, 4, x, 0.0))
-          continue;
-        out->visible = 1;
-        double s = side_at(l, sampled, &now, x);
-        out->side_max = s > out->side_max ? s : out->side_max;
-        out->side_min = s < out->side_min ? s : out->side_min;
+        if (inside(view, 4, x, 0.0))
+          seen_at(out, l, sampled, &now, x);
       }
   if (!out->visible)
     out->side_min = 0.0;

@@ -426,20 +426,24 @@ bool vtkPBVRRepresentation::Sample(vtkDataObject* input)
   }
   this->SampledImageResolution = P;
   this->View->Sampled(this->Sampler, P);
+  /* What the blocks' field data record: their tets and those outside the
+   * view, and the R they were sampled with (the same for all). */
   double tets = 0.0, outside = 0.0;
+  this->SampledRepeatLevel = 0;
   for (vtkPolyData* block : vtkPBVRLeaves<vtkPolyData>(out))
-    if (auto counts = vtkDataArray::SafeDownCast(block->GetFieldData()->GetAbstractArray("PBVRCellCounts")))
+  {
+    vtkFieldData* fd = block->GetFieldData();
+    if (auto counts = vtkDataArray::SafeDownCast(fd->GetAbstractArray("PBVRCellCounts")))
       if (counts->GetNumberOfTuples() == 3)
       {
         tets += counts->GetTuple1(0);
         outside += counts->GetTuple1(2);
       }
-  this->SampledCellFraction = tets > 0.0 ? 1.0 - outside / tets : 1.0;
-  this->SampledRepeatLevel = 0; /* the R the blocks were sampled with (the same for all) */
-  for (vtkPolyData* block : vtkPBVRLeaves<vtkPolyData>(out))
-    if (auto R = vtkDataArray::SafeDownCast(block->GetFieldData()->GetAbstractArray("PBVRRepeatLevel")))
+    if (auto R = vtkDataArray::SafeDownCast(fd->GetAbstractArray("PBVRRepeatLevel")))
       if (R->GetNumberOfTuples() > 0)
         this->SampledRepeatLevel = static_cast<int>(R->GetTuple1(0));
+  }
+  this->SampledCellFraction = tets > 0.0 ? 1.0 - outside / tets : 1.0;
   this->SampledOpacityTime =
     this->ScalarOpacityFunction ? this->ScalarOpacityFunction->GetMTime() : 0;
   return out != nullptr;

@@ -32,7 +32,7 @@ bool vtkPBVRViewSampling::CameraOf(vtkPVRenderView* view, pbvr_camera& c)
 
 void vtkPBVRViewSampling::Share(vtkMultiProcessController* c, pbvr_camera& cam, int& seen)
 {
-  double v[17];
+  double v[16];
   std::copy(cam.eye, cam.eye + 3, v);
   std::copy(cam.focal, cam.focal + 3, v + 3);
   std::copy(cam.up, cam.up + 3, v + 6);
@@ -43,8 +43,7 @@ void vtkPBVRViewSampling::Share(vtkMultiProcessController* c, pbvr_camera& cam, 
   v[13] = cam.width;
   v[14] = cam.height;
   v[15] = seen;
-  v[16] = 0.0;
-  c->Broadcast(v, 17, 0);
+  c->Broadcast(v, 16, 0);
   std::copy(v, v + 3, cam.eye);
   std::copy(v + 3, v + 6, cam.focal);
   std::copy(v + 6, v + 9, cam.up);
