@@ -15,6 +15,9 @@ On a tetrahedralised Wavelet (made here), shown with PBVR at 256 x 256:
     the camera, not on its history);
   - a camera framing one eighth of the grid samples at most 45 % of its
     cells (the view's column through the grid, with its margin);
+  - a budget that R = 1 cannot meet in a zoomed view: the particles are made
+    coarser with a warning that says so, and the next still frames (the
+    same camera, a slight turn) do not sample again;
   - the camera close in (particles of several levels): the OpenGL and the
     CPU pictures agree within RMSE 0.01;
   - Sample For View off: the whole grid, and the zoom samples nothing.
@@ -30,6 +33,7 @@ import sys
 
 import numpy as np
 from paraview.simple import *
+from pbvr_messages import messages
 from vtkmodules.vtkIOImage import vtkPNGReader
 from vtkmodules.util.numpy_support import vtk_to_numpy
 
@@ -147,6 +151,26 @@ Render(view)
 fraction = info(d, "SampledCellFraction")
 print("a view of one eighth: cells sampled %.3f" % fraction)
 check(fraction <= 0.30, "a view of one eighth samples at most 30 %% of the cells (%.1f %%)" % (100 * fraction))
+
+# A budget that R = 1 cannot meet in the zoomed view: the particles are made
+# coarser, a warning says how much, and the still frames after it (the same
+# camera, then a slight turn) do not sample again.
+d.ParticleBudget = 20000
+view.ResetCamera()
+Render(view)
+zoom(cam, 4)
+text = messages(lambda: Render(view))
+sides = info(d, "ParticlePixels")
+n3 = info(d, "NumberOfSamplings")
+print("zoom 4 under a budget of 20,000: R %d, particles %.2f to %.2f pixels; %s"
+      % (info(d, "SampledRepeatLevel"), sides[0], sides[1], text.strip().splitlines()[-1:] if text else "no warning"))
+check(info(d, "SampledRepeatLevel") == 1 and sides[1] > 1.5 and "times larger (coarser)" in text,
+      "the budget coarsens the particles at R = 1, and says so")
+Render(view)
+cam.Azimuth(2)
+Render(view)
+check(info(d, "NumberOfSamplings") == n3, "the coarsened particles are not sampled again for their size")
+d.ParticleBudget = 4000000
 
 # The camera close in (a dolly of 3 from the full view): the particles come
 # in several levels, drawn alike by the CPU and with OpenGL.
