@@ -5,7 +5,8 @@
 On a tetrahedralised Wavelet (made here), shown with PBVR at 256 x 256:
   - the first picture samples once, the whole grid (SampledCellFraction 1);
   - an orbit of 360 degrees in 30-degree steps, a still frame at each step,
-    does not sample again (the particles stay within Resample Factor pixels);
+    does not sample again (the particles stay within Resample Factor pixels),
+    after the first sampling and after one sized for the camera;
   - zoomed 4 times (a quarter of the view's height): the still frame samples
     again, a fraction of the cells (those outside the view are left out),
     its particles measure 0.7 to 1.5 pixels (ParticlePixels), and frames
@@ -109,6 +110,25 @@ sides = info(d, "ParticlePixels")
 print("orbit: samplings %d, particle sides %.2f to %.2f pixels" % (info(d, "NumberOfSamplings") - n0, sides[0], sides[1]))
 check(info(d, "NumberOfSamplings") == n0, "an orbit of 360 degrees samples nothing again")
 check(0.5 <= sides[0] <= sides[1] <= 2.0, "the orbit's particles stay within 2 pixels")
+
+# The same orbit after the full view was sampled for the camera (a zoom in
+# and out samples it sized by depth): particles from the far side come
+# nearer, still within the factor.
+zoom(cam, 4)
+Render(view)
+zoom(cam, 0.25)
+Render(view)
+n_sized = info(d, "NumberOfSamplings")
+largest = 0.0
+for step in range(12):
+    cam.Azimuth(30)
+    Render(view)
+    largest = max(largest, info(d, "ParticlePixels")[1])
+print("orbit after a sampling sized for the camera: samplings %d, particles up to %.2f pixels"
+      % (info(d, "NumberOfSamplings") - n_sized, largest))
+check(info(d, "NumberOfSamplings") == n_sized and largest <= 2.0,
+      "an orbit of the camera-sized full view samples nothing again")
+n0 = info(d, "NumberOfSamplings")
 
 zoom(cam, 4)
 view.SMProxy.InteractiveRender()
