@@ -7,6 +7,7 @@ add_library(pbvr_core STATIC
   pbvr_layered.c
   pbvr_layered_index.c
   pbvr_mesh.c
+  pbvr_method.c
   pbvr_montecarlo.c
   pbvr_previous.c
   pbvr_rejection.c

@@ -35,20 +35,10 @@ static size_t block_cells(size_t ncells, int R)
   return block;
 }
 
-static const char* const method_names[] = { "exact", "layered", "previous", "metropolis",
-  "montecarlo" };
-
-const char* pbvr_method_name(pbvr_method m)
+/* The two layered methods: the paper's and independent passes (pbvr_layered.h). */
+static int layered_method(pbvr_method m)
 {
-  return (m >= PBVR_EXACT && m <= PBVR_MONTECARLO) ? method_names[m] : "unknown";
-}
-
-int pbvr_method_from_name(const char* name)
-{
-  for (int m = PBVR_EXACT; m <= PBVR_MONTECARLO; ++m)
-    if (strcmp(name, method_names[m]) == 0)
-      return m;
-  return -1;
+  return m == PBVR_LAYERED || m == PBVR_LAYERED_PAPER;
 }
 
 void pbvr_params_default(pbvr_params* p)
@@ -170,8 +160,8 @@ static int scratch_init(scratch* s, const run_context* ctx)
   s->alias = malloc(sizeof(pbvr_exact_alias) * max_pieces);
   s->alias_work = malloc(sizeof(uint32_t) * 2 * max_pieces);
   s->pass_count = malloc(sizeof(size_t) * (size_t)ctx->params->repeat_level);
-  const int layered = ctx->params->method == PBVR_LAYERED && ctx->params->pregen->N > 0;
-  const int independent = layered && ctx->params->layered == PBVR_LAYERED_INDEPENDENT;
+  const int layered = layered_method(ctx->params->method) && ctx->params->pregen->N > 0;
+  const int independent = layered && ctx->params->method == PBVR_LAYERED;
   if (layered)
     s->inside = malloc(sizeof(uint32_t) * ctx->params->pregen->N);
   if (independent)
@@ -337,6 +327,7 @@ static double cell_expected(const run_context* ctx, const pbvr_tet* tet, pbvr_rn
     case PBVR_EXACT:
       return pbvr_exact_count(ctx->table, tet, s->pieces);
     case PBVR_LAYERED:
+    case PBVR_LAYERED_PAPER:
     {
       if (layered_single_point(tet, p))
       {
@@ -500,7 +491,8 @@ static int fill_cell(const run_context* ctx, const pbvr_tet* tet, uint64_t key, 
   }
   for (size_t j = 0; j < count; ++j)
     s->passes[j] = draw_pass(&rng, R);
-  if (p->method == PBVR_LAYERED) /* selection is per pass: group the passes */
+  const int layered = layered_method(p->method);
+  if (layered) /* selection is per pass: group the passes */
     sort_passes(s->passes, count, s->pass_count, R);
 
   w->tet = tet;
@@ -509,9 +501,8 @@ static int fill_cell(const run_context* ctx, const pbvr_tet* tet, uint64_t key, 
 
   size_t npieces = 0;
   double rho_max = 0.0;
-  int single_point = p->method == PBVR_LAYERED && layered_single_point(tet, p);
-  if (p->method == PBVR_MONTECARLO || single_point ||
-    (p->method == PBVR_LAYERED && tet->status == PBVR_TET_OK))
+  int single_point = layered && layered_single_point(tet, p);
+  if (p->method == PBVR_MONTECARLO || single_point || (layered && tet->status == PBVR_TET_OK))
     rho_max = pbvr_density_max(ctx->table, tet->t0, tet->t0 + tet->d[3]);
   const pbvr_exact_alias* alias = NULL;
   if (p->method == PBVR_EXACT)
@@ -528,7 +519,7 @@ static int fill_cell(const run_context* ctx, const pbvr_tet* tet, uint64_t key, 
     pbvr_metropolis_start(&chain, ctx->table, tet, &rng);
   pbvr_layered_cell cell;
   int shortage = 0, list_built = 0;
-  if (p->method == PBVR_LAYERED && !single_point)
+  if (layered && !single_point)
     pbvr_layered_fit(p->pregen, tet, &cell);
 
   double x[3], v;
@@ -563,7 +554,8 @@ static int fill_cell(const run_context* ctx, const pbvr_tet* tet, uint64_t key, 
         }
         break;
       case PBVR_LAYERED:
-        if (!single_point && p->layered == PBVR_LAYERED_INDEPENDENT)
+      case PBVR_LAYERED_PAPER:
+        if (!single_point && p->method == PBVR_LAYERED)
         {
           /* this pass's own Cranley-Patterson rotation of the box */
           pbvr_layered_shift r = pbvr_layered_pass_shift(p->seed, key, pass);
@@ -644,7 +636,7 @@ typedef struct block_sums
 static int validate(const pbvr_mesh* mesh, const pbvr_density_table* table, const pbvr_params* p)
 {
   if (!mesh || !table || !p || p->repeat_level < 1 || p->repeat_level > 65535 ||
-    !(p->delta >= 0.0) || p->method < PBVR_EXACT || p->method > PBVR_MONTECARLO ||
+    !(p->delta >= 0.0) || (int)p->method < 0 || (int)p->method >= PBVR_METHOD_COUNT ||
     (p->method == PBVR_MONTECARLO && p->samples < 1) || p->threads < 0 ||
     (p->order != PBVR_ORDER_PASS && p->order != PBVR_ORDER_CELL) || p->view_plane_count < 0 ||
     (p->view_plane_count > 0 && !p->view_planes))
@@ -658,7 +650,7 @@ static int validate(const pbvr_mesh* mesh, const pbvr_density_table* table, cons
     return PBVR_ERR_ARGUMENT;
   if (table->n > 0 && !(table->range_max > table->range_min))
     return PBVR_ERR_ARGUMENT;
-  if (p->method == PBVR_LAYERED &&
+  if (layered_method(p->method) &&
     (!p->pregen || (table->n > 0 && table->M > 0.0 && p->pregen->N == 0)))
     return PBVR_ERR_NO_PREGEN;
   return PBVR_OK;
@@ -851,11 +843,11 @@ static int run(const pbvr_mesh* mesh, const pbvr_density_table* table, const pbv
   size_t nblocks = (ncells + B - 1) / B;
   block_sums* blocks = calloc(nblocks ? nblocks : 1, sizeof(block_sums));
   uint32_t* counts = out ? pbvr_alloc_large(sizeof(uint32_t) * (ncells ? ncells : 1)) : NULL;
-  uint32_t* n_in = out && p->method == PBVR_LAYERED
+  uint32_t* n_in = out && layered_method(p->method)
     ? pbvr_alloc_large(sizeof(uint32_t) * (ncells ? ncells : 1)) : NULL;
   /* hist[b buckets + r]: block b's particles in bucket r; then where they start. */
   size_t* hist = out ? malloc(sizeof(size_t) * (nblocks ? nblocks : 1) * ctx.buckets) : NULL;
-  if (!blocks || (out && (!counts || !hist || (p->method == PBVR_LAYERED && !n_in))))
+  if (!blocks || (out && (!counts || !hist || (layered_method(p->method) && !n_in))))
   {
     err = PBVR_ERR_MEMORY;
     goto done;

@@ -19,10 +19,10 @@
  *
  * Repeat level R: R independent sets of density ρ, one per ensemble pass;
  * equivalently one set of density R ρ whose particles each get a uniformly
- * random pass, which is what is drawn. LAYERED selects without replacement
- * within each pass, as the paper does for one set: from the same
- * pre-generated set in every pass in the paper's mode, from a shifted one
- * per (cell, pass) in the independent mode.
+ * random pass, which is what is drawn. The layered methods select without
+ * replacement within each pass, as the paper does for one set: from the
+ * same pre-generated set in every pass (LAYERED_PAPER, the paper's), from a
+ * shifted one per (cell, pass) (LAYERED, independent passes).
  *
  * Cell keys, and the index that lets a run skip the cells outside the TF's
  * support without reading their points, and whole chunks of cells outside
@@ -34,35 +34,16 @@
 #include "pbvr_density.h"
 #include "pbvr_layered.h"
 #include "pbvr_mesh.h"
+#include "pbvr_method.h"
 
 #include <stddef.h>
 #include <stdint.h>
-
-typedef enum pbvr_method
-{
-  PBVR_EXACT = 0,
-  PBVR_LAYERED = 1,
-  PBVR_PREVIOUS = 2,
-  PBVR_METROPOLIS = 3,
-  PBVR_MONTECARLO = 4
-} pbvr_method;
-
-const char* pbvr_method_name(pbvr_method method);
-/* Returns -1 for an unknown name. */
-int pbvr_method_from_name(const char* name);
 
 typedef enum pbvr_order
 {
   PBVR_ORDER_PASS = 0, /* by pass, then by cell: pass_offsets gives each pass */
   PBVR_ORDER_CELL = 1  /* by cell: each cell's particles together (pass_offsets NULL) */
 } pbvr_order;
-
-/* LAYERED's two modes (pbvr_layered.h). */
-typedef enum pbvr_layered_mode
-{
-  PBVR_LAYERED_INDEPENDENT = 0, /* a shifted box per (cell, pass): independent passes */
-  PBVR_LAYERED_PAPER = 1        /* the paper's: every pass picks from the same box */
-} pbvr_layered_mode;
 
 /* Particles sized for a camera: each cell gets its own side, the table's l
  * halved in area level by level, l_j = l 2^(-j/2), and with it the density
@@ -94,12 +75,11 @@ void pbvr_sizing_coarsen(pbvr_sizing* sizing, int levels);
 
 typedef struct pbvr_params
 {
-  pbvr_method method;
+  pbvr_method method;       /* pbvr_method.h (default PBVR_EXACT) */
   int repeat_level;          /* R >= 1 */
   uint64_t seed;
   double delta;              /* LAYERED: δ, normalised scalar units */
-  const pbvr_pregen* pregen; /* LAYERED: the pre-generated particles */
-  pbvr_layered_mode layered; /* LAYERED: the mode (default independent) */
+  const pbvr_pregen* pregen; /* LAYERED, LAYERED_PAPER: the pre-generated particles */
   int samples;               /* MONTECARLO: K points per cell */
   int threads;               /* 0: OpenMP's default */
   int compute_normals;

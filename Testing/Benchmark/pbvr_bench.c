@@ -229,9 +229,8 @@ int main(int argc, char** argv)
       char* copy = strdup(v);
       for (char* tok = strtok(copy, ","); tok && nmethods < MAX_LIST; tok = strtok(NULL, ","))
       {
-        /* layered-paper: LAYERED in the paper's mode, with the paper's box */
-        int m = !strcmp(tok, "layered-paper") ? -1 : pbvr_method_from_name(tok);
-        if (m < 0 && strcmp(tok, "layered-paper"))
+        int m = pbvr_method_from_name(tok); /* the keys of pbvr_method.h */
+        if (m < 0)
         {
           fprintf(stderr, "pbvr-bench: unknown method %s\n", tok);
           return 2;
@@ -503,10 +502,12 @@ int main(int argc, char** argv)
            "rejection_fallbacks,reference,index_seconds,cells_culled,cells_outside_view\n");
   for (int mi = 0; mi < nmethods; ++mi)
   {
-    const int paper = methods[mi] < 0;
-    pbvr_method method = paper ? PBVR_LAYERED : (pbvr_method)methods[mi];
-    const char* name = paper ? "layered-paper" : pbvr_method_name(method);
-    int nN = method == PBVR_LAYERED ? npregens : 1;
+    const pbvr_method method = (pbvr_method)methods[mi];
+    /* layered-paper: the paper's layered sampling, with the paper's box */
+    const int paper = method == PBVR_LAYERED_PAPER;
+    const int layered = method == PBVR_LAYERED || paper;
+    const char* name = pbvr_method_name(method);
+    int nN = layered ? npregens : 1;
     int nK = method == PBVR_MONTECARLO ? nsamples : 1;
     for (int ni = 0; ni < nN; ++ni)
       for (int ki = 0; ki < nK; ++ki)
@@ -514,12 +515,12 @@ int main(int argc, char** argv)
           for (int trial = 0; trial < trials; ++trial)
           {
             unsigned long long s = seed + (unsigned long long)trial;
-            size_t N = method == PBVR_LAYERED ? (size_t)pregens[ni] : 0;
+            size_t N = layered ? (size_t)pregens[ni] : 0;
             int K = method == PBVR_MONTECARLO ? (int)samples[ki] : 0;
             pbvr_pregen pre;
             memset(&pre, 0, sizeof(pre));
             double pregen_seconds = 0.0;
-            if (method == PBVR_LAYERED)
+            if (layered)
             {
               double t0 = omp_get_wtime();
               err = paper ? pbvr_pregen_make(&pre, &table, N, s)
@@ -534,7 +535,6 @@ int main(int argc, char** argv)
             pbvr_params p;
             pbvr_params_default(&p);
             p.method = method;
-            p.layered = paper ? PBVR_LAYERED_PAPER : PBVR_LAYERED_INDEPENDENT;
             p.repeat_level = repeat;
             p.seed = s;
             p.delta = delta;
@@ -564,7 +564,7 @@ int main(int argc, char** argv)
             printf("%s,%zu,%s,%zu,%d,%d,%.6g,%.6g,%zu,%.10g,%.10g,%.6g,%llu,%d,%g,%g,%zu,%zu,%zu,%s,%.6g,%zu,%zu\n",
               d.name, d.mesh.ncells, name, N, K, used_threads, seconds,
               pregen_seconds, st.particles, st.estimate, exact, rel, s, repeat, resolution,
-              method == PBVR_LAYERED ? delta : 0.0, st.cells_delta, st.cells_shortage,
+              layered ? delta : 0.0, st.cells_delta, st.cells_shortage,
               st.rejection_fallbacks, reference, index_seconds, st.cells_culled,
               st.cells_outside_view);
             fflush(stdout);

@@ -240,7 +240,7 @@ int main(void)
   touched.tets = kept;
   pbvr_pregen pre;
   CHECK_INT(pbvr_pregen_make(&pre, &table, 20000, 3), PBVR_OK);
-  for (int m = PBVR_EXACT; m <= PBVR_MONTECARLO; ++m)
+  for (int m = 0; m < PBVR_METHOD_COUNT; ++m)
   {
     pbvr_params p;
     pbvr_params_default(&p);

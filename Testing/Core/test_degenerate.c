@@ -130,7 +130,7 @@ int main(void)
   const double flat_n = tets_ref[3].volume * pbvr_density_eval(&table, 0.45);
   CHECK_REL(flat_n, (1.0 / 6.0) * pbvr_density_eval(&table, 0.45), 1e-15);
 
-  for (int m = PBVR_EXACT; m <= PBVR_MONTECARLO; ++m)
+  for (int m = 0; m < PBVR_METHOD_COUNT; ++m)
   {
     const char* name = pbvr_method_name((pbvr_method)m);
     pbvr_params p;
@@ -150,7 +150,7 @@ int main(void)
     CHECK_INT(st.cells_invalid, 3);
     CHECK_INT(st.particles, out.count);
     CHECK(out.count > 0);
-    if (m == PBVR_LAYERED)
+    if (m == PBVR_LAYERED || m == PBVR_LAYERED_PAPER)
       CHECK_INT(st.cells_delta, 1); /* the flat cell */
     size_t bad = 0;
     for (size_t i = 0; i < 3 * out.count; ++i)
@@ -301,7 +301,7 @@ int main(void)
     pbvr_pregen zpre;
     CHECK_INT(pbvr_pregen_make(&zpre, &zero, 1000, 1), PBVR_OK);
     CHECK_INT(zpre.N, 0);
-    for (int m = PBVR_EXACT; m <= PBVR_MONTECARLO; ++m)
+    for (int m = 0; m < PBVR_METHOD_COUNT; ++m)
     {
       pbvr_params p;
       pbvr_params_default(&p);
@@ -359,6 +359,9 @@ int main(void)
     p.pregen = NULL;
     CHECK_INT(pbvr_sample(&mesh, &table, &p, &o, &s), PBVR_ERR_NO_PREGEN);
     CHECK(is_empty(&o));
+    p.method = PBVR_LAYERED_PAPER;
+    CHECK_INT(pbvr_sample(&mesh, &table, &p, &o, &s), PBVR_ERR_NO_PREGEN);
+    CHECK(is_empty(&o));
     pbvr_params_default(&p);
     p.repeat_level = 65536; /* passes are 16-bit */
     CHECK_INT(pbvr_sample(&mesh, &table, &p, &o, &s), PBVR_ERR_ARGUMENT);
@@ -374,9 +377,20 @@ int main(void)
     CHECK_INT(pbvr_sample(&mesh, &table, &p, &o, &s), PBVR_ERR_ARGUMENT);
     CHECK_INT(pbvr_sample(NULL, &table, &p, &o, &s), PBVR_ERR_ARGUMENT);
     CHECK(is_empty(&o));
-    for (int m = PBVR_EXACT; m <= PBVR_MONTECARLO; ++m)
+    for (int m = 0; m < PBVR_METHOD_COUNT; ++m)
+    {
       CHECK_INT(pbvr_method_from_name(pbvr_method_name((pbvr_method)m)), m);
+      CHECK_INT(pbvr_method_from_label(pbvr_method_label((pbvr_method)m)), m);
+    }
     CHECK_INT(pbvr_method_from_name("nonsense"), -1);
+    CHECK_INT(pbvr_method_from_label("nonsense"), -1);
+    CHECK_INT(pbvr_method_from_name("layered-paper"), PBVR_LAYERED_PAPER);
+    CHECK_INT(pbvr_method_from_label("Layered (paper)"), PBVR_LAYERED_PAPER);
+    CHECK(strcmp(pbvr_method_name((pbvr_method)PBVR_METHOD_COUNT), "unknown") == 0);
+    CHECK(strcmp(pbvr_method_label((pbvr_method)-1), "unknown") == 0);
+    CHECK_INT(pbvr_method_offered(PBVR_LAYERED), 1);
+    CHECK_INT(pbvr_method_offered(PBVR_MONTECARLO), 0);
+    CHECK_INT(pbvr_method_offered((pbvr_method)PBVR_METHOD_COUNT), 0);
     /* An empty mesh: no particles, no error. */
     pbvr_params_default(&p);
     pbvr_mesh none = mesh;

@@ -256,7 +256,7 @@ static void test_direct_draws(void)
 
 /* The Rosenblatt transforms of one run of LAYERED on a one-cell mesh;
  * returns the largest KS distance of the three, and the first's in *D1. */
-static double layered_ks(pbvr_layered_mode mode, double* D1, size_t* count)
+static double layered_ks(pbvr_method method, double* D1, size_t* count)
 {
   /* float-exact vertices and values: the core reads floats */
   const float pts[12] = { 0, 0, 0, 1, 0, 0, 0.25f, 1, 0, 0.5f, 0.5f, 1 };
@@ -273,8 +273,7 @@ static double layered_ks(pbvr_layered_mode mode, double* D1, size_t* count)
   CHECK_INT(pbvr_pregen_make(&pre, &table, 100, 5), PBVR_OK);
   pbvr_params p;
   pbvr_params_default(&p);
-  p.method = PBVR_LAYERED;
-  p.layered = mode;
+  p.method = method; /* PBVR_LAYERED or PBVR_LAYERED_PAPER */
   p.pregen = &pre;
   p.repeat_level = 30000;
   p.seed = 3;
@@ -314,7 +313,7 @@ static void test_layered_draws(void)
 {
   double D1, D1_paper;
   size_t n, n_paper;
-  double D = layered_ks(PBVR_LAYERED_INDEPENDENT, &D1, &n);
+  double D = layered_ks(PBVR_LAYERED, &D1, &n);
   layered_ks(PBVR_LAYERED_PAPER, &D1_paper, &n_paper);
   const double crit = PBVR_KS_CRIT_0001 / sqrt((double)n);
   printf("LAYERED, one cell, N = 100, R = 30000: independent %zu particles, largest KS D %.5f "

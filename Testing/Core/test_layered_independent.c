@@ -101,12 +101,11 @@ static void test_index_equals_scan(void)
 }
 
 static double estimate(const pbvr_mesh* mesh, const pbvr_density_table* table,
-  const pbvr_pregen* pre, pbvr_layered_mode mode)
+  const pbvr_pregen* pre, pbvr_method method)
 {
   pbvr_params p;
   pbvr_params_default(&p);
-  p.method = PBVR_LAYERED;
-  p.layered = mode;
+  p.method = method; /* PBVR_LAYERED or PBVR_LAYERED_PAPER */
   p.pregen = pre;
   p.threads = 2;
   pbvr_stats st;
@@ -131,7 +130,7 @@ static void test_unbiased(void)
   {
     pbvr_pregen pre;
     CHECK_INT(pbvr_pregen_make_covering(&pre, &table, 0.0, 1.0, N, 100 + (uint64_t)k), PBVR_OK);
-    double e = estimate(&mesh, &table, &pre, PBVR_LAYERED_INDEPENDENT) / ref - 1.0;
+    double e = estimate(&mesh, &table, &pre, PBVR_LAYERED) / ref - 1.0;
     sum += e;
     sum2 += e * e;
     worst = fmax(worst, fabs(e));
@@ -173,7 +172,7 @@ static void test_beyond_range(void)
   CHECK_INT(pbvr_pregen_make(&paper, &table, 100000, 4), PBVR_OK);
   CHECK(covering.s_box[covering.n - 1] > 1.5); /* the box reaches the data's end */
   CHECK_NEAR(covering.s_box[0], 0.0, 0.0);    /* ρ's low end is 0: not widened */
-  double e_cover = estimate(&mesh, &table, &covering, PBVR_LAYERED_INDEPENDENT) / ref - 1.0;
+  double e_cover = estimate(&mesh, &table, &covering, PBVR_LAYERED) / ref - 1.0;
   double e_paper = estimate(&mesh, &table, &paper, PBVR_LAYERED_PAPER) / ref - 1.0;
   printf("beyond the TF's range: covering box %+.4f, the paper's box %+.4f of the reference %.1f\n",
     e_cover, e_paper, ref);

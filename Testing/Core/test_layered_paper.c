@@ -67,8 +67,7 @@ int main(void)
     CHECK_INT(pbvr_pregen_make(&pre, &table, c->N, 17 + k), PBVR_OK);
     pbvr_params p;
     pbvr_params_default(&p);
-    p.method = PBVR_LAYERED;
-    p.layered = PBVR_LAYERED_PAPER;
+    p.method = PBVR_LAYERED_PAPER;
     p.pregen = &pre;
     p.repeat_level = c->R;
     p.delta = c->delta;

@@ -128,7 +128,7 @@ static size_t shifted_inside(const pbvr_pregen* pre, const pbvr_layered_cell* ce
 }
 
 static summary check_run(const pbvr_mesh* mesh, const pbvr_density_table* table,
-  const pbvr_pregen* pre, int R, double delta, int map_all, pbvr_layered_mode mode, size_t every,
+  const pbvr_pregen* pre, int R, double delta, int map_all, pbvr_method method, size_t every,
   pbvr_stats* st_out)
 {
   summary sm;
@@ -136,8 +136,7 @@ static summary check_run(const pbvr_mesh* mesh, const pbvr_density_table* table,
   pbvr_params p;
   pbvr_params_default(&p);
   p.order = PBVR_ORDER_CELL; /* each cell's particles in one slice */
-  p.method = PBVR_LAYERED;
-  p.layered = mode;
+  p.method = method; /* PBVR_LAYERED or PBVR_LAYERED_PAPER */
   p.pregen = pre;
   p.repeat_level = R;
   p.delta = delta;
@@ -161,7 +160,7 @@ static summary check_run(const pbvr_mesh* mesh, const pbvr_density_table* table,
     maxc = counts[c] > maxc ? counts[c] : maxc;
   fpos* cellp = malloc(sizeof(fpos) * (maxc ? maxc : 1));
   fpos* shifted = malloc(sizeof(fpos) * (pre->N ? pre->N : 1));
-  const int independent = mode == PBVR_LAYERED_INDEPENDENT;
+  const int independent = method == PBVR_LAYERED;
   sm.partial = independent && every > 1;
   for (size_t c = 0; c < nc && offsets[nc] == out.count; ++c)
   {
@@ -325,7 +324,7 @@ int main(void)
   summary sm = check_run(&mesh, &table, &pre, 4, 1.0 / 1024.0, 1, PBVR_LAYERED_PAPER, 1, &st);
   report("paper, N = 1e5, R = 4", &sm, &st);
   pbvr_stats sti;
-  summary si = check_run(&mesh, &table, &pre, 4, 1.0 / 1024.0, 0, PBVR_LAYERED_INDEPENDENT, 25, &sti);
+  summary si = check_run(&mesh, &table, &pre, 4, 1.0 / 1024.0, 0, PBVR_LAYERED, 25, &sti);
   report("independent, N = 1e5, R = 4 (every 25th cell)", &si, &sti);
   /* The two modes count alike: the same N_in, the same rounding. */
   CHECK_INT(sti.particles, st.particles);
@@ -337,7 +336,7 @@ int main(void)
   pbvr_pregen dense_pre;
   CHECK_INT(pbvr_pregen_make(&dense_pre, &dense, 100000, 5), PBVR_OK);
   summary sdn =
-    check_run(&mesh, &dense, &dense_pre, 2, 1.0 / 1024.0, 0, PBVR_LAYERED_INDEPENDENT, 25, &sti);
+    check_run(&mesh, &dense, &dense_pre, 2, 1.0 / 1024.0, 0, PBVR_LAYERED, 25, &sti);
   report("independent, dense, N = 1e5, R = 2 (every 25th cell)", &sdn, &sti);
   CHECK(sdn.particles > 20 * sm.particles / 2); /* sm: R = 4 at 25 times fewer per pass */
   pbvr_pregen_free(&dense_pre);
@@ -380,7 +379,7 @@ int main(void)
   summary ss = check_run(&mesh, &big, &pre, 144, 1.0 / 1024.0, 1, PBVR_LAYERED_PAPER, 1, &st);
   report("paper, N = 200, R = 144", &ss, &st);
   CHECK(st.cells_shortage > 0);
-  summary sj = check_run(&mesh, &big, &pre, 144, 1.0 / 1024.0, 0, PBVR_LAYERED_INDEPENDENT, 1, &sti);
+  summary sj = check_run(&mesh, &big, &pre, 144, 1.0 / 1024.0, 0, PBVR_LAYERED, 1, &sti);
   report("independent, N = 200, R = 144", &sj, &sti);
   CHECK(sti.cells_shortage > 0);
   pbvr_pregen_free(&pre);

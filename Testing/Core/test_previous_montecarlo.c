@@ -172,11 +172,13 @@ static void test_placement(void)
   pbvr_ref_tet_init(&r, V, S, 0.0, 1.0);
   pbvr_ref_cdf cdf;
   pbvr_ref_cdf_init(&cdf, &t, &r);
-  for (int m = PBVR_PREVIOUS; m <= PBVR_MONTECARLO; m += 2)
+  const pbvr_method methods[2] = { PBVR_PREVIOUS, PBVR_MONTECARLO };
+  for (int mi = 0; mi < 2; ++mi)
   {
+    const pbvr_method m = methods[mi];
     pbvr_params p;
     pbvr_params_default(&p);
-    p.method = (pbvr_method)m;
+    p.method = m;
     p.repeat_level = 8;
     p.seed = 13;
     p.samples = 256;

@@ -141,7 +141,7 @@ int main(void)
   size_t* counts2 = malloc(sizeof(size_t) * nc);
   size_t* offsets2 = malloc(sizeof(size_t) * (nc + 1));
 
-  for (int m = PBVR_EXACT; m <= PBVR_MONTECARLO; ++m)
+  for (int m = 0; m < PBVR_METHOD_COUNT; ++m)
   {
     pbvr_params p;
     pbvr_params_default(&p);

@@ -221,10 +221,10 @@ int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size)
   pbvr_pregen pre;
   int have_pregen = pbvr_pregen_make(&pre, &table, 64 + take(&b, 1) * 8, p.seed) == PBVR_OK;
   p.pregen = have_pregen ? &pre : NULL;
-  for (int m = PBVR_EXACT; m <= PBVR_MONTECARLO; ++m)
+  for (int m = 0; m < PBVR_METHOD_COUNT; ++m)
   {
     p.method = (pbvr_method)m;
-    if (m == PBVR_LAYERED && !have_pregen)
+    if ((m == PBVR_LAYERED || m == PBVR_LAYERED_PAPER) && !have_pregen)
       continue;
     /* Keep the work bounded: the counting pass alone first. */
     pbvr_stats st;
