@@ -1,5 +1,7 @@
 # The sampling core: no VTK types, one file per idea.
 add_library(pbvr_core STATIC
+  pbvr_cells.c
+  pbvr_classify.c
   pbvr_colors.c
   pbvr_density.c
   pbvr_error.c
@@ -12,6 +14,7 @@ add_library(pbvr_core STATIC
   pbvr_previous.c
   pbvr_rejection.c
   pbvr_sampler.c
+  pbvr_sizing.c
   pbvr_tet.c
   pbvr_view.c)
 target_include_directories(pbvr_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

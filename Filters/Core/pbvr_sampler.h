@@ -35,6 +35,7 @@
 #include "pbvr_layered.h"
 #include "pbvr_mesh.h"
 #include "pbvr_method.h"
+#include "pbvr_sizing.h"
 
 #include <stddef.h>
 #include <stdint.h>
@@ -44,34 +45,6 @@ typedef enum pbvr_order
   PBVR_ORDER_PASS = 0, /* by pass, then by cell: pass_offsets gives each pass */
   PBVR_ORDER_CELL = 1  /* by cell: each cell's particles together (pass_offsets NULL) */
 } pbvr_order;
-
-/* Particles sized for a camera: each cell gets its own side, the table's l
- * halved in area level by level, l_j = l 2^(-j/2), and with it the density
- * ρ_j = 2^j ρ (ρ l² is kept, so the cell's expected opacity is the one of
- * the table's side). Its level j is the one whose side is nearest (in
- * ratio) to the size of a pixel at the cell's centroid,
- *   p = max(pixel, per_depth (centroid - eye) . dir),
- * clamped to [level_min, level_max]: j = round(2 log2(l / p)). A cell's
- * particles depend on its level alone, not on the range: 2^j is exact. */
-typedef struct pbvr_sizing
-{
-  double eye[3], dir[3]; /* perspective: the camera's position, its unit view direction */
-  double per_depth;      /* a pixel's size per unit of depth (2 tan(angle / 2) / height); 0: parallel */
-  double pixel;          /* the size of a pixel: parallel, everywhere; perspective, the smallest */
-  int level_min, level_max; /* at most 64 levels */
-} pbvr_sizing;
-
-/* The size of a pixel at x under `sizing`. */
-double pbvr_sizing_pixel(const pbvr_sizing* sizing, const double x[3]);
-/* The level of a cell with this centroid under `sizing`, for a table of side l. */
-int pbvr_sizing_level(const pbvr_sizing* sizing, double l, const double centroid[3]);
-/* Sets level_min and level_max to the levels of the points of the box
- * (min x y z, max x y z): every cell inside it then has its own level. Past
- * 64 levels the finest are dropped (the nearest cells get the finest kept). */
-void pbvr_sizing_fit(pbvr_sizing* sizing, double l, const double box[6]);
-/* Makes every cell's particles `levels` levels coarser (2^(levels/2) times
- * the side): as for pixels that much larger, the level range moved along. */
-void pbvr_sizing_coarsen(pbvr_sizing* sizing, int levels);
 
 typedef struct pbvr_params
 {
@@ -93,7 +66,7 @@ typedef struct pbvr_params
   const double* view_planes;
   int view_plane_count;
   /* NULL (the default): every particle of side l. Otherwise sizing per
-   * cell (pbvr_sizing); in pass order, the output is by level, then pass:
+   * cell (pbvr_sizing.h); in pass order, the output is by level, then pass:
    * K = level_max - level_min + 1 levels of R passes each. */
   const pbvr_sizing* sizing;
   /* Called now and then from one thread with the fraction done; a non-zero

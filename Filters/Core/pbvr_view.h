@@ -1,6 +1,6 @@
 /* What a camera needs of the sampling: the planes of its view, the size of
- * a pixel at each depth (pbvr_sizing, pbvr_sampler.h), and whether
- * particles sampled for another view still serve this one.
+ * a pixel at each depth (pbvr_sizing.h), and whether particles sampled for
+ * another view still serve this one.
  *
  * The view's four side planes bound what the image shows (the near and far
  * planes are left out: a perspective view's side planes already leave out
@@ -15,7 +15,7 @@
 extern "C" {
 #endif
 
-#include "pbvr_sampler.h"
+#include "pbvr_sizing.h"
 
 typedef struct pbvr_camera
 {

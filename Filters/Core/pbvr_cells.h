@@ -1,0 +1,162 @@
+/* One cell of the cell loop, as the passes of pbvr_sampler.c see it (an
+ * internal header of the core).
+ *
+ * The passes ask three things of a cell, and nothing else:
+ *  - its class (pbvr_classify.c): culled (its four values all outside the
+ *    TF's support, so ρ = 0 over it and it makes nothing), outside the view
+ *    (its four points outside one view plane), or kept; a whole chunk of
+ *    cells of the mesh's index is classified from its value range and its
+ *    box where these decide it, its cells one by one otherwise, by the same
+ *    test;
+ *  - the counting pass: its expected count per pass n (the method's
+ *    integral of ρ over the cell: EXACT's analytic one, LAYERED's eq. 6,
+ *    PREVIOUS's single point, MONTECARLO's estimate);
+ *  - the filling pass: its particles, given their number and their passes
+ *    (the method's placement).
+ * The last two are one table, pbvr_cell_methods, one row per method of
+ * pbvr_method.h (pbvr_cells.c). Every draw of a cell comes from the streams
+ * of its key (pbvr_rng.h).
+ */
+#ifndef PBVR_CELLS_H
+#define PBVR_CELLS_H
+
+#include "pbvr_exact.h"
+#include "pbvr_rng.h"
+#include "pbvr_sampler.h"
+#include "pbvr_tet.h"
+
+#include <stdatomic.h>
+#include <stddef.h>
+#include <stdint.h>
+
+/* What every thread of a run reads, and the flags they raise. */
+typedef struct run_context
+{
+  const pbvr_mesh* mesh;
+  const pbvr_density_table* table;
+  const pbvr_params* params;
+  double inv_width;
+  /* The TF's support: rho > 0 only for normalised s in (support_lo,
+   * support_hi); cells whose four values all lie outside make nothing and
+   * are culled from their values alone (cull = 0: an empty table). */
+  int cull;
+  double support_lo, support_hi;
+  /* With an index: a cell or chunk whose float range ends below surely_lo
+   * or starts above surely_hi (data units) is culled without the exact test. */
+  float surely_lo, surely_hi;
+  int viewed;     /* view planes were given */
+  size_t block;   /* cells per block */
+  size_t buckets; /* output buckets: K R in pass order (K levels), 1 in cell order */
+  atomic_int error; /* first error seen by any thread */
+  atomic_int abort;
+} run_context;
+
+/* ---- classification (pbvr_classify.c) ---- */
+
+typedef enum cell_class
+{
+  CELL_KEPT = 0, /* sampled (a chunk: its cells are classified one by one) */
+  CELL_CULLED,   /* outside the TF's support (a chunk: all its cells) */
+  CELL_OUTSIDE   /* outside a view plane (a chunk: its box; each cell is culled or outside) */
+} cell_class;
+
+/* Sets ctx's support and culling thresholds from its table and inv_width. */
+void pbvr_classify_init(run_context* ctx);
+/* The class of the chunk of cell c (a multiple of PBVR_CHUNK); needs the mesh's index. */
+cell_class pbvr_classify_chunk(const run_context* ctx, size_t c);
+/* The class of cell c, in a chunk whose box is outside the view or not. A
+ * point id out of range gives CELL_KEPT (pbvr_cell_load reports it). */
+cell_class pbvr_classify_cell(const run_context* ctx, size_t c, int chunk_outside);
+
+/* ---- one cell's work (pbvr_cells.c) ---- */
+
+/* Per-thread scratch. */
+typedef struct scratch
+{
+  pbvr_exact_piece* pieces;
+  pbvr_exact_alias* alias;
+  uint32_t* alias_work;
+  uint32_t* inside;     /* layered: indices of the pre-generated particles in the cell */
+  uint32_t* chosen_set; /* LAYERED: N slots, the particles a shifted pass chose */
+  uint16_t* passes;
+  size_t passes_cap;
+  size_t* pass_count; /* R counters, for cells with many particles */
+} scratch;
+
+int pbvr_scratch_init(scratch* s, const run_context* ctx);
+void pbvr_scratch_free(scratch* s);
+
+/* Loads cell c: its tet and its key; returns 0 when a point id is out of range. */
+int pbvr_cell_load(const run_context* ctx, size_t c, pbvr_tet* tet, uint64_t* key);
+/* With sizing: the cell's level, from level_min (0 without sizing). */
+int pbvr_cell_level(const run_context* ctx, const pbvr_tet* tet);
+
+/* A particle's pass: the first draws of the cell's placement stream, one per
+ * particle, made again by the counting pass to place the output by pass. */
+static inline uint16_t pbvr_draw_pass(pbvr_rng* place, int R)
+{
+  return (uint16_t)pbvr_rng_below(place, (uint32_t)R);
+}
+
+/* The counting pass's view of a cell: n, and what LAYERED found. */
+typedef struct cell_count
+{
+  double n;    /* the expected count per pass */
+  int delta;   /* layered: a single-point cell (S_max - S_min < δ or flat) */
+  size_t N_in; /* layered: the pre-generated particles inside Tet'' */
+} cell_count;
+
+/* Where the filling pass writes a cell's particles. */
+typedef struct writer
+{
+  pbvr_particles* out;
+  size_t* next; /* per bucket (a level's pass, or one for cell order): where the next goes */
+  int by_pass;
+  size_t base; /* the cell's level's first bucket */
+  const pbvr_tet* tet;
+  double range_min, width;
+  float normal[3];
+} writer;
+
+typedef struct cell_tallies
+{
+  size_t shortage, fallbacks;
+} cell_tallies;
+
+/* One cell being filled: its `count` particles, passes[j] the pass of the
+ * j-th, drawn from rng (the cell's placement stream, after the passes). */
+typedef struct cell_fill
+{
+  const run_context* ctx;
+  const pbvr_tet* tet;
+  uint64_t key;
+  size_t count, N_in;
+  const uint16_t* passes;
+  pbvr_rng* rng;
+  writer* w;
+  scratch* s;
+  cell_tallies* tally;
+} cell_fill;
+
+/* A method's cell work. */
+typedef struct cell_method
+{
+  /* n for a cell with a volume (not PBVR_TET_INVALID nor ZERO_VOLUME); may draw from rng */
+  cell_count (*count)(const run_context* ctx, const pbvr_tet* tet, pbvr_rng* rng, scratch* s);
+  void (*fill)(cell_fill* f);
+  int pregen;       /* needs the pre-generated particles, selects per pass (passes sorted) */
+  int shifted;      /* selects from a shifted box per (cell, pass) */
+} cell_method;
+
+/* The row of a method of pbvr_method.h (one that validate accepted). */
+const cell_method* pbvr_cell_method(pbvr_method method);
+
+/* The counting pass's n of a cell (0 for no volume or an empty table). */
+cell_count pbvr_cell_expected(const run_context* ctx, const pbvr_tet* tet, pbvr_rng* rng, scratch* s);
+
+/* The filling pass: the cell's `count` particles, through w. Returns
+ * PBVR_OK or PBVR_ERR_MEMORY. */
+int pbvr_cell_fill(const run_context* ctx, const pbvr_tet* tet, uint64_t key, size_t count,
+  size_t N_in, writer* w, scratch* s, cell_tallies* tally);
+
+#endif

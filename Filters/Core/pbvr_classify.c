@@ -1,0 +1,136 @@
+/* Which cells make nothing, before their geometry is read (pbvr_cells.h).
+ *
+ * A cell whose four values all lie outside the TF's support has ρ = 0 over
+ * it (ρ is linear in s between the table's knots, and zero outside the
+ * support): culled. A cell whose four points all lie outside one view plane
+ * is not seen: outside. With the mesh's index (pbvr_mesh.h), a chunk whose
+ * float value range lies surely outside the support is culled whole, and a
+ * chunk whose box lies outside a view plane has every cell outside unless
+ * the TF culls it first; the surely-culled test on a cell's float range
+ * spares the exact test of its four values. The classes, and so the
+ * statistics, are those of a run without the index, bit for bit.
+ */
+#include "pbvr_cells.h"
+
+#include <math.h>
+
+/* 1 when the index says the range [lo, hi] lies surely outside the support. */
+static int surely_culled(const run_context* ctx, const float* range)
+{
+  return range[1] < ctx->surely_lo || range[0] > ctx->surely_hi;
+}
+
+/* The culling thresholds of the index in data units: the support's ends
+ * moved outward by far more than the rounding of the normalisation, so a
+ * cell the index culls is one the exact test culls too. */
+static void set_surely(run_context* ctx)
+{
+  const pbvr_density_table* t = ctx->table;
+  double width = t->range_max - t->range_min;
+  double lo = t->range_min + ctx->support_lo * width;
+  double hi = t->range_min + ctx->support_hi * width;
+  double margin_lo = 1e-6 * width + 1e-9 * (fabs(t->range_min) + fabs(lo));
+  double margin_hi = 1e-6 * width + 1e-9 * (fabs(t->range_min) + fabs(hi));
+  /* A float at or beyond the double threshold, then one float step more. */
+  float flo = (float)(lo - margin_lo), fhi = (float)(hi + margin_hi);
+  ctx->surely_lo = isinf(lo) ? -INFINITY : nextafterf(flo, -INFINITY);
+  ctx->surely_hi = isinf(hi) ? INFINITY : nextafterf(fhi, INFINITY);
+  if (!ctx->cull)
+  {
+    ctx->surely_lo = -INFINITY;
+    ctx->surely_hi = INFINITY;
+  }
+}
+
+void pbvr_classify_init(run_context* ctx)
+{
+  ctx->cull = 0;
+  ctx->support_lo = -INFINITY;
+  ctx->support_hi = INFINITY;
+  if (ctx->inv_width > 0.0)
+    ctx->cull = pbvr_density_support(ctx->table, &ctx->support_lo, &ctx->support_hi);
+  set_surely(ctx);
+}
+
+/* 1 when cell c's values all lie outside the TF's support (so it makes no
+ * particle whatever its shape); 0 otherwise, or when a point id is out of
+ * range (pbvr_cell_load reports that). */
+static int culled(const run_context* ctx, size_t c)
+{
+  const pbvr_mesh* m = ctx->mesh;
+  double lo = INFINITY, hi = -INFINITY;
+  for (int i = 0; i < 4; ++i)
+  {
+    int64_t id = m->tets[4 * c + (size_t)i];
+    if (id < 0 || (uint64_t)id >= m->npoints)
+      return 0;
+    double S = (pbvr_read_value(m->scalars, m->scalars_type, (size_t)id) - ctx->table->range_min) *
+      ctx->inv_width;
+    if (isnan(S))
+      return 0; /* an invalid cell, counted as such */
+    lo = S < lo ? S : lo;
+    hi = S > hi ? S : hi;
+  }
+  return hi <= ctx->support_lo || lo >= ctx->support_hi;
+}
+
+/* 1 when the point (x, y, z) lies outside the plane pl (a x + b y + c z + d < 0). */
+static inline int below(const double* pl, double x, double y, double z)
+{
+  return pl[0] * x + pl[1] * y + pl[2] * z + pl[3] < 0.0;
+}
+
+/* 1 when cell c's four points all lie outside one view plane; 0 otherwise,
+ * or when a point id is out of range (pbvr_cell_load reports that). */
+static int outside_view(const run_context* ctx, size_t c)
+{
+  double v[4][3], S[4];
+  if (!pbvr_mesh_cell(ctx->mesh, c, v, S))
+    return 0;
+  const pbvr_params* p = ctx->params;
+  for (int j = 0; j < p->view_plane_count; ++j)
+  {
+    const double* pl = p->view_planes + 4 * j;
+    if (below(pl, v[0][0], v[0][1], v[0][2]) && below(pl, v[1][0], v[1][1], v[1][2]) &&
+      below(pl, v[2][0], v[2][1], v[2][2]) && below(pl, v[3][0], v[3][1], v[3][2]))
+      return 1;
+  }
+  return 0;
+}
+
+/* 1 when the box (min x y z, max x y z) lies outside one view plane: its
+ * corner farthest along the plane's normal does (rounding is monotonic, so
+ * every point of the box's cells then does too, by outside_view's test). */
+static int box_outside_view(const run_context* ctx, const double* box)
+{
+  const pbvr_params* p = ctx->params;
+  for (int j = 0; j < p->view_plane_count; ++j)
+  {
+    const double* pl = p->view_planes + 4 * j;
+    if (below(pl, pl[0] >= 0.0 ? box[3] : box[0], pl[1] >= 0.0 ? box[4] : box[1],
+          pl[2] >= 0.0 ? box[5] : box[2]))
+      return 1;
+  }
+  return 0;
+}
+
+cell_class pbvr_classify_chunk(const run_context* ctx, size_t c)
+{
+  const pbvr_mesh_index* ix = ctx->mesh->index;
+  if (surely_culled(ctx, ix->chunk_range + 2 * (c / PBVR_CHUNK)))
+    return CELL_CULLED;
+  if (ctx->viewed && box_outside_view(ctx, ix->chunk_box + 6 * (c / PBVR_CHUNK)))
+    return CELL_OUTSIDE;
+  return CELL_KEPT;
+}
+
+cell_class pbvr_classify_cell(const run_context* ctx, size_t c, int chunk_outside)
+{
+  const pbvr_mesh_index* ix = ctx->mesh->index;
+  /* The TF first: a cell both culled and outside the view is culled. */
+  if (ctx->cull && ((ix && surely_culled(ctx, ix->cell_range + 2 * c)) || culled(ctx, c)))
+    return CELL_CULLED;
+  if (chunk_outside || (ctx->viewed && outside_view(ctx, c)))
+    return CELL_OUTSIDE;
+  return CELL_KEPT;
+}
