@@ -8,9 +8,11 @@ add_library(pbvr_core STATIC
   pbvr_exact.c
   pbvr_layered.c
   pbvr_layered_index.c
+  pbvr_layered_shift.c
   pbvr_mesh.c
   pbvr_method.c
   pbvr_montecarlo.c
+  pbvr_pregen.c
   pbvr_previous.c
   pbvr_rejection.c
   pbvr_sampler.c
@@ -24,5 +26,10 @@ if(CMAKE_C_COMPILER_ID MATCHES "GNU|Clang")
   target_compile_options(pbvr_core PRIVATE -Wall -Wextra -Wshadow -Wconversion -Wno-sign-conversion -fno-semantic-interposition)
 endif()
 # The index must count exactly as the scan does: the same expression, with
-# no fused multiply-add in one place and not the other.
-set_source_files_properties(pbvr_layered.c pbvr_layered_index.c PROPERTIES COMPILE_OPTIONS -ffp-contract=off)
+# no fused multiply-add in one place and not the other. The files split off
+# pbvr_layered.c (pre-generation, the box's F, the shifted passes: what the
+# slab, the insertion test and the shifted sets read) keep it too, so that
+# the pre-generated particles and the layered cells stay the same bit for
+# bit on targets that fuse.
+set_source_files_properties(pbvr_layered.c pbvr_layered_index.c pbvr_layered_shift.c pbvr_pregen.c
+  PROPERTIES COMPILE_OPTIONS -ffp-contract=off)

@@ -25,7 +25,7 @@
  * inside Tet'' when its barycentric coordinates are all >= 0. Integration
  * (eq. 6): N_tet = M N_in / (N |a1 a2 a3|) particles per pass.
  *
- * Generation (3.3), driven by the cell loop (pbvr_sampler.c). The paper's
+ * Generation (3.3), driven by the cell loop (pbvr_cells.c). The paper's
  * mode: each pass chooses N_tet of the same N_in particles without
  * replacement, mapped back by L^-1 A^-1. So the passes of a cell pick from
  * one finite set of positions and averaging more of them stops helping.
@@ -39,6 +39,9 @@
  * rejection sampling. A cell with S_max - S_min < δ (δ in normalised units)
  * takes single-point integration (ρ at the mean of the four values) and
  * rejection placement.
+ *
+ * The sources: pbvr_pregen.c (3.1, the box), pbvr_layered.c (3.2, one
+ * cell), pbvr_layered_shift.c (the independent mode's shifted boxes).
  */
 #ifndef PBVR_LAYERED_H
 #define PBVR_LAYERED_H
@@ -85,6 +88,9 @@ int pbvr_pregen_make_covering(pbvr_pregen* pre, const pbvr_density_table* table,
 
 void pbvr_pregen_free(pbvr_pregen* pre);
 
+/* F(s) / M, the box's mass below s as a fraction, clamped to [0, 1]. */
+double pbvr_pregen_cdf(const pbvr_pregen* pre, double s);
+
 /* F^-1: the s at which the box's mass below is u M (u in [0, 1]). */
 double pbvr_pregen_inverse(const pbvr_pregen* pre, double u);
 
@@ -105,10 +111,7 @@ void pbvr_layered_fit(const pbvr_pregen* pre, const pbvr_tet* tet, pbvr_layered_
 /* Whether box point q is inside Tet''. */
 static inline int pbvr_layered_inside(const pbvr_layered_cell* c, double q0, double q1, double q2)
 {
-  double b0 = c->K[0][0] * q0 + c->K[0][1] * q1 + c->K[0][2] * q2 + c->k0[0];
-  double b1 = c->K[1][0] * q0 + c->K[1][1] * q1 + c->K[1][2] * q2 + c->k0[1];
-  double b2 = c->K[2][0] * q0 + c->K[2][1] * q1 + c->K[2][2] * q2 + c->k0[2];
-  return (b0 >= 0.0) & (b1 >= 0.0) & (b2 >= 0.0) & (b0 + b1 + b2 <= 1.0);
+  return pbvr_barycentric_inside(c->K, c->k0, q0, q1, q2); /* as the index tests it */
 }
 
 /* Whether pre-generated particle i is inside Tet''. */
