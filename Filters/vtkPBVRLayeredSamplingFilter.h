@@ -22,26 +22,28 @@
  * of vtkPolyData) with float32 points sorted by ensemble pass, each
  * particle's float32 scalar under the sampled array's name (the active
  * scalars, which a renderer maps through its lookup table at draw time),
- * uint8 RGB "Colors" from the LookupTable (unless MapColors is off), optional float32
- * "Normals" (-gradient), and field data recording how the particles were
- * made: PBVRMethod, PBVRParticleSide (l), PBVRUnitDistance (u),
- * PBVRRepeatLevel (R), PBVRSeed, PBVRScalarRange, PBVRDensityKnots and
- * PBVRDensityValues (the table ρ(s), s normalised), PBVRExpectedCount,
- * PBVRGeneratedCount, PBVRPassOffsets (R + 1 offsets: the particles of
- * pass r are [offsets[r], offsets[r+1]) ), and PBVRSeconds (the wall time of
- * the block's conversion to the core, of the sampling, and of the packing).
- * PBVRRequestedRepeatLevel (the R asked for; PBVRRepeatLevel is lower
- * when ParticleBudget lowered it), PBVRCellCounts (the block's tets, those
- * culled by the transfer function, those outside the view planes). There are no vertex cells: 19 bytes per
- * particle without normals, 31 with (4 fewer without Colors). With several processes (Controller) each particle also carries its
- * pass in a uint16 "PBVRPass" array, as ParaView appends the processes'
- * outputs before rendering them.
+ * uint8 RGB Colors from the LookupTable (unless MapColors is off), optional
+ * float32 Normals (-gradient), and field data recording how the particles
+ * were made: every name, and what each holds, is in vtkPBVRParticleFields.h
+ * (the pass offsets: the particles of pass r are [offsets[r], offsets[r+1])).
+ * There are no vertex cells: 19 bytes per particle without normals, 31 with
+ * (4 fewer without Colors). With several processes (Controller) each
+ * particle also carries its pass (and level), as ParaView appends the
+ * processes' outputs before rendering them.
+ *
+ * The work is split by idea: vtkPBVRKeptMesh (each block's mesh as the core
+ * reads it, kept between executions), vtkPBVRScenePlan (what the whole
+ * scene decides: l, u, ρ, pre-generation, colours, the budget's R and the
+ * camera sizing), vtkPBVRParticleOutput (the core's particles as the output
+ * and its field data); RequestData only runs them in order.
  */
 #ifndef vtkPBVRLayeredSamplingFilter_h
 #define vtkPBVRLayeredSamplingFilter_h
 
 #include "PBVRFiltersModule.h"
 #include "vtkDataObjectAlgorithm.h"
+
+#include "pbvr_method.h" /* the sampling methods' one table */
 
 #include <memory>
 #include <string>
@@ -53,6 +55,11 @@ class vtkDataArray;
 class vtkUnstructuredGrid;
 class vtkPolyData;
 class vtkMultiProcessController;
+class vtkPBVRKeptMesh;
+class vtkPBVRKeptMeshes;
+struct vtkPBVRBlock;
+struct vtkPBVRScenePlan;
+struct pbvr_sizing;
 
 class PBVRFILTERS_EXPORT vtkPBVRLayeredSamplingFilter : public vtkDataObjectAlgorithm
 {
@@ -61,19 +68,18 @@ public:
   vtkTypeMacro(vtkPBVRLayeredSamplingFilter, vtkDataObjectAlgorithm);
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
-  enum SamplingMethods
-  {
-    LAYERED = 0,
-    EXACT = 1,
-    PREVIOUS = 2,
-    METROPOLIS = 3,
-    LAYERED_PAPER = 4
-  };
   ///@{
-  /// The sampler (default LAYERED: layered sampling with independent passes
-  /// and a box that covers the data; LAYERED_PAPER: the paper's, exactly).
-  vtkSetClampMacro(SamplingMethod, int, LAYERED, LAYERED_PAPER);
+  /// The sampler, a pbvr_method of the one table (Filters/Core/pbvr_method.h)
+  /// that ParaView offers (default PBVR_LAYERED: layered sampling with
+  /// independent passes and a box that covers the data; PBVR_LAYERED_PAPER:
+  /// the paper's, exactly). Others are clamped to the nearest offered.
+  void SetSamplingMethod(int method);
   vtkGetMacro(SamplingMethod, int);
+  /// Whether it is one of the two layered samplings.
+  bool IsLayered() const
+  {
+    return this->SamplingMethod == PBVR_LAYERED || this->SamplingMethod == PBVR_LAYERED_PAPER;
+  }
   ///@}
 
   ///@{
@@ -199,7 +205,7 @@ public:
   /// Particles sized for a camera instead of l = D / ImageResolution: each
   /// cell's side is the l_j = D 2^(-j/2) nearest the size of a pixel at its
   /// centroid, max(pixel, perDepth (centroid - eye) . dir), and its density
-  /// 2^j that of side D (pbvr_sizing in Filters/Core/pbvr_sampler.h). eye
+  /// 2^j that of side D (pbvr_sizing in Filters/Core/pbvr_sizing.h). eye
   /// and the unit view direction dir; perDepth a pixel's size per unit of
   /// depth (2 tan(view angle / 2) / image height), 0 for a parallel camera;
   /// pixel the smallest size (parallel: every pixel's). The particles of a
@@ -209,13 +215,25 @@ public:
   void SetCameraSizing(const double eye[3], const double dir[3], double perDepth, double pixel);
   void ClearCameraSizing();
   bool GetUseCameraSizing() const { return this->UseCameraSizing; }
+#ifndef __VTK_WRAP__
+  /// The camera sizing set, as the core reads it (levels not fitted yet).
+  pbvr_sizing GetCameraSizing() const;
+#endif
   /// The last execution's bounds of the whole scene (every block and
   /// process): the box l and the levels were set from.
   vtkGetVector6Macro(SceneBounds, double);
   /// How many levels (each 2^(1/2) in side) the ParticleBudget coarsened the
   /// last execution's camera-sized particles by, R being 1 already (0: none).
-  int GetLastCoarsening() const { return this->LastCoarsening; }
+  int GetLastCoarsening() const;
+  /// What the last execution decided for the scene (nullptr before the
+  /// first): its sizing, with the levels fitted and coarsened, among others.
+#ifndef __VTK_WRAP__
+  const vtkPBVRScenePlan* GetLastPlan() const { return this->Plan.get(); }
   ///@}
+
+  /// Why no block has the array to sample, as a user reads it.
+  std::string NoArrayMessage(const std::vector<vtkPBVRBlock>& blocks);
+#endif
 
   /// Includes the transfer functions, so editing them re-executes the filter.
   vtkMTimeType GetMTime() override;
@@ -230,33 +248,28 @@ protected:
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
 
 private:
-  bool IsLayered() const
-  {
-    return this->SamplingMethod == LAYERED || this->SamplingMethod == LAYERED_PAPER;
-  }
-
   vtkPBVRLayeredSamplingFilter(const vtkPBVRLayeredSamplingFilter&) = delete;
   void operator=(const vtkPBVRLayeredSamplingFilter&) = delete;
 
-  struct Context;
-  struct CoreMesh;
-  /* `where` starts every message about the block ("Block 3 'wall': ", or "Input: "). */
-  int SampleBlock(size_t block, const std::string& where, vtkUnstructuredGrid* input,
-    vtkPolyData* output, Context& ctx, double progressStart, double progressEnd);
-  std::string NoArrayMessage(const std::vector<vtkUnstructuredGrid*>& grids);
-  /* The repeat level that keeps the expected count within ParticleBudget
-   * (coarsening camera-sized particles when R = 1 is still over it). */
-  int FitRepeatLevel(const std::vector<vtkUnstructuredGrid*>& grids, Context& ctx);
-  double CountPerPass(const std::vector<vtkUnstructuredGrid*>& grids, Context& ctx);
-  /* The block's array and its mesh; nullptr (with an error) when it has none. */
-  CoreMesh* BlockMesh(size_t block, const std::string& where, vtkUnstructuredGrid* input,
-    Context& ctx, vtkDataArray** array);
-  CoreMesh* MeshFor(size_t block, const std::string& where, vtkUnstructuredGrid* input,
-    vtkDataArray* array, bool cellScalars, bool& reused);
-  /* Per block: the mesh as the core read it last, kept for the next execution. */
-  std::vector<std::unique_ptr<CoreMesh>> Meshes;
+  /* The steps of RequestData. */
+  bool CollectBlocks(vtkDataObject* input, vtkDataObject* output, std::vector<vtkPBVRBlock>& blocks);
+  bool CheckSettings();
+  bool PlanScene(std::vector<vtkPBVRBlock>& blocks);
+  bool SampleBlocks(std::vector<vtkPBVRBlock>& blocks);
+  int SampleBlock(vtkPBVRBlock& block, size_t index, double progressStart, double progressEnd);
+  /* The block's kept mesh (converted the first time this execution asks);
+   * nullptr, with an error when `report`, when it cannot be sampled. */
+  vtkPBVRKeptMesh* BlockMesh(vtkPBVRBlock& block, size_t index, bool report);
+  /* EXACT's expected count per pass over every block and process (one
+   * all-reduce that every process makes). */
+  double CountPerPass(std::vector<vtkPBVRBlock>& blocks);
+  /* The core's settings for this execution's method and R. */
+  struct pbvr_params CoreParams(int method, int repeatLevel) const;
 
-  int SamplingMethod = LAYERED;
+  std::unique_ptr<vtkPBVRKeptMeshes> Meshes; /* per block, kept for the next execution */
+  std::unique_ptr<vtkPBVRScenePlan> Plan;    /* the last execution's */
+
+  int SamplingMethod = PBVR_LAYERED;
   vtkPiecewiseFunction* OpacityFunction = nullptr;
   vtkScalarsToColors* LookupTable = nullptr;
   vtkMultiProcessController* Controller = nullptr;
@@ -273,15 +286,11 @@ private:
   int VectorComponent = -1;
   bool MapColors = true;
   vtkIdType ParticleBudget = 0;
-  int LastFittedRepeatLevel = 0; /* warn once per change */
-  int LastWarnedCoarsening = 0;
-  int LastCoarsening = 0; /* levels the budget coarsened the last execution's particles by */
-  std::vector<double> ViewPlanes;   /* 4 a plane */
+  int LastWarned[2] = { 0, 0 };    /* the budget's (R, coarsening) last warned of: once per change */
+  std::vector<double> ViewPlanes; /* 4 a plane */
   bool UseCameraSizing = false;
   double SceneBounds[6] = { 0, -1, 0, -1, 0, -1 };
   double Sizing[8] = { 0, 0, 0, 0, 0, 0, 0, 0 }; /* eye, dir, per depth, pixel */
-  /* The core's view settings for one execution, from the above. */
-  void ViewParams(struct pbvr_params& p, const Context& ctx) const;
 };
 
 #endif

@@ -1,3 +1,23 @@
+# The sampling methods in both XML files come from the core's one table
+# (Filters/Core/pbvr_method.h): an Entry for each method ParaView offers, and
+# @SYMBOL@ for each method's number.
+file(READ "${PROJECT_SOURCE_DIR}/Filters/Core/pbvr_method.h" pbvr_method_header)
+string(REGEX MATCHALL "X\\(PBVR_[A-Z_]+, [0-9]+, \"[^\"]*\", \"[^\"]*\", [01]\\)" pbvr_method_rows "${pbvr_method_header}")
+set(entries "")
+foreach(row IN LISTS pbvr_method_rows)
+  if(NOT row MATCHES "X\\((PBVR_[A-Z_]+), ([0-9]+), \"[^\"]*\", \"([^\"]*)\", ([01])\\)")
+    message(FATAL_ERROR "pbvr_method.h: cannot read the table's row '${row}'")
+  endif()
+  set(${CMAKE_MATCH_1} ${CMAKE_MATCH_2})
+  if(CMAKE_MATCH_4)
+    list(APPEND entries "          <Entry value=\"${CMAKE_MATCH_2}\" text=\"${CMAKE_MATCH_3}\"/>")
+  endif()
+endforeach()
+list(JOIN entries "\n" PBVR_SAMPLING_METHOD_ENTRIES)
+foreach(xml IN ITEMS PBVRLayeredSamplingFilter PBVRRepresentation)
+  configure_file("${PROJECT_SOURCE_DIR}/xml/${xml}.xml.in" "${CMAKE_CURRENT_BINARY_DIR}/${xml}.xml" @ONLY)
+endforeach()
+
 paraview_add_plugin(PBVR
   VERSION "0.1"
   MODULES PBVR::Filters PBVR::Rendering PBVR::Representation
@@ -6,6 +26,6 @@ paraview_add_plugin(PBVR
     "${PROJECT_SOURCE_DIR}/Rendering/vtk.module"
     "${PROJECT_SOURCE_DIR}/Rendering/Representation/vtk.module"
   SERVER_MANAGER_XML
-    "${PROJECT_SOURCE_DIR}/xml/PBVRLayeredSamplingFilter.xml"
-    "${PROJECT_SOURCE_DIR}/xml/PBVRRepresentation.xml"
+    "${CMAKE_CURRENT_BINARY_DIR}/PBVRLayeredSamplingFilter.xml"
+    "${CMAKE_CURRENT_BINARY_DIR}/PBVRRepresentation.xml"
   XML_DOCUMENTATION OFF) # the help pages need Qt5 Help, which paraview-dev lacks

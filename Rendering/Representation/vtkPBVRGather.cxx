@@ -1,4 +1,5 @@
 #include "vtkPBVRGather.h"
+#include "vtkPBVRParticleFields.h"
 #include "vtkPBVRLeaves.h"
 
 #include "vtkCompositeDataIterator.h"
@@ -17,6 +18,8 @@
 
 #include <algorithm>
 #include <vector>
+
+namespace fields = vtkPBVRParticleFields;
 
 namespace
 {
@@ -96,11 +99,11 @@ vtkSmartPointer<vtkPolyData> vtkPBVRGatherParticles(
   if (scalars && *scalars &&
     GatherArray<vtkFloatArray, float>(c, leaves, scalars, 1, local, counts, out))
     out->GetPointData()->SetActiveScalars(scalars);
-  GatherArray<vtkUnsignedCharArray, unsigned char>(c, leaves, "Colors", 3, local, counts, out);
-  if (GatherArray<vtkFloatArray, float>(c, leaves, "Normals", 3, local, counts, out))
-    out->GetPointData()->SetActiveNormals("Normals");
-  GatherArray<vtkUnsignedShortArray, unsigned short>(c, leaves, "PBVRPass", 1, local, counts, out);
-  GatherArray<vtkUnsignedCharArray, unsigned char>(c, leaves, "PBVRLevel", 1, local, counts, out);
+  GatherArray<vtkUnsignedCharArray, unsigned char>(c, leaves, fields::Colors, 3, local, counts, out);
+  if (GatherArray<vtkFloatArray, float>(c, leaves, fields::Normals, 3, local, counts, out))
+    out->GetPointData()->SetActiveNormals(fields::Normals);
+  GatherArray<vtkUnsignedShortArray, unsigned short>(c, leaves, fields::Pass, 1, local, counts, out);
+  GatherArray<vtkUnsignedCharArray, unsigned char>(c, leaves, fields::Level, 1, local, counts, out);
   /* What the mapper reads of the filter's record: the particle side, R and
    * the levels' sides (particles sized for a camera, at most 64), the same
    * on every rank that has particles (the largest over ranks). */
@@ -109,18 +112,16 @@ vtkSmartPointer<vtkPolyData> vtkPBVRGatherParticles(
   std::fill(mine, mine + 3 + MaxLevels, -1.0);
   for (vtkPolyData* leaf : leaves)
   {
-    vtkFieldData* fd = leaf->GetFieldData();
-    auto side = vtkDataArray::SafeDownCast(fd->GetAbstractArray("PBVRParticleSide"));
-    auto R = vtkDataArray::SafeDownCast(fd->GetAbstractArray("PBVRRepeatLevel"));
-    auto levels = vtkDataArray::SafeDownCast(fd->GetAbstractArray("PBVRLevelSides"));
-    if (leaf->GetNumberOfPoints() > 0 && side && R && side->GetNumberOfTuples() > 0 && R->GetNumberOfTuples() > 0)
+    const double side = fields::Value(leaf, fields::ParticleSide, -1.0);
+    const double R = fields::Value(leaf, fields::RepeatLevel, -1.0);
+    if (leaf->GetNumberOfPoints() > 0 && side != -1.0 && R != -1.0)
     {
-      mine[0] = side->GetTuple1(0);
-      mine[1] = R->GetTuple1(0);
-      const vtkIdType K = levels ? std::min<vtkIdType>(levels->GetNumberOfTuples(), MaxLevels) : 0;
+      const std::vector<double> levels = fields::Values(leaf, fields::LevelSides);
+      const size_t K = std::min<size_t>(levels.size(), MaxLevels);
+      mine[0] = side;
+      mine[1] = R;
       mine[2] = static_cast<double>(K);
-      for (vtkIdType k = 0; k < K; ++k)
-        mine[3 + k] = levels->GetTuple1(k);
+      std::copy(levels.begin(), levels.begin() + K, mine + 3);
       break;
     }
   }
@@ -128,7 +129,7 @@ vtkSmartPointer<vtkPolyData> vtkPBVRGatherParticles(
   if (all[2] > 0.0)
   {
     vtkNew<vtkDoubleArray> levels;
-    levels->SetName("PBVRLevelSides");
+    levels->SetName(fields::LevelSides);
     for (int k = 0; k < static_cast<int>(all[2]); ++k)
       levels->InsertNextValue(all[3 + k]);
     out->GetFieldData()->AddArray(levels);
@@ -136,11 +137,11 @@ vtkSmartPointer<vtkPolyData> vtkPBVRGatherParticles(
   if (all[0] > 0.0 && all[1] >= 1.0)
   {
     vtkNew<vtkDoubleArray> side;
-    side->SetName("PBVRParticleSide");
+    side->SetName(fields::ParticleSide);
     side->InsertNextValue(all[0]);
     out->GetFieldData()->AddArray(side);
     vtkNew<vtkIntArray> R;
-    R->SetName("PBVRRepeatLevel");
+    R->SetName(fields::RepeatLevel);
     R->InsertNextValue(static_cast<int>(all[1]));
     out->GetFieldData()->AddArray(R);
   }

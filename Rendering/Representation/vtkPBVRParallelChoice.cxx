@@ -4,6 +4,7 @@
 #include "vtkCommunicator.h"
 #include "vtkDataArray.h"
 #include "vtkMultiProcessController.h"
+#include "vtkPBVRParticleFields.h"
 #include "vtkPointData.h"
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
@@ -40,13 +41,12 @@ vtkPBVRParallelScene vtkPBVRShareParallelScene(vtkMultiProcessController* c, vtk
       continue;
     n += static_cast<double>(leaf->GetNumberOfPoints());
     double b = 12.0;
-    for (const char* name : { scalars, "Colors", "Normals", "PBVRPass" })
+    for (const char* name : { scalars, vtkPBVRParticleFields::Colors, vtkPBVRParticleFields::Normals,
+           vtkPBVRParticleFields::Pass })
       if (vtkDataArray* a = name ? leaf->GetPointData()->GetArray(name) : nullptr)
         b += a->GetNumberOfComponents() * a->GetDataTypeSize();
     bytes = std::max(bytes, b);
-    if (auto r = vtkDataArray::SafeDownCast(leaf->GetFieldData()->GetAbstractArray("PBVRRepeatLevel")))
-      if (r->GetNumberOfTuples() > 0)
-        R = std::max(R, r->GetTuple1(0));
+    R = std::max(R, vtkPBVRParticleFields::Value(leaf, vtkPBVRParticleFields::RepeatLevel, R));
   }
   const bool any = vtkMath::AreBoundsInitialized(own_bounds);
   double lo[3], hi[3];

@@ -18,6 +18,7 @@
 #include "vtkPBVRParallelChoice.h"
 #include "vtkLogger.h"
 #include "vtkPBVRLayeredSamplingFilter.h"
+#include "vtkPBVRParticleFields.h"
 #include "vtkPBVRParticleMapper.h"
 #include "vtkPBVRViewSampling.h"
 #include "vtkRenderWindow.h"
@@ -53,7 +54,7 @@ vtkPBVRRepresentation::vtkPBVRRepresentation()
   this->Volume->SetMapper(this->Mapper);
   this->Sampler = vtkPBVRLayeredSamplingFilter::New();
   this->Sampler->SetMapColors(false); /* colours come from the lookup table at draw time */
-  this->Sampler->SetSamplingMethod(vtkPBVRLayeredSamplingFilter::EXACT);
+  this->Sampler->SetSamplingMethod(PBVR_EXACT);
   this->Sampler->SetParticleBudget(4000000);
   vtkNew<vtkCallbackCommand> progress;
   progress->SetCallback(ForwardProgress);
@@ -425,23 +426,21 @@ bool vtkPBVRRepresentation::Sample(vtkDataObject* input)
     this->LastSamplingReason = this->NumberOfSamplings == 1 ? "first sampling" : "a setting changed";
   }
   this->SampledImageResolution = P;
-  this->View->Sampled(this->Sampler, P);
+  this->View->Sampled(this->Sampler);
   /* What the blocks' field data record: their tets and those outside the
    * view, and the R they were sampled with (the same for all). */
   double tets = 0.0, outside = 0.0;
   this->SampledRepeatLevel = 0;
   for (vtkPolyData* block : vtkPBVRLeaves<vtkPolyData>(out))
   {
-    vtkFieldData* fd = block->GetFieldData();
-    if (auto counts = vtkDataArray::SafeDownCast(fd->GetAbstractArray("PBVRCellCounts")))
-      if (counts->GetNumberOfTuples() == 3)
-      {
-        tets += counts->GetTuple1(0);
-        outside += counts->GetTuple1(2);
-      }
-    if (auto R = vtkDataArray::SafeDownCast(fd->GetAbstractArray("PBVRRepeatLevel")))
-      if (R->GetNumberOfTuples() > 0)
-        this->SampledRepeatLevel = static_cast<int>(R->GetTuple1(0));
+    const std::vector<double> counts =
+      vtkPBVRParticleFields::Values(block, vtkPBVRParticleFields::CellCounts);
+    if (counts.size() == 3)
+    {
+      tets += counts[0];
+      outside += counts[2];
+    }
+    this->SampledRepeatLevel = vtkPBVRParticleFields::RepeatLevelOf(block, this->SampledRepeatLevel);
   }
   this->SampledCellFraction = tets > 0.0 ? 1.0 - outside / tets : 1.0;
   this->SampledOpacityTime =

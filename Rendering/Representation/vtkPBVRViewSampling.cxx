@@ -3,6 +3,7 @@
 #include "vtkCamera.h"
 #include "vtkMultiProcessController.h"
 #include "vtkPBVRLayeredSamplingFilter.h"
+#include "vtkPBVRScenePlan.h"
 #include "vtkPVRenderView.h"
 #include "vtkRenderer.h"
 
@@ -79,29 +80,23 @@ void vtkPBVRViewSampling::Apply(vtkPBVRLayeredSamplingFilter* f, bool sized, dou
   }
 }
 
-void vtkPBVRViewSampling::Sampled(vtkPBVRLayeredSamplingFilter* f, int P)
+void vtkPBVRViewSampling::Sampled(vtkPBVRLayeredSamplingFilter* f)
 {
+  const vtkPBVRScenePlan* plan = f->GetLastPlan();
   const double* b = f->GetSceneBounds();
   for (int k = 0; k < 3; ++k)
   {
     this->Box[k] = b[2 * k];
     this->Box[3 + k] = b[2 * k + 1];
   }
-  this->HasSampled = b[1] >= b[0] && P > 0;
-  this->Coarsening = 0;
-  const double D = std::sqrt((b[1] - b[0]) * (b[1] - b[0]) + (b[3] - b[2]) * (b[3] - b[2]) +
-    (b[5] - b[4]) * (b[5] - b[4]));
-  this->Side = D / std::max(1, P);
+  this->HasSampled = plan && b[1] >= b[0];
+  this->Side = plan ? plan->ParticleSide : 0.0;
+  /* What the filter chose: the ladder's levels, fitted to the scene's box
+   * and coarsened by the budget. */
+  this->UsedSizing = this->UsedSizing && plan && plan->Sized;
+  this->Coarsening = this->UsedSizing ? plan->Coarsening : 0;
   if (this->UsedSizing)
-  {
-    /* The filter's ladder: sides D 2^(-j/2), levels of the scene's box. */
-    this->Side = D;
-    pbvr_camera_sizing(&this->Camera, &this->Sizing);
-    pbvr_sizing_fit(&this->Sizing, this->Side, this->Box);
-    /* The budget's coarsening, as the filter made it. */
-    this->Coarsening = f->GetLastCoarsening();
-    pbvr_sizing_coarsen(&this->Sizing, this->Coarsening);
-  }
+    this->Sizing = plan->Sizing;
 }
 
 bool vtkPBVRViewSampling::Compare(const pbvr_camera& now, pbvr_view_check& v) const

@@ -30,9 +30,9 @@ int main(int argc, char* argv[])
   }
   const double low = std::atof(argv[1]), high = std::atof(argv[2]);
   const std::string method = argc > 3 ? argv[3] : "exact";
-  const int which = method == "layered" ? vtkPBVRLayeredSamplingFilter::LAYERED
-    : method == "layered-paper"         ? vtkPBVRLayeredSamplingFilter::LAYERED_PAPER
-                                        : vtkPBVRLayeredSamplingFilter::EXACT;
+  const int which = method == "layered" ? PBVR_LAYERED
+    : method == "layered-paper"         ? PBVR_LAYERED_PAPER
+                                        : PBVR_EXACT;
   std::printf("method %s\n", method.c_str());
   pbvr_scene::Dataset data = pbvr_scene::distance_field(24);
   vtkNew<vtkColorTransferFunction> ctf;

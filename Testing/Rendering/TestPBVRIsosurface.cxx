@@ -78,8 +78,8 @@ int main(int argc, char* argv[])
   ren->RemoveActor(surface);
 
   int failures = 0;
-  for (int method : { vtkPBVRLayeredSamplingFilter::LAYERED, vtkPBVRLayeredSamplingFilter::EXACT,
-         vtkPBVRLayeredSamplingFilter::PREVIOUS })
+  for (int method : { PBVR_LAYERED, PBVR_EXACT,
+         PBVR_PREVIOUS })
   {
     pbvr_particles::Sampling how;
     how.method = method;
@@ -98,7 +98,7 @@ int main(int argc, char* argv[])
         covered += !IsBackground(img, p);
       }
     double fraction = inside ? static_cast<double>(covered) / inside : 0.0;
-    bool holes = method == vtkPBVRLayeredSamplingFilter::PREVIOUS;
+    bool holes = method == PBVR_PREVIOUS;
     bool ok = holes ? fraction <= maxHoled : fraction >= minCovered;
     std::printf("%-8s %9lld particles: covers %.4f of the %ld footprint pixels (%s %.2f)%s\n",
       pbvr_particles::method_name(method), static_cast<long long>(particles->GetNumberOfPoints()),

@@ -79,7 +79,7 @@ int main(int argc, char* argv[])
       bool ok = e < previous;
       std::printf("%s: PBVR %s R = %3d RMSE %.4f over %.1f %% of the pixels%s\n", name.c_str(),
         label, R, e, 100 * covered, ok ? "" : "  FAILED");
-      if (png && which == vtkPBVRLayeredSamplingFilter::EXACT)
+      if (png && which == PBVR_EXACT)
         pbvr_scene::write_png(img, std::string(png) + "/" + name + "-r" + std::to_string(R) + ".png");
       failures += !ok;
       out.push_back(e);
@@ -88,7 +88,7 @@ int main(int argc, char* argv[])
     scene.ren->RemoveVolume(vol);
     return out;
   };
-  auto exact = errors(vtkPBVRLayeredSamplingFilter::EXACT, "exact");
+  auto exact = errors(PBVR_EXACT, "exact");
   if (exact[4] > bound)
   {
     std::printf("FAILED: EXACT's RMSE at R = 144 above the bound %.4f\n", bound);
@@ -96,8 +96,8 @@ int main(int argc, char* argv[])
   }
   if (!method.empty())
   {
-    const int which = method == "layered-paper" ? vtkPBVRLayeredSamplingFilter::LAYERED_PAPER
-                                                : vtkPBVRLayeredSamplingFilter::LAYERED;
+    const int which = method == "layered-paper" ? PBVR_LAYERED_PAPER
+                                                : PBVR_LAYERED;
     auto e = errors(which, method.c_str());
     const double ratio = e[4] / exact[4], falls = e[2] / e[4];
     const bool ok = ratio <= factor && falls >= fall;

@@ -220,7 +220,7 @@ int main(int argc, char* argv[])
     for (double size : b.sizes)
     {
       pbvr_particles::Sampling how;
-      how.method = vtkPBVRLayeredSamplingFilter::EXACT;
+      how.method = PBVR_EXACT;
       how.repeat = 144;
       how.resolution = static_cast<int>(size);
       auto particles = pbvr_particles::sample(grid, "MarschnerLobb", ctf, pwf, how);

@@ -5,6 +5,7 @@
 #define pbvr_particles_h
 
 #include <vtkPolyData.h>
+#include "pbvr_method.h"
 #include <vtkSmartPointer.h>
 #include <vtkVolume.h>
 
@@ -20,7 +21,7 @@ namespace pbvr_particles
 {
 struct Sampling
 {
-  int method = 1;        // vtkPBVRLayeredSamplingFilter::SamplingMethods (1: EXACT)
+  int method = PBVR_EXACT; // a pbvr_method (Filters/Core/pbvr_method.h)
   int repeat = 144;      // R
   int resolution = 512;  // P: l = D / P
   int seed = 0;

@@ -68,9 +68,9 @@ int main(int argc, char* argv[])
       std::fflush(stdout);
       scene.ren->RemoveVolume(vol);
     }
-    for (int method : { vtkPBVRLayeredSamplingFilter::EXACT, vtkPBVRLayeredSamplingFilter::LAYERED,
-           vtkPBVRLayeredSamplingFilter::LAYERED_PAPER, vtkPBVRLayeredSamplingFilter::PREVIOUS,
-           vtkPBVRLayeredSamplingFilter::METROPOLIS })
+    for (int method : { PBVR_EXACT, PBVR_LAYERED,
+           PBVR_LAYERED_PAPER, PBVR_PREVIOUS,
+           PBVR_METROPOLIS })
     {
       pbvr_particles::Sampling how;
       how.method = method;

@@ -1,0 +1,321 @@
+#include "vtkPBVRKeptMesh.h"
+
+#include "vtkCellArray.h"
+#include "vtkCellType.h"
+#include "vtkDataArray.h"
+#include "vtkDoubleArray.h"
+#include "vtkFloatArray.h"
+#include "vtkGenericCell.h"
+#include "vtkIdList.h"
+#include "vtkNew.h"
+#include "vtkPoints.h"
+#include "vtkTypeInt64Array.h"
+#include "vtkUnsignedCharArray.h"
+#include "vtkUnstructuredGrid.h"
+
+extern "C"
+{
+#include "pbvr_error.h"
+}
+
+#include <algorithm>
+#include <cmath>
+
+namespace
+{
+/* The scalar to sample at each point (or cell) of `array`: its one
+ * component, component `component`, or else the magnitude. */
+void ScalarValues(vtkDataArray* array, int component, std::vector<double>& out)
+{
+  const vtkIdType n = array->GetNumberOfTuples();
+  const int nc = array->GetNumberOfComponents();
+  out.resize(static_cast<size_t>(n));
+  for (vtkIdType i = 0; i < n; ++i)
+  {
+    if (nc == 1)
+      out[i] = array->GetComponent(i, 0);
+    else if (component >= 0 && component < nc)
+      out[i] = array->GetComponent(i, component);
+    else
+    {
+      double m = 0.0;
+      for (int c = 0; c < nc; ++c)
+      {
+        double v = array->GetComponent(i, c);
+        m += v * v;
+      }
+      out[i] = std::sqrt(m);
+    }
+  }
+}
+
+/* Whether every cell is a linear tet: then the connectivity is the core's
+ * tet list as it stands. */
+bool AllTets(vtkUnstructuredGrid* grid)
+{
+  vtkUnsignedCharArray* types = grid->GetCellTypesArray();
+  if (!types)
+    return false;
+  const unsigned char* t = types->GetPointer(0);
+  const vtkIdType n = types->GetNumberOfTuples();
+  for (vtkIdType i = 0; i < n; ++i)
+    if (t[i] != VTK_TETRA)
+      return false;
+  return true;
+}
+
+/* A tets-only grid's connectivity as point ids, each tet its own input cell. */
+void CopyTets(vtkUnstructuredGrid* grid, std::vector<int64_t>& tets, std::vector<vtkIdType>* source)
+{
+  const vtkIdType ncells = grid->GetNumberOfCells();
+  vtkDataArray* conn = grid->GetCells()->GetConnectivityArray();
+  tets.resize(4 * static_cast<size_t>(ncells));
+  if (auto c64 = vtkTypeInt64Array::SafeDownCast(conn))
+    std::copy(c64->GetPointer(0), c64->GetPointer(0) + tets.size(), tets.begin());
+  else
+    for (size_t i = 0; i < tets.size(); ++i)
+      tets[i] = static_cast<int64_t>(conn->GetComponent(static_cast<vtkIdType>(i), 0));
+  if (source)
+  {
+    source->resize(static_cast<size_t>(ncells));
+    for (vtkIdType c = 0; c < ncells; ++c)
+      (*source)[c] = c;
+  }
+}
+
+/* The block's cells as linear tets (point ids), 0D/1D/2D cells counted in
+ * `skipped`; `source` (if not null) gets the input cell of each tet, for
+ * cell data. False when a cell refers to a point that does not exist. */
+bool LinearTets(vtkUnstructuredGrid* grid, std::vector<int64_t>& tets, std::vector<vtkIdType>* source,
+  vtkIdType& skipped)
+{
+  if (AllTets(grid))
+  {
+    CopyTets(grid, tets, source);
+    return true;
+  }
+  const vtkIdType ncells = grid->GetNumberOfCells();
+  tets.reserve(4 * static_cast<size_t>(ncells));
+  vtkNew<vtkGenericCell> cell;
+  vtkNew<vtkIdList> ids;
+  vtkNew<vtkPoints> pts;
+  for (vtkIdType c = 0; c < ncells; ++c)
+  {
+    const int type = grid->GetCellType(c);
+    if (type == VTK_EMPTY_CELL)
+      continue;
+    vtkIdType n;
+    const vtkIdType* p;
+    grid->GetCellPoints(c, n, p);
+    if (type == VTK_TETRA)
+    {
+      tets.insert(tets.end(), p, p + 4);
+      if (source)
+        source->push_back(c);
+      continue;
+    }
+    if (std::any_of(p, p + n, [grid](vtkIdType id) { return id < 0 || id >= grid->GetNumberOfPoints(); }))
+      return false; /* VTK's cell would read past the points */
+    grid->GetCell(c, cell);
+    if (cell->GetCellDimension() != 3)
+    {
+      ++skipped;
+      continue;
+    }
+    cell->Triangulate(0, ids, pts);
+    for (vtkIdType k = 0; k + 3 < ids->GetNumberOfIds(); k += 4)
+    {
+      for (int j = 0; j < 4; ++j)
+        tets.push_back(ids->GetId(k + j));
+      if (source)
+        source->push_back(c);
+    }
+  }
+  return true;
+}
+
+/* What the conversion reads of the grid: the points, the cells and their
+ * types (the grid's own MTime moves on without them changing, under
+ * ParaView). */
+vtkMTimeType GridTimeOf(vtkUnstructuredGrid* g)
+{
+  vtkMTimeType t = g->GetPoints() ? g->GetPoints()->GetMTime() : 0;
+  t = std::max(t, g->GetPoints() ? g->GetPoints()->GetData()->GetMTime() : 0);
+  t = std::max(t, g->GetCells() ? g->GetCells()->GetMTime() : 0);
+  return std::max(t, g->GetCellTypesArray() ? g->GetCellTypesArray()->GetMTime() : 0);
+}
+
+std::string MissingPoint(size_t npoints)
+{
+  return "a cell refers to a point that does not exist (the ids must lie in [0, " +
+    std::to_string(npoints) + ")): not sampled.";
+}
+
+/* The component the conversion reads: 0 of a one-component array. */
+int ComponentRead(const vtkPBVRMeshSource& s)
+{
+  return s.Array->GetNumberOfComponents() == 1 ? 0 : s.Component;
+}
+}
+
+bool vtkPBVRKeptMesh::MadeFrom(const vtkPBVRMeshSource& s) const
+{
+  return this->Grid == s.Grid && this->GridTime == GridTimeOf(s.Grid) && this->Array == s.Array &&
+    this->ArrayTime == s.Array->GetMTime() && this->Component == ComponentRead(s) &&
+    this->CellScalars == s.CellScalars;
+}
+
+/* The tets: a tets-only grid's 64-bit connectivity borrowed as it stands
+ * (point scalars only), else converted. */
+bool vtkPBVRKeptMesh::ConvertCells(
+  vtkUnstructuredGrid* grid, bool cellScalars, std::vector<vtkIdType>& source, std::string& error)
+{
+  vtkTypeInt64Array* conn = vtkTypeInt64Array::SafeDownCast(
+    grid->GetCells() ? grid->GetCells()->GetConnectivityArray() : nullptr);
+  if (!cellScalars && conn && AllTets(grid))
+  {
+    this->Borrowed[2] = conn;
+    this->Mesh.tets = reinterpret_cast<const int64_t*>(conn->GetPointer(0)); /* both 64-bit */
+    this->Mesh.ncells = static_cast<size_t>(grid->GetNumberOfCells());
+    return true;
+  }
+  const vtkIdType npoints = grid->GetNumberOfPoints();
+  if (!LinearTets(grid, this->Tets, cellScalars ? &source : nullptr, this->Skipped) ||
+    std::any_of(this->Tets.begin(), this->Tets.end(),
+      [npoints](int64_t id) { return id < 0 || id >= npoints; }))
+  {
+    error = MissingPoint(static_cast<size_t>(npoints));
+    return false;
+  }
+  this->Mesh.ncells = this->Tets.size() / 4;
+  return true;
+}
+
+/* Cell scalars, constant per cell: each tet gets four points of its own,
+ * all with the cell's value. */
+void vtkPBVRKeptMesh::OwnPointsPerTet(const vtkPBVRMeshSource& s, const std::vector<vtkIdType>& source)
+{
+  const size_t ntets = this->Mesh.ncells;
+  std::vector<double> values;
+  ScalarValues(s.Array, s.Component, values);
+  this->Points.resize(12 * ntets);
+  this->Scalars.resize(4 * ntets);
+  std::vector<int64_t> own(4 * ntets);
+  for (size_t t = 0; t < ntets; ++t)
+    for (int k = 0; k < 4; ++k)
+    {
+      double x[3];
+      s.Grid->GetPoint(this->Tets[4 * t + k], x);
+      std::copy(x, x + 3, &this->Points[3 * (4 * t + k)]);
+      this->Scalars[4 * t + k] = values[source[t]];
+      own[4 * t + k] = static_cast<int64_t>(4 * t + k);
+    }
+  this->Tets.swap(own);
+  this->Mesh.npoints = 4 * ntets;
+  this->Mesh.points = this->Points.data();
+  this->Mesh.points_type = PBVR_FLOAT64;
+}
+
+/* Point scalars: the grid's float32 or float64 points as they are, others
+ * converted. */
+void vtkPBVRKeptMesh::BorrowPoints(vtkUnstructuredGrid* grid)
+{
+  vtkDataArray* pts = grid->GetPoints()->GetData();
+  this->Mesh.npoints = static_cast<size_t>(grid->GetNumberOfPoints());
+  this->Borrowed[0] = pts;
+  if (auto f = vtkFloatArray::SafeDownCast(pts))
+  {
+    this->Mesh.points = f->GetPointer(0);
+    this->Mesh.points_type = PBVR_FLOAT32;
+  }
+  else if (auto d = vtkDoubleArray::SafeDownCast(pts))
+  {
+    this->Mesh.points = d->GetPointer(0);
+    this->Mesh.points_type = PBVR_FLOAT64;
+  }
+  else
+  {
+    this->Points.resize(3 * this->Mesh.npoints);
+    for (vtkIdType i = 0; i < grid->GetNumberOfPoints(); ++i)
+      grid->GetPoint(i, &this->Points[3 * i]);
+    this->Mesh.points = this->Points.data();
+    this->Mesh.points_type = PBVR_FLOAT64;
+  }
+}
+
+/* The scalars: per tet's own points, a one-component float32 or float64
+ * array as it is, else converted. */
+void vtkPBVRKeptMesh::BorrowScalars(const vtkPBVRMeshSource& s)
+{
+  vtkDataArray* array = s.Array;
+  const bool one = array->GetNumberOfComponents() == 1;
+  if (!this->Scalars.empty())
+  {
+    this->Mesh.scalars = this->Scalars.data();
+    this->Mesh.scalars_type = PBVR_FLOAT64;
+  }
+  else if (one && vtkFloatArray::SafeDownCast(array))
+  {
+    this->Borrowed[1] = array;
+    this->Mesh.scalars = vtkFloatArray::SafeDownCast(array)->GetPointer(0);
+    this->Mesh.scalars_type = PBVR_FLOAT32;
+  }
+  else if (one && vtkDoubleArray::SafeDownCast(array))
+  {
+    this->Borrowed[1] = array;
+    this->Mesh.scalars = vtkDoubleArray::SafeDownCast(array)->GetPointer(0);
+    this->Mesh.scalars_type = PBVR_FLOAT64;
+  }
+  else
+  {
+    ScalarValues(array, s.Component, this->Scalars);
+    this->Mesh.scalars = this->Scalars.data();
+    this->Mesh.scalars_type = PBVR_FLOAT64;
+  }
+}
+
+std::unique_ptr<vtkPBVRKeptMesh> vtkPBVRKeptMesh::Make(
+  const vtkPBVRMeshSource& s, int threads, std::string& error)
+{
+  auto m = std::unique_ptr<vtkPBVRKeptMesh>(new vtkPBVRKeptMesh);
+  m->Grid = s.Grid;
+  m->GridTime = GridTimeOf(s.Grid);
+  m->Array = s.Array;
+  m->ArrayTime = s.Array->GetMTime();
+  m->Component = ComponentRead(s);
+  m->CellScalars = s.CellScalars;
+  std::vector<vtkIdType> source; /* the input cell of each tet */
+  if (!m->ConvertCells(s.Grid, s.CellScalars, source, error))
+    return nullptr;
+  if (s.CellScalars)
+    m->OwnPointsPerTet(s, source);
+  else
+    m->BorrowPoints(s.Grid);
+  m->BorrowScalars(s);
+  if (!m->Borrowed[2])
+    m->Mesh.tets = m->Tets.data();
+  m->Mesh.cell_keys = nullptr; /* keys from point coordinates: partition-independent */
+  const int err = pbvr_mesh_index_build(&m->Index, &m->Mesh, threads);
+  if (err != PBVR_OK)
+  {
+    error = err == PBVR_ERR_MESH ? MissingPoint(m->Mesh.npoints)
+                                 : std::string("sampling failed: ") + pbvr_strerror(err);
+    return nullptr;
+  }
+  m->Mesh.index = &m->Index;
+  return m;
+}
+
+vtkPBVRKeptMesh* vtkPBVRKeptMeshes::For(size_t block, const vtkPBVRMeshSource& source, int threads,
+  bool& reused, std::string& error)
+{
+  if (this->Meshes.size() <= block)
+    this->Meshes.resize(block + 1);
+  std::unique_ptr<vtkPBVRKeptMesh>& slot = this->Meshes[block];
+  reused = slot && slot->MadeFrom(source);
+  if (reused)
+    return slot.get();
+  slot.reset(); /* its memory first */
+  slot = vtkPBVRKeptMesh::Make(source, threads, error);
+  return slot.get();
+}

@@ -1,0 +1,93 @@
+/* One block's mesh as the sampling core reads it (Filters/Core/pbvr_mesh.h):
+ * its points, the scalar to sample at each point, its cells as linear
+ * tetrahedra, and the index that lets a run skip cells outside the transfer
+ * function's support or the view. Kept between executions: what it was made
+ * from is remembered, and an execution on the same grid and array, unchanged
+ * since (a transfer-function edit, a camera move), reuses it.
+ *
+ * Arrays are borrowed from VTK where their layout is the core's (float32 or
+ * float64 points and one-component scalars, a tets-only grid's 64-bit
+ * connectivity), and held so that they stay valid; everything else is
+ * converted into vectors of its own. Cell scalars give each tet four points
+ * of its own, all with the cell's value (constant per cell). Other 3D cells
+ * are split by their own vtkCell::Triangulate; 0D to 2D cells are skipped
+ * and counted. */
+#ifndef vtkPBVRKeptMesh_h
+#define vtkPBVRKeptMesh_h
+
+#include "vtkSmartPointer.h"
+#include "vtkType.h"
+
+extern "C"
+{
+#include "pbvr_mesh.h"
+}
+
+#include <memory>
+#include <string>
+#include <vector>
+
+class vtkDataArray;
+class vtkUnstructuredGrid;
+
+/* What a block's mesh is made from: a grid and the array sampled on it. */
+struct vtkPBVRMeshSource
+{
+  vtkUnstructuredGrid* Grid = nullptr;
+  vtkDataArray* Array = nullptr;
+  int Component = -1;       /* of a vector array; -1: its magnitude */
+  bool CellScalars = false; /* the array is cell data */
+};
+
+struct vtkPBVRKeptMesh
+{
+  pbvr_mesh Mesh{};
+  pbvr_mesh_index Index{};
+  vtkIdType Skipped = 0; /* 0D, 1D and 2D cells */
+
+  /* The mesh of `source` (with its index), or nullptr with `error` set. */
+  static std::unique_ptr<vtkPBVRKeptMesh> Make(
+    const vtkPBVRMeshSource& source, int threads, std::string& error);
+  /* Whether it was made from `source`, neither changed since. */
+  bool MadeFrom(const vtkPBVRMeshSource& source) const;
+
+  vtkPBVRKeptMesh() = default;
+  vtkPBVRKeptMesh(const vtkPBVRKeptMesh&) = delete;
+  vtkPBVRKeptMesh& operator=(const vtkPBVRKeptMesh&) = delete;
+  ~vtkPBVRKeptMesh() { pbvr_mesh_index_free(&this->Index); }
+
+private:
+  bool ConvertCells(vtkUnstructuredGrid* grid, bool cellScalars, std::vector<vtkIdType>& source,
+    std::string& error);
+  void OwnPointsPerTet(const vtkPBVRMeshSource& s, const std::vector<vtkIdType>& source);
+  void BorrowPoints(vtkUnstructuredGrid* grid);
+  void BorrowScalars(const vtkPBVRMeshSource& s);
+
+  std::vector<double> Points, Scalars;
+  std::vector<int64_t> Tets;
+  vtkSmartPointer<vtkDataArray> Borrowed[3]; /* points, scalars, connectivity */
+  /* What it was made from. */
+  const void* Grid = nullptr;
+  const void* Array = nullptr;
+  vtkMTimeType GridTime = 0, ArrayTime = 0;
+  int Component = 0;
+  bool CellScalars = false;
+};
+
+/* The kept meshes of every block, by block number. */
+class vtkPBVRKeptMeshes
+{
+public:
+  /* Block `block`'s mesh: the kept one when it was made from `source`, else
+   * made anew (the old one released first); nullptr with `error` set when
+   * the grid cannot be sampled. `reused` tells which. */
+  vtkPBVRKeptMesh* For(size_t block, const vtkPBVRMeshSource& source, int threads, bool& reused,
+    std::string& error);
+  /* Keeps the first `blocks` (those of the input now). */
+  void Resize(size_t blocks) { this->Meshes.resize(blocks); }
+
+private:
+  std::vector<std::unique_ptr<vtkPBVRKeptMesh>> Meshes;
+};
+
+#endif

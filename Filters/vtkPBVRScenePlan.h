@@ -1,0 +1,97 @@
+/* What one execution of the PBVR filter decides for the whole scene, before
+ * any block is sampled, and the steps that decide it:
+ *  1. the scene over every block and process: its bounds (D, the diagonal),
+ *     its cells, the sampled array's range and name (MPI all-reduces that
+ *     every process makes, whatever it holds);
+ *  2. the particle side: l = D / P, or the ladder D 2^(-j/2) of particles
+ *     sized for a camera (pbvr_sizing, fitted to the scene's box), and the
+ *     unit distance u;
+ *  3. the density table ρ(s) from the opacity function (the paper's eq. 1),
+ *     or ParaView's default ramp over the array's range;
+ *  4. LAYERED's pre-generated particles (§3.1);
+ *  5. the colour table, sampled from the lookup table;
+ *  6. the repeat level R that keeps the expected count within the particle
+ *     budget, coarsening camera-sized particles when R = 1 is still over it.
+ * The filter keeps the last plan: the view sampling reads the sizing it
+ * chose from there. */
+#ifndef vtkPBVRScenePlan_h
+#define vtkPBVRScenePlan_h
+
+#include "vtkType.h"
+
+extern "C"
+{
+#include "pbvr_density.h"
+#include "pbvr_layered.h"
+#include "pbvr_sizing.h"
+}
+
+#include <functional>
+#include <string>
+#include <vector>
+
+class vtkDataArray;
+class vtkPBVRLayeredSamplingFilter;
+class vtkPolyData;
+class vtkScalarsToColors;
+class vtkUnstructuredGrid;
+
+/* One block of the input as the filter samples it. */
+struct vtkPBVRBlock
+{
+  vtkUnstructuredGrid* Grid = nullptr;
+  vtkPolyData* Output = nullptr;
+  std::string Label;           /* how messages name it: "Block 3 'wall': ", "Input: " */
+  vtkDataArray* Array = nullptr; /* the array to sample; nullptr: it has none */
+  bool CellScalars = false;
+  int MeshReused = -1;   /* -1: not asked for yet this execution; else whether the kept mesh served */
+  vtkIdType Skipped = 0; /* its cells that are not 3D */
+};
+
+struct vtkPBVRScenePlan
+{
+  /* 1. The scene. */
+  double Bounds[6] = { 0, -1, 0, -1, 0, -1 }; /* x min, x max, y min, ... */
+  vtkIdType Cells = 0;
+  double ArrayRange[2] = { 0.0, 0.0 };
+  std::string ArrayName; /* the particles' scalar is named after it */
+  double D = 0.0;
+  bool Distributed = false; /* several processes share the scene */
+  /* 2. The particle side (the ladder's D when Sized) and u. */
+  double ParticleSide = 0.0, UnitDistance = 0.0;
+  bool Sized = false;
+  pbvr_sizing Sizing{};
+  /* 3, 4, 5. */
+  pbvr_density_table Table{};
+  pbvr_pregen Pregen{};
+  static constexpr int ColorTableSize = 4096;
+  std::vector<unsigned char> Colors; /* ColorTableSize RGB entries */
+  double ColorRange[2] = { 0.0, 1.0 };
+  /* 6. */
+  int RepeatLevel = 0; /* R used: the filter's, or lower to fit its ParticleBudget */
+  int Coarsening = 0;  /* levels the budget coarsened camera-sized particles by */
+
+  /* Levels of particle sides (1 unless Sized), and the side of level k (0: coarsest). */
+  int Levels() const { return this->Sized ? this->Sizing.level_max - this->Sizing.level_min + 1 : 1; }
+  double LevelSide(int k) const;
+
+  /* The steps, in order; each reports its errors on the filter and returns
+   * false after one. */
+  void Reduce(vtkPBVRLayeredSamplingFilter* f, const std::vector<vtkPBVRBlock>& blocks);
+  bool SizeParticles(vtkPBVRLayeredSamplingFilter* f);
+  bool BuildDensity(vtkPBVRLayeredSamplingFilter* f, const std::vector<vtkPBVRBlock>& blocks);
+  bool Pregenerate(vtkPBVRLayeredSamplingFilter* f);
+  void SampleColors(vtkScalarsToColors* lut);
+  /* R within the budget, from the expected count per pass over the scene
+   * (countPerPass, which every process calls); warns once per change of
+   * (R, coarsening), remembered in `warned`. */
+  void FitBudget(vtkPBVRLayeredSamplingFilter* f, const std::function<double()>& countPerPass,
+    int warned[2]);
+
+  vtkPBVRScenePlan() = default;
+  vtkPBVRScenePlan(const vtkPBVRScenePlan&) = delete;
+  vtkPBVRScenePlan& operator=(const vtkPBVRScenePlan&) = delete;
+  ~vtkPBVRScenePlan();
+};
+
+#endif
