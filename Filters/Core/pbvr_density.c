@@ -217,15 +217,7 @@ int pbvr_density_interval(const pbvr_density_table* t, double s)
       ++k;
     return k;
   }
-  while (hi - lo > 1) /* s[lo] <= s < s[hi] */
-  {
-    int mid = (lo + hi) / 2;
-    if (t->s[mid] <= s)
-      lo = mid;
-    else
-      hi = mid;
-  }
-  return lo;
+  return pbvr_knot_search(t->s, lo, hi, s); /* s[lo] <= s < s[hi] */
 }
 
 double pbvr_density_eval(const pbvr_density_table* t, double s)

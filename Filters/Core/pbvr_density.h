@@ -64,6 +64,21 @@ double pbvr_opacity_eval(const double* x, const double* alpha, int npoints, doub
  * [0, n-2]. Needs n >= 2. */
 int pbvr_density_interval(const pbvr_density_table* table, double s);
 
+/* The k with knots[k] <= x < knots[k + 1], by bisection, given knots
+ * ascending and knots[lo] <= x < knots[hi] (the table's knots, a box's). */
+static inline int pbvr_knot_search(const double* knots, int lo, int hi, double x)
+{
+  while (hi - lo > 1)
+  {
+    int mid = (lo + hi) / 2;
+    if (knots[mid] <= x)
+      lo = mid;
+    else
+      hi = mid;
+  }
+  return lo;
+}
+
 /* ρ(s), constant beyond [0, 1]. */
 double pbvr_density_eval(const pbvr_density_table* table, double s);
 

@@ -289,15 +289,7 @@ static int box_interval(const pbvr_pregen* pre, double s)
     return 0;
   if (s >= pre->s_box[hi])
     return hi - 1;
-  while (hi - lo > 1)
-  {
-    int mid = (lo + hi) / 2;
-    if (pre->s_box[mid] <= s)
-      lo = mid;
-    else
-      hi = mid;
-  }
-  return lo;
+  return pbvr_knot_search(pre->s_box, lo, hi, s);
 }
 
 double pbvr_pregen_cdf(const pbvr_pregen* pre, double s)
