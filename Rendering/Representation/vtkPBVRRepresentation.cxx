@@ -347,9 +347,11 @@ bool vtkPBVRRepresentation::SamplingIsStale() const
   return sampled > 0 && std::max(P / sampled, sampled / P) > this->ResampleFactor;
 }
 
-bool vtkPBVRRepresentation::Sample(vtkDataObject* input)
+/* The array to sample (the one coloured by) and its association; false,
+ * with a warning once, when there is nothing to sample. */
+bool vtkPBVRRepresentation::ChooseArray(
+  const std::vector<vtkUnstructuredGrid*>& grids, std::string& name, int& association)
 {
-  const std::vector<vtkUnstructuredGrid*> grids = vtkPBVRLeaves<vtkUnstructuredGrid>(input);
   vtkIdType cells = 0;
   bool anyArray = false;
   for (vtkUnstructuredGrid* g : grids)
@@ -363,10 +365,10 @@ bool vtkPBVRRepresentation::Sample(vtkDataObject* input)
   if (cells == 0 && !distributed)
     return false; /* a client's empty copy, or an empty grid: nothing to sample */
   vtkInformation* chosen = this->GetInputArrayInformation(0);
-  const char* name = chosen && chosen->Has(vtkDataObject::FIELD_NAME())
+  const char* chosenName = chosen && chosen->Has(vtkDataObject::FIELD_NAME())
     ? chosen->Get(vtkDataObject::FIELD_NAME())
     : nullptr;
-  if (!name || !*name)
+  if (!chosenName || !*chosenName)
   {
     if (!this->WarnedNoArray && cells > 0)
       vtkWarningMacro(<< (anyArray
@@ -377,17 +379,24 @@ bool vtkPBVRRepresentation::Sample(vtkDataObject* input)
     return false;
   }
   this->WarnedNoArray = false;
-  const int association = chosen->Has(vtkDataObject::FIELD_ASSOCIATION())
+  name = chosenName;
+  association = chosen->Has(vtkDataObject::FIELD_ASSOCIATION())
     ? chosen->Get(vtkDataObject::FIELD_ASSOCIATION())
     : vtkDataObject::FIELD_ASSOCIATION_POINTS;
-  /* A constant array has nothing to show: say so once. */
+  return true;
+}
+
+/* A constant array has nothing to show: say so once. */
+void vtkPBVRRepresentation::WarnIfConstant(
+  const std::vector<vtkUnstructuredGrid*>& grids, const std::string& name, int association)
+{
   double lo = VTK_DOUBLE_MAX, hi = -VTK_DOUBLE_MAX;
   for (vtkUnstructuredGrid* g : grids)
   {
     vtkDataSetAttributes* attributes = association == vtkDataObject::FIELD_ASSOCIATION_CELLS
       ? static_cast<vtkDataSetAttributes*>(g->GetCellData())
       : static_cast<vtkDataSetAttributes*>(g->GetPointData());
-    vtkDataArray* a = attributes->GetArray(name);
+    vtkDataArray* a = attributes->GetArray(name.c_str());
     if (!a || a->GetNumberOfTuples() == 0)
       continue;
     double r[2];
@@ -400,11 +409,15 @@ bool vtkPBVRRepresentation::Sample(vtkDataObject* input)
                                   << ") on this grid: PBVR shows no structure by it. Colour by "
                                      "another array.");
   this->WarnedConstant = lo == hi ? name : "";
-  this->Sampler->SetInputArrayToProcess(0, 0, 0, association, name);
+}
+
+/* The sampler's input, array, opacity, particle size and view. */
+void vtkPBVRRepresentation::SetUpSampler(const std::string& name, int association)
+{
+  this->Sampler->SetInputArrayToProcess(0, 0, 0, association, name.c_str());
   this->Sampler->SetInputConnection(this->GetInternalOutputPort());
   this->Sampler->SetOpacityFunction(this->ScalarOpacityFunction);
-  const int P = this->WantedImageResolution();
-  this->Sampler->SetImageResolution(P);
+  this->Sampler->SetImageResolution(this->WantedImageResolution());
   if (this->SampleForView)
     this->View->Apply(this->Sampler, this->ImageResolution == 0, this->ViewMargin);
   else
@@ -412,23 +425,12 @@ bool vtkPBVRRepresentation::Sample(vtkDataObject* input)
     this->Sampler->SetViewPlanes(0, nullptr);
     this->Sampler->ClearCameraSizing();
   }
-  const vtkMTimeType before = this->Sampler->GetOutputDataObject(0)
-    ? this->Sampler->GetOutputDataObject(0)->GetMTime()
-    : 0;
-  const auto T0 = std::chrono::steady_clock::now();
-  this->Sampler->Update();
-  this->LastSamplingSeconds =
-    std::chrono::duration<double>(std::chrono::steady_clock::now() - T0).count();
-  vtkDataObject* out = this->Sampler->GetOutputDataObject(0);
-  if (out && out->GetMTime() != before)
-  {
-    this->NumberOfSamplings++;
-    this->LastSamplingReason = this->NumberOfSamplings == 1 ? "first sampling" : "a setting changed";
-  }
-  this->SampledImageResolution = P;
-  this->View->Sampled(this->Sampler);
-  /* What the blocks' field data record: their tets and those outside the
-   * view, and the R they were sampled with (the same for all). */
+}
+
+/* What the blocks' field data record: their tets and those outside the
+ * view, and the R they were sampled with (the same for all). */
+void vtkPBVRRepresentation::ReadSampled(vtkDataObject* out)
+{
   double tets = 0.0, outside = 0.0;
   this->SampledRepeatLevel = 0;
   for (vtkPolyData* block : vtkPBVRLeaves<vtkPolyData>(out))
@@ -443,6 +445,33 @@ bool vtkPBVRRepresentation::Sample(vtkDataObject* input)
     this->SampledRepeatLevel = vtkPBVRParticleFields::RepeatLevelOf(block, this->SampledRepeatLevel);
   }
   this->SampledCellFraction = tets > 0.0 ? 1.0 - outside / tets : 1.0;
+}
+
+bool vtkPBVRRepresentation::Sample(vtkDataObject* input)
+{
+  const std::vector<vtkUnstructuredGrid*> grids = vtkPBVRLeaves<vtkUnstructuredGrid>(input);
+  std::string name;
+  int association = vtkDataObject::FIELD_ASSOCIATION_POINTS;
+  if (!this->ChooseArray(grids, name, association))
+    return false;
+  this->WarnIfConstant(grids, name, association);
+  this->SetUpSampler(name, association);
+  const vtkMTimeType before = this->Sampler->GetOutputDataObject(0)
+    ? this->Sampler->GetOutputDataObject(0)->GetMTime()
+    : 0;
+  const auto T0 = std::chrono::steady_clock::now();
+  this->Sampler->Update();
+  this->LastSamplingSeconds =
+    std::chrono::duration<double>(std::chrono::steady_clock::now() - T0).count();
+  vtkDataObject* out = this->Sampler->GetOutputDataObject(0);
+  if (out && out->GetMTime() != before)
+  {
+    this->NumberOfSamplings++;
+    this->LastSamplingReason = this->NumberOfSamplings == 1 ? "first sampling" : "a setting changed";
+  }
+  this->SampledImageResolution = this->WantedImageResolution();
+  this->View->Sampled(this->Sampler);
+  this->ReadSampled(out);
   this->SampledOpacityTime =
     this->ScalarOpacityFunction ? this->ScalarOpacityFunction->GetMTime() : 0;
   return out != nullptr;
@@ -564,8 +593,24 @@ void vtkPBVRRepresentation::SetImageResolution(int v)
 void vtkPBVRRepresentation::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
+  os << indent << "ScalarOpacityFunction: " << this->ScalarOpacityFunction << "\n";
   os << indent << "ImageResolution: " << this->ImageResolution << "\n";
+  os << indent << "SampleForView: " << this->SampleForView << "\n";
+  os << indent << "ViewMargin: " << this->ViewMargin << "\n";
   os << indent << "ResampleFactor: " << this->ResampleFactor << "\n";
+  os << indent << "ParallelRendering: " << this->ParallelRendering << "\n";
+  os << indent << "GatherBudget: " << this->GatherBudget << " MiB\n";
   os << indent << "NumberOfSamplings: " << this->NumberOfSamplings << "\n";
+  os << indent << "LastSamplingReason: " << this->LastSamplingReason << "\n";
+  os << indent << "LastSamplingSeconds: " << this->LastSamplingSeconds << "\n";
+  os << indent << "SampledImageResolution: " << this->SampledImageResolution << "\n";
+  os << indent << "SampledRepeatLevel: " << this->SampledRepeatLevel << "\n";
+  os << indent << "SampledCellFraction: " << this->SampledCellFraction << "\n";
+  os << indent << "ParticlePixels: " << this->ParticlePixels[0] << " " << this->ParticlePixels[1] << "\n";
+  os << indent << "LastParallelRendering: " << this->LastParallelRendering << " ("
+     << this->LastParallelReason << ")\n";
+  os << indent << "Sampler:\n";
+  this->Sampler->PrintSelf(os, indent.GetNextIndent());
+  os << indent << "Mapper:\n";
   this->Mapper->PrintSelf(os, indent.GetNextIndent());
 }

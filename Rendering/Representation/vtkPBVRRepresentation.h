@@ -43,12 +43,14 @@
 
 #include <memory>
 #include <string>
+#include <vector>
 
 class vtkPBVRLayeredSamplingFilter;
 class vtkPBVRParticleMapper;
 class vtkPBVRViewSampling;
 class vtkObject;
 class vtkPiecewiseFunction;
+class vtkUnstructuredGrid;
 class vtkPolyData;
 class vtkScalarsToColors;
 class vtkVolume;
@@ -181,6 +183,12 @@ private:
 
   /* Samples the grid input; false with a message when it cannot. */
   bool Sample(vtkDataObject* input);
+  /* Sample's steps. */
+  bool ChooseArray(const std::vector<vtkUnstructuredGrid*>& grids, std::string& name, int& association);
+  void WarnIfConstant(
+    const std::vector<vtkUnstructuredGrid*>& grids, const std::string& name, int association);
+  void SetUpSampler(const std::string& name, int association);
+  void ReadSampled(vtkDataObject* out);
   /* What the particles `shown` need before they are drawn: their bounds,
    * and with several ranks the choice of gathering or compositing. */
   void Prepare(vtkDataObject* shown);
