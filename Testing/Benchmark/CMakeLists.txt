@@ -11,13 +11,13 @@ if(ParaView_FOUND)
 endif()
 
 # The benchmark run as a user would: its CSV checked, on data the project
-# makes, and on SPX and Blunt Fin from ../shared/data (skipped if absent).
+# makes, and on SPX and Blunt Fin from PBVR_DATA_DIR (skipped if absent).
 add_test(NAME bench.synthetic
   COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_bench.py $<TARGET_FILE:pbvr-bench> synthetic)
 if(ParaView_FOUND)
   add_test(NAME bench.datasets
     COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_bench.py $<TARGET_FILE:pbvr-bench> datasets
-            ${PROJECT_SOURCE_DIR}/../shared/data)
+            ${PBVR_DATA_DIR})
   set_tests_properties(bench.datasets PROPERTIES SKIP_RETURN_CODE 77)
 endif()
 

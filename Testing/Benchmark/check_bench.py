@@ -60,7 +60,9 @@ def datasets(bench, data):
     spx = os.path.join(data, "spx.vtu")
     fin = os.path.join(data, "bluntfin_tets.vtu")
     if not (os.path.exists(spx) and os.path.exists(fin)):
-        print("SKIP: %s has no spx.vtu and bluntfin_tets.vtu" % data)
+        print("SKIP: needs %s and %s for the benchmark's figures on SPX and Blunt Fin (EXACT's error below "
+              "1e-6, LAYERED's below 1 %% at N = 1e5, SPX's peak preset; bench.synthetic checks the same on "
+              "the synthetic mesh)" % (spx, fin))
         sys.exit(77)
     for path, array in ((spx, "density"), (fin, "Density")):
         rows = run(bench, "--input", path, "--array", array, "--method", "exact,layered,previous",

@@ -3,7 +3,8 @@
   pvpython test_filter.py PLUGIN.so PBVR_BENCH DATA_DIR
 
 The synthetic part (ParaView's Wavelet, tetrahedralised) always runs; the
-datasets of DATA_DIR are used where present (a line says which are skipped).
+datasets of DATA_DIR are used where present (a line says which are skipped,
+and which check made here tests the same).
 Particle counts are compared with the core run directly (pbvr-bench) on the
 same cells, transfer function and seed: they must be identical.
 """
@@ -334,11 +335,60 @@ row = bench_count(vtu, "value", vp, "exact", ("--repeat", "16", "--unit-distance
 check(vd.GetNumberOfPoints() > 0 and int(row["particles"]) == vd.GetNumberOfPoints(),
       "voxels: filter %d particles, core on the same tets %s" % (vd.GetNumberOfPoints(), row["particles"]))
 
+# Cell data, as on the quadratic-tet mesh below, on a mesh made here: the
+# Wavelet's tets with its values moved to the cells.
+cgrid = PointDatatoCellData(Input=Tetrahedralize(Input=Wavelet(WholeExtent=[-5, 5, -5, 5, -5, 5])))
+cgrid.UpdatePipeline()
+clo, chi = cgrid.CellData["RTData"].GetRange()
+cp = peak_points(clo, chi, width=0.2, alpha=0.3)
+cs, _ = sample(cgrid, "RTData", cp, association="CELLS", SamplingMethod="Exact", RepeatLevel=4)
+cd = sm.Fetch(cs)
+check(cd.GetNumberOfPoints() > 0, "Wavelet tets with cell data: %d particles" % cd.GetNumberOfPoints())
+check_record(cd, "Wavelet cell data", 4)
+vtu = os.path.join(tmp, "wavelet_cell_tets.vtu")
+split_to_tets(sm.Fetch(cgrid), vtu, cell_array="RTData")
+row = bench_count(vtu, "value", cp, "exact", ("--repeat", "4", "--unit-distance", "%.17g" % field(cd, "PBVRUnitDistance")))
+check(int(row["particles"]) == cd.GetNumberOfPoints(),
+      "Wavelet cell data (each tet its own points): filter %d particles, core %s" % (cd.GetNumberOfPoints(), row["particles"]))
+v = cd.GetPointData().GetNormals()
+check(v is not None and max(abs(v.GetComponent(i, c)) for i in range(min(50, cd.GetNumberOfPoints())) for c in range(3)) == 0.0,
+      "Wavelet cell data: constant per cell, zero normals")
+
+# Cells that are not 3D beside tets, as in uGridEx below: a vertex, a line and
+# a triangle added to the Wavelet's tets are skipped, and the filter says so.
+from vtkmodules.vtkCommonDataModel import VTK_LINE, VTK_TRIANGLE, VTK_VERTEX, vtkUnstructuredGrid
+mixed = vtkUnstructuredGrid()
+mixed.DeepCopy(sm.Fetch(Tetrahedralize(Input=Wavelet(WholeExtent=[-4, 4, -4, 4, -4, 4]))))
+ntets = mixed.GetNumberOfCells()
+for kind, ids in ((VTK_VERTEX, [0]), (VTK_LINE, [0, 1]), (VTK_TRIANGLE, [0, 1, 2])):
+    mixed.InsertNextCell(kind, len(ids), ids)
+mixed_source = TrivialProducer()
+mixed_source.GetClientSideObject().SetOutput(mixed)
+mlo, mhi = mixed.GetPointData().GetArray("RTData").GetRange()
+made = []
+text = messages(lambda: made.append(sample(mixed_source, "RTData", [mlo, 0.3, 0.5, 0.0, mhi, 0.3, 0.5, 0.0],
+                                           SamplingMethod="Exact", RepeatLevel=8, ImageResolution=256)[0]))
+md = sm.Fetch(made[0])
+check(md.GetNumberOfPoints() > 0 and "cells that are not 3D" in text,
+      "%d tets and a vertex, a line, a triangle: %d particles, the skipped cells reported: %s"
+      % (ntets, md.GetNumberOfPoints(), text.strip()[:120]))
+
 # ---- the shared datasets ------------------------------------------------------
+# Without a dataset, what the checks on it test is tested above on a mesh made here.
+COVERED = {
+    "spx.vtu": "the filter against the core on tets: the Wavelet's",
+    "bluntfin_tets.vtu": "the filter against the core on tets: the Wavelet's",
+    "disk_out_ref.ex2": "hexahedra and multiblocks: Unstructured Cell Types' and the Wavelet's two blocks",
+    "kiefer_quadratic_tets.vtu": "cell data and quadratic tets: the Wavelet's cell data and Unstructured Cell Types'",
+    "uGridEx.vtk": "the skipped 0D/1D/2D cells reported: the Wavelet's tets with a vertex, a line and a triangle",
+    "PentaHexa.vtk": "wedges and hexahedra: Unstructured Cell Types'",
+}
+
+
 def dataset(name):
     path = os.path.join(data, name)
     if not os.path.exists(path):
-        print("SKIP %s: not in %s" % (name, data))
+        print("SKIP %s: not in %s (checked above on a mesh made here: %s)" % (name, data, COVERED[name]))
         return None
     return path
 

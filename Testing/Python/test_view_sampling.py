@@ -226,7 +226,8 @@ Delete(view)
 # ---- SPX: the brightness across zooms -------------------------------------
 spx = os.path.join(data, "spx.vtu")
 if not os.path.exists(spx):
-    print("SKIP the SPX brightness check: %s is absent" % spx)
+    print("SKIP the SPX brightness check: needs %s for SPX's measured brightness across zooms "
+          "(bench.view_sampling checks it on a synthetic mesh)" % spx)
 else:
     reader = XMLUnstructuredGridReader(FileName=[spx])
     view = make_view()

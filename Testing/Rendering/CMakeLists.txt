@@ -7,7 +7,18 @@ target_link_libraries(pbvr_render_scene PUBLIC PBVR::Rendering PBVR::Filters
 target_include_directories(pbvr_render_scene PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 vtk_module_autoinit(TARGETS pbvr_render_scene
   MODULES VTK::RenderingOpenGL2 VTK::RenderingVolumeOpenGL2 VTK::InteractionStyle)
-set(PBVR_DATA ${PROJECT_SOURCE_DIR}/../shared/data)
+set(PBVR_DATA ${PBVR_DATA_DIR})
+
+# A test of a public dataset's own figures (its baseline image, its measured
+# bound): where PBVR_DATA_DIR lacks the file it is skipped, and says why.
+function(pbvr_dataset_test name file why)
+  if(EXISTS ${PBVR_DATA}/${file})
+    add_test(NAME ${name} COMMAND ${ARGN})
+  else()
+    add_test(NAME ${name} COMMAND /bin/sh -c "echo \"$1\"; exit 77" sh "SKIP: needs ${PBVR_DATA}/${file} for ${why}")
+  endif()
+  set_tests_properties(${name} PROPERTIES SKIP_RETURN_CODE 77)
+endfunction()
 
 function(pbvr_render_executable name)
   add_executable(${name} ${ARGN})
@@ -33,18 +44,24 @@ set_tests_properties(render.selection PROPERTIES TIMEOUT 120 LABELS render)
 # Against VTK's ray caster; the bounds on the RMSE at R = 144 are measured
 # values with a margin (docs/image-quality.md).
 pbvr_render_executable(TestPBVRRayCaster TestPBVRRayCaster.cxx)
-foreach(case_bound IN ITEMS "spx 0.05" "bluntfin 0.05")
+foreach(case_bound IN ITEMS "spx 0.05 spx.vtu SPX" "bluntfin 0.05 bluntfin_tets.vtu Blunt_Fin")
   string(REPLACE " " ";" cb ${case_bound})
   list(GET cb 0 case)
   list(GET cb 1 bound)
-  add_test(NAME render.raycaster.${case} COMMAND TestPBVRRayCaster ${PBVR_DATA} ${case} ${bound})
-  set_tests_properties(render.raycaster.${case} PROPERTIES TIMEOUT 300 LABELS render SKIP_RETURN_CODE 77)
+  list(GET cb 2 file)
+  list(GET cb 3 title)
+  string(REPLACE "_" " " title ${title})
+  pbvr_dataset_test(render.raycaster.${case} ${file}
+    "${title}'s measured RMSE bound against the ray caster at R = 144 (docs/image-quality.md)"
+    TestPBVRRayCaster ${PBVR_DATA} ${case} ${bound})
+  set_tests_properties(render.raycaster.${case} PROPERTIES TIMEOUT 300 LABELS render)
 endforeach()
 # LAYERED against EXACT on Blunt Fin: at most 1.2 times its RMSE at R = 144,
 # and falling from R = 16 to 144 at least 2.4 times (R^-1/2: 3).
-add_test(NAME render.raycaster.bluntfin.layered
-  COMMAND TestPBVRRayCaster ${PBVR_DATA} bluntfin 0.05 layered 1.2 2.4)
-set_tests_properties(render.raycaster.bluntfin.layered PROPERTIES TIMEOUT 300 LABELS render SKIP_RETURN_CODE 77)
+pbvr_dataset_test(render.raycaster.bluntfin.layered bluntfin_tets.vtu
+  "Blunt Fin's measured LAYERED-to-EXACT RMSE ratio and fall from R = 16 to 144 (docs/image-quality.md)"
+  TestPBVRRayCaster ${PBVR_DATA} bluntfin 0.05 layered 1.2 2.4)
+set_tests_properties(render.raycaster.bluntfin.layered PROPERTIES TIMEOUT 300 LABELS render)
 
 # The paper's isosurface case: no holes with LAYERED and EXACT, holes with
 # PREVIOUS (the bounds are measured fractions with a margin; docs/image-quality.md).
@@ -57,15 +74,34 @@ set_tests_properties(render.isosurface PROPERTIES TIMEOUT 300 LABELS render)
 # is the CPU; .gl forces OpenGL), and the two paths against each other
 # (RMSE at most 0.01; docs/cpu-rendering.md).
 pbvr_render_executable(TestPBVRBaseline TestPBVRBaseline.cxx)
+# sphere-r64 is a distance field the test makes; the others are public
+# datasets' pictures, skipped without them.
 foreach(case IN ITEMS spx-peak-r64 bluntfin-smooth-r64 bluntfin-smooth-r1 sphere-r64)
   set(baseline ${PROJECT_SOURCE_DIR}/Testing/Data/Baseline/${case}.png)
-  add_test(NAME render.baseline.${case}
-    COMMAND TestPBVRBaseline ${PBVR_DATA} ${case} ${baseline} ${CMAKE_CURRENT_BINARY_DIR})
-  add_test(NAME render.baseline.${case}.gl
-    COMMAND TestPBVRBaseline ${PBVR_DATA} ${case} ${baseline} ${CMAKE_CURRENT_BINARY_DIR})
+  if(case MATCHES "^spx")
+    set(file spx.vtu)
+    set(title SPX)
+  elseif(case MATCHES "^bluntfin")
+    set(file bluntfin_tets.vtu)
+    set(title "Blunt Fin")
+  else()
+    set(file "")
+  endif()
+  foreach(test IN ITEMS baseline.${case} baseline.${case}.gl paths.${case})
+    set(extra)
+    set(why "${title}'s baseline image Testing/Data/Baseline/${case}.png")
+    if(test MATCHES "^paths")
+      set(extra --paths 0.01)
+      set(why "the CPU and OpenGL paths' RMSE bound measured on ${title}'s baseline scene ${case} (docs/cpu-rendering.md)")
+    endif()
+    set(command TestPBVRBaseline ${PBVR_DATA} ${case} ${baseline} ${CMAKE_CURRENT_BINARY_DIR} ${extra})
+    if(file)
+      pbvr_dataset_test(render.${test} ${file} "${why}" ${command})
+    else()
+      add_test(NAME render.${test} COMMAND ${command})
+    endif()
+  endforeach()
   set_tests_properties(render.baseline.${case}.gl PROPERTIES ENVIRONMENT PBVR_RENDER_PATH=gl)
-  add_test(NAME render.paths.${case}
-    COMMAND TestPBVRBaseline ${PBVR_DATA} ${case} ${baseline} ${CMAKE_CURRENT_BINARY_DIR} --paths 0.01)
   set_tests_properties(render.baseline.${case} render.baseline.${case}.gl render.paths.${case}
     PROPERTIES TIMEOUT 300 LABELS render SKIP_RETURN_CODE 77 FAIL_REGULAR_EXPRESSION "FAILED")
 endforeach()
