@@ -2,6 +2,8 @@
 vtk_module_add_module(PBVR::Rendering
   FORCE_STATIC
   CLASSES vtkPBVRParticleMapper
-  SOURCES vtkPBVRParticleBlocks.cxx vtkPBVRParticleMapperGL.cxx vtkPBVRPassCompositor.cxx
+  SOURCES vtkPBVRParticleBlocks.cxx vtkPBVRParticleMapperCPU.cxx vtkPBVRParticleMapperFrame.cxx
+    vtkPBVRParticleMapperGL.cxx vtkPBVRPassCompositor.cxx
+  HEADERS vtkPBVRLeaves.h
   PRIVATE_HEADERS vtkPBVRPassCompositor.h vtkPBVRParticleShaders.h vtkPBVRParticleBlocks.h vtkPBVRParticleMapperInternals.h)
 vtk_module_link(PBVR::Rendering PRIVATE pbvr_splat)

@@ -1,4 +1,6 @@
 #include "vtkPBVRParticleBlocks.h"
+#include "vtkPBVRLeaves.h"
+#include "vtkPBVRParticleFields.h"
 
 #include "vtkDataArray.h"
 #include "vtkFieldData.h"
@@ -12,25 +14,13 @@
 
 namespace
 {
-/* The levels' sides (PBVRLevelSides, else the one PBVRParticleSide; empty
- * without either). */
-std::vector<double> LevelSides(vtkPolyData* pd)
-{
-  vtkFieldData* fd = pd->GetFieldData();
-  auto levels = vtkDataArray::SafeDownCast(fd->GetAbstractArray("PBVRLevelSides"));
-  auto side = vtkDataArray::SafeDownCast(fd->GetAbstractArray("PBVRParticleSide"));
-  vtkDataArray* a = levels && levels->GetNumberOfTuples() > 0 ? levels : side;
-  std::vector<double> sides;
-  for (vtkIdType k = 0; a && k < a->GetNumberOfTuples(); k++)
-    sides.push_back(a->GetTuple1(k));
-  return sides;
-}
+namespace Fields = vtkPBVRParticleFields;
 
 /* Bucket offsets (K R + 1: by level, then pass) from the field data;
  * without them, one pass of all points. */
 std::vector<int64_t> BucketOffsets(vtkPolyData* pd, size_t K)
 {
-  auto a = vtkIdTypeArray::SafeDownCast(pd->GetFieldData()->GetAbstractArray("PBVRPassOffsets"));
+  vtkIdTypeArray* a = Fields::PassOffsetsOf(pd);
   vtkIdType n = pd->GetNumberOfPoints();
   const vtkIdType m = a ? a->GetNumberOfTuples() : 0;
   if (m >= 2 && (m - 1) % static_cast<vtkIdType>(K) == 0 && a->GetValue(m - 1) == n)
@@ -40,19 +30,18 @@ std::vector<int64_t> BucketOffsets(vtkPolyData* pd, size_t K)
 
 /* The order that sorts the particles by level and pass, when they are not
  * (ParaView appended several ranks' outputs) but carry their pass
- * ("PBVRPass") and level ("PBVRLevel", else 0): a counting sort; offsets
+ * (Fields::Pass) and level (Fields::Level, else 0): a counting sort; offsets
  * become the sorted K R + 1 offsets. Empty: in order. */
 std::vector<vtkIdType> BucketOrder(vtkPolyData* pd, size_t K, std::vector<int64_t>& offsets)
 {
-  auto pass = vtkUnsignedShortArray::SafeDownCast(pd->GetPointData()->GetArray("PBVRPass"));
-  auto level = vtkUnsignedCharArray::SafeDownCast(pd->GetPointData()->GetArray("PBVRLevel"));
+  auto pass = vtkUnsignedShortArray::SafeDownCast(pd->GetPointData()->GetArray(Fields::Pass));
+  auto level = vtkUnsignedCharArray::SafeDownCast(pd->GetPointData()->GetArray(Fields::Level));
   vtkIdType n = pd->GetNumberOfPoints();
   if (!pass || pass->GetNumberOfTuples() != n)
     return {};
   if (level && level->GetNumberOfTuples() != n)
     level = nullptr;
-  auto repeat = vtkDataArray::SafeDownCast(pd->GetFieldData()->GetAbstractArray("PBVRRepeatLevel"));
-  int R = repeat && repeat->GetNumberOfTuples() > 0 ? static_cast<int>(repeat->GetTuple1(0)) : 0;
+  int R = Fields::RepeatLevelOf(pd, 0);
   const unsigned short* p = pass->GetPointer(0);
   const unsigned char* lv = level ? level->GetPointer(0) : nullptr;
   for (vtkIdType i = 0; i < n; i++)
@@ -114,7 +103,7 @@ bool vtkPBVRParticleBlock::Gather(vtkPolyData* pd, const std::string& scalarsNam
   this->Data = pd;
   this->Count = pd->GetNumberOfPoints();
   const vtkIdType n = this->Count;
-  const std::vector<double> sides = LevelSides(pd);
+  const std::vector<double> sides = Fields::SidesOf(pd);
   const size_t K = std::max<size_t>(1, sides.size());
   std::vector<int64_t> offsets = BucketOffsets(pd, K);
   std::vector<vtkIdType> order;
@@ -130,7 +119,7 @@ bool vtkPBVRParticleBlock::Gather(vtkPolyData* pd, const std::string& scalarsNam
     Floats(this->Scalars, scalars, 1, n, order);
   else /* the colour comes from the particles' bytes */
   {
-    auto colors = vtkUnsignedCharArray::SafeDownCast(pd->GetPointData()->GetArray("Colors"));
+    auto colors = vtkUnsignedCharArray::SafeDownCast(pd->GetPointData()->GetArray(Fields::Colors));
     if (colors && colors->GetNumberOfComponents() >= 3)
     {
       int nc = colors->GetNumberOfComponents();
@@ -143,11 +132,12 @@ bool vtkPBVRParticleBlock::Gather(vtkPolyData* pd, const std::string& scalarsNam
     {
       warnedNoColors = true;
       vtkWarningWithObjectMacro(self,
-        "Particles without a uint8 \"Colors\" array or a scalar array with a lookup table: drawn white.");
+        "Particles without a uint8 \"" << Fields::Colors
+                                      << "\" array or a scalar array with a lookup table: drawn white.");
     }
   }
 
-  vtkDataArray* normals = pd->GetPointData()->GetArray("Normals");
+  vtkDataArray* normals = pd->GetPointData()->GetArray(Fields::Normals);
   this->HasNormals = normals && normals->GetNumberOfComponents() == 3;
   if (this->HasNormals)
     Floats(this->Normals, normals, 3, n, order);
@@ -164,8 +154,9 @@ bool vtkPBVRParticleBlock::Gather(vtkPolyData* pd, const std::string& scalarsNam
   this->Uploaded = false;
   if (sides.empty() || *std::min_element(sides.begin(), sides.end()) <= 0.0)
   {
-    vtkErrorWithObjectMacro(self, "Particles without PBVRParticleSide field data: not made by the "
-                                  "PBVR Layered Sampling filter?");
+    vtkErrorWithObjectMacro(self, "Particles without " << Fields::ParticleSide
+                                                       << " field data: not made by the "
+                                                          "PBVR Layered Sampling filter?");
     return false;
   }
   return true;
@@ -207,4 +198,81 @@ void vtkPBVRParticleBlock::ReleaseGL()
   this->ScalarBuffer->ReleaseGraphicsResources();
   this->VAO->ReleaseGraphicsResources();
   this->Uploaded = false;
+}
+
+void vtkPBVRParticleInput::Release()
+{
+  for (auto& b : this->Blocks)
+    b->ReleaseGL();
+  this->Blocks.clear();
+  this->Time = 0;
+  this->Data = nullptr;
+}
+
+bool vtkPBVRParticleInput::Update(vtkDataObject* input, const std::string& scalarsName,
+  bool mapScalars, vtkObject* self, bool* changed)
+{
+  const auto leaves = vtkPBVRIndexedLeaves<vtkPolyData>(input);
+  bool same = input == this->Data && input && input->GetMTime() <= this->Time &&
+    leaves.size() == this->Blocks.size();
+  for (size_t i = 0; same && i < leaves.size(); i++)
+  {
+    const vtkPBVRParticleBlock& b = *this->Blocks[i];
+    vtkPolyData* pd = leaves[i].first;
+    same = b.Data == pd && pd->GetMTime() <= b.GatherTime && b.ScalarsName == scalarsName &&
+      b.HasScalars == (mapScalars && vtkPBVRColorScalars(pd, scalarsName));
+  }
+  *changed = !same;
+  if (same)
+    return true;
+  this->Release();
+  for (const auto& leaf : leaves)
+  {
+    if (leaf.first->GetNumberOfPoints() == 0)
+      continue;
+    auto b = std::make_unique<vtkPBVRParticleBlock>();
+    b->FlatIndex = leaf.second;
+    if (!b->Gather(leaf.first, scalarsName, mapScalars, this->WarnedNoColors, self))
+    {
+      this->Release();
+      return false;
+    }
+    this->Blocks.push_back(std::move(b));
+  }
+  this->Data = input;
+  this->Time = input ? input->GetMTime() : 0;
+  return true;
+}
+
+int vtkPBVRParticleInput::RepeatLevel() const
+{
+  int R = 0;
+  for (const auto& b : this->Blocks)
+    R = R == 0 ? b->RepeatLevel() : std::min(R, b->RepeatLevel());
+  return R;
+}
+
+vtkIdType vtkPBVRParticleInput::Count() const
+{
+  vtkIdType n = 0;
+  for (const auto& b : this->Blocks)
+    n += b->Count;
+  return n;
+}
+
+bool vtkPBVRParticleInput::Uploaded() const
+{
+  return std::all_of(
+    this->Blocks.begin(), this->Blocks.end(), [](const auto& b) { return b->Uploaded; });
+}
+
+bool vtkPBVRParticleInput::UploadGL(vtkIdType* failed)
+{
+  for (auto& b : this->Blocks)
+    if (!b->UploadGL())
+    {
+      *failed = b->Count;
+      return false;
+    }
+  return true;
 }

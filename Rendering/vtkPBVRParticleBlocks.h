@@ -14,10 +14,12 @@
 #include "vtkType.h"
 
 #include <cstdint>
+#include <memory>
 #include <string>
 #include <vector>
 
 class vtkDataArray;
+class vtkDataObject;
 class vtkObject;
 class vtkPolyData;
 class vtkWindow;
@@ -68,6 +70,32 @@ struct vtkPBVRParticleBlock
   {
     return this->Levels.empty() ? 0 : static_cast<int>(this->Levels[0].Offsets.size()) - 1;
   }
+};
+
+/* The mapper's input as blocks, read again only when it changed. */
+struct vtkPBVRParticleInput
+{
+  std::vector<std::unique_ptr<vtkPBVRParticleBlock>> Blocks;
+  vtkDataObject* Data = nullptr; // not owned: the input the blocks were read from
+  vtkMTimeType Time = 0;         // its time then
+  bool WarnedNoColors = false;
+
+  /* Reads the blocks of input's vtkPolyData leaves (those with points)
+   * when they are not those already read with the same colouring
+   * (*changed); false, with no blocks and an error on self, when a leaf
+   * has no particle side. */
+  bool Update(vtkDataObject* input, const std::string& scalarsName, bool mapScalars,
+    vtkObject* self, bool* changed);
+  /* The fewest passes of the blocks (0 without blocks). */
+  int RepeatLevel() const;
+  /* The particles of all blocks. */
+  vtkIdType Count() const;
+  /* Whether every block's OpenGL buffers are uploaded. */
+  bool Uploaded() const;
+  /* Uploads the blocks' OpenGL buffers where they are not yet: false, with
+   * *failed the particles of the block that failed, when one did. */
+  bool UploadGL(vtkIdType* failed);
+  void Release();
 };
 
 /* The array whose values the lookup table colours: the named point array,

@@ -81,6 +81,8 @@ class vtkMultiProcessController;
 class vtkOpenGLRenderWindow;
 class vtkShaderProgram;
 class vtkScalarsToColors;
+class vtkTextureObject;
+struct vtkPBVRParticleFrame;
 
 class PBVRRENDERING_EXPORT vtkPBVRParticleMapper : public vtkAbstractVolumeMapper
 {
@@ -237,15 +239,34 @@ private:
 
   struct Internals;
   std::unique_ptr<Internals> Impl;
-  struct Frame; // the view of one frame
-  bool UpdateLookupTable();
-  bool UpdateLookupTexture(vtkOpenGLRenderWindow* win);
+  using Frame = vtkPBVRParticleFrame; // the view of one frame
+
+  // A frame's steps, in Render's order (vtkPBVRParticleMapper.cxx).
+  bool ReadInput(vtkDataObject* input, bool* changed);
+  bool ChoosePasses(vtkOpenGLRenderWindow* win, bool selecting, const Frame& f, int* passes);
+  bool AgreeWithRanks(const Frame& f, int* R, bool* interactive);
+  void SetUpView(vtkRenderer* ren, vtkVolume* vol, Frame& f);
   int ChoosePath();
+  int PathOfFrame(bool selecting);
+  bool UploadForPath(int path, bool* uploaded);
+  bool DrawPasses(vtkOpenGLRenderWindow* win, const Frame& f, int passes, int path);
+  bool UpdateLookupTable();
+  // The CPU path (vtkPBVRParticleMapperCPU.cxx).
+  bool DrawPassesCPU(vtkOpenGLRenderWindow* win, const Frame& f, int passes);
+  // The OpenGL path and selection (vtkPBVRParticleMapperGL.cxx).
+  bool UpdateLookupTexture(vtkOpenGLRenderWindow* win);
+  bool BindLookupTexture(vtkOpenGLRenderWindow* win, vtkShaderProgram* prog, bool withRange);
   vtkShaderProgram* ReadyParticleProgram(vtkOpenGLRenderWindow* win, const Frame& f);
   void Select(vtkRenderer* ren, vtkOpenGLRenderWindow* win, const Frame& f, int passes);
   bool DrawPassesGL(vtkOpenGLRenderWindow* win, const Frame& f, int passes);
-  bool DrawPassesCPU(vtkOpenGLRenderWindow* win, const Frame& f, int passes);
-  bool ReadSceneDepth(vtkOpenGLRenderWindow* win, const Frame& f);
+  void SizePassImages(vtkOpenGLRenderWindow* win, int w, int h);
+  vtkTextureObject* SceneDepthTexture(vtkOpenGLRenderWindow* win, const Frame& f, int origin[2]);
+  void DrawPassGL(vtkOpenGLRenderWindow* win, vtkShaderProgram* prog, const Frame& f, int r,
+    vtkTextureObject* sceneDepth, const int origin[2], bool useLut);
+  void AccumulatePassGL(vtkOpenGLRenderWindow* win, int slot);
+  // The scene's depth, the sums and the blend (vtkPBVRParticleMapperFrame.cxx).
+  bool ReadSceneDepth(vtkOpenGLRenderWindow* win, const Frame& f, bool toHost);
+  bool SceneDepthOnHost(vtkOpenGLRenderWindow* win, const Frame& f);
   void KeepShownPixelsGL(vtkOpenGLRenderWindow* win, const Frame& f);
   void UploadSums(vtkOpenGLRenderWindow* win, int w, int h);
   void Resolve(vtkOpenGLRenderWindow* win, const Frame& f, int passes);

@@ -1,6 +1,6 @@
-// The OpenGL side of vtkPBVRParticleMapper: the particle program, the
-// passes drawn as GL points into float textures and summed on the GPU, and
-// the selection passes.
+// The OpenGL side of vtkPBVRParticleMapper: the lookup table's texture, the
+// particle program, the passes drawn as GL points into float textures and
+// summed on the GPU, and the selection passes.
 #include "vtkPBVRParticleMapperInternals.h"
 #include "vtkPBVRParticleShaders.h"
 
@@ -11,6 +11,53 @@
 
 #include <algorithm>
 #include <cmath>
+
+bool vtkPBVRParticleMapper::UpdateLookupTexture(vtkOpenGLRenderWindow* win)
+{
+  Internals::LookupTable& T = this->Impl->Lut;
+  if (!this->UpdateLookupTable())
+    return false;
+  if (T.Texture && T.Texture->GetHandle() && T.TextureTime >= T.Time)
+    return true;
+  if (!T.Texture)
+  {
+    T.Texture = vtkPBVRGL::NewTexture(win);
+    T.Texture->SetMinificationFilter(vtkTextureObject::Linear);
+    T.Texture->SetMagnificationFilter(vtkTextureObject::Linear);
+  }
+  T.Texture->ReleaseGraphicsResources(win);
+  const int size = static_cast<int>(T.Sampled.Bytes.size() / 4);
+  if (!T.Texture->Create2DFromRaw(size, 1, 4, VTK_UNSIGNED_CHAR, T.Sampled.Bytes.data()))
+  {
+    vtkErrorMacro("Could not upload the lookup table as a texture.");
+    return false;
+  }
+  T.TextureTime = T.Time;
+  return true;
+}
+
+/* The lookup table's texture, resampled only when it changed, bound to the
+ * particle program (withRange: its range and scale too); false without a
+ * table. */
+bool vtkPBVRParticleMapper::BindLookupTexture(
+  vtkOpenGLRenderWindow* win, vtkShaderProgram* prog, bool withRange)
+{
+  Internals::LookupTable& T = this->Impl->Lut;
+  if (!this->UpdateLookupTexture(win))
+    return false;
+  T.Texture->Activate();
+  prog->SetUniformi("lut", T.Texture->GetTextureUnit());
+  if (withRange)
+  {
+    float range[2];
+    for (int k = 0; k < 2; k++)
+      range[k] =
+        static_cast<float>(T.Sampled.Log ? std::log10(T.Sampled.Range[k]) : T.Sampled.Range[k]);
+    prog->SetUniform2f("lutRange", range);
+    prog->SetUniformi("lutLog", T.Sampled.Log ? 1 : 0);
+  }
+  return true;
+}
 
 vtkShaderProgram* vtkPBVRParticleMapper::ReadyParticleProgram(
   vtkOpenGLRenderWindow* win, const Frame& f)
@@ -84,13 +131,8 @@ void vtkPBVRParticleMapper::Select(
   vtkShaderProgram* prog = this->ReadyParticleProgram(win, f);
   if (!prog)
     return;
-  const bool useLut = this->UpdateLookupTexture(win);
-  if (useLut)
-  {
-    I.Lut->Activate();
-    prog->SetUniformi("lut", I.Lut->GetTextureUnit());
-  }
-  vtkPBVRGL::TextureGuard lutGuard{ useLut ? I.Lut.Get() : nullptr };
+  const bool useLut = this->BindLookupTexture(win, prog, false);
+  vtkPBVRGL::TextureGuard lutGuard{ useLut ? I.Lut.Texture.Get() : nullptr };
   vtkOpenGLState* ostate = win->GetState();
   vtkPBVRGL::SavedState saved(ostate);
   int pass = selector->GetCurrentPass();
@@ -109,7 +151,7 @@ void vtkPBVRParticleMapper::Select(
   ostate->vtkglDepthMask(GL_TRUE);
   ostate->vtkglDisable(GL_BLEND);
   selector->BeginRenderProp();
-  for (auto& b : I.Blocks)
+  for (auto& b : I.Input.Blocks)
   {
     selector->UpdateMaximumPointId(b->Count);
     selector->UpdateMaximumCellId(b->Count);
@@ -127,148 +169,152 @@ void vtkPBVRParticleMapper::Select(
 bool vtkPBVRParticleMapper::DrawPassesGL(vtkOpenGLRenderWindow* win, const Frame& f, int passes)
 {
   Internals& I = *this->Impl;
-  const int w = f.Width, h = f.Height;
   vtkShaderProgram* prog = this->ReadyParticleProgram(win, f);
   if (!prog)
     return false;
-  /* The lookup table as a texture, resampled only when it changed. */
-  const bool useLut = this->UpdateLookupTexture(win);
-  if (useLut)
-  {
-    I.Lut->Activate();
-    prog->SetUniformi("lut", I.Lut->GetTextureUnit());
-    float range[2];
-    for (int k = 0; k < 2; k++)
-      range[k] = static_cast<float>(I.LutLog ? std::log10(I.LutRange[k]) : I.LutRange[k]);
-    prog->SetUniform2f("lutRange", range);
-    prog->SetUniformi("lutLog", I.LutLog ? 1 : 0);
-  }
-  vtkPBVRGL::TextureGuard lutGuard{ useLut ? I.Lut.Get() : nullptr };
+  const bool useLut = this->BindLookupTexture(win, prog, true);
+  vtkPBVRGL::TextureGuard lutGuard{ useLut ? I.Lut.Texture.Get() : nullptr };
   vtkOpenGLState* ostate = win->GetState();
   vtkPBVRGL::SavedState saved(ostate);
-
-  /* Frame-sized images. */
-  for (int k = 0; k < Internals::Slots; k++)
-  {
-    vtkPBVRGL::Size(I.PassColor[k], win, w, h, false);
-    vtkPBVRGL::Size(I.PassDepth[k], win, w, h, true);
-  }
-  vtkPBVRGL::Size(I.Sum, win, w, h, false);
-  vtkPBVRGL::Size(I.DepthSum, win, w, h, false);
-  if (I.Width != w || I.Height != h)
-  {
-    I.Width = w;
-    I.Height = h;
-    /* The textures were reallocated: attach them again. The framebuffer
-     * skips an attachment of the texture object it already holds, so the
-     * old ones are removed first (otherwise a resized view draws nothing). */
-    ostate->PushFramebufferBindings();
-    for (int k = 0; k < Internals::Slots; k++)
-    {
-      I.PassFBO[k]->SetContext(win);
-      I.PassFBO[k]->Bind();
-      I.PassFBO[k]->RemoveColorAttachments(1);
-      I.PassFBO[k]->RemoveDepthAttachment();
-      I.PassFBO[k]->AddColorAttachment(0, I.PassColor[k]);
-      I.PassFBO[k]->AddDepthAttachment(I.PassDepth[k]);
-      I.PassFBO[k]->ActivateDrawBuffers(1);
-    }
-    I.SumFBO->SetContext(win);
-    I.SumFBO->Bind();
-    I.SumFBO->RemoveColorAttachments(2);
-    I.SumFBO->AddColorAttachment(0, I.Sum);
-    I.SumFBO->AddColorAttachment(1, I.DepthSum);
-    I.SumFBO->ActivateDrawBuffers(2);
-    ostate->PopFramebufferBindings();
-  }
-  if (!I.Accumulate)
-    I.Accumulate.reset(new vtkOpenGLQuadHelper(win, nullptr, vtkPBVRAccumulateFS, ""));
-
-  /* The scene's depth: sampled where VTK keeps it (the window's render
-   * framebuffer), otherwise copied from the frame being drawn. */
-  unsigned int frameFBO = 0, frameDrawBuffer = 0;
-  ostate->GetCurrentDrawFramebufferState(frameFBO, frameDrawBuffer);
-  vtkTextureObject* sceneDepth = nullptr;
+  this->SizePassImages(win, f.Width, f.Height);
+  if (!I.GL.Accumulate)
+    I.GL.Accumulate.reset(new vtkOpenGLQuadHelper(win, nullptr, vtkPBVRAccumulateFS, ""));
   int depthOrigin[2] = { 0, 0 };
-  vtkOpenGLFramebufferObject* rfb = win->GetRenderFramebuffer();
-  if (rfb && rfb->GetFBOIndex() == frameFBO && rfb->GetMultiSamples() <= 1 &&
-    rfb->GetDepthAttachmentAsTextureObject())
-  {
-    sceneDepth = rfb->GetDepthAttachmentAsTextureObject();
-    depthOrigin[0] = f.X0;
-    depthOrigin[1] = f.Y0;
-  }
-  ostate->PushFramebufferBindings();
-  if (!sceneDepth)
-  {
-    while (glGetError() != GL_NO_ERROR)
-    {
-    }
-    ostate->vtkglBindFramebuffer(GL_READ_FRAMEBUFFER, frameFBO);
-    vtkPBVRGL::Size(I.SceneDepth, win, w, h, true);
-    I.SceneDepth->Activate();
-    glCopyTexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, f.X0, f.Y0, w, h);
-    I.SceneDepth->Deactivate();
-    if (glGetError() == GL_NO_ERROR)
-      sceneDepth = I.SceneDepth;
-    else
-      vtkWarningMacro("Could not read the scene's depth: particles are not occluded by it.");
-  }
+  vtkTextureObject* sceneDepth = this->SceneDepthTexture(win, f, depthOrigin);
 
-  /* The passes. */
+  /* The passes, each added to the sum while the next is drawn. */
+  ostate->PushFramebufferBindings();
   glEnable(GL_PROGRAM_POINT_SIZE);
-  I.SumFBO->Bind(GL_DRAW_FRAMEBUFFER);
-  ostate->vtkglViewport(0, 0, w, h);
+  I.Sums.SumFBO->Bind(GL_DRAW_FRAMEBUFFER);
+  ostate->vtkglViewport(0, 0, f.Width, f.Height);
   ostate->vtkglClearColor(0.f, 0.f, 0.f, 0.f);
   ostate->vtkglClear(GL_COLOR_BUFFER_BIT);
   if (sceneDepth)
     sceneDepth->Activate();
-  auto accumulate = [&](int slot) {
-    I.SumFBO->Bind(GL_DRAW_FRAMEBUFFER);
-    ostate->vtkglDisable(GL_DEPTH_TEST);
-    ostate->vtkglDepthMask(GL_FALSE);
-    ostate->vtkglEnable(GL_BLEND);
-    ostate->vtkglBlendFuncSeparate(GL_ONE, GL_ONE, GL_ONE, GL_ONE);
-    win->GetShaderCache()->ReadyShaderProgram(I.Accumulate->Program);
-    I.PassColor[slot]->Activate();
-    I.PassDepth[slot]->Activate();
-    I.Accumulate->Program->SetUniformi("passImage", I.PassColor[slot]->GetTextureUnit());
-    I.Accumulate->Program->SetUniformi("passDepth", I.PassDepth[slot]->GetTextureUnit());
-    I.Accumulate->Render();
-    I.PassDepth[slot]->Deactivate();
-    I.PassColor[slot]->Deactivate();
-  };
-  const int lag = Internals::Slots - 1;
+  const int slots = Internals::GLPath::Slots, lag = slots - 1;
   for (int r = 0; r < passes; r++)
   {
-    I.PassFBO[r % Internals::Slots]->Bind(GL_DRAW_FRAMEBUFFER);
-    ostate->vtkglEnable(GL_DEPTH_TEST);
-    ostate->vtkglDepthFunc(GL_LESS);
-    ostate->vtkglDepthMask(GL_TRUE);
-    ostate->vtkglDisable(GL_BLEND);
-    ostate->vtkglClearDepth(1.0);
-    ostate->vtkglClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-    win->GetShaderCache()->ReadyShaderProgram(prog);
-    prog->SetUniformi("mode", 0);
-    prog->SetUniformi("roundUp", 0);
-    prog->SetUniformi("useSceneDepth", sceneDepth ? 1 : 0);
-    if (sceneDepth)
-      prog->SetUniformi("sceneDepth", sceneDepth->GetTextureUnit());
-    prog->SetUniform2i("sceneDepthOrigin", depthOrigin);
-    for (auto& b : I.Blocks)
-    {
-      BindBlock(prog, *b, useLut, this->Shading);
-      this->LastParticleCount += DrawLevels(prog, *b, r, r + 1, f.PixelsAtUnitW);
-      b->VAO->Release();
-    }
+    this->DrawPassGL(win, prog, f, r, sceneDepth, depthOrigin, useLut);
     if (r >= lag)
-      accumulate((r - lag) % Internals::Slots);
+      this->AccumulatePassGL(win, (r - lag) % slots);
   }
   for (int r = std::max(0, passes - lag); r < passes; r++)
-    accumulate(r % Internals::Slots);
+    this->AccumulatePassGL(win, r % slots);
   if (sceneDepth)
     sceneDepth->Deactivate();
   glDisable(GL_PROGRAM_POINT_SIZE);
   ostate->PopFramebufferBindings();
   return true;
+}
+
+/* The frame-sized images: the ring of pass images and the sums, with their
+ * framebuffers attached again when the size changed. */
+void vtkPBVRParticleMapper::SizePassImages(vtkOpenGLRenderWindow* win, int w, int h)
+{
+  Internals& I = *this->Impl;
+  Internals::GLPath& G = I.GL;
+  for (int k = 0; k < Internals::GLPath::Slots; k++)
+  {
+    vtkPBVRGL::Size(G.PassColor[k], win, w, h, false);
+    vtkPBVRGL::Size(G.PassDepth[k], win, w, h, true);
+  }
+  vtkPBVRGL::Size(I.Sums.Sum, win, w, h, false);
+  vtkPBVRGL::Size(I.Sums.DepthSum, win, w, h, false);
+  if (G.Width == w && G.Height == h)
+    return;
+  G.Width = w;
+  G.Height = h;
+  /* The textures were reallocated: attach them again. The framebuffer
+   * skips an attachment of the texture object it already holds, so the
+   * old ones are removed first (otherwise a resized view draws nothing). */
+  vtkOpenGLState* ostate = win->GetState();
+  ostate->PushFramebufferBindings();
+  for (int k = 0; k < Internals::GLPath::Slots; k++)
+  {
+    G.PassFBO[k]->SetContext(win);
+    G.PassFBO[k]->Bind();
+    G.PassFBO[k]->RemoveColorAttachments(1);
+    G.PassFBO[k]->RemoveDepthAttachment();
+    G.PassFBO[k]->AddColorAttachment(0, G.PassColor[k]);
+    G.PassFBO[k]->AddDepthAttachment(G.PassDepth[k]);
+    G.PassFBO[k]->ActivateDrawBuffers(1);
+  }
+  I.Sums.SumFBO->SetContext(win);
+  I.Sums.SumFBO->Bind();
+  I.Sums.SumFBO->RemoveColorAttachments(2);
+  I.Sums.SumFBO->AddColorAttachment(0, I.Sums.Sum);
+  I.Sums.SumFBO->AddColorAttachment(1, I.Sums.DepthSum);
+  I.Sums.SumFBO->ActivateDrawBuffers(2);
+  ostate->PopFramebufferBindings();
+}
+
+/* The scene's depth as a texture: sampled where VTK keeps it (the window's
+ * render framebuffer; origin: the tile's), otherwise copied from the frame
+ * being drawn; null when it could not be read. */
+vtkTextureObject* vtkPBVRParticleMapper::SceneDepthTexture(
+  vtkOpenGLRenderWindow* win, const Frame& f, int origin[2])
+{
+  unsigned int frameFBO = 0, frameDrawBuffer = 0;
+  win->GetState()->GetCurrentDrawFramebufferState(frameFBO, frameDrawBuffer);
+  vtkOpenGLFramebufferObject* rfb = win->GetRenderFramebuffer();
+  if (rfb && rfb->GetFBOIndex() == frameFBO && rfb->GetMultiSamples() <= 1 &&
+    rfb->GetDepthAttachmentAsTextureObject())
+  {
+    origin[0] = f.X0;
+    origin[1] = f.Y0;
+    return rfb->GetDepthAttachmentAsTextureObject();
+  }
+  return this->ReadSceneDepth(win, f, false) ? this->Impl->GL.SceneDepth.Get() : nullptr;
+}
+
+/* Pass r into its slot of the ring: cleared, then every block's particles
+ * of the pass, depth-tested against each other and the scene's depth. */
+void vtkPBVRParticleMapper::DrawPassGL(vtkOpenGLRenderWindow* win, vtkShaderProgram* prog,
+  const Frame& f, int r, vtkTextureObject* sceneDepth, const int origin[2], bool useLut)
+{
+  Internals& I = *this->Impl;
+  vtkOpenGLState* ostate = win->GetState();
+  I.GL.PassFBO[r % Internals::GLPath::Slots]->Bind(GL_DRAW_FRAMEBUFFER);
+  ostate->vtkglEnable(GL_DEPTH_TEST);
+  ostate->vtkglDepthFunc(GL_LESS);
+  ostate->vtkglDepthMask(GL_TRUE);
+  ostate->vtkglDisable(GL_BLEND);
+  ostate->vtkglClearDepth(1.0);
+  ostate->vtkglClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+  win->GetShaderCache()->ReadyShaderProgram(prog);
+  prog->SetUniformi("mode", 0);
+  prog->SetUniformi("roundUp", 0);
+  prog->SetUniformi("useSceneDepth", sceneDepth ? 1 : 0);
+  if (sceneDepth)
+    prog->SetUniformi("sceneDepth", sceneDepth->GetTextureUnit());
+  prog->SetUniform2i("sceneDepthOrigin", origin);
+  for (auto& b : I.Input.Blocks)
+  {
+    BindBlock(prog, *b, useLut, this->Shading);
+    this->LastParticleCount += DrawLevels(prog, *b, r, r + 1, f.PixelsAtUnitW);
+    b->VAO->Release();
+  }
+}
+
+/* The pass image of a slot added to the sums (colour and hits, depth). */
+void vtkPBVRParticleMapper::AccumulatePassGL(vtkOpenGLRenderWindow* win, int slot)
+{
+  Internals& I = *this->Impl;
+  vtkOpenGLState* ostate = win->GetState();
+  vtkTextureObject* color = I.GL.PassColor[slot];
+  vtkTextureObject* depth = I.GL.PassDepth[slot];
+  vtkOpenGLQuadHelper* quad = I.GL.Accumulate.get();
+  I.Sums.SumFBO->Bind(GL_DRAW_FRAMEBUFFER);
+  ostate->vtkglDisable(GL_DEPTH_TEST);
+  ostate->vtkglDepthMask(GL_FALSE);
+  ostate->vtkglEnable(GL_BLEND);
+  ostate->vtkglBlendFuncSeparate(GL_ONE, GL_ONE, GL_ONE, GL_ONE);
+  win->GetShaderCache()->ReadyShaderProgram(quad->Program);
+  color->Activate();
+  depth->Activate();
+  quad->Program->SetUniformi("passImage", color->GetTextureUnit());
+  quad->Program->SetUniformi("passDepth", depth->GetTextureUnit());
+  quad->Render();
+  depth->Deactivate();
+  color->Deactivate();
 }

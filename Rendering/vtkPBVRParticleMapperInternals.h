@@ -1,7 +1,10 @@
-/* The particle mapper's private state, and the OpenGL helpers its two
- * sources share: vtkPBVRParticleMapper.cxx (the input, the choice of path,
- * the CPU path's adapter, the blend into the frame) and
- * vtkPBVRParticleMapperGL.cxx (the OpenGL passes and selection). */
+/* The particle mapper's private state, and the OpenGL helpers its sources
+ * share: vtkPBVRParticleMapper.cxx (the settings, the input, the frame's
+ * steps in Render, the choice of path, the lookup table),
+ * vtkPBVRParticleMapperCPU.cxx (the CPU path's adapter to pbvr_splat),
+ * vtkPBVRParticleMapperGL.cxx (the OpenGL passes and selection) and
+ * vtkPBVRParticleMapperFrame.cxx (the scene's depth, the sums, and their
+ * mean blended into the frame). */
 #ifndef vtkPBVRParticleMapperInternals_h
 #define vtkPBVRParticleMapperInternals_h
 
@@ -9,6 +12,7 @@
 #include "vtkPBVRParticleMapper.h"
 
 #include "pbvr_splat.h"
+#include "vtkPBVRColorTable.h"
 #include "vtkPBVRPassCompositor.h"
 
 #include "vtkMatrix3x3.h"
@@ -91,7 +95,7 @@ struct SavedState
 
 /* The view of one frame: VTK's key matrices (transposed, as OpenGL takes
  * them) and the tile's size and origin. */
-struct vtkPBVRParticleMapper::Frame
+struct vtkPBVRParticleFrame
 {
   vtkNew<vtkMatrix4x4> MCDC, MCVC;
   vtkNew<vtkMatrix3x3> Normals;
@@ -100,86 +104,107 @@ struct vtkPBVRParticleMapper::Frame
   int Width = 0, Height = 0, X0 = 0, Y0 = 0;
 };
 
+/* The mapper's state, by concern: where a change goes. */
 struct vtkPBVRParticleMapper::Internals
 {
-  std::vector<std::unique_ptr<vtkPBVRParticleBlock>> Blocks;
-  vtkMTimeType BlocksTime = 0;
-  vtkDataObject* BlocksInput = nullptr;
-  bool WarnedNoColors = false;
-  // Frame-sized GPU images: a copy of the scene's depth (when it cannot be
-  // sampled where it is), one pass (colour + depth) and the running sum.
-  int Width = 0, Height = 0;
-  // The pass images are a ring of Slots: pass r is added to the sum while
-  // pass r + 1 is drawn, so the rasteriser is not waited for at every pass.
-  static constexpr int Slots = 2;
-  vtkSmartPointer<vtkTextureObject> SceneDepth, Sum, DepthSum, PassColor[Slots], PassDepth[Slots];
-  vtkNew<vtkOpenGLFramebufferObject> PassFBO[Slots], SumFBO;
-  std::unique_ptr<vtkOpenGLQuadHelper> Accumulate, Resolve, Depth;
-  float MaxPointSize = 0.f;
-  // The lookup table sampled over its range (LutSize RGBA entries), remade
-  // when the table changes: a colour edit costs one frame, no upload.
-  static constexpr int LutSize = 4096;
-  std::vector<unsigned char> LutBytes;
-  vtkMTimeType LutTime = 0;
-  vtkScalarsToColors* LutTable = nullptr;
-  double LutRange[2] = { 0.0, 1.0 };
-  bool LutLog = false;
-  vtkSmartPointer<vtkTextureObject> Lut; // LutBytes on the GPU
-  vtkMTimeType LutTextureTime = 0;
-  // The CPU path's images: the scene's depth read back, the sums.
-  std::vector<float> HostDepth, HostSum, HostDepthSum;
-  // Several ranks: which pixels this one shows, their passes composited.
-  std::unique_ptr<vtkPBVRPassCompositor> Compositor;
-  vtkPBVRPassCompositor* FrameRanks = nullptr; // this frame's: null where this rank draws alone
-  bool WarnedTiles = false;
-  struct Workspace
-  {
-    void operator()(pbvr_splat_workspace* ws) const { pbvr_splat_workspace_free(ws); }
-  };
-  std::unique_ptr<pbvr_splat_workspace, Workspace> Splat{ pbvr_splat_workspace_new() };
-  std::string LoggedPath; // the choice logged (once per choice and reason)
-  std::string Renderer;   // GL_RENDERER, read once per context
+  /* The input: its particle blocks (host arrays, and GL buffers once the
+   * OpenGL path or a selection drew them), read again when it changes. */
+  vtkPBVRParticleInput Input;
 
-  /* The particles (the input changed). */
-  void ReleaseBlocks()
+  /* The lookup table sampled over its range (vtkPBVRColorTable: Size RGBA
+   * entries at the middles of equal steps), remade when the table changes
+   * (a colour edit costs one frame, no upload); both paths read it, the
+   * OpenGL path and selection as a texture. */
+  struct LookupTable
   {
-    for (auto& b : this->Blocks)
-      b->ReleaseGL();
-    this->Blocks.clear();
-    this->BlocksTime = 0;
-    this->BlocksInput = nullptr;
-  }
+    vtkPBVRColorTable::Table Sampled;
+    vtkScalarsToColors* Source = nullptr; // the table sampled (not owned)
+    vtkMTimeType Time = 0;                // its time then
+    vtkSmartPointer<vtkTextureObject> Texture;
+    vtkMTimeType TextureTime = 0; // the sampling the texture holds
+  } Lut;
+
+  /* The OpenGL path: the pass images (colour + depth) and their
+   * framebuffers, a ring of Slots: pass r is added to the sum while pass
+   * r + 1 is drawn, so the rasteriser is not waited for at every pass; the
+   * quad that adds a pass to the sum; a copy of the scene's depth (when it
+   * cannot be sampled where VTK keeps it). */
+  struct GLPath
+  {
+    static constexpr int Slots = 2;
+    int Width = 0, Height = 0; // the size the framebuffers were attached at
+    vtkSmartPointer<vtkTextureObject> PassColor[Slots], PassDepth[Slots], SceneDepth;
+    vtkNew<vtkOpenGLFramebufferObject> PassFBO[Slots];
+    std::unique_ptr<vtkOpenGLQuadHelper> Accumulate;
+  } GL;
+
+  /* The CPU path: the splatter's pass images kept between frames, and the
+   * scene's depth read back (also under several ranks on the OpenGL path). */
+  struct CPUPath
+  {
+    struct Workspace
+    {
+      void operator()(pbvr_splat_workspace* ws) const { pbvr_splat_workspace_free(ws); }
+    };
+    std::unique_ptr<pbvr_splat_workspace, Workspace> Splat{ pbvr_splat_workspace_new() };
+    std::vector<float> SceneDepth;
+  } CPU;
+
+  /* The frame's accumulation, both paths: the sums of colour and hits and
+   * of depth on the GPU (the OpenGL passes add into them through the
+   * framebuffer; the CPU's sums are uploaded into them), their host copies,
+   * and the two quads that blend the mean into the frame. */
+  struct Accumulation
+  {
+    vtkSmartPointer<vtkTextureObject> Sum, DepthSum;
+    vtkNew<vtkOpenGLFramebufferObject> SumFBO;
+    std::vector<float> HostSum, HostDepthSum;
+    std::unique_ptr<vtkOpenGLQuadHelper> Resolve, Depth;
+  } Sums;
+
+  /* Several ranks: which pixels this one shows, their passes composited. */
+  struct Ranks
+  {
+    std::unique_ptr<vtkPBVRPassCompositor> Compositor;
+    vtkPBVRPassCompositor* Frame = nullptr; // this frame's: null where this rank draws alone
+    bool WarnedTiles = false;
+  } Ranks;
+
+  /* The context and the choice of path. */
+  float MaxPointSize = 0.f;
+  std::string Renderer;   // GL_RENDERER, read once per context
+  std::string LoggedPath; // the choice logged (once per choice and reason)
 
   /* Everything on the GPU (the window goes). */
   void Release(vtkWindow* win)
   {
-    for (auto& b : this->Blocks)
+    for (auto& b : this->Input.Blocks)
       b->ReleaseGL();
-    for (int k = 0; k < Slots; k++)
-      for (auto* t : { &this->PassColor[k], &this->PassDepth[k] })
-      {
-        if (*t)
-          (*t)->ReleaseGraphicsResources(win);
-        *t = nullptr;
-      }
-    for (auto* t : { &this->SceneDepth, &this->Sum, &this->DepthSum, &this->Lut })
-    {
-      if (*t)
-        (*t)->ReleaseGraphicsResources(win);
-      *t = nullptr;
-    }
-    for (int k = 0; k < Slots; k++)
-      this->PassFBO[k]->ReleaseGraphicsResources(win);
-    this->SumFBO->ReleaseGraphicsResources(win);
-    for (auto* q : { &this->Accumulate, &this->Resolve, &this->Depth })
+    for (int k = 0; k < GLPath::Slots; k++)
+      for (auto* t : { &this->GL.PassColor[k], &this->GL.PassDepth[k] })
+        ReleaseTexture(*t, win);
+    for (auto* t : { &this->GL.SceneDepth, &this->Sums.Sum, &this->Sums.DepthSum, &this->Lut.Texture })
+      ReleaseTexture(*t, win);
+    for (int k = 0; k < GLPath::Slots; k++)
+      this->GL.PassFBO[k]->ReleaseGraphicsResources(win);
+    this->Sums.SumFBO->ReleaseGraphicsResources(win);
+    for (auto* q : { &this->GL.Accumulate, &this->Sums.Resolve, &this->Sums.Depth })
     {
       if (*q)
         (*q)->ReleaseGraphicsResources(win);
       q->reset();
     }
-    this->LutTextureTime = 0;
-    this->Width = this->Height = 0;
+    this->Lut.TextureTime = 0;
+    this->GL.Width = this->GL.Height = 0;
     this->Renderer.clear();
+  }
+
+private:
+  static void ReleaseTexture(vtkSmartPointer<vtkTextureObject>& t, vtkWindow* win)
+  {
+    if (t)
+      t->ReleaseGraphicsResources(win);
+    t = nullptr;
   }
 };
 
