@@ -6,7 +6,7 @@ foreach(exe IN ITEMS PVPYTHON PVBATCH)
     string(TOLOWER ${exe} name)
     add_test(NAME filter.${name}
       COMMAND ${PBVR_${exe}} ${CMAKE_CURRENT_SOURCE_DIR}/test_filter.py
-              $<TARGET_FILE:PBVR> $<TARGET_FILE:pbvr-bench> ${PROJECT_SOURCE_DIR}/../shared/data)
+              $<TARGET_FILE:PBVR> $<TARGET_FILE:pbvr-bench> ${PBVR_DATA_DIR})
     set_tests_properties(filter.${name} PROPERTIES TIMEOUT 300 LABELS filter)
   endif()
 endforeach()
@@ -32,11 +32,11 @@ foreach(exe IN ITEMS PVPYTHON PVBATCH)
 endforeach()
 
 # The view deciding what is sampled: orbits, zooms, pans, one eighth, and
-# SPX's brightness across zooms (skipped without ../shared/data).
+# SPX's brightness across zooms (skipped without PBVR_DATA_DIR/spx.vtu).
 if(PBVR_PVPYTHON)
   add_test(NAME representation.view
     COMMAND ${PBVR_PVPYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/test_view_sampling.py
-            $<TARGET_FILE:PBVR> ${CMAKE_CURRENT_BINARY_DIR} ${PROJECT_SOURCE_DIR}/../shared/data)
+            $<TARGET_FILE:PBVR> ${CMAKE_CURRENT_BINARY_DIR} ${PBVR_DATA_DIR})
   set_tests_properties(representation.view PROPERTIES TIMEOUT 300 LABELS render
     PASS_REGULAR_EXPRESSION "PBVR_VIEW_SAMPLING_OK" FAIL_REGULAR_EXPRESSION "FAIL ;Traceback")
 endif()
@@ -72,73 +72,105 @@ if(PBVR_PARAVIEW)
     FAIL_REGULAR_EXPRESSION "PBVR_GUI_FAIL;Traceback;Success =  false")
 endif()
 
-# spx.vtu opened, then PBVR picked, a colour-map edit, a preset and a custom
-# rescale (opacity too) done in the GUI by XML playback, each checked from the
-# Python shell (gui_pbvr_check.py): picture, NumberOfSamplings, a baseline.
+# The meshes the synthetic variants of the GUI and MPI tests read in place of
+# SPX and Blunt Fin (make_meshes.py: pbvr-make-mesh's Marschner-Lobb field
+# under a Gaussian peak), made again by the fixture before them.
+set(PBVR_MESHES ${CMAKE_CURRENT_BINARY_DIR}/meshes)
+if(PBVR_PVPYTHON)
+  add_test(NAME synthetic.meshes
+    COMMAND ${PBVR_PVPYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/make_meshes.py $<TARGET_FILE:pbvr-make-mesh> ${PBVR_MESHES})
+  set_tests_properties(synthetic.meshes PROPERTIES TIMEOUT 60 FIXTURES_SETUP pbvr_meshes
+    PASS_REGULAR_EXPRESSION "PBVR_MESHES_OK" FAIL_REGULAR_EXPRESSION "FAIL ;Traceback")
+endif()
+
+# The GUI tests that open a mesh: on SPX where PBVR_DATA_DIR has it (gui.NAME)
+# and always on the synthetic mesh, peak-16.vtu (gui.NAME.synthetic), each
+# with its own baseline where it compares with one.
+set(pbvr_gui_meshes)
+if(EXISTS ${PBVR_DATA_DIR}/spx.vtu)
+  list(APPEND pbvr_gui_meshes "spx|${PBVR_DATA_DIR}/spx.vtu|density|gui-spx-pbvr.png|")
+endif()
+list(APPEND pbvr_gui_meshes "synthetic|${PBVR_MESHES}/peak-16.vtu|scalar|gui-synthetic-pbvr.png|.synthetic")
+function(pbvr_gui_test name xml pass mesh)
+  string(REPLACE "|" ";" m "${mesh}")
+  list(GET m 1 file)
+  list(GET m 2 array)
+  list(GET m 3 baseline)
+  list(GET m 4 suffix)
+  string(REPLACE "." "_" dir "gui_${name}${suffix}")
+  add_test(NAME gui.${name}${suffix}
+    COMMAND ${PBVR_PARAVIEW} --dr --plugin-search-paths=$<TARGET_FILE_DIR:PBVR> --plugins=PBVR
+            --script=${CMAKE_CURRENT_SOURCE_DIR}/gui_pbvr_setup.py
+            --test-script=${CMAKE_CURRENT_BINARY_DIR}/${xml} --exit)
+  set_tests_properties(gui.${name}${suffix} PROPERTIES TIMEOUT 300 LABELS gui
+    ENVIRONMENT "PBVR_GUI_DATA=${file};PBVR_GUI_ARRAY=${array};PBVR_GUI_DIR=${CMAKE_CURRENT_BINARY_DIR}/${dir};PBVR_GUI_BASELINE=${PROJECT_SOURCE_DIR}/Testing/Data/Baseline/${baseline}"
+    PASS_REGULAR_EXPRESSION "${pass}"
+    SKIP_REGULAR_EXPRESSION "PBVR_GUI_SKIP"
+    FAIL_REGULAR_EXPRESSION "PBVR_GUI_FAIL;Traceback;Success =  false;event FAILED;Couldn.t find object")
+  if(suffix)
+    set_tests_properties(gui.${name}${suffix} PROPERTIES FIXTURES_REQUIRED pbvr_meshes)
+  endif()
+endfunction()
+
 if(PBVR_PARAVIEW)
+  # The mesh opened, then PBVR picked, a colour-map edit, a preset and a
+  # custom rescale (opacity too) done in the GUI by XML playback, each checked
+  # from the Python shell (gui_pbvr_check.py): picture, NumberOfSamplings, a
+  # baseline.
   configure_file(gui_pbvr.xml.in gui_pbvr.xml @ONLY)
-  add_test(NAME gui.pbvr
-    COMMAND ${PBVR_PARAVIEW} --dr --plugin-search-paths=$<TARGET_FILE_DIR:PBVR> --plugins=PBVR
-            --script=${CMAKE_CURRENT_SOURCE_DIR}/gui_pbvr_setup.py
-            --test-script=${CMAKE_CURRENT_BINARY_DIR}/gui_pbvr.xml --exit)
-  set_tests_properties(gui.pbvr PROPERTIES TIMEOUT 300 LABELS gui
-    ENVIRONMENT "PBVR_GUI_DATA=${PROJECT_SOURCE_DIR}/../shared/data/spx.vtu;PBVR_GUI_DIR=${CMAKE_CURRENT_BINARY_DIR}/gui_pbvr;PBVR_GUI_BASELINE=${PROJECT_SOURCE_DIR}/Testing/Data/Baseline/gui-spx-pbvr.png"
-    PASS_REGULAR_EXPRESSION "PBVR_GUI_PBVR_OK"
-    SKIP_REGULAR_EXPRESSION "PBVR_GUI_SKIP"
-    FAIL_REGULAR_EXPRESSION "PBVR_GUI_FAIL;Traceback;Success =  false;event FAILED;Couldn.t find object")
-endif()
-
-# The Sampling Method combo box in the properties panel, clicked to Layered
-# and to Layered (paper) by XML playback: each click samples again and draws.
-if(PBVR_PARAVIEW)
+  # The Sampling Method combo box in the properties panel, clicked to Layered
+  # and to Layered (paper) by XML playback: each click samples again and draws.
   configure_file(gui_sampling_method.xml.in gui_sampling_method.xml @ONLY)
-  add_test(NAME gui.sampling_method
-    COMMAND ${PBVR_PARAVIEW} --dr --plugin-search-paths=$<TARGET_FILE_DIR:PBVR> --plugins=PBVR
-            --script=${CMAKE_CURRENT_SOURCE_DIR}/gui_pbvr_setup.py
-            --test-script=${CMAKE_CURRENT_BINARY_DIR}/gui_sampling_method.xml --exit)
-  set_tests_properties(gui.sampling_method PROPERTIES TIMEOUT 300 LABELS gui
-    ENVIRONMENT "PBVR_GUI_DATA=${PROJECT_SOURCE_DIR}/../shared/data/spx.vtu;PBVR_GUI_DIR=${CMAKE_CURRENT_BINARY_DIR}/gui_sampling_method"
-    PASS_REGULAR_EXPRESSION "PBVR_GUI_SAMPLING_OK"
-    SKIP_REGULAR_EXPRESSION "PBVR_GUI_SKIP"
-    FAIL_REGULAR_EXPRESSION "PBVR_GUI_FAIL;Traceback;Success =  false;event FAILED;Couldn.t find object")
-endif()
-
-# The mouse in the render view: a right-button drag zooms in and the still
-# frame samples for the view; a left-button drag orbits and samples nothing.
-if(PBVR_PARAVIEW)
+  # The mouse in the render view: a right-button drag zooms in and the still
+  # frame samples for the view; a left-button drag orbits and samples nothing.
   configure_file(gui_view_zoom.xml.in gui_view_zoom.xml @ONLY)
-  add_test(NAME gui.view_zoom
-    COMMAND ${PBVR_PARAVIEW} --dr --plugin-search-paths=$<TARGET_FILE_DIR:PBVR> --plugins=PBVR
-            --script=${CMAKE_CURRENT_SOURCE_DIR}/gui_pbvr_setup.py
-            --test-script=${CMAKE_CURRENT_BINARY_DIR}/gui_view_zoom.xml --exit)
-  set_tests_properties(gui.view_zoom PROPERTIES TIMEOUT 300 LABELS gui
-    ENVIRONMENT "PBVR_GUI_DATA=${PROJECT_SOURCE_DIR}/../shared/data/spx.vtu;PBVR_GUI_DIR=${CMAKE_CURRENT_BINARY_DIR}/gui_view_zoom"
-    PASS_REGULAR_EXPRESSION "PBVR_GUI_VIEW_OK"
-    SKIP_REGULAR_EXPRESSION "PBVR_GUI_SKIP"
-    FAIL_REGULAR_EXPRESSION "PBVR_GUI_FAIL;Traceback;Success =  false;event FAILED;Couldn.t find object")
+  foreach(mesh IN LISTS pbvr_gui_meshes)
+    pbvr_gui_test(pbvr gui_pbvr.xml "PBVR_GUI_PBVR_OK" "${mesh}")
+    pbvr_gui_test(sampling_method gui_sampling_method.xml "PBVR_GUI_SAMPLING_OK" "${mesh}")
+    pbvr_gui_test(view_zoom gui_view_zoom.xml "PBVR_GUI_VIEW_OK" "${mesh}")
+  endforeach()
 endif()
 
-# Distributed sampling and rendering under ParaView's MPI (pvbatch), 1, 2 and 4 ranks.
+# Distributed sampling and rendering under ParaView's MPI (pvbatch), 1, 2 and
+# 4 ranks, and a pvserver of 2 ranks driven from pvpython: on SPX and Blunt
+# Fin where PBVR_DATA_DIR has them (mpi.pvbatch, mpi.pvserver), and always on
+# the synthetic meshes (mpi.pvbatch.synthetic, mpi.pvserver.synthetic).
 find_program(PBVR_MPIEXEC mpiexec)
-if(PBVR_PVPYTHON AND PBVR_PVBATCH AND PBVR_MPIEXEC)
-  add_test(NAME mpi.pvbatch
-    COMMAND ${PBVR_PVPYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/test_mpi.py
-            $<TARGET_FILE:PBVR> ${PBVR_MPIEXEC} ${PBVR_PVBATCH} ${PROJECT_SOURCE_DIR}/../shared/data
-            ${CMAKE_CURRENT_BINARY_DIR})
-  set_tests_properties(mpi.pvbatch PROPERTIES TIMEOUT 600 LABELS mpi SKIP_RETURN_CODE 77
-    PASS_REGULAR_EXPRESSION "PBVR_MPI_OK" FAIL_REGULAR_EXPRESSION "FAIL ;Traceback")
-endif()
-
-# A pvserver with 2 ranks driven from pvpython.
 find_program(PBVR_PVSERVER pvserver)
-if(PBVR_PVPYTHON AND PBVR_PVSERVER AND PBVR_MPIEXEC)
-  add_test(NAME mpi.pvserver
-    COMMAND ${PBVR_PVPYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/test_pvserver.py
-            $<TARGET_FILE:PBVR> ${PBVR_MPIEXEC} ${PBVR_PVSERVER} ${PROJECT_SOURCE_DIR}/../shared/data
-            ${CMAKE_CURRENT_BINARY_DIR})
-  set_tests_properties(mpi.pvserver PROPERTIES TIMEOUT 300 LABELS mpi SKIP_RETURN_CODE 77
-    PASS_REGULAR_EXPRESSION "PBVR_PVSERVER_OK" FAIL_REGULAR_EXPRESSION "FAIL ;Traceback")
+set(pbvr_mpi_meshes)
+if(EXISTS ${PBVR_DATA_DIR}/spx.vtu AND EXISTS ${PBVR_DATA_DIR}/bluntfin_tets.vtu)
+  list(APPEND pbvr_mpi_meshes "|${CMAKE_CURRENT_BINARY_DIR}|${PBVR_DATA_DIR}/spx.vtu|density|4|${PBVR_DATA_DIR}/bluntfin_tets.vtu|Density|3")
 endif()
+list(APPEND pbvr_mpi_meshes ".synthetic|${CMAKE_CURRENT_BINARY_DIR}/mpi_synthetic|${PBVR_MESHES}/peak-16.vtu|scalar|4|${PBVR_MESHES}/peak-10.vtu|scalar|3")
+foreach(mesh IN LISTS pbvr_mpi_meshes)
+  string(REPLACE "|" ";" m "${mesh}")
+  list(GET m 0 suffix)
+  list(GET m 1 out)
+  list(SUBLIST m 2 6 cases)
+  list(GET m 2 first)
+  list(GET m 3 first_array)
+  if(PBVR_PVPYTHON AND PBVR_PVBATCH AND PBVR_MPIEXEC)
+    add_test(NAME mpi.pvbatch${suffix}
+      COMMAND ${PBVR_PVPYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/test_mpi.py
+              $<TARGET_FILE:PBVR> ${PBVR_MPIEXEC} ${PBVR_PVBATCH} ${out} ${cases})
+    set_tests_properties(mpi.pvbatch${suffix} PROPERTIES TIMEOUT 600 LABELS mpi SKIP_RETURN_CODE 77
+      PASS_REGULAR_EXPRESSION "PBVR_MPI_OK" FAIL_REGULAR_EXPRESSION "FAIL ;Traceback")
+  endif()
+  if(PBVR_PVPYTHON AND PBVR_PVSERVER AND PBVR_MPIEXEC)
+    add_test(NAME mpi.pvserver${suffix}
+      COMMAND ${PBVR_PVPYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/test_pvserver.py
+              $<TARGET_FILE:PBVR> ${PBVR_MPIEXEC} ${PBVR_PVSERVER} ${first} ${first_array} ${out})
+    set_tests_properties(mpi.pvserver${suffix} PROPERTIES TIMEOUT 300 LABELS mpi SKIP_RETURN_CODE 77
+      PASS_REGULAR_EXPRESSION "PBVR_PVSERVER_OK" FAIL_REGULAR_EXPRESSION "FAIL ;Traceback")
+  endif()
+  if(suffix)
+    foreach(t IN ITEMS mpi.pvbatch${suffix} mpi.pvserver${suffix})
+      if(TEST ${t})
+        set_tests_properties(${t} PROPERTIES FIXTURES_REQUIRED pbvr_meshes)
+      endif()
+    endforeach()
+  endif()
+endforeach()
 
 # Bad input: the errors and warnings a user gets, asserted by their text.
 if(PBVR_PVPYTHON)

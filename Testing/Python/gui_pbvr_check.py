@@ -15,11 +15,14 @@ MIN_FILLED of its pixels) and what the step must do:
                   NumberOfSamplings did not (a colour edit only redraws);
   opacity:        the opacity function's range is the one typed in, the
                   picture changed, NumberOfSamplings grew by exactly 1, and
-                  the screenshot matches Testing/Data/Baseline/gui-spx-pbvr.png
-                  within an RMSE of MAX_BASELINE_RMSE (0-255 levels, RGB); a
+                  the screenshot matches the baseline (PBVR_GUI_BASELINE:
+                  Testing/Data/Baseline/gui-spx-pbvr.png for spx.vtu,
+                  gui-synthetic-pbvr.png for make_meshes.py's peak-16.vtu) within an RMSE of MAX_BASELINE_RMSE (0-255 levels, RGB); a
                   missing baseline fails (PBVR_GUI_WRITE_BASELINE=1 in the
                   environment writes it from a run whose other checks pass).
-State between the steps is in PBVR_GUI_DIR/state.json (made by
+The source is the file PBVR_GUI_DATA opened (named after it, as the GUI
+names it), coloured by PBVR_GUI_ARRAY (density: SPX's; scalar: the synthetic
+mesh's). State between the steps is in PBVR_GUI_DIR/state.json (made by
 gui_pbvr_setup.py). Output, to the process's stdout (the shell captures
 print): "PBVR_GUI_FAIL ..." for each failed check, "PBVR_GUI_PBVR_OK" once at
 the end when every check of every step passed.
@@ -54,6 +57,8 @@ step = globals().get("PBVR_STEP", "?")
 out_dir = os.environ["PBVR_GUI_DIR"]
 state_path = os.path.join(out_dir, "state.json")
 baseline = os.environ["PBVR_GUI_BASELINE"]
+source_name = os.path.basename(os.environ["PBVR_GUI_DATA"])
+array_name = os.environ.get("PBVR_GUI_ARRAY", "density")
 write = sys.__stdout__.write
 failures = []
 
@@ -108,18 +113,18 @@ def check():
         state = json.load(f)
     previous = state["steps"][-1] if state["steps"] else None
     view = GetActiveView()
-    source = FindSource("spx.vtu")
+    source = FindSource(source_name)
     if view is None or source is None:
-        fail("no render view or no spx.vtu source")
+        fail("no render view or no %s source" % source_name)
         return state
     display = GetDisplayProperties(source, view)
-    lut = GetColorTransferFunction("density")
-    pwf = GetOpacityTransferFunction("density")
+    lut = GetColorTransferFunction(array_name)
+    pwf = GetOpacityTransferFunction(array_name)
 
     if display.Representation != "PBVR":
         fail("the representation is %s, not PBVR" % display.Representation)
-    if list(display.ColorArrayName) != ["POINTS", "density"]:
-        fail("the display is coloured by %s, not density" % list(display.ColorArrayName))
+    if list(display.ColorArrayName) != ["POINTS", array_name]:
+        fail("the display is coloured by %s, not %s" % (list(display.ColorArrayName), array_name))
 
     t0 = time.time()
     Render(view)  # what the GUI edit asked for, at the view's own size

@@ -1,10 +1,12 @@
-"""Set-up of the GUI test gui.pbvr (paraview --script): only what File > Open
-of spx.vtu and Apply give (the reader, named after the file as the GUI names
-it, shown with its defaults, coloured by density, rendered); no PBVR property
-is set here. gui_pbvr.xml then does the rest as a person would.
+"""Set-up of the GUI tests gui.pbvr, gui.sampling_method and gui.view_zoom
+(paraview --script): only what File > Open of the .vtu and Apply give (the
+reader, named after the file as the GUI names it, shown with its defaults,
+coloured by its point array, rendered); no PBVR property is set here. The
+test's XML then does the rest as a person would.
 
 Reads from the environment (ctest's ENVIRONMENT property sets them):
-  PBVR_GUI_DATA  the spx.vtu to open; when it is absent, prints
+  PBVR_GUI_DATA  the .vtu to open (spx.vtu, or the .synthetic variants'
+                 peak-16.vtu, make_meshes.py); when it is absent, prints
                  PBVR_GUI_SKIP and ends the process (ctest skips the test)
   PBVR_GUI_DIR   the folder for the state file and the screenshots, emptied here
 """

@@ -1,9 +1,13 @@
 """Distributed sampling and rendering do not depend on the partition.
 
-  pvpython test_mpi.py PLUGIN MPIEXEC PVBATCH DATA_DIR OUT_DIR
+  pvpython test_mpi.py PLUGIN MPIEXEC PVBATCH OUT_DIR FILE ARRAY PIECES FILE ARRAY PIECES
 
-Writes SPX in 4 pieces and Blunt Fin in 3 (.pvtu, cells split by
-vtkExtractUnstructuredGridPiece), runs mpi_sample.py under
+Two meshes, each a .vtu that is written here in PIECES pieces (.pvtu, cells
+split by vtkExtractUnstructuredGridPiece) or a .pvtu of PIECES pieces read
+as it is: mpi.pvbatch gives SPX in 4 pieces and Blunt Fin in 3 (the
+figures below are SPX's), mpi.pvbatch.synthetic the meshes make_meshes.py
+makes, peak-16.vtu in 4 and peak-10.vtu in 3 (the figures on them are
+listed in docs/testing.md); the first is the one rendered. Runs mpi_sample.py under
 `mpiexec -np N pvbatch` for N = 1, 2 and 4 (--oversubscribe on 2 cores) and
 checks that the sorted particle positions of EXACT and LAYERED are identical
 for every N, and that every rank holding pieces made particles. Then renders
@@ -41,9 +45,9 @@ the 1-rank picture. The grid zoomed 3 times with the view sizing the
 particles ("grid-zoom"): every rank samples once more for the view, with
 particles of 0.7 to 1.5 pixels, and the 2-rank picture, composited or
 gathered, is the 1-rank picture pixel for pixel; so is the 5-rank one of
-SPX's 4 pieces (a rank with no cells) under the default Particle Budget,
-whose count is an all-reduce every rank makes. Exits 77 (skip) without
-the datasets.
+the first mesh's 4 pieces (a rank with no cells) under the default Particle
+Budget, whose count is an all-reduce every rank makes. Exits 77 (skip) when
+a mesh is missing.
 """
 import os
 import subprocess
@@ -52,18 +56,27 @@ import sys
 import numpy as np
 from pbvr_pieces import write_pieces
 
-plugin, mpiexec, pvbatch, data, out = sys.argv[1:6]
-sets = [("spx.vtu", "density", 4), ("bluntfin_tets.vtu", "Density", 3)]
-if not all(os.path.exists(os.path.join(data, f)) for f, _, _ in sets):
-    print("SKIP: %s has no spx.vtu / bluntfin_tets.vtu" % data)
+plugin, mpiexec, pvbatch, out = sys.argv[1:5]
+sets = [(f, array, int(pieces)) for f, array, pieces in zip(sys.argv[5::3], sys.argv[6::3], sys.argv[7::3])]
+if len(sets) != 2:
+    sys.exit("test_mpi.py: two meshes wanted (FILE ARRAY PIECES twice), got %s" % sys.argv[5:])
+missing = [f for f, _, _ in sets if not os.path.exists(f)]
+if missing:
+    print("SKIP: %s absent" % ", ".join(missing))
     sys.exit(77)
+os.makedirs(out, exist_ok=True)
 for old in os.listdir(out):  # results of an earlier run must not pass for this one's
     if old.endswith(".npy"):
         os.remove(os.path.join(out, old))
 cases = []
+names = {}  # the name mpi_sample.py gives a mesh -> its pieces
 for f, array, pieces in sets:
-    cases += [write_pieces(os.path.join(data, f), os.path.join(out, f.replace(".vtu", ".pvtu")), pieces),
-              array]
+    if f.endswith(".pvtu"):
+        pvtu = f
+    else:
+        pvtu = write_pieces(f, os.path.join(out, os.path.basename(f).replace(".vtu", ".pvtu")), pieces)
+    names[os.path.splitext(os.path.basename(pvtu))[0]] = pieces
+    cases += [pvtu, array]
 script = os.path.join(os.path.dirname(os.path.abspath(__file__)), "mpi_sample.py")
 # pvpython initialised MPI itself: its Open MPI variables must not reach mpiexec.
 env = {k: v for k, v in os.environ.items() if not k.startswith(("OMPI_", "PMIX_", "OPAL_"))}
@@ -78,10 +91,9 @@ for n in (1, 2, 4):
         failures.append("mpiexec -np %d exited %d" % (n, run.returncode))
     for l in lines:
         makers = l.split("made on ranks")[1].split()
-        if len(makers) != min(n, 3 if "bluntfin" in l else 4):
+        if len(makers) != min(n, names[l.split()[0]]):
             failures.append("with %d ranks, not every rank that holds pieces sampled: %s" % (n, l))
-for f, _, _ in sets:
-    name = f.replace(".vtu", "")
+for name in names:
     for method in ("Exact", "Layered"):
         sets_ = {n: np.load("%s/%s-%s-np%d.npy" % (out, name, method, n)) for n in (1, 2, 4)
                  if os.path.exists("%s/%s-%s-np%d.npy" % (out, name, method, n))}

@@ -1,8 +1,9 @@
 """The filter in a pvserver session with 2 ranks, driven from pvpython.
 
-  pvpython test_pvserver.py PLUGIN MPIEXEC PVSERVER DATA_DIR OUT_DIR
+  pvpython test_pvserver.py PLUGIN MPIEXEC PVSERVER FILE ARRAY OUT_DIR
 
-Writes SPX in 4 pieces (.pvtu), starts `mpiexec -np 2 pvserver` on a free
+Writes FILE (a .vtu: SPX for mpi.pvserver, make_meshes.py's peak-16.vtu for
+mpi.pvserver.synthetic) in 4 pieces (.pvtu), or reads a .pvtu as it is, starts `mpiexec -np 2 pvserver` on a free
 port, connects, loads the plugin on the server, samples the pieces (EXACT,
 R = 16, P = 256) and checks that the particle count equals the builtin
 session's on the same file, and that the PBVR representation's screenshot
@@ -13,7 +14,7 @@ server's ranks chose it (their TRACE log, --log), and the two screenshots
 are the same and show the particles. The grid shown with PBVR, rendered
 on the server, zoomed 4 times by the client's camera: the first still
 frame samples again for the view, with particles of 0.7 to 1.5 pixels.
-Exits 77 (skip) without SPX.
+Exits 77 (skip) without FILE.
 """
 import os
 import socket
@@ -23,12 +24,13 @@ import time
 
 from pbvr_pieces import write_pieces
 
-plugin, mpiexec, pvserver, data, out = sys.argv[1:6]
-spx = os.path.join(data, "spx.vtu")
-if not os.path.exists(spx):
-    print("SKIP: %s has no spx.vtu" % data)
+plugin, mpiexec, pvserver, mesh, array_name, out = sys.argv[1:7]
+if not os.path.exists(mesh):
+    print("SKIP: %s absent" % mesh)
     sys.exit(77)
-pvtu = write_pieces(spx, os.path.join(out, "spx-server.pvtu"), 4)
+os.makedirs(out, exist_ok=True)
+pvtu = mesh if mesh.endswith(".pvtu") else write_pieces(
+    mesh, os.path.join(out, os.path.basename(mesh).replace(".vtu", "-server.pvtu")), 4)
 
 from paraview.simple import *  # noqa: E402
 
@@ -36,7 +38,7 @@ from paraview.simple import *  # noqa: E402
 def sample():
     reader = XMLPartitionedUnstructuredGridReader(FileName=[pvtu])
     pbvr = PBVRLayeredSampling(Input=reader)
-    pbvr.Scalars = ["POINTS", "density"]
+    pbvr.Scalars = ["POINTS", array_name]
     pbvr.SamplingMethod = "Exact"
     pbvr.RepeatLevel = 16
     pbvr.ImageResolution = 256
@@ -123,7 +125,7 @@ try:
     view.ViewSize = [128, 128]
     view.RemoteRenderThreshold = 0
     grid = Show(reader, view)
-    ColorBy(grid, ("POINTS", "density"))
+    ColorBy(grid, ("POINTS", array_name))
     grid.SetRepresentationType("PBVR")
     view.ResetCamera()
     Render(view)
