@@ -6,7 +6,7 @@ vtk_module_add_module(PBVR::Filters
   FORCE_STATIC
   CLASSES vtkPBVRLayeredSamplingFilter
   SOURCES vtkPBVRKeptMesh.cxx vtkPBVRScenePlan.cxx vtkPBVRParticleOutput.cxx
-  HEADERS vtkPBVRParticleFields.h
+  HEADERS vtkPBVRParticleFields.h vtkPBVRColorTable.h
   PRIVATE_HEADERS vtkPBVRKeptMesh.h vtkPBVRScenePlan.h vtkPBVRParticleOutput.h)
 # Public: the filter's header names the methods of the core's table.
 vtk_module_link(PBVR::Filters PUBLIC pbvr_core)

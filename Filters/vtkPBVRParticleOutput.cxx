@@ -9,6 +9,7 @@
 #include "vtkInformationVector.h"
 #include "vtkIntArray.h"
 #include "vtkNew.h"
+#include "vtkPBVRColorTable.h"
 #include "vtkPBVRParticleFields.h"
 #include "vtkPBVRScenePlan.h"
 #include "vtkPointData.h"
@@ -158,7 +159,7 @@ std::vector<vtkIdType> vtkPBVRPackParticles(
     rgb->SetNumberOfComponents(3);
     rgb->SetNumberOfTuples(static_cast<vtkIdType>(n));
     known.push_back({ rgb, {}, {} });
-    pbvr_map_colors(scalar->GetPointer(0), n, plan.Colors.data(), plan.ColorTableSize,
+    pbvr_map_colors(scalar->GetPointer(0), n, plan.Colors.data(), vtkPBVRColorTable::Size,
       plan.ColorRange[0], plan.ColorRange[1], rgb->GetPointer(0), threads, known.back().Range,
       known.back().Norm);
     pd->AddArray(rgb);

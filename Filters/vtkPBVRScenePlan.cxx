@@ -1,12 +1,10 @@
 #include "vtkPBVRScenePlan.h"
 
 #include "vtkCellData.h"
-#include "vtkDoubleArray.h"
-#include "vtkNew.h"
-#include "vtkUnsignedCharArray.h"
 #include "vtkCommunicator.h"
 #include "vtkDataArray.h"
 #include "vtkMultiProcessController.h"
+#include "vtkPBVRColorTable.h"
 #include "vtkPBVRLayeredSamplingFilter.h"
 #include "vtkPiecewiseFunction.h"
 #include "vtkPointData.h"
@@ -248,25 +246,16 @@ bool vtkPBVRScenePlan::Pregenerate(vtkPBVRLayeredSamplingFilter* f)
   return true;
 }
 
-/* The lookup table over its range (white without one). */
+/* The lookup table over its range, both ends entries (white without one). */
 void vtkPBVRScenePlan::SampleColors(vtkScalarsToColors* lut)
 {
-  this->Colors.assign(3 * ColorTableSize, 255);
+  this->Colors.assign(3 * vtkPBVRColorTable::Size, 255);
   if (!lut)
     return;
-  const double* lr = lut->GetRange();
-  this->ColorRange[0] = lr[0];
-  this->ColorRange[1] = lr[1];
-  vtkNew<vtkDoubleArray> samples;
-  samples->SetNumberOfTuples(ColorTableSize);
-  for (int k = 0; k < ColorTableSize; ++k)
-    samples->SetValue(k, lr[0] + (lr[1] - lr[0]) * k / (ColorTableSize - 1.0));
-  vtkSmartPointer<vtkUnsignedCharArray> mapped =
-    vtk::TakeSmartPointer(lut->MapScalars(samples, VTK_COLOR_MODE_MAP_SCALARS, -1, VTK_RGB));
-  const int nc = mapped->GetNumberOfComponents();
-  for (int k = 0; k < ColorTableSize; ++k)
-    for (int c = 0; c < 3; ++c)
-      this->Colors[3 * k + c] = mapped->GetValue(k * nc + std::min(c, nc - 1));
+  vtkPBVRColorTable::Table t =
+    vtkPBVRColorTable::Sample(lut, vtkPBVRColorTable::Size, vtkPBVRColorTable::Ends, false, 3);
+  this->Colors.swap(t.Bytes);
+  std::copy(t.Range, t.Range + 2, this->ColorRange);
 }
 
 void vtkPBVRScenePlan::FitBudget(

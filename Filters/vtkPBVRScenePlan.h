@@ -64,8 +64,7 @@ struct vtkPBVRScenePlan
   /* 3, 4, 5. */
   pbvr_density_table Table{};
   pbvr_pregen Pregen{};
-  static constexpr int ColorTableSize = 4096;
-  std::vector<unsigned char> Colors; /* ColorTableSize RGB entries */
+  std::vector<unsigned char> Colors; /* vtkPBVRColorTable::Size RGB entries */
   double ColorRange[2] = { 0.0, 1.0 };
   /* 6. */
   int RepeatLevel = 0; /* R used: the filter's, or lower to fit its ParticleBudget */
