@@ -1,0 +1,173 @@
+/* The PBVR representation's sampling of a grid: the array it is coloured
+ * by, checked and warned about as a GUI user reads it; the sampler (the
+ * PBVR filter) set up with the opacity function, the particle size and the
+ * view; and what the sampled blocks record, read back for the information
+ * properties. The rest of the class: vtkPBVRRepresentation.cxx. */
+#include "vtkPBVRRepresentation.h"
+
+#include "vtkCellData.h"
+#include "vtkDataArray.h"
+#include "vtkDataSetAttributes.h"
+#include "vtkInformation.h"
+#include "vtkMultiProcessController.h"
+#include "vtkPBVRLayeredSamplingFilter.h"
+#include "vtkPBVRLeaves.h"
+#include "vtkPBVRParticleFields.h"
+#include "vtkPBVRViewSampling.h"
+#include "vtkPiecewiseFunction.h"
+#include "vtkPointData.h"
+#include "vtkPolyData.h"
+#include "vtkUnstructuredGrid.h"
+
+#include <algorithm>
+#include <chrono>
+
+int vtkPBVRRepresentation::WantedImageResolution() const
+{
+  if (this->ImageResolution > 0)
+    return this->ImageResolution;
+  return this->ViewHeight > 0 ? this->ViewHeight : 512;
+}
+
+bool vtkPBVRRepresentation::SamplingIsStale() const
+{
+  if (!this->SamplesGrid || this->NumberOfSamplings == 0)
+    return false;
+  if (this->ScalarOpacityFunction &&
+    this->ScalarOpacityFunction->GetMTime() > this->SampledOpacityTime)
+    return true;
+  if (this->SampleForView && this->ImageResolution == 0)
+    return false; /* the camera decides, before each still frame */
+  const double P = this->WantedImageResolution(), sampled = this->SampledImageResolution;
+  return sampled > 0 && std::max(P / sampled, sampled / P) > this->ResampleFactor;
+}
+
+/* The array to sample (the one coloured by) and its association; false,
+ * with a warning once, when there is nothing to sample. */
+bool vtkPBVRRepresentation::ChooseArray(
+  const std::vector<vtkUnstructuredGrid*>& grids, std::string& name, int& association)
+{
+  vtkIdType cells = 0;
+  bool anyArray = false;
+  for (vtkUnstructuredGrid* g : grids)
+  {
+    cells += g->GetNumberOfCells();
+    anyArray = anyArray || g->GetPointData()->GetNumberOfArrays() > 0 ||
+      g->GetCellData()->GetNumberOfArrays() > 0;
+  }
+  vtkMultiProcessController* c = vtkMultiProcessController::GetGlobalController();
+  const bool distributed = c && c->GetNumberOfProcesses() > 1;
+  if (cells == 0 && !distributed)
+    return false; /* a client's empty copy, or an empty grid: nothing to sample */
+  vtkInformation* chosen = this->GetInputArrayInformation(0);
+  const char* chosenName = chosen && chosen->Has(vtkDataObject::FIELD_NAME())
+    ? chosen->Get(vtkDataObject::FIELD_NAME())
+    : nullptr;
+  if (!chosenName || !*chosenName)
+  {
+    if (!this->WarnedNoArray && cells > 0)
+      vtkWarningMacro(<< (anyArray
+          ? "PBVR samples the array the grid is coloured by, and none is chosen: pick a point "
+            "or cell array in the Coloring combo box (it shows Solid Color)."
+          : "The grid has no point or cell array: PBVR has nothing to sample."));
+    this->WarnedNoArray = true;
+    return false;
+  }
+  this->WarnedNoArray = false;
+  name = chosenName;
+  association = chosen->Has(vtkDataObject::FIELD_ASSOCIATION())
+    ? chosen->Get(vtkDataObject::FIELD_ASSOCIATION())
+    : vtkDataObject::FIELD_ASSOCIATION_POINTS;
+  return true;
+}
+
+/* A constant array has nothing to show: say so once. */
+void vtkPBVRRepresentation::WarnIfConstant(
+  const std::vector<vtkUnstructuredGrid*>& grids, const std::string& name, int association)
+{
+  double lo = VTK_DOUBLE_MAX, hi = -VTK_DOUBLE_MAX;
+  for (vtkUnstructuredGrid* g : grids)
+  {
+    vtkDataSetAttributes* attributes = association == vtkDataObject::FIELD_ASSOCIATION_CELLS
+      ? static_cast<vtkDataSetAttributes*>(g->GetCellData())
+      : static_cast<vtkDataSetAttributes*>(g->GetPointData());
+    vtkDataArray* a = attributes->GetArray(name.c_str());
+    if (!a || a->GetNumberOfTuples() == 0)
+      continue;
+    double r[2];
+    a->GetRange(r, a->GetNumberOfComponents() == 1 ? 0 : -1);
+    lo = std::min(lo, r[0]);
+    hi = std::max(hi, r[1]);
+  }
+  if (lo == hi && this->WarnedConstant != name)
+    vtkWarningMacro("The array '" << name << "' has one value (" << lo
+                                  << ") on this grid: PBVR shows no structure by it. Colour by "
+                                     "another array.");
+  this->WarnedConstant = lo == hi ? name : "";
+}
+
+/* The sampler's input, array, opacity, particle size and view. */
+void vtkPBVRRepresentation::SetUpSampler(const std::string& name, int association)
+{
+  this->Sampler->SetInputArrayToProcess(0, 0, 0, association, name.c_str());
+  this->Sampler->SetInputConnection(this->GetInternalOutputPort());
+  this->Sampler->SetOpacityFunction(this->ScalarOpacityFunction);
+  this->Sampler->SetImageResolution(this->WantedImageResolution());
+  if (this->SampleForView)
+    this->View->Apply(this->Sampler, this->ImageResolution == 0, this->ViewMargin);
+  else
+  {
+    this->Sampler->SetViewPlanes(0, nullptr);
+    this->Sampler->ClearCameraSizing();
+  }
+}
+
+/* What the blocks' field data record: their tets and those outside the
+ * view, and the R they were sampled with (the same for all). */
+void vtkPBVRRepresentation::ReadSampled(vtkDataObject* out)
+{
+  double tets = 0.0, outside = 0.0;
+  this->SampledRepeatLevel = 0;
+  for (vtkPolyData* block : vtkPBVRLeaves<vtkPolyData>(out))
+  {
+    const std::vector<double> counts =
+      vtkPBVRParticleFields::Values(block, vtkPBVRParticleFields::CellCounts);
+    if (counts.size() == 3)
+    {
+      tets += counts[0];
+      outside += counts[2];
+    }
+    this->SampledRepeatLevel = vtkPBVRParticleFields::RepeatLevelOf(block, this->SampledRepeatLevel);
+  }
+  this->SampledCellFraction = tets > 0.0 ? 1.0 - outside / tets : 1.0;
+}
+
+bool vtkPBVRRepresentation::Sample(vtkDataObject* input)
+{
+  const std::vector<vtkUnstructuredGrid*> grids = vtkPBVRLeaves<vtkUnstructuredGrid>(input);
+  std::string name;
+  int association = vtkDataObject::FIELD_ASSOCIATION_POINTS;
+  if (!this->ChooseArray(grids, name, association))
+    return false;
+  this->WarnIfConstant(grids, name, association);
+  this->SetUpSampler(name, association);
+  const vtkMTimeType before = this->Sampler->GetOutputDataObject(0)
+    ? this->Sampler->GetOutputDataObject(0)->GetMTime()
+    : 0;
+  const auto T0 = std::chrono::steady_clock::now();
+  this->Sampler->Update();
+  this->LastSamplingSeconds =
+    std::chrono::duration<double>(std::chrono::steady_clock::now() - T0).count();
+  vtkDataObject* out = this->Sampler->GetOutputDataObject(0);
+  if (out && out->GetMTime() != before)
+  {
+    this->NumberOfSamplings++;
+    this->LastSamplingReason = this->NumberOfSamplings == 1 ? "first sampling" : "a setting changed";
+  }
+  this->SampledImageResolution = this->WantedImageResolution();
+  this->View->Sampled(this->Sampler);
+  this->ReadSampled(out);
+  this->SampledOpacityTime =
+    this->ScalarOpacityFunction ? this->ScalarOpacityFunction->GetMTime() : 0;
+  return out != nullptr;
+}
