@@ -111,7 +111,13 @@ void pbvr_layered_fit(const pbvr_pregen* pre, const pbvr_tet* tet, pbvr_layered_
 /* Whether box point q is inside Tet''. */
 static inline int pbvr_layered_inside(const pbvr_layered_cell* c, double q0, double q1, double q2)
 {
-  return pbvr_barycentric_inside(c->K, c->k0, q0, q1, q2); /* as the index tests it */
+  /* pbvr_barycentric_inside's expression, written out on the cell's own K
+   * and k0: through pbvr_barycentric_inside's pointers the scan's loop
+   * (pbvr_layered_insert) ran 2 % slower, and 20 % in the sanitized build. */
+  double b0 = c->K[0][0] * q0 + c->K[0][1] * q1 + c->K[0][2] * q2 + c->k0[0];
+  double b1 = c->K[1][0] * q0 + c->K[1][1] * q1 + c->K[1][2] * q2 + c->k0[1];
+  double b2 = c->K[2][0] * q0 + c->K[2][1] * q1 + c->K[2][2] * q2 + c->k0[2];
+  return (b0 >= 0.0) & (b1 >= 0.0) & (b2 >= 0.0) & (b0 + b1 + b2 <= 1.0);
 }
 
 /* Whether pre-generated particle i is inside Tet''. */
