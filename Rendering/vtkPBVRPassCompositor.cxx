@@ -116,6 +116,80 @@ void vtkPBVRPassCompositor::KeepShown(float* sum, float* depth_sum) const
     }
 }
 
+namespace
+{
+using Clock = std::chrono::steady_clock;
+
+/* Where a Composite's time goes: draw, sort, exchange, composite, shown. */
+struct Laps
+{
+  double Seconds[5] = { 0, 0, 0, 0, 0 };
+  Clock::time_point T = Clock::now();
+  void Lap(int k)
+  {
+    const Clock::time_point now = Clock::now();
+    this->Seconds[k] += std::chrono::duration<double>(now - this->T).count();
+    this->T = now;
+  }
+};
+
+/* The batches of one Composite: each batch of passes drawn as this rank's
+ * hits, sorted by band, exchanged, and the hits of this rank's band
+ * composited. Every rank goes on with every batch (the exchange is
+ * collective); a rank out of memory (Ok 0) sends nothing and says so at
+ * the end. */
+struct PassBatches
+{
+  vtkMultiProcessController* Controller;
+  int Rank, Ranks;
+  int64_t Pixels;
+  pbvr_splat_workspace* Workspace;
+  const pbvr_splat_view* View;
+  const pbvr_splat_block* Blocks;
+  int NumberOfBlocks, Threads;
+  pbvr_composite* Band;
+  int Ok;
+  int64_t Drawn = 0, HitsSent = 0;
+  int64_t MostHitBytes = 0; /* the hits drawn, sorted and received at once */
+  Laps Time;
+
+  void Composite(int first, int count)
+  {
+    const int P = this->Ranks;
+    pbvr_splat_hit* hits = nullptr;
+    int64_t n = 0, particles = 0;
+    if (this->Ok && pbvr_splat_hits(this->Workspace, this->View, this->Blocks,
+                      this->NumberOfBlocks, first, count, this->Threads, &hits, &n, &particles) != 0)
+      this->Ok = 0;
+    this->Time.Lap(0);
+    this->Drawn += particles;
+    std::vector<pbvr_splat_hit> sorted(static_cast<size_t>(this->Ok ? n : 0)), recv;
+    std::vector<int64_t> counts(P, 0), from;
+    if (this->Ok && n > 0)
+    {
+      pbvr_hits_by_band(hits, n, this->Pixels, P, sorted.data(), counts.data());
+      this->HitsSent += n - counts[this->Rank];
+    }
+    free(hits);
+    this->Time.Lap(1);
+    Exchange(this->Controller, sorted.data(), counts, recv, from);
+    this->Time.Lap(2);
+    std::vector<const pbvr_splat_hit*> lists(P);
+    int64_t at = 0;
+    for (int k = 0; k < P; k++)
+    {
+      lists[k] = recv.data() + at;
+      at += from[k];
+    }
+    this->MostHitBytes = std::max(this->MostHitBytes,
+      (2 * n + static_cast<int64_t>(recv.size())) * int64_t(sizeof(pbvr_splat_hit)));
+    if (this->Ok)
+      pbvr_composite_add(this->Band, lists.data(), from.data(), P);
+    this->Time.Lap(3);
+  }
+};
+}
+
 int vtkPBVRPassCompositor::Composite(pbvr_splat_workspace* ws, pbvr_splat_view view,
   const pbvr_splat_block* blocks, int nblocks, int passes, int threads, int64_t held,
   float* sum, float* depth_sum, int64_t* drawn)
@@ -141,49 +215,13 @@ int vtkPBVRPassCompositor::Composite(pbvr_splat_workspace* ws, pbvr_splat_view v
   this->LastBatch = batch;
   const int64_t fixed = (band ? pbvr_composite_bytes(band) : 0) +
     pixels * int64_t(sizeof(unsigned long long) * 2 + sizeof(float) + sizeof(int32_t));
-  int64_t peak = fixed;
-  int ok = band != nullptr;
-  using Clock = std::chrono::steady_clock;
-  double seconds[5] = { 0, 0, 0, 0, 0 }; /* draw, sort, exchange, composite, shown */
-  auto lap = [&seconds](int k, Clock::time_point& t) {
-    const Clock::time_point now = Clock::now();
-    seconds[k] += std::chrono::duration<double>(now - t).count();
-    t = now;
-  };
-  Clock::time_point t = Clock::now();
+  PassBatches run{ c, me, P, pixels, ws, &view, blocks, nblocks, threads, band, band != nullptr };
   for (int first = 0; first < passes; first += batch)
-  {
-    pbvr_splat_hit* hits = nullptr;
-    int64_t n = 0, particles = 0;
-    if (ok && pbvr_splat_hits(ws, &view, blocks, nblocks, first, batch, threads, &hits, &n, &particles) != 0)
-      ok = 0;
-    lap(0, t);
-    *drawn += particles;
-    /* Every rank goes on with the batch (the exchange is collective); a
-     * rank out of memory sends nothing and says so at the end. */
-    std::vector<pbvr_splat_hit> sorted(static_cast<size_t>(ok ? n : 0)), recv;
-    std::vector<int64_t> counts(P, 0), from;
-    if (ok && n > 0)
-    {
-      pbvr_hits_by_band(hits, n, pixels, P, sorted.data(), counts.data());
-      this->LastHitsSent += n - counts[me];
-    }
-    free(hits);
-    lap(1, t);
-    Exchange(c, sorted.data(), counts, recv, from);
-    lap(2, t);
-    std::vector<const pbvr_splat_hit*> lists(P);
-    int64_t at = 0;
-    for (int k = 0; k < P; k++)
-    {
-      lists[k] = recv.data() + at;
-      at += from[k];
-    }
-    peak = std::max(peak, fixed + (2 * n + static_cast<int64_t>(recv.size())) * int64_t(sizeof(pbvr_splat_hit)));
-    if (ok)
-      pbvr_composite_add(band, lists.data(), from.data(), P);
-    lap(3, t);
-  }
+    run.Composite(first, batch);
+  *drawn = run.Drawn;
+  this->LastHitsSent = run.HitsSent;
+  int64_t peak = fixed + run.MostHitBytes;
+  const int ok = run.Ok;
   /* Whether every rank composited, and the most any held. */
   double mine[3] = { ok ? 0.0 : 1.0, static_cast<double>(peak), static_cast<double>(held) }, most[3];
   c->AllReduce(mine, most, 3, vtkCommunicator::MAX_OP);
@@ -193,15 +231,39 @@ int vtkPBVRPassCompositor::Composite(pbvr_splat_workspace* ws, pbvr_splat_view v
   this->TotalHeld = heldAll;
 
   /* The band's pixels that passes hit, to the ranks that show them. */
+  const int64_t shownBytes = this->SendShown(band, lo, all ? hi : lo, sum, depth_sum);
+  pbvr_composite_free(band);
+  peak = std::max(peak, fixed + shownBytes);
+  run.Time.Lap(4);
+  vtkVLog(vtkLogger::VERBOSITY_TRACE,
+    "vtkPBVRPassCompositor: " << passes << " passes in batches of " << batch << ", " << *drawn
+                              << " particles, " << this->LastHitsSent << " hits sent: draw "
+                              << run.Time.Seconds[0] << " s, sort " << run.Time.Seconds[1]
+                              << " s, exchange " << run.Time.Seconds[2] << " s, composite "
+                              << run.Time.Seconds[3] << " s, shown " << run.Time.Seconds[4] << " s");
+  this->LastBytes = peak;
+  this->MostBytes = static_cast<int64_t>(most[1]);
+  this->MostHeld = static_cast<int64_t>(most[2]);
+  return all ? 0 : -1;
+}
+
+/* The composited pixels [lo, hi) of this rank's band that passes hit, sent
+ * to the ranks that show them, and those this rank shows received into
+ * sum and depth_sum (collective: every rank calls it). Returns the bytes
+ * the pixels took on their way. */
+int64_t vtkPBVRPassCompositor::SendShown(
+  pbvr_composite* band, int64_t lo, int64_t hi, float* sum, float* depth_sum)
+{
+  vtkMultiProcessController* c = this->Controller;
+  const int P = this->Ranks;
   std::vector<std::vector<Shown>> byOwner(P);
-  for (int64_t q = lo; all && q < hi; q++)
+  for (int64_t q = lo; q < hi; q++)
   {
     Shown s;
     s.Pixel = static_cast<uint32_t>(q);
     if (pbvr_composite_sums(band, q, s.Sum, &s.Depth) > 0)
       byOwner[this->Owner[q]].push_back(s);
   }
-  pbvr_composite_free(band);
   std::vector<Shown> shown, received;
   std::vector<int64_t> counts(P), from;
   for (int k = 0; k < P; k++)
@@ -216,16 +278,5 @@ int vtkPBVRPassCompositor::Composite(pbvr_splat_workspace* ws, pbvr_splat_view v
     std::copy(s.Sum, s.Sum + 4, sum + 4 * int64_t(s.Pixel));
     depth_sum[s.Pixel] = s.Depth;
   }
-  peak = std::max(peak, fixed + static_cast<int64_t>((shown.size() + received.size()) * sizeof(Shown)));
-  lap(4, t);
-  vtkVLog(vtkLogger::VERBOSITY_TRACE,
-    "vtkPBVRPassCompositor: " << passes << " passes in batches of " << batch << ", " << *drawn
-                              << " particles, " << this->LastHitsSent << " hits sent: draw "
-                              << seconds[0] << " s, sort " << seconds[1] << " s, exchange "
-                              << seconds[2] << " s, composite " << seconds[3] << " s, shown "
-                              << seconds[4] << " s");
-  this->LastBytes = peak;
-  this->MostBytes = static_cast<int64_t>(most[1]);
-  this->MostHeld = static_cast<int64_t>(most[2]);
-  return all ? 0 : -1;
+  return static_cast<int64_t>((shown.size() + received.size()) * sizeof(Shown));
 }

@@ -8,6 +8,7 @@
 #ifndef vtkPBVRPassCompositor_h
 #define vtkPBVRPassCompositor_h
 
+#include "pbvr_composite.h"
 #include "pbvr_splat.h"
 
 #include <cstddef>
@@ -54,6 +55,8 @@ public:
   int LastBatch = 0;
 
 private:
+  int64_t SendShown(pbvr_composite* band, int64_t lo, int64_t hi, float* sum, float* depth_sum);
+
   vtkMultiProcessController* Controller;
   int Rank = 0, Ranks = 1;
   std::vector<float> Nearest;
