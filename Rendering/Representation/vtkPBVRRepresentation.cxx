@@ -201,10 +201,7 @@ bool vtkPBVRRepresentation::FollowView()
   vtkVLog(vtkLogger::VERBOSITY_TRACE, "PBVR sampled again: " << this->LastSamplingReason);
   this->Prepare(this->Sampler->GetOutputDataObject(0));
   this->ResampledAtRender = true;
-  if (this->Gathered)
-    this->Mapper->SetInputData(this->Gathered);
-  else
-    this->Mapper->SetInputData(this->Particles); /* this rank's own, made here */
+  this->ChooseMapperInput(nullptr);
   this->View->Sides(now, this->ParticlePixels); /* of the new particles */
   this->FramesSinceChange = 0;
   return true;
@@ -242,14 +239,24 @@ int vtkPBVRRepresentation::ProcessViewRequest(
   else if (request_type == vtkPVView::REQUEST_RENDER())
   {
     this->FramesSinceChange++;
-    if (this->Gathered)
-      this->Mapper->SetInputData(this->Gathered);
-    else if (this->LastParallelRendering == PBVR_PARALLEL_COMPOSITE || this->ResampledAtRender)
-      this->Mapper->SetInputData(this->Particles); /* this rank's own, or made here */
-    else
-      this->Mapper->SetInputConnection(vtkPVRenderView::GetPieceProducer(inInfo, this));
+    this->ChooseMapperInput(inInfo);
   }
   return 1;
+}
+
+/* The one place the mapper's input is chosen: every rank's particles
+ * (gathered), this rank's own (composited, or made here by FollowView;
+ * also without a render request's inInfo), or the piece ParaView
+ * delivered. */
+void vtkPBVRRepresentation::ChooseMapperInput(vtkInformation* inInfo)
+{
+  if (this->Gathered)
+    this->Mapper->SetInputData(this->Gathered);
+  else if (!inInfo || this->LastParallelRendering == PBVR_PARALLEL_COMPOSITE ||
+    this->ResampledAtRender)
+    this->Mapper->SetInputData(this->Particles);
+  else
+    this->Mapper->SetInputConnection(vtkPVRenderView::GetPieceProducer(inInfo, this));
 }
 
 vtkDataObject* vtkPBVRRepresentation::GetRenderedDataObject(int)

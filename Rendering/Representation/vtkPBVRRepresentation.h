@@ -196,6 +196,8 @@ private:
    * (true), and gives the mapper the new particles. Called at the start of
    * the renderer's frame (OnRenderStart). */
   bool FollowView();
+  /* Gives the mapper its input (inInfo: the render request's, or null). */
+  void ChooseMapperInput(vtkInformation* inInfo);
   static void OnRenderStart(vtkObject*, unsigned long, void* self, void*);
   unsigned long RenderStartObserver = 0;
   /* The P a sampling would use now. */
