@@ -4,7 +4,7 @@
 # contract, read by the rendering modules too.
 vtk_module_add_module(PBVR::Filters
   FORCE_STATIC
-  CLASSES vtkPBVRLayeredSamplingFilter
+  CLASSES vtkPBVRSamplingFilter
   SOURCES vtkPBVRKeptMesh.cxx vtkPBVRScenePlan.cxx vtkPBVRParticleOutput.cxx
   HEADERS vtkPBVRParticleFields.h vtkPBVRColorTable.h
   PRIVATE_HEADERS vtkPBVRKeptMesh.h vtkPBVRScenePlan.h vtkPBVRParticleOutput.h)

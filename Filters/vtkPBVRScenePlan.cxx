@@ -5,7 +5,7 @@
 #include "vtkDataArray.h"
 #include "vtkMultiProcessController.h"
 #include "vtkPBVRColorTable.h"
-#include "vtkPBVRLayeredSamplingFilter.h"
+#include "vtkPBVRSamplingFilter.h"
 #include "vtkPiecewiseFunction.h"
 #include "vtkPointData.h"
 #include "vtkScalarsToColors.h"
@@ -54,7 +54,7 @@ bool Several(vtkMultiProcessController* c)
   return c && c->GetNumberOfProcesses() > 1;
 }
 
-bool DefaultOpacity(vtkPBVRLayeredSamplingFilter* f)
+bool DefaultOpacity(vtkPBVRSamplingFilter* f)
 {
   return !f->GetOpacityFunction() || f->GetOpacityFunction()->GetSize() == 0;
 }
@@ -75,7 +75,7 @@ double vtkPBVRScenePlan::LevelSide(int k) const
 /* The bounds and cells of every block here, then over every process; the
  * array's range (for the default ramp, and LAYERED's box, which covers the
  * data's range) likewise. */
-void vtkPBVRScenePlan::Reduce(vtkPBVRLayeredSamplingFilter* f, const std::vector<vtkPBVRBlock>& blocks)
+void vtkPBVRScenePlan::Reduce(vtkPBVRSamplingFilter* f, const std::vector<vtkPBVRBlock>& blocks)
 {
   double lo[3] = { VTK_DOUBLE_MAX, VTK_DOUBLE_MAX, VTK_DOUBLE_MAX };
   double hi[3] = { -VTK_DOUBLE_MAX, -VTK_DOUBLE_MAX, -VTK_DOUBLE_MAX };
@@ -138,7 +138,7 @@ void vtkPBVRScenePlan::Reduce(vtkPBVRLayeredSamplingFilter* f, const std::vector
 }
 
 /* l = D / P, or the ladder D 2^(-j/2) fitted to the scene's box; u. */
-bool vtkPBVRScenePlan::SizeParticles(vtkPBVRLayeredSamplingFilter* f)
+bool vtkPBVRScenePlan::SizeParticles(vtkPBVRSamplingFilter* f)
 {
   const double D = this->D;
   if (!std::isfinite(D))
@@ -180,7 +180,7 @@ bool vtkPBVRScenePlan::SizeParticles(vtkPBVRLayeredSamplingFilter* f)
 /* ρ(s) from the opacity function; without one, ParaView's default, a ramp
  * from 0 to 1 over the array's range (over all blocks and processes). */
 bool vtkPBVRScenePlan::BuildDensity(
-  vtkPBVRLayeredSamplingFilter* f, const std::vector<vtkPBVRBlock>& blocks)
+  vtkPBVRSamplingFilter* f, const std::vector<vtkPBVRBlock>& blocks)
 {
   vtkSmartPointer<vtkPiecewiseFunction> opacity = f->GetOpacityFunction();
   if (DefaultOpacity(f))
@@ -220,7 +220,7 @@ bool vtkPBVRScenePlan::BuildDensity(
 /* LAYERED: the default box covers the data's range where ρ's end values are
  * not zero (beyond the TF's range ρ keeps them); the paper's spans the TF's
  * range only, and a warning says what that loses. */
-bool vtkPBVRScenePlan::Pregenerate(vtkPBVRLayeredSamplingFilter* f)
+bool vtkPBVRScenePlan::Pregenerate(vtkPBVRSamplingFilter* f)
 {
   if (!f->IsLayered())
     return true;
@@ -259,7 +259,7 @@ void vtkPBVRScenePlan::SampleColors(vtkScalarsToColors* lut)
 }
 
 void vtkPBVRScenePlan::FitBudget(
-  vtkPBVRLayeredSamplingFilter* f, const std::function<double()>& countPerPass, int warned[2])
+  vtkPBVRSamplingFilter* f, const std::function<double()>& countPerPass, int warned[2])
 {
   const vtkIdType budget = f->GetParticleBudget();
   const int asked = f->GetRepeatLevel();

@@ -31,7 +31,7 @@ extern "C"
 #include <vector>
 
 class vtkDataArray;
-class vtkPBVRLayeredSamplingFilter;
+class vtkPBVRSamplingFilter;
 class vtkPolyData;
 class vtkScalarsToColors;
 class vtkUnstructuredGrid;
@@ -76,15 +76,15 @@ struct vtkPBVRScenePlan
 
   /* The steps, in order; each reports its errors on the filter and returns
    * false after one. */
-  void Reduce(vtkPBVRLayeredSamplingFilter* f, const std::vector<vtkPBVRBlock>& blocks);
-  bool SizeParticles(vtkPBVRLayeredSamplingFilter* f);
-  bool BuildDensity(vtkPBVRLayeredSamplingFilter* f, const std::vector<vtkPBVRBlock>& blocks);
-  bool Pregenerate(vtkPBVRLayeredSamplingFilter* f);
+  void Reduce(vtkPBVRSamplingFilter* f, const std::vector<vtkPBVRBlock>& blocks);
+  bool SizeParticles(vtkPBVRSamplingFilter* f);
+  bool BuildDensity(vtkPBVRSamplingFilter* f, const std::vector<vtkPBVRBlock>& blocks);
+  bool Pregenerate(vtkPBVRSamplingFilter* f);
   void SampleColors(vtkScalarsToColors* lut);
   /* R within the budget, from the expected count per pass over the scene
    * (countPerPass, which every process calls); warns once per change of
    * (R, coarsening), remembered in `warned`. */
-  void FitBudget(vtkPBVRLayeredSamplingFilter* f, const std::function<double()>& countPerPass,
+  void FitBudget(vtkPBVRSamplingFilter* f, const std::function<double()>& countPerPass,
     int warned[2]);
 
   vtkPBVRScenePlan() = default;

@@ -2,7 +2,7 @@
  * @class   vtkPBVRParticleMapper
  * @brief   Renders PBVR particles with repeat-level ensemble averaging.
  *
- * Input: the vtkPolyData made by vtkPBVRLayeredSamplingFilter (or a composite
+ * Input: the vtkPolyData made by vtkPBVRSamplingFilter (or a composite
  * dataset of them, as ParaView delivers it): float points sorted by ensemble
  * pass, their scalar (coloured through LookupTable) or uint8 RGB "Colors",
  * optional "Normals", and the field data

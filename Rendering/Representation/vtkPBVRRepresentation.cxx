@@ -17,7 +17,7 @@
 #include "vtkPBVRLeaves.h"
 #include "vtkPBVRParallelChoice.h"
 #include "vtkLogger.h"
-#include "vtkPBVRLayeredSamplingFilter.h"
+#include "vtkPBVRSamplingFilter.h"
 #include "vtkPBVRParticleFields.h"
 #include "vtkPBVRParticleMapper.h"
 #include "vtkPBVRViewSampling.h"
@@ -52,7 +52,7 @@ vtkPBVRRepresentation::vtkPBVRRepresentation()
   this->Mapper = vtkPBVRParticleMapper::New();
   this->Volume = vtkVolume::New();
   this->Volume->SetMapper(this->Mapper);
-  this->Sampler = vtkPBVRLayeredSamplingFilter::New();
+  this->Sampler = vtkPBVRSamplingFilter::New();
   this->Sampler->SetMapColors(false); /* colours come from the lookup table at draw time */
   this->Sampler->SetSamplingMethod(PBVR_EXACT);
   this->Sampler->SetParticleBudget(4000000);

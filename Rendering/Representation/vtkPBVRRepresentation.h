@@ -5,7 +5,7 @@
  *          particles, by vtkPBVRParticleMapper.
  *
  * On a vtkUnstructuredGrid (or a composite dataset of them) it samples the
- * grid itself with an internal vtkPBVRLayeredSamplingFilter: the colour
+ * grid itself with an internal vtkPBVRSamplingFilter: the colour
  * array (ColorArrayName, the Coloring combo box) is the sampled array, the
  * ScalarOpacityFunction (the array's opacity function, linked by ParaView
  * as for Volume) sets the particle density, and the sampling settings are
@@ -45,7 +45,7 @@
 #include <string>
 #include <vector>
 
-class vtkPBVRLayeredSamplingFilter;
+class vtkPBVRSamplingFilter;
 class vtkPBVRParticleMapper;
 class vtkPBVRViewSampling;
 class vtkObject;
@@ -166,7 +166,7 @@ public:
   /// The path of the mapper's last frame: 1 OpenGL, 2 CPU (0 before any).
   int GetLastRenderPath();
   vtkPBVRParticleMapper* GetMapper() { return this->Mapper; }
-  vtkPBVRLayeredSamplingFilter* GetSampler() { return this->Sampler; }
+  vtkPBVRSamplingFilter* GetSampler() { return this->Sampler; }
 
 protected:
   vtkPBVRRepresentation();
@@ -207,7 +207,7 @@ private:
 
   vtkPBVRParticleMapper* Mapper;
   vtkVolume* Volume;
-  vtkPBVRLayeredSamplingFilter* Sampler;
+  vtkPBVRSamplingFilter* Sampler;
   vtkPiecewiseFunction* ScalarOpacityFunction = nullptr;
   vtkSmartPointer<vtkDataObject> Particles;
   vtkSmartPointer<vtkPolyData> Gathered; /* every rank's particles, with several ranks */

@@ -10,7 +10,7 @@
 #include "vtkDataSetAttributes.h"
 #include "vtkInformation.h"
 #include "vtkMultiProcessController.h"
-#include "vtkPBVRLayeredSamplingFilter.h"
+#include "vtkPBVRSamplingFilter.h"
 #include "vtkPBVRLeaves.h"
 #include "vtkPBVRParticleFields.h"
 #include "vtkPBVRViewSampling.h"

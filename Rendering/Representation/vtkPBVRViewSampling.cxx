@@ -2,7 +2,7 @@
 
 #include "vtkCamera.h"
 #include "vtkMultiProcessController.h"
-#include "vtkPBVRLayeredSamplingFilter.h"
+#include "vtkPBVRSamplingFilter.h"
 #include "vtkPBVRScenePlan.h"
 #include "vtkPVRenderView.h"
 #include "vtkRenderer.h"
@@ -57,7 +57,7 @@ void vtkPBVRViewSampling::Share(vtkMultiProcessController* c, pbvr_camera& cam, 
   seen = static_cast<int>(v[15]);
 }
 
-void vtkPBVRViewSampling::Apply(vtkPBVRLayeredSamplingFilter* f, bool sized, double margin)
+void vtkPBVRViewSampling::Apply(vtkPBVRSamplingFilter* f, bool sized, double margin)
 {
   this->UsedCamera = this->HasSeen;
   this->UsedSizing = false;
@@ -80,7 +80,7 @@ void vtkPBVRViewSampling::Apply(vtkPBVRLayeredSamplingFilter* f, bool sized, dou
   }
 }
 
-void vtkPBVRViewSampling::Sampled(vtkPBVRLayeredSamplingFilter* f)
+void vtkPBVRViewSampling::Sampled(vtkPBVRSamplingFilter* f)
 {
   const vtkPBVRScenePlan* plan = f->GetLastPlan();
   const double* b = f->GetSceneBounds();

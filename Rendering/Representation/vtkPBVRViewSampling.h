@@ -20,7 +20,7 @@
 #include <vector>
 
 class vtkMultiProcessController;
-class vtkPBVRLayeredSamplingFilter;
+class vtkPBVRSamplingFilter;
 class vtkPVRenderView;
 
 class vtkPBVRViewSampling
@@ -39,10 +39,10 @@ public:
   }
   /* Sets the filter's view for the next sampling: the camera seen (or the
    * whole grid before one), sized for it when `sized`. */
-  void Apply(vtkPBVRLayeredSamplingFilter* filter, bool sized, double margin);
+  void Apply(vtkPBVRSamplingFilter* filter, bool sized, double margin);
   /* After the filter executed: what it sampled, as its plan says (the
    * side l = D / P, or the sizing it chose). */
-  void Sampled(vtkPBVRLayeredSamplingFilter* filter);
+  void Sampled(vtkPBVRSamplingFilter* filter);
   /* Whether `now` needs another sampling (and why, in words); sides gets the
    * smallest and largest particle side in view, in pixels. Without `sized`
    * (the side is fixed) only cells entering the view count. The camera

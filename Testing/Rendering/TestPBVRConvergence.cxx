@@ -8,7 +8,7 @@
 // so; N: LAYERED's pre-generated particles).
 #include "pbvr_particles.h"
 #include "pbvr_scene.h"
-#include "vtkPBVRLayeredSamplingFilter.h"
+#include "vtkPBVRSamplingFilter.h"
 #include "vtkPBVRParticleMapper.h"
 
 #include <vtkColorTransferFunction.h>

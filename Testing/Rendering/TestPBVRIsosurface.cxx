@@ -10,7 +10,7 @@
 // Usage: TestPBVRIsosurface MIN_COVERED MAX_HOLED [PNG_DIR]
 #include "pbvr_particles.h"
 #include "pbvr_scene.h"
-#include "vtkPBVRLayeredSamplingFilter.h"
+#include "vtkPBVRSamplingFilter.h"
 
 #include <vtkActor.h>
 #include <vtkColorTransferFunction.h>

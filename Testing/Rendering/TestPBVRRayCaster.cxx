@@ -13,7 +13,7 @@
 // R = 144 by at least RATIO (3 for an error that falls as R^-1/2 all the way).
 #include "pbvr_particles.h"
 #include "pbvr_scene.h"
-#include "vtkPBVRLayeredSamplingFilter.h"
+#include "vtkPBVRSamplingFilter.h"
 #include "vtkPBVRParticleMapper.h"
 
 #include <vtkRenderWindow.h>

@@ -18,7 +18,7 @@
 //   [--gl-max 3e7] [--cpu-max 2e8] [--mainjob 1] [--uniform 1]
 #include "pbvr_particles.h"
 #include "pbvr_scene.h"
-#include "vtkPBVRLayeredSamplingFilter.h"
+#include "vtkPBVRSamplingFilter.h"
 #include "vtkPBVRParticleMapper.h"
 
 #include <vtkCamera.h>

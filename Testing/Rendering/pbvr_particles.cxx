@@ -1,6 +1,6 @@
 #include "pbvr_particles.h"
 
-#include "vtkPBVRLayeredSamplingFilter.h"
+#include "vtkPBVRSamplingFilter.h"
 #include "vtkPBVRParticleMapper.h"
 
 #include <vtkColorTransferFunction.h>
@@ -21,7 +21,7 @@ namespace pbvr_particles
 vtkSmartPointer<vtkPolyData> sample(vtkUnstructuredGrid* grid, const std::string& array,
   vtkColorTransferFunction* ctf, vtkPiecewiseFunction* pwf, const Sampling& how)
 {
-  vtkNew<vtkPBVRLayeredSamplingFilter> filter;
+  vtkNew<vtkPBVRSamplingFilter> filter;
   filter->SetInputData(grid);
   filter->SetInputArrayToProcess(0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, array.c_str());
   filter->SetOpacityFunction(pwf);

@@ -1,5 +1,5 @@
 // pbvr_particles: the PBVR side of the image tests and the rendering
-// benchmark: sample a grid with vtkPBVRLayeredSamplingFilter and put the
+// benchmark: sample a grid with vtkPBVRSamplingFilter and put the
 // particles in a vtkVolume with vtkPBVRParticleMapper.
 #ifndef pbvr_particles_h
 #define pbvr_particles_h

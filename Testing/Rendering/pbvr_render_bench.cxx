@@ -10,7 +10,7 @@
 //          [DATASETS=spx,bluntfin,oxygen] [N=LAYERED's pre-generated particles]
 #include "pbvr_particles.h"
 #include "pbvr_scene.h"
-#include "vtkPBVRLayeredSamplingFilter.h"
+#include "vtkPBVRSamplingFilter.h"
 #include "vtkPBVRParticleMapper.h"
 
 #include <vtkRenderWindow.h>

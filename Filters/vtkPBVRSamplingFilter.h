@@ -1,6 +1,10 @@
 /**
- * @class   vtkPBVRLayeredSamplingFilter
+ * @class   vtkPBVRSamplingFilter
  * @brief   Unstructured grid -> opaque particles for particle-based volume rendering.
+ *
+ * ParaView offers it as the filter "PBVR Layered Sampling" (the proxy
+ * PBVRLayeredSampling, named for its default method); the PBVR
+ * representation runs one inside to sample a grid (with Exact).
  *
  * Turns the 3D cells of a vtkUnstructuredGrid (or of every block of a
  * composite dataset, each an independent sub-volume) into the particles of
@@ -37,8 +41,8 @@
  * camera sizing), vtkPBVRParticleOutput (the core's particles as the output
  * and its field data); RequestData only runs them in order.
  */
-#ifndef vtkPBVRLayeredSamplingFilter_h
-#define vtkPBVRLayeredSamplingFilter_h
+#ifndef vtkPBVRSamplingFilter_h
+#define vtkPBVRSamplingFilter_h
 
 #include "PBVRFiltersModule.h"
 #include "vtkDataObjectAlgorithm.h"
@@ -61,11 +65,11 @@ struct vtkPBVRBlock;
 struct vtkPBVRScenePlan;
 struct pbvr_sizing;
 
-class PBVRFILTERS_EXPORT vtkPBVRLayeredSamplingFilter : public vtkDataObjectAlgorithm
+class PBVRFILTERS_EXPORT vtkPBVRSamplingFilter : public vtkDataObjectAlgorithm
 {
 public:
-  static vtkPBVRLayeredSamplingFilter* New();
-  vtkTypeMacro(vtkPBVRLayeredSamplingFilter, vtkDataObjectAlgorithm);
+  static vtkPBVRSamplingFilter* New();
+  vtkTypeMacro(vtkPBVRSamplingFilter, vtkDataObjectAlgorithm);
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
   ///@{
@@ -239,8 +243,8 @@ public:
   vtkMTimeType GetMTime() override;
 
 protected:
-  vtkPBVRLayeredSamplingFilter();
-  ~vtkPBVRLayeredSamplingFilter() override;
+  vtkPBVRSamplingFilter();
+  ~vtkPBVRSamplingFilter() override;
 
   int FillInputPortInformation(int port, vtkInformation* info) override;
   int FillOutputPortInformation(int port, vtkInformation* info) override;
@@ -248,8 +252,8 @@ protected:
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
 
 private:
-  vtkPBVRLayeredSamplingFilter(const vtkPBVRLayeredSamplingFilter&) = delete;
-  void operator=(const vtkPBVRLayeredSamplingFilter&) = delete;
+  vtkPBVRSamplingFilter(const vtkPBVRSamplingFilter&) = delete;
+  void operator=(const vtkPBVRSamplingFilter&) = delete;
 
   /* The steps of RequestData. */
   bool CollectBlocks(vtkDataObject* input, vtkDataObject* output, std::vector<vtkPBVRBlock>& blocks);

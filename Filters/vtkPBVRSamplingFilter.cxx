@@ -1,4 +1,4 @@
-#include "vtkPBVRLayeredSamplingFilter.h"
+#include "vtkPBVRSamplingFilter.h"
 
 #include "vtkCellData.h"
 #include "vtkCommunicator.h"
@@ -34,10 +34,10 @@ extern "C"
 #include <string>
 #include <vector>
 
-vtkStandardNewMacro(vtkPBVRLayeredSamplingFilter);
-vtkCxxSetObjectMacro(vtkPBVRLayeredSamplingFilter, OpacityFunction, vtkPiecewiseFunction);
-vtkCxxSetObjectMacro(vtkPBVRLayeredSamplingFilter, LookupTable, vtkScalarsToColors);
-vtkCxxSetObjectMacro(vtkPBVRLayeredSamplingFilter, Controller, vtkMultiProcessController);
+vtkStandardNewMacro(vtkPBVRSamplingFilter);
+vtkCxxSetObjectMacro(vtkPBVRSamplingFilter, OpacityFunction, vtkPiecewiseFunction);
+vtkCxxSetObjectMacro(vtkPBVRSamplingFilter, LookupTable, vtkScalarsToColors);
+vtkCxxSetObjectMacro(vtkPBVRSamplingFilter, Controller, vtkMultiProcessController);
 
 namespace
 {
@@ -70,7 +70,7 @@ std::string BlockLabel(vtkDataObjectTreeIterator* it)
 }
 }
 
-vtkPBVRLayeredSamplingFilter::vtkPBVRLayeredSamplingFilter()
+vtkPBVRSamplingFilter::vtkPBVRSamplingFilter()
   : Meshes(new vtkPBVRKeptMeshes)
 {
   this->SetInputArrayToProcess(
@@ -78,14 +78,14 @@ vtkPBVRLayeredSamplingFilter::vtkPBVRLayeredSamplingFilter()
   this->SetController(vtkMultiProcessController::GetGlobalController());
 }
 
-vtkPBVRLayeredSamplingFilter::~vtkPBVRLayeredSamplingFilter()
+vtkPBVRSamplingFilter::~vtkPBVRSamplingFilter()
 {
   this->SetOpacityFunction(nullptr);
   this->SetLookupTable(nullptr);
   this->SetController(nullptr);
 }
 
-void vtkPBVRLayeredSamplingFilter::SetSamplingMethod(int method)
+void vtkPBVRSamplingFilter::SetSamplingMethod(int method)
 {
   /* The offered methods are the table's first. */
   int offered = 0;
@@ -99,7 +99,7 @@ void vtkPBVRLayeredSamplingFilter::SetSamplingMethod(int method)
   }
 }
 
-void vtkPBVRLayeredSamplingFilter::SetViewPlanes(int n, const double* planes)
+void vtkPBVRSamplingFilter::SetViewPlanes(int n, const double* planes)
 {
   std::vector<double> v(planes, planes + 4 * std::max(0, n));
   if (v != this->ViewPlanes)
@@ -109,7 +109,7 @@ void vtkPBVRLayeredSamplingFilter::SetViewPlanes(int n, const double* planes)
   }
 }
 
-void vtkPBVRLayeredSamplingFilter::SetCameraSizing(
+void vtkPBVRSamplingFilter::SetCameraSizing(
   const double eye[3], const double dir[3], double perDepth, double pixel)
 {
   const double v[8] = { eye[0], eye[1], eye[2], dir[0], dir[1], dir[2], perDepth, pixel };
@@ -121,7 +121,7 @@ void vtkPBVRLayeredSamplingFilter::SetCameraSizing(
   }
 }
 
-void vtkPBVRLayeredSamplingFilter::ClearCameraSizing()
+void vtkPBVRSamplingFilter::ClearCameraSizing()
 {
   if (this->UseCameraSizing)
   {
@@ -130,7 +130,7 @@ void vtkPBVRLayeredSamplingFilter::ClearCameraSizing()
   }
 }
 
-pbvr_sizing vtkPBVRLayeredSamplingFilter::GetCameraSizing() const
+pbvr_sizing vtkPBVRSamplingFilter::GetCameraSizing() const
 {
   pbvr_sizing z{};
   std::copy(this->Sizing, this->Sizing + 3, z.eye);
@@ -140,12 +140,12 @@ pbvr_sizing vtkPBVRLayeredSamplingFilter::GetCameraSizing() const
   return z;
 }
 
-int vtkPBVRLayeredSamplingFilter::GetLastCoarsening() const
+int vtkPBVRSamplingFilter::GetLastCoarsening() const
 {
   return this->Plan ? this->Plan->Coarsening : 0;
 }
 
-vtkMTimeType vtkPBVRLayeredSamplingFilter::GetMTime()
+vtkMTimeType vtkPBVRSamplingFilter::GetMTime()
 {
   vtkMTimeType t = this->Superclass::GetMTime();
   if (this->OpacityFunction)
@@ -155,7 +155,7 @@ vtkMTimeType vtkPBVRLayeredSamplingFilter::GetMTime()
   return t;
 }
 
-int vtkPBVRLayeredSamplingFilter::FillInputPortInformation(int, vtkInformation* info)
+int vtkPBVRSamplingFilter::FillInputPortInformation(int, vtkInformation* info)
 {
   info->Remove(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE());
   info->Append(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkUnstructuredGrid");
@@ -163,13 +163,13 @@ int vtkPBVRLayeredSamplingFilter::FillInputPortInformation(int, vtkInformation* 
   return 1;
 }
 
-int vtkPBVRLayeredSamplingFilter::FillOutputPortInformation(int, vtkInformation* info)
+int vtkPBVRSamplingFilter::FillOutputPortInformation(int, vtkInformation* info)
 {
   info->Set(vtkDataObject::DATA_TYPE_NAME(), "vtkDataObject"); /* vtkPolyData, or a tree of them */
   return 1;
 }
 
-int vtkPBVRLayeredSamplingFilter::RequestDataObject(
+int vtkPBVRSamplingFilter::RequestDataObject(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
   vtkDataObject* input = vtkDataObject::GetData(inputVector[0], 0);
@@ -192,7 +192,7 @@ int vtkPBVRLayeredSamplingFilter::RequestDataObject(
   return 1;
 }
 
-std::string vtkPBVRLayeredSamplingFilter::NoArrayMessage(const std::vector<vtkPBVRBlock>& blocks)
+std::string vtkPBVRSamplingFilter::NoArrayMessage(const std::vector<vtkPBVRBlock>& blocks)
 {
   vtkInformation* chosen = this->GetInputArrayInformation(0);
   const char* name =
@@ -212,7 +212,7 @@ std::string vtkPBVRLayeredSamplingFilter::NoArrayMessage(const std::vector<vtkPB
 
 /* The blocks: one grid, or every leaf of a tree (the output gets the same
  * structure, a vtkPolyData for each grid), each with its array to sample. */
-bool vtkPBVRLayeredSamplingFilter::CollectBlocks(
+bool vtkPBVRSamplingFilter::CollectBlocks(
   vtkDataObject* input, vtkDataObject* output, std::vector<vtkPBVRBlock>& blocks)
 {
   auto tree = vtkDataObjectTree::SafeDownCast(input);
@@ -261,7 +261,7 @@ bool vtkPBVRLayeredSamplingFilter::CollectBlocks(
   return true;
 }
 
-bool vtkPBVRLayeredSamplingFilter::CheckSettings()
+bool vtkPBVRSamplingFilter::CheckSettings()
 {
   if (this->ImageResolution < 1 || this->ImageResolution > 16384)
   {
@@ -276,7 +276,7 @@ bool vtkPBVRLayeredSamplingFilter::CheckSettings()
   return true;
 }
 
-pbvr_params vtkPBVRLayeredSamplingFilter::CoreParams(int method, int repeatLevel) const
+pbvr_params vtkPBVRSamplingFilter::CoreParams(int method, int repeatLevel) const
 {
   pbvr_params p;
   pbvr_params_default(&p);
@@ -294,7 +294,7 @@ pbvr_params vtkPBVRLayeredSamplingFilter::CoreParams(int method, int repeatLevel
   return p;
 }
 
-vtkPBVRKeptMesh* vtkPBVRLayeredSamplingFilter::BlockMesh(vtkPBVRBlock& b, size_t index, bool report)
+vtkPBVRKeptMesh* vtkPBVRSamplingFilter::BlockMesh(vtkPBVRBlock& b, size_t index, bool report)
 {
   if (!b.Array)
   {
@@ -313,7 +313,7 @@ vtkPBVRKeptMesh* vtkPBVRLayeredSamplingFilter::BlockMesh(vtkPBVRBlock& b, size_t
   return m;
 }
 
-double vtkPBVRLayeredSamplingFilter::CountPerPass(std::vector<vtkPBVRBlock>& blocks)
+double vtkPBVRSamplingFilter::CountPerPass(std::vector<vtkPBVRBlock>& blocks)
 {
   double perPass = 0.0;
   for (size_t i = 0; i < blocks.size(); ++i)
@@ -340,7 +340,7 @@ double vtkPBVRLayeredSamplingFilter::CountPerPass(std::vector<vtkPBVRBlock>& blo
 }
 
 /* The scene's plan, kept as the last execution's however far it gets. */
-bool vtkPBVRLayeredSamplingFilter::PlanScene(std::vector<vtkPBVRBlock>& blocks)
+bool vtkPBVRSamplingFilter::PlanScene(std::vector<vtkPBVRBlock>& blocks)
 {
   this->Plan.reset(new vtkPBVRScenePlan);
   vtkPBVRScenePlan& plan = *this->Plan;
@@ -360,7 +360,7 @@ bool vtkPBVRLayeredSamplingFilter::PlanScene(std::vector<vtkPBVRBlock>& blocks)
   return true;
 }
 
-int vtkPBVRLayeredSamplingFilter::SampleBlock(vtkPBVRBlock& b, size_t index, double p0, double p1)
+int vtkPBVRSamplingFilter::SampleBlock(vtkPBVRBlock& b, size_t index, double p0, double p1)
 {
   vtkPolyData* output = b.Output;
   output->Initialize();
@@ -416,7 +416,7 @@ int vtkPBVRLayeredSamplingFilter::SampleBlock(vtkPBVRBlock& b, size_t index, dou
 
 /* Each block, with its share of the progress bar by cells; a failed block's
  * output is empty, the others complete. */
-bool vtkPBVRLayeredSamplingFilter::SampleBlocks(std::vector<vtkPBVRBlock>& blocks)
+bool vtkPBVRSamplingFilter::SampleBlocks(std::vector<vtkPBVRBlock>& blocks)
 {
   const double cells = static_cast<double>(this->Plan->Cells);
   vtkIdType done = 0, skipped = 0;
@@ -452,7 +452,7 @@ bool vtkPBVRLayeredSamplingFilter::SampleBlocks(std::vector<vtkPBVRBlock>& block
   return true;
 }
 
-int vtkPBVRLayeredSamplingFilter::RequestData(
+int vtkPBVRSamplingFilter::RequestData(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
   std::vector<vtkPBVRBlock> blocks;
@@ -470,7 +470,7 @@ int vtkPBVRLayeredSamplingFilter::RequestData(
   return this->SampleBlocks(blocks) ? 1 : 0;
 }
 
-void vtkPBVRLayeredSamplingFilter::PrintSelf(ostream& os, vtkIndent indent)
+void vtkPBVRSamplingFilter::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
   os << indent << "SamplingMethod: " << pbvr_method_label(static_cast<pbvr_method>(this->SamplingMethod)) << "\n";
