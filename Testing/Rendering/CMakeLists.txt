@@ -41,6 +41,11 @@ pbvr_render_executable(TestPBVRSelection TestPBVRSelection.cxx)
 add_test(NAME render.selection COMMAND TestPBVRSelection)
 set_tests_properties(render.selection PROPERTIES TIMEOUT 120 LABELS render)
 
+# The lookup-table sampler the filter and the mapper share, entry by entry.
+pbvr_render_executable(TestPBVRColorTable TestPBVRColorTable.cxx)
+add_test(NAME render.color_table COMMAND TestPBVRColorTable)
+set_tests_properties(render.color_table PROPERTIES TIMEOUT 60 LABELS render)
+
 # Against VTK's ray caster; the bounds on the RMSE at R = 144 are measured
 # values with a margin (docs/image-quality.md).
 pbvr_render_executable(TestPBVRRayCaster TestPBVRRayCaster.cxx)
