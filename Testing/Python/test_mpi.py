@@ -6,8 +6,8 @@ Two meshes, each a .vtu that is written here in PIECES pieces (.pvtu, cells
 split by vtkExtractUnstructuredGridPiece) or a .pvtu of PIECES pieces read
 as it is: mpi.pvbatch gives SPX in 4 pieces and Blunt Fin in 3 (the
 figures below are SPX's), mpi.pvbatch.synthetic the meshes make_meshes.py
-makes, peak-16.vtu in 4 and peak-10.vtu in 3 (the figures on them are
-listed in docs/testing.md); the first is the one rendered. Runs mpi_sample.py under
+makes, peak-16.vtu in 4 and peak-10.vtu in 3 (their measured figures are
+in docs/testing.md); the first is the one rendered. Runs mpi_sample.py under
 `mpiexec -np N pvbatch` for N = 1, 2 and 4 (--oversubscribe on 2 cores) and
 checks that the sorted particle positions of EXACT and LAYERED are identical
 for every N, and that every rank holding pieces made particles. Then renders
