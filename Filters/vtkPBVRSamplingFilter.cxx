@@ -192,21 +192,31 @@ int vtkPBVRSamplingFilter::RequestDataObject(
   return 1;
 }
 
-std::string vtkPBVRSamplingFilter::NoArrayMessage(const std::vector<vtkPBVRBlock>& blocks)
+const char* vtkPBVRSamplingFilter::ChosenArrayName(vtkInformation* chosen)
 {
-  vtkInformation* chosen = this->GetInputArrayInformation(0);
   const char* name =
     chosen && chosen->Has(vtkDataObject::FIELD_NAME()) ? chosen->Get(vtkDataObject::FIELD_NAME()) : nullptr;
-  if (name && *name)
+  return name && *name ? name : nullptr;
+}
+
+bool vtkPBVRSamplingFilter::AnyArray(const std::vector<vtkUnstructuredGrid*>& grids)
+{
+  return std::any_of(grids.begin(), grids.end(), [](vtkUnstructuredGrid* g) {
+    return g && (g->GetPointData()->GetNumberOfArrays() > 0 || g->GetCellData()->GetNumberOfArrays() > 0);
+  });
+}
+
+std::string vtkPBVRSamplingFilter::NoArrayMessage(const std::vector<vtkPBVRBlock>& blocks)
+{
+  if (const char* name = ChosenArrayName(this->GetInputArrayInformation(0)))
     return std::string("the array '") + name +
       "' is not in the input's point or cell data: choose another with Scalars.";
+  std::vector<vtkUnstructuredGrid*> grids;
   for (const vtkPBVRBlock& b : blocks)
-  {
-    vtkUnstructuredGrid* g = b.Grid;
-    if (g && (g->GetPointData()->GetNumberOfArrays() > 0 || g->GetCellData()->GetNumberOfArrays() > 0))
-      return "no array is chosen to sample, and the input has no active scalars: choose a point "
-             "or cell array with Scalars.";
-  }
+    grids.push_back(b.Grid);
+  if (AnyArray(grids))
+    return "no array is chosen to sample, and the input has no active scalars: choose a point "
+           "or cell array with Scalars.";
   return "the input has no point or cell array: there is nothing to sample.";
 }
 

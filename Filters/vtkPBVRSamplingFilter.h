@@ -237,6 +237,11 @@ public:
 
   /// Why no block has the array to sample, as a user reads it.
   std::string NoArrayMessage(const std::vector<vtkPBVRBlock>& blocks);
+  /// The array named by input-array information (GetInputArrayInformation);
+  /// nullptr when none is named.
+  static const char* ChosenArrayName(vtkInformation* chosen);
+  /// Whether one of the grids has a point or cell array at all.
+  static bool AnyArray(const std::vector<vtkUnstructuredGrid*>& grids);
 #endif
 
   /// Includes the transfer functions, so editing them re-executes the filter.

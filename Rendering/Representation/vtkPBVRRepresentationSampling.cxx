@@ -48,25 +48,18 @@ bool vtkPBVRRepresentation::ChooseArray(
   const std::vector<vtkUnstructuredGrid*>& grids, std::string& name, int& association)
 {
   vtkIdType cells = 0;
-  bool anyArray = false;
   for (vtkUnstructuredGrid* g : grids)
-  {
     cells += g->GetNumberOfCells();
-    anyArray = anyArray || g->GetPointData()->GetNumberOfArrays() > 0 ||
-      g->GetCellData()->GetNumberOfArrays() > 0;
-  }
   vtkMultiProcessController* c = vtkMultiProcessController::GetGlobalController();
   const bool distributed = c && c->GetNumberOfProcesses() > 1;
   if (cells == 0 && !distributed)
     return false; /* a client's empty copy, or an empty grid: nothing to sample */
   vtkInformation* chosen = this->GetInputArrayInformation(0);
-  const char* chosenName = chosen && chosen->Has(vtkDataObject::FIELD_NAME())
-    ? chosen->Get(vtkDataObject::FIELD_NAME())
-    : nullptr;
-  if (!chosenName || !*chosenName)
+  const char* chosenName = vtkPBVRSamplingFilter::ChosenArrayName(chosen);
+  if (!chosenName)
   {
     if (!this->WarnedNoArray && cells > 0)
-      vtkWarningMacro(<< (anyArray
+      vtkWarningMacro(<< (vtkPBVRSamplingFilter::AnyArray(grids)
           ? "PBVR samples the array the grid is coloured by, and none is chosen: pick a point "
             "or cell array in the Coloring combo box (it shows Solid Color)."
           : "The grid has no point or cell array: PBVR has nothing to sample."));
