@@ -46,6 +46,11 @@ pbvr_render_executable(TestPBVRColorTable TestPBVRColorTable.cxx)
 add_test(NAME render.color_table COMMAND TestPBVRColorTable)
 set_tests_properties(render.color_table PROPERTIES TIMEOUT 60 LABELS render)
 
+# PrintSelf of the filter and the mapper prints every setting.
+pbvr_render_executable(TestPBVRPrintSelf TestPBVRPrintSelf.cxx)
+add_test(NAME render.print_self COMMAND TestPBVRPrintSelf)
+set_tests_properties(render.print_self PROPERTIES TIMEOUT 60 LABELS render)
+
 # Against VTK's ray caster; the bounds on the RMSE at R = 144 are measured
 # values with a margin (docs/image-quality.md).
 pbvr_render_executable(TestPBVRRayCaster TestPBVRRayCaster.cxx)
