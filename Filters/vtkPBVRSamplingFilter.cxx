@@ -25,7 +25,6 @@ extern "C"
 {
 #include "pbvr_error.h"
 #include "pbvr_sampler.h"
-#include "pbvr_sizing.h"
 }
 
 #include <algorithm>
@@ -112,10 +111,17 @@ void vtkPBVRSamplingFilter::SetViewPlanes(int n, const double* planes)
 void vtkPBVRSamplingFilter::SetCameraSizing(
   const double eye[3], const double dir[3], double perDepth, double pixel)
 {
-  const double v[8] = { eye[0], eye[1], eye[2], dir[0], dir[1], dir[2], perDepth, pixel };
-  if (!this->UseCameraSizing || !std::equal(v, v + 8, this->Sizing))
+  pbvr_sizing z{};
+  std::copy(eye, eye + 3, z.eye);
+  std::copy(dir, dir + 3, z.dir);
+  z.per_depth = perDepth;
+  z.pixel = pixel;
+  const pbvr_sizing& c = this->CameraSizing;
+  const bool same = std::equal(z.eye, z.eye + 3, c.eye) && std::equal(z.dir, z.dir + 3, c.dir) &&
+    z.per_depth == c.per_depth && z.pixel == c.pixel;
+  if (!this->UseCameraSizing || !same)
   {
-    std::copy(v, v + 8, this->Sizing);
+    this->CameraSizing = z;
     this->UseCameraSizing = true;
     this->Modified();
   }
@@ -128,16 +134,6 @@ void vtkPBVRSamplingFilter::ClearCameraSizing()
     this->UseCameraSizing = false;
     this->Modified();
   }
-}
-
-pbvr_sizing vtkPBVRSamplingFilter::GetCameraSizing() const
-{
-  pbvr_sizing z{};
-  std::copy(this->Sizing, this->Sizing + 3, z.eye);
-  std::copy(this->Sizing + 3, this->Sizing + 6, z.dir);
-  z.per_depth = this->Sizing[6];
-  z.pixel = this->Sizing[7];
-  return z;
 }
 
 int vtkPBVRSamplingFilter::GetLastCoarsening() const
@@ -355,7 +351,6 @@ bool vtkPBVRSamplingFilter::PlanScene(std::vector<vtkPBVRBlock>& blocks)
   this->Plan.reset(new vtkPBVRScenePlan);
   vtkPBVRScenePlan& plan = *this->Plan;
   plan.Reduce(this, blocks);
-  std::copy(plan.Bounds, plan.Bounds + 6, this->SceneBounds);
   if (plan.Cells == 0)
     return true; /* nothing to sample */
   /* A process without cells goes on with empty blocks: the budget's count
@@ -505,13 +500,20 @@ void vtkPBVRSamplingFilter::PrintSelf(ostream& os, vtkIndent indent)
     os << " " << v;
   os << "\n" << indent << "CameraSizing: ";
   if (this->UseCameraSizing)
-    os << "eye (" << this->Sizing[0] << ", " << this->Sizing[1] << ", " << this->Sizing[2] << "), dir ("
-       << this->Sizing[3] << ", " << this->Sizing[4] << ", " << this->Sizing[5] << "), per depth "
-       << this->Sizing[6] << ", pixel " << this->Sizing[7] << "\n";
+  {
+    const pbvr_sizing& z = this->CameraSizing;
+    os << "eye (" << z.eye[0] << ", " << z.eye[1] << ", " << z.eye[2] << "), dir (" << z.dir[0] << ", "
+       << z.dir[1] << ", " << z.dir[2] << "), per depth " << z.per_depth << ", pixel " << z.pixel << "\n";
+  }
   else
     os << "off\n";
-  os << indent << "SceneBounds: (" << this->SceneBounds[0] << ", " << this->SceneBounds[1] << ", "
-     << this->SceneBounds[2] << ", " << this->SceneBounds[3] << ", " << this->SceneBounds[4] << ", "
-     << this->SceneBounds[5] << ")\n";
+  if (const vtkPBVRScenePlan* plan = this->Plan.get())
+  {
+    const double* b = plan->Bounds;
+    os << indent << "SceneBounds: (" << b[0] << ", " << b[1] << ", " << b[2] << ", " << b[3] << ", "
+       << b[4] << ", " << b[5] << ")\n";
+  }
+  else
+    os << indent << "SceneBounds: (not executed)\n";
   os << indent << "LastCoarsening: " << this->GetLastCoarsening() << "\n";
 }

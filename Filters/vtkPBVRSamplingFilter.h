@@ -48,6 +48,7 @@
 #include "vtkDataObjectAlgorithm.h"
 
 #include "pbvr_method.h" /* the sampling methods' one table */
+#include "pbvr_sizing.h"
 
 #include <memory>
 #include <string>
@@ -63,7 +64,6 @@ class vtkPBVRKeptMesh;
 class vtkPBVRKeptMeshes;
 struct vtkPBVRBlock;
 struct vtkPBVRScenePlan;
-struct pbvr_sizing;
 
 class PBVRFILTERS_EXPORT vtkPBVRSamplingFilter : public vtkDataObjectAlgorithm
 {
@@ -221,16 +221,15 @@ public:
   bool GetUseCameraSizing() const { return this->UseCameraSizing; }
 #ifndef __VTK_WRAP__
   /// The camera sizing set, as the core reads it (levels not fitted yet).
-  pbvr_sizing GetCameraSizing() const;
+  const pbvr_sizing& GetCameraSizing() const { return this->CameraSizing; }
 #endif
-  /// The last execution's bounds of the whole scene (every block and
-  /// process): the box l and the levels were set from.
-  vtkGetVector6Macro(SceneBounds, double);
   /// How many levels (each 2^(1/2) in side) the ParticleBudget coarsened the
   /// last execution's camera-sized particles by, R being 1 already (0: none).
   int GetLastCoarsening() const;
   /// What the last execution decided for the scene (nullptr before the
-  /// first): its sizing, with the levels fitted and coarsened, among others.
+  /// first): the bounds of the whole scene (every block and process) that l
+  /// and the levels were set from, its sizing with the levels fitted and
+  /// coarsened, among others.
 #ifndef __VTK_WRAP__
   const vtkPBVRScenePlan* GetLastPlan() const { return this->Plan.get(); }
   ///@}
@@ -298,8 +297,7 @@ private:
   int LastWarned[2] = { 0, 0 };    /* the budget's (R, coarsening) last warned of: once per change */
   std::vector<double> ViewPlanes; /* 4 a plane */
   bool UseCameraSizing = false;
-  double SceneBounds[6] = { 0, -1, 0, -1, 0, -1 };
-  double Sizing[8] = { 0, 0, 0, 0, 0, 0, 0, 0 }; /* eye, dir, per depth, pixel */
+  pbvr_sizing CameraSizing{}; /* eye, dir, per depth, pixel (levels fitted by the plan) */
 };
 
 #endif

@@ -5,8 +5,6 @@
 #include "vtkCommunicator.h"
 #include "vtkCompositeDataSet.h"
 #include "vtkDataSet.h"
-#include "vtkDataSetAttributes.h"
-#include "vtkFieldData.h"
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
 #include "vtkMath.h"
@@ -18,14 +16,11 @@
 #include "vtkPBVRParallelChoice.h"
 #include "vtkLogger.h"
 #include "vtkPBVRSamplingFilter.h"
-#include "vtkPBVRParticleFields.h"
 #include "vtkPBVRParticleMapper.h"
 #include "vtkPBVRViewSampling.h"
 #include "vtkRenderWindow.h"
 #include "vtkPVRenderView.h"
 #include "vtkPiecewiseFunction.h"
-#include "vtkPointData.h"
-#include "vtkCellData.h"
 #include "vtkPolyData.h"
 #include "vtkRenderer.h"
 #include "vtkScalarsToColors.h"
@@ -33,7 +28,6 @@
 #include "vtkVolume.h"
 
 #include <algorithm>
-#include <chrono>
 
 vtkStandardNewMacro(vtkPBVRRepresentation);
 

@@ -83,7 +83,8 @@ void vtkPBVRViewSampling::Apply(vtkPBVRSamplingFilter* f, bool sized, double mar
 void vtkPBVRViewSampling::Sampled(vtkPBVRSamplingFilter* f)
 {
   const vtkPBVRScenePlan* plan = f->GetLastPlan();
-  const double* b = f->GetSceneBounds();
+  const double none[6] = { 0, -1, 0, -1, 0, -1 };
+  const double* b = plan ? plan->Bounds : none;
   for (int k = 0; k < 3; ++k)
   {
     this->Box[k] = b[2 * k];
