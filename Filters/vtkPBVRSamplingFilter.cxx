@@ -336,7 +336,7 @@ double vtkPBVRSamplingFilter::CountPerPass(std::vector<vtkPBVRBlock>& blocks)
     if (pbvr_count(&m->Mesh, &this->Plan->Table, &p, &stats) == PBVR_OK)
       perPass += stats.estimate;
   }
-  if (this->Controller && this->Controller->GetNumberOfProcesses() > 1)
+  if (this->Plan->Distributed)
   {
     double all = 0.0;
     this->Controller->AllReduce(&perPass, &all, 1, vtkCommunicator::SUM_OP);
