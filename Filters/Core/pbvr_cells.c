@@ -13,8 +13,14 @@
  *    shifted box in the independent one), the shortage by rejection; a
  *    single-point cell (S_max - S_min < δ or flat) takes T2's n and
  *    rejection placement (pbvr_layered.h).
- * Every particle's pass is drawn first from the cell's placement stream,
- * as the counting pass drew it; the layered methods group them by pass.
+ * The cell's particles come pass by pass, ascending. With independent
+ * passes (every method but LAYERED_PAPER) each pass's count is the
+ * counting pass's rounding for (cell, pass) and each pass is placed from
+ * its own stream, anything drawn once per cell for the passes' sake (the
+ * exact pieces, the layered fit) being the same for every pass: a pass's
+ * particles depend on (seed, key, pass) alone. LAYERED_PAPER draws every
+ * particle's pass first from the cell's placement stream, as the counting
+ * pass drew it, and groups them by pass.
  */
 #include "pbvr_cells.h"
 
@@ -97,13 +103,14 @@ int pbvr_cell_level(const run_context* ctx, const pbvr_tet* tet)
 
 static void emit(writer* w, const double x[3], double s, uint16_t pass)
 {
-  size_t i = w->next[w->by_pass ? w->base + pass : 0]++;
+  const uint16_t r = (uint16_t)(pass - w->first);
+  size_t i = w->next[w->by_pass ? w->base + r : 0]++;
   for (int c = 0; c < 3; ++c)
     w->out->xyz[3 * i + (size_t)c] = (float)(w->tet->v0[c] + x[c]);
   /* Data values beyond float32's range are written as its largest. */
   double value = w->range_min + s * w->width;
   w->out->scalar[i] = (float)(value > FLT_MAX ? FLT_MAX : (value < -FLT_MAX ? -FLT_MAX : value));
-  w->out->pass[i] = pass;
+  w->out->pass[i] = r;
   if (w->out->normal)
     for (int c = 0; c < 3; ++c)
       w->out->normal[3 * i + (size_t)c] = w->normal[c];
@@ -113,6 +120,19 @@ static void emit(writer* w, const double x[3], double s, uint16_t pass)
 static void emit_point(writer* w, const double x[3], uint16_t pass)
 {
   emit(w, x, pbvr_tet_scalar(w->tet, x), pass);
+}
+
+/* The run of the cell's particles of one pass, from particle j: its length;
+ * with independent passes f->rng becomes that pass's placement stream. */
+static size_t pass_run(cell_fill* f, size_t j)
+{
+  size_t k = 1;
+  while (j + k < f->count && f->passes[j + k] == f->passes[j])
+    ++k;
+  if (f->ctx->independent)
+    *f->rng = pbvr_rng_make(
+      f->ctx->params->seed, f->key, PBVR_STREAM_PASS_PLACE + 4 * (uint64_t)f->passes[j]);
+  return k;
 }
 
 /* One particle by rejection, or exactly when rejection gives up (the exact
@@ -157,38 +177,48 @@ static void fill_exact(cell_fill* f)
 {
   scratch* s = f->s;
   const size_t npieces = pbvr_exact_pieces(f->ctx->table, f->tet, s->pieces);
-  const pbvr_exact_alias* alias = NULL;
-  if (npieces > 1 && f->count >= 4) /* the table costs about one search over the pieces */
-  {
-    pbvr_exact_alias_build(s->pieces, npieces, s->alias, s->alias_work);
-    alias = s->alias;
-  }
+  int built = 0;
   double x[3], v;
-  for (size_t j = 0; j < f->count; ++j)
+  for (size_t j = 0; j < f->count;)
   {
-    pbvr_exact_draw(f->tet, s->pieces, npieces, alias, f->rng, x, &v);
-    emit(f->w, x, v, f->passes[j]);
+    const size_t k = pass_run(f, j);
+    /* The alias table for a pass of 4 or more (it costs about one search
+     * over the pieces), built once: the choice is the pass's own. */
+    const int use_alias = npieces > 1 && k >= 4;
+    if (use_alias && !built)
+      pbvr_exact_alias_build(s->pieces, npieces, s->alias, s->alias_work);
+    built |= use_alias;
+    for (const size_t end = j + k; j < end; ++j)
+    {
+      pbvr_exact_draw(f->tet, s->pieces, npieces, use_alias ? s->alias : NULL, f->rng, x, &v);
+      emit(f->w, x, v, f->passes[j]);
+    }
   }
 }
 
 static void fill_previous(cell_fill* f)
 {
   double x[3];
-  for (size_t j = 0; j < f->count; ++j)
-  {
-    pbvr_tet_uniform_point(f->tet, f->rng, x);
-    emit_point(f->w, x, f->passes[j]);
-  }
+  for (size_t j = 0; j < f->count;)
+    for (const size_t end = j + pass_run(f, j); j < end; ++j)
+    {
+      pbvr_tet_uniform_point(f->tet, f->rng, x);
+      emit_point(f->w, x, f->passes[j]);
+    }
 }
 
 static void fill_metropolis(cell_fill* f)
 {
   pbvr_metropolis chain;
-  pbvr_metropolis_start(&chain, f->ctx->table, f->tet, f->rng);
-  for (size_t j = 0; j < f->count; ++j)
+  for (size_t j = 0; j < f->count;) /* a chain per pass */
   {
-    pbvr_metropolis_step(&chain, f->tet, f->rng);
-    emit_point(f->w, chain.x, f->passes[j]);
+    const size_t end = j + pass_run(f, j);
+    pbvr_metropolis_start(&chain, f->ctx->table, f->tet, f->rng);
+    for (; j < end; ++j)
+    {
+      pbvr_metropolis_step(&chain, f->tet, f->rng);
+      emit_point(f->w, chain.x, f->passes[j]);
+    }
   }
 }
 
@@ -196,8 +226,9 @@ static void fill_metropolis(cell_fill* f)
 static void fill_by_rejection(cell_fill* f, double rho_max)
 {
   size_t npieces = 0;
-  for (size_t j = 0; j < f->count; ++j)
-    emit_by_rejection(f, rho_max, &npieces, f->passes[j]);
+  for (size_t j = 0; j < f->count;)
+    for (const size_t end = j + pass_run(f, j); j < end; ++j)
+      emit_by_rejection(f, rho_max, &npieces, f->passes[j]);
 }
 
 static void fill_montecarlo(cell_fill* f)
@@ -328,9 +359,7 @@ static void fill_layered(cell_fill* f, size_t (*select)(layered_pass*, size_t, u
   for (size_t run = 0; run < f->count;)
   {
     const uint16_t pass = f->passes[run];
-    size_t k = 0; /* particles in this pass */
-    while (run + k < f->count && f->passes[run + k] == pass)
-      ++k;
+    const size_t k = pass_run(f, run); /* particles in this pass */
     run += k;
     const size_t got = select(&lp, k, pass);
     shortage |= got < k;
@@ -353,12 +382,12 @@ static void fill_layered_shifted(cell_fill* f)
 /* ---- the table ----------------------------------------------------------- */
 
 static const cell_method methods[PBVR_METHOD_COUNT] = {
-  [PBVR_LAYERED] = { count_layered, fill_layered_shifted, 1, 1 },
-  [PBVR_EXACT] = { count_exact, fill_exact, 0, 0 },
-  [PBVR_PREVIOUS] = { count_previous, fill_previous, 0, 0 },
-  [PBVR_METROPOLIS] = { count_previous, fill_metropolis, 0, 0 },
-  [PBVR_LAYERED_PAPER] = { count_layered, fill_layered_paper, 1, 0 },
-  [PBVR_MONTECARLO] = { count_montecarlo, fill_montecarlo, 0, 0 },
+  [PBVR_LAYERED] = { count_layered, fill_layered_shifted, 1, 1, 0 },
+  [PBVR_EXACT] = { count_exact, fill_exact, 0, 0, 0 },
+  [PBVR_PREVIOUS] = { count_previous, fill_previous, 0, 0, 0 },
+  [PBVR_METROPOLIS] = { count_previous, fill_metropolis, 0, 0, 0 },
+  [PBVR_LAYERED_PAPER] = { count_layered, fill_layered_paper, 1, 0, 1 },
+  [PBVR_MONTECARLO] = { count_montecarlo, fill_montecarlo, 0, 0, 0 },
 };
 
 const cell_method* pbvr_cell_method(pbvr_method method)
@@ -400,7 +429,7 @@ static void sort_passes(uint16_t* a, size_t n, size_t* count, int R)
 }
 
 int pbvr_cell_fill(const run_context* ctx, const pbvr_tet* tet, uint64_t key, size_t count,
-  size_t N_in, writer* w, scratch* s, cell_tallies* tally)
+  double n, size_t N_in, writer* w, scratch* s, cell_tallies* tally)
 {
   const pbvr_params* p = ctx->params;
   const cell_method* method = pbvr_cell_method(p->method);
@@ -415,10 +444,20 @@ int pbvr_cell_fill(const run_context* ctx, const pbvr_tet* tet, uint64_t key, si
     s->passes = grown;
     s->passes_cap = cap;
   }
-  for (size_t j = 0; j < count; ++j)
-    s->passes[j] = pbvr_draw_pass(&rng, R);
-  if (method->pregen) /* selection is per pass: group the passes */
-    sort_passes(s->passes, count, s->pass_count, R);
+  if (ctx->independent) /* each pass's count, ascending (pass_run sets each pass's stream) */
+  {
+    const pbvr_rng round = pbvr_rng_make(p->seed, key, PBVR_STREAM_ROUND);
+    size_t j = 0;
+    for (int r = p->first_pass; r < p->first_pass + R && j < count; ++r)
+      for (uint32_t k = pbvr_pass_count(&round, n, r); k > 0 && j < count; --k)
+        s->passes[j++] = (uint16_t)r;
+  }
+  else
+  {
+    for (size_t j = 0; j < count; ++j)
+      s->passes[j] = pbvr_draw_pass(&rng, R);
+    sort_passes(s->passes, count, s->pass_count, R); /* selection is per pass: group them */
+  }
   w->tet = tet;
   for (int c = 0; c < 3; ++c)
     w->normal[c] = tet->gnorm > 0.0 ? (float)(-tet->g[c] / tet->gnorm) : 0.0f;

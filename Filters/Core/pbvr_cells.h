@@ -25,6 +25,7 @@
 #include "pbvr_sampler.h"
 #include "pbvr_tet.h"
 
+#include <math.h>
 #include <stdatomic.h>
 #include <stddef.h>
 #include <stdint.h>
@@ -45,6 +46,7 @@ typedef struct run_context
    * or starts above surely_hi (data units) is culled without the exact test. */
   float surely_lo, surely_hi;
   int viewed;     /* view planes were given */
+  int independent; /* passes drawn per (cell, pass) (every method but LAYERED_PAPER) */
   size_t block;   /* cells per block */
   size_t buckets; /* output buckets: K R in pass order (K levels), 1 in cell order */
   atomic_int error; /* first error seen by any thread */
@@ -91,11 +93,21 @@ int pbvr_cell_load(const run_context* ctx, size_t c, pbvr_tet* tet, uint64_t* ke
 /* With sizing: the cell's level, from level_min (0 without sizing). */
 int pbvr_cell_level(const run_context* ctx, const pbvr_tet* tet);
 
-/* A particle's pass: the first draws of the cell's placement stream, one per
- * particle, made again by the counting pass to place the output by pass. */
+/* LAYERED_PAPER: a particle's pass, the first draws of the cell's placement
+ * stream, one per particle, made again by the counting pass to place the
+ * output by pass. */
 static inline uint16_t pbvr_draw_pass(pbvr_rng* place, int R)
 {
   return (uint16_t)pbvr_rng_below(place, (uint32_t)R);
+}
+
+/* Independent passes: the count of pass r (absolute) of a cell of expected
+ * count n per pass, floor(n) plus one with probability frac(n), from the
+ * r-th draw of the cell's rounding stream (`round`). */
+static inline uint32_t pbvr_pass_count(const pbvr_rng* round, double n, int r)
+{
+  const double f = floor(n);
+  return (uint32_t)f + (pbvr_rng_uniform_at(round, (uint64_t)r) < n - f ? 1u : 0u);
 }
 
 /* The counting pass's view of a cell: n, and what LAYERED found. */
@@ -113,6 +125,7 @@ typedef struct writer
   size_t* next; /* per bucket (a level's pass, or one for cell order): where the next goes */
   int by_pass;
   size_t base; /* the cell's level's first bucket */
+  int first;   /* the run's first pass: pass p goes to bucket base + p - first */
   const pbvr_tet* tet;
   double range_min, width;
   float normal[3];
@@ -123,8 +136,9 @@ typedef struct cell_tallies
   size_t shortage, fallbacks;
 } cell_tallies;
 
-/* One cell being filled: its `count` particles, passes[j] the pass of the
- * j-th, drawn from rng (the cell's placement stream, after the passes). */
+/* One cell being filled: its `count` particles, passes[j] the (absolute,
+ * ascending) pass of the j-th, drawn from rng: the cell's placement stream
+ * after the passes (LAYERED_PAPER), or each pass's own (pbvr_cell_pass_run). */
 typedef struct cell_fill
 {
   const run_context* ctx;
@@ -146,6 +160,7 @@ typedef struct cell_method
   void (*fill)(cell_fill* f);
   int pregen;       /* needs the pre-generated particles, selects per pass (passes sorted) */
   int shifted;      /* selects from a shifted box per (cell, pass) */
+  int shared;       /* one set for all passes (LAYERED_PAPER): one draw for R, no first_pass */
 } cell_method;
 
 /* The row of a method of pbvr_method.h (one that validate accepted). */
@@ -154,9 +169,10 @@ const cell_method* pbvr_cell_method(pbvr_method method);
 /* The counting pass's n of a cell (0 for no volume or an empty table). */
 cell_count pbvr_cell_expected(const run_context* ctx, const pbvr_tet* tet, pbvr_rng* rng, scratch* s);
 
-/* The filling pass: the cell's `count` particles, through w. Returns
- * PBVR_OK or PBVR_ERR_MEMORY. */
+/* The filling pass: the cell's `count` particles, through w; n: its
+ * expected count per pass, as the counting pass rounded it (independent
+ * passes). Returns PBVR_OK or PBVR_ERR_MEMORY. */
 int pbvr_cell_fill(const run_context* ctx, const pbvr_tet* tet, uint64_t key, size_t count,
-  size_t N_in, writer* w, scratch* s, cell_tallies* tally);
+  double n, size_t N_in, writer* w, scratch* s, cell_tallies* tally);
 
 #endif

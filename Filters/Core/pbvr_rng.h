@@ -12,6 +12,12 @@
  * the count without replaying each other's draws. LAYERED's shift of the
  * pre-generated box for pass r of a cell is the stream PBVR_STREAM_SHIFT +
  * 4 r, so it depends on (seed, key, r) alone.
+ *
+ * Independent passes (every method but the paper's layered mode): pass r's
+ * count is rounded with the r-th draw of the cell's PBVR_STREAM_ROUND
+ * (read by position, pbvr_rng_uniform_at), and its particles are placed
+ * from the stream PBVR_STREAM_PASS_PLACE + 4 r: a pass depends on
+ * (seed, key, r) alone, whichever passes are sampled with it.
  */
 #ifndef PBVR_RNG_H
 #define PBVR_RNG_H
@@ -19,7 +25,15 @@
 #include <stddef.h>
 #include <stdint.h>
 
-enum { PBVR_STREAM_COUNT = 1, PBVR_STREAM_PLACE = 2, PBVR_STREAM_PREGEN = 3, PBVR_STREAM_SHIFT = 4 };
+enum
+{
+  PBVR_STREAM_COUNT = 1,
+  PBVR_STREAM_PLACE = 2,
+  PBVR_STREAM_PREGEN = 3,
+  PBVR_STREAM_SHIFT = 4,      /* + 4 r: 0 mod 4 */
+  PBVR_STREAM_ROUND = 5,      /* 1 mod 4, above COUNT */
+  PBVR_STREAM_PASS_PLACE = 6  /* + 4 r: 2 mod 4, above PLACE */
+};
 
 typedef struct pbvr_rng
 {
@@ -54,6 +68,14 @@ static inline uint64_t pbvr_rng_next(pbvr_rng* r)
 static inline double pbvr_rng_uniform(pbvr_rng* r)
 {
   return (double)(int64_t)(pbvr_rng_next(r) >> 11) * 0x1.0p-53;
+}
+
+/* The n-th draw (from 0) of the stream as pbvr_rng_uniform makes it,
+ * without making the n before it (SplitMix64's outputs are positional). */
+static inline double pbvr_rng_uniform_at(const pbvr_rng* r, uint64_t n)
+{
+  const uint64_t z = pbvr_mix64(r->state + (n + 1) * UINT64_C(0x9E3779B97F4A7C15));
+  return (double)(int64_t)(z >> 11) * 0x1.0p-53;
 }
 
 /* Uniform integer in [0, n), n > 0, without bias (Lemire 2019). */

@@ -96,6 +96,7 @@ typedef struct pass_arrays
   block_sums* blocks;
   uint32_t* counts;    /* per cell: its particles (NULL: the counting pass alone) */
   uint32_t* n_in;      /* per cell, layered: N_in (else NULL) */
+  float* n;            /* per cell, independent passes: n as rounded (else NULL) */
   size_t* hist;        /* hist[b buckets + r]: block b's particles in bucket r; then where they start */
   pbvr_particles* out; /* NULL: the counting pass alone */
 } pass_arrays;
@@ -104,6 +105,7 @@ static int arrays_alloc(pass_arrays* a, const run_context* ctx, pbvr_particles* 
 {
   const size_t ncells = ctx->mesh->ncells, cells = ncells ? ncells : 1;
   const int layered = pbvr_cell_method(ctx->params->method)->pregen;
+  const int independent = ctx->independent;
   memset(a, 0, sizeof(*a));
   a->out = out;
   a->nblocks = (ncells + ctx->block - 1) / ctx->block;
@@ -112,9 +114,11 @@ static int arrays_alloc(pass_arrays* a, const run_context* ctx, pbvr_particles* 
   {
     a->counts = pbvr_alloc_large(sizeof(uint32_t) * cells);
     a->n_in = layered ? pbvr_alloc_large(sizeof(uint32_t) * cells) : NULL;
+    a->n = independent ? pbvr_alloc_large(sizeof(float) * cells) : NULL;
     a->hist = malloc(sizeof(size_t) * (a->nblocks ? a->nblocks : 1) * ctx->buckets);
   }
-  if (!a->blocks || (out && (!a->counts || !a->hist || (layered && !a->n_in))))
+  if (!a->blocks ||
+    (out && (!a->counts || !a->hist || (layered && !a->n_in) || (independent && !a->n))))
     return PBVR_ERR_MEMORY;
   return PBVR_OK;
 }
@@ -124,6 +128,7 @@ static void arrays_free(pass_arrays* a)
   free(a->blocks);
   free(a->counts);
   free(a->n_in);
+  free(a->n);
   free(a->hist);
 }
 
@@ -194,8 +199,29 @@ static uint64_t round_count(double total, pbvr_rng* rng)
   return (uint64_t)f + (pbvr_rng_uniform(rng) < total - f ? 1u : 0u);
 }
 
-/* The passes of a cell's k particles, drawn as the filling pass draws them,
- * tallied in the buckets of its level (h: the block's buckets, or NULL). */
+/* Independent passes: the cell's count in each pass of the run, rounded
+ * from n (the float the filling pass reads again), tallied in the buckets
+ * of its level (h: the block's buckets, or NULL); their sum. */
+static uint64_t count_passes(const run_context* ctx, uint64_t key, float n, int level, size_t* h)
+{
+  const pbvr_params* p = ctx->params;
+  const pbvr_rng round = pbvr_rng_make(p->seed, key, PBVR_STREAM_ROUND);
+  const int by_pass = h && ctx->buckets > 1;
+  size_t* hl = h ? h + (by_pass ? (size_t)level * (size_t)p->repeat_level : 0) : NULL;
+  uint64_t k = 0;
+  for (int r = 0; r < p->repeat_level; ++r)
+  {
+    const uint32_t kr = pbvr_pass_count(&round, n, p->first_pass + r);
+    k += kr;
+    if (hl)
+      hl[by_pass ? r : 0] += kr;
+  }
+  return k;
+}
+
+/* LAYERED_PAPER: the passes of a cell's k particles, drawn as the filling
+ * pass draws them, tallied in the buckets of its level (h: the block's
+ * buckets, or NULL). */
 static void tally_passes(const run_context* ctx, uint64_t key, uint64_t k, int level, size_t* h)
 {
   if (!h || k == 0)
@@ -222,7 +248,8 @@ static void no_particles(const pass_arrays* a, size_t c, size_t n)
 }
 
 /* A kept cell: its class of tet, n from its method (ρ_j = 2^j ρ with
- * sizing, exactly), R n rounded, its particles' passes tallied. */
+ * sizing, exactly), its count in each pass rounded (LAYERED_PAPER: R n
+ * rounded, its particles' passes drawn), tallied by pass. */
 static int count_cell(const run_context* ctx, size_t c, scratch* s, block_sums* sum, size_t* h,
   const pass_arrays* a)
 {
@@ -243,11 +270,22 @@ static int count_cell(const run_context* ctx, size_t c, scratch* s, block_sums* 
   const double total = n * p->repeat_level;
   sum->delta += (size_t)cc.delta;
   sum->estimate += total;
-  if (!(total < 4294967295.0))
+  if (!(total < 4294967295.0 - p->repeat_level))
     return PBVR_ERR_TOO_MANY;
-  const uint64_t k = round_count(total, &rng);
+  uint64_t k;
+  if (ctx->independent)
+  {
+    const float nf = (float)n; /* the value both passes round */
+    k = count_passes(ctx, key, nf, level, h);
+    if (a->n)
+      a->n[c] = nf;
+  }
+  else
+  {
+    k = round_count(total, &rng);
+    tally_passes(ctx, key, k, level, h);
+  }
   sum->particles += k;
-  tally_passes(ctx, key, k, level, h);
   if (a->counts)
     a->counts[c] = (uint32_t)k;
   return PBVR_OK;
@@ -349,7 +387,8 @@ static int fill_block(run_context* ctx, size_t b, scratch* s, pass_arrays* a)
   const pbvr_density_table* t = ctx->table;
   const size_t B = ctx->block, ncells = ctx->mesh->ncells;
   const size_t R = (size_t)ctx->params->repeat_level;
-  writer w = { a->out, a->hist + b * ctx->buckets, ctx->params->order == PBVR_ORDER_PASS, 0, NULL,
+  writer w = { a->out, a->hist + b * ctx->buckets, ctx->params->order == PBVR_ORDER_PASS, 0,
+    ctx->params->first_pass, NULL,
     t->range_min, t->range_max - t->range_min, { 0.0f, 0.0f, 0.0f } };
   cell_tallies tally = { 0, 0 };
   size_t end = (b + 1) * B < ncells ? (b + 1) * B : ncells;
@@ -364,7 +403,8 @@ static int fill_block(run_context* ctx, size_t b, scratch* s, pass_arrays* a)
     uint64_t key;
     pbvr_cell_load(ctx, c, &tet, &key); /* ids were checked by the counting pass */
     w.base = (size_t)pbvr_cell_level(ctx, &tet) * R;
-    err = pbvr_cell_fill(ctx, &tet, key, a->counts[c], a->n_in ? a->n_in[c] : 0, &w, s, &tally);
+    err = pbvr_cell_fill(ctx, &tet, key, a->counts[c], a->n ? a->n[c] : 0.0,
+      a->n_in ? a->n_in[c] : 0, &w, s, &tally);
   }
   a->blocks[b].shortage = tally.shortage;
   a->blocks[b].fallbacks = tally.fallbacks;
@@ -376,10 +416,13 @@ static int fill_block(run_context* ctx, size_t b, scratch* s, pass_arrays* a)
 static int validate(const pbvr_mesh* mesh, const pbvr_density_table* table, const pbvr_params* p)
 {
   if (!mesh || !table || !p || p->repeat_level < 1 || p->repeat_level > 65535 ||
+    p->first_pass < 0 || p->first_pass + p->repeat_level > 65536 ||
     !(p->delta >= 0.0) || (int)p->method < 0 || (int)p->method >= PBVR_METHOD_COUNT ||
     (p->method == PBVR_MONTECARLO && p->samples < 1) || p->threads < 0 ||
     (p->order != PBVR_ORDER_PASS && p->order != PBVR_ORDER_CELL) || p->view_plane_count < 0 ||
     (p->view_plane_count > 0 && !p->view_planes))
+    return PBVR_ERR_ARGUMENT;
+  if (p->first_pass > 0 && pbvr_cell_method(p->method)->shared)
     return PBVR_ERR_ARGUMENT;
   const pbvr_sizing* z = p->sizing;
   if (z && (z->level_max < z->level_min || z->level_max - z->level_min >= 64 ||
@@ -412,6 +455,7 @@ static void context_init(run_context* ctx, const pbvr_mesh* mesh, const pbvr_den
     ctx->inv_width = 1.0 / (table->range_max - table->range_min);
   pbvr_classify_init(ctx);
   ctx->viewed = p->view_planes && p->view_plane_count > 0;
+  ctx->independent = !pbvr_cell_method(p->method)->shared;
   const size_t K = p->sizing ? (size_t)(p->sizing->level_max - p->sizing->level_min + 1) : 1;
   ctx->buckets = p->order == PBVR_ORDER_PASS ? K * (size_t)p->repeat_level : 1;
   ctx->block = block_cells(mesh->ncells, (int)ctx->buckets);

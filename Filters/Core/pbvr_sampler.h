@@ -2,11 +2,11 @@
  *
  * Two passes over the cells, OpenMP over fixed blocks of cells:
  *  1. count: each cell's expected count per pass n (by the chosen method),
- *     and its integer total for R passes: floor(R n) plus one with
- *     probability equal to the fraction (the same rounding for every
- *     method); and each particle's pass (the first draws of the cell's
- *     placement stream), tallied per block and pass; an exclusive scan of
- *     the tallies, pass by pass, gives each (block, pass) its slice;
+ *     and its integer count in each pass r: floor(n) plus one with
+ *     probability equal to the fraction, drawn for (cell, r) alone (the
+ *     same rounding for every method), tallied per block and pass; an
+ *     exclusive scan of the tallies, pass by pass, gives each (block, pass)
+ *     its slice;
  *  2. fill: each block writes its particles into its slices.
  * The output is in pass order (pass_offsets), ready to draw pass by pass;
  * or, with PBVR_ORDER_CELL, in cell order (one slice per cell, no tally).
@@ -17,12 +17,18 @@
  * Sums (the estimate, the exact reference) are added per block and then
  * block by block in order, so they do not depend on the thread count either.
  *
- * Repeat level R: R independent sets of density ρ, one per ensemble pass;
- * equivalently one set of density R ρ whose particles each get a uniformly
- * random pass, which is what is drawn. The layered methods select without
- * replacement within each pass, as the paper does for one set: from the
- * same pre-generated set in every pass (LAYERED_PAPER, the paper's), from a
- * shifted one per (cell, pass) (LAYERED, independent passes).
+ * Repeat level R: R independent sets of density ρ, one per ensemble pass,
+ * passes first_pass .. first_pass + R - 1 of an endless sequence: pass r's
+ * particles are drawn from streams of (seed, cell key, r) alone
+ * (pbvr_rng.h), so a run of passes a .. b gives byte for byte the
+ * particles of those passes in a run of 0 .. b (what the progressive
+ * passes of a picture rest on). The layered methods select without
+ * replacement within each pass, as the paper does for one set: from a
+ * shifted pre-generated set per (cell, pass) (LAYERED). The paper's mode
+ * (LAYERED_PAPER) selects from the same set in every pass and keeps the
+ * paper's single draw: one set of density R ρ, floor(R n) plus a Bernoulli
+ * draw per cell, whose particles each get a uniformly random pass; its
+ * passes are those of one R, so its first_pass is 0.
  *
  * Cell keys, and the index that lets a run skip the cells outside the TF's
  * support without reading their points, and whole chunks of cells outside
@@ -50,6 +56,7 @@ typedef struct pbvr_params
 {
   pbvr_method method;       /* pbvr_method.h (default PBVR_EXACT) */
   int repeat_level;          /* R >= 1 */
+  int first_pass;            /* the first pass (0 default); first_pass + R <= 65536 */
   uint64_t seed;
   double delta;              /* LAYERED: δ, normalised scalar units */
   const pbvr_pregen* pregen; /* LAYERED, LAYERED_PAPER: the pre-generated particles */
@@ -83,7 +90,7 @@ typedef struct pbvr_particles
   float* xyz;      /* 3 per particle, object space */
   float* scalar;   /* data units (clamped to float32's range) */
   float* normal;   /* 3 per particle, -g/|g| (zero in flat cells); NULL unless asked */
-  uint16_t* pass;  /* 0 .. R-1 */
+  uint16_t* pass;  /* 0 .. R-1 (pass first_pass + pass) */
   size_t* pass_offsets; /* PBVR_ORDER_PASS: R + 1, pass r is [pass_offsets[r], pass_offsets[r+1]);
                            with sizing K R + 1, pass r of level level_min + k starting at
                            pass_offsets[k R + r] */

@@ -10,6 +10,7 @@ set(pbvr_core_tests
   test_layered_paper
   test_layered_independent
   test_threads
+  test_pass_range
   test_previous_montecarlo
   test_degenerate
   test_culling
@@ -23,6 +24,7 @@ set(pbvr_synthetic_tests
   test_layered_paper
   test_layered_independent
   test_threads
+  test_pass_range
   test_culling
   test_sizing)
 

@@ -2,9 +2,10 @@
  * (Marschner-Lobb, n = 6: 1296 cells; a TF with a peak and a ramp;
  * R = 16; fixed seed).
  *
- * - Per-cell counts: count_c - floor(R n_c) is 0 or 1, with n_c the exact
- *   count, and the number of ones matches Σ frac(R n_c) within 4 sigma
- *   (sigma² = Σ f (1 - f)).
+ * - Per-cell counts: each pass's count of cell c is floor(n_c) or
+ *   floor(n_c) + 1, with n_c the exact count, and the number of ones over
+ *   all cells and passes matches R Σ frac(n_c) within 4 sigma
+ *   (sigma² = R Σ f (1 - f)).
  * - Each particle is inside its tet (barycentric >= -1e-6: float
  *   positions), and its scalar is the field interpolated at its position to
  *   float rounding; its normal is -g/|g|.
@@ -388,13 +389,19 @@ int main(void)
     double total = n * R;
     CHECK_REL(s1.estimate, total, 1e-15);
     est_sum += total;
-    double fl = floor(total), f = total - fl;
-    double extra = (double)counts[c] - fl;
-    CHECK_MSG(extra == 0.0 || extra == 1.0, "cell %zu: count %zu, R n = %.6f", c, counts[c],
-      total);
-    ones += extra;
-    fsum += f;
-    fvar += f * (1.0 - f);
+    double fl = floor(n), f = n - fl;
+    size_t in_pass[16] = { 0 };
+    for (size_t j = 0; j < counts[c]; ++j)
+      ++in_pass[out.pass[offsets[c] + j] & 15];
+    for (int r = 0; r < R; ++r)
+    {
+      double extra = (double)in_pass[r] - fl;
+      CHECK_MSG(extra == 0.0 || extra == 1.0, "cell %zu pass %d: count %zu, n = %.6f", c, r,
+        in_pass[r], n);
+      ones += extra;
+    }
+    fsum += R * f;
+    fvar += R * f * (1.0 - f);
   }
   offsets[nc] = off;
   CHECK_INT(off, out.count);

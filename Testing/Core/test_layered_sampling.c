@@ -326,9 +326,14 @@ int main(void)
   pbvr_stats sti;
   summary si = check_run(&mesh, &table, &pre, 4, 1.0 / 1024.0, 0, PBVR_LAYERED, 25, &sti);
   report("independent, N = 1e5, R = 4 (every 25th cell)", &si, &sti);
-  /* The two modes count alike: the same N_in, the same rounding. */
-  CHECK_INT(sti.particles, st.particles);
+  /* The two modes count alike: the same N_in, so the same estimate; the
+   * paper's rounds R n once per cell, the independent mode n once per
+   * (cell, pass): their totals agree within the rounding's spread (at most
+   * R / 4 a cell: 4 sigma below 2 sqrt(cells R / 4)). */
   CHECK_DBL(sti.estimate, st.estimate);
+  CHECK_MSG(fabs((double)sti.particles - (double)st.particles) <=
+      4.0 * sqrt((double)mesh.ncells * 4.0 / 4.0),
+    "totals %zu vs %zu", sti.particles, st.particles);
   /* Dense passes (particles 5 times smaller: about 25 times as many, most
    * passes of a cell above 32), whose picks go through the set of the chosen. */
   pbvr_density_table dense;
