@@ -85,6 +85,9 @@ public:
     std::string& error);
   /* Keeps the first `blocks` (those of the input now). */
   void Resize(size_t blocks) { this->Meshes.resize(blocks); }
+  /* The blocks, and block `block`'s kept mesh (nullptr: none kept). */
+  size_t Size() const { return this->Meshes.size(); }
+  vtkPBVRKeptMesh* At(size_t block) const { return this->Meshes[block].get(); }
 
 private:
   std::vector<std::unique_ptr<vtkPBVRKeptMesh>> Meshes;

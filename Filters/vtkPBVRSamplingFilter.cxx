@@ -8,6 +8,7 @@
 #include "vtkDataObjectTreeIterator.h"
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
+#include "vtkMultiBlockDataSet.h"
 #include "vtkMultiProcessController.h"
 #include "vtkNew.h"
 #include "vtkObjectFactory.h"
@@ -455,6 +456,43 @@ bool vtkPBVRSamplingFilter::SampleBlocks(std::vector<vtkPBVRBlock>& blocks)
   if (skipped > 0)
     vtkWarningMacro(<< skipped << " cells that are not 3D (vertices, lines, polygons) were skipped.");
   return true;
+}
+
+vtkSmartPointer<vtkDataObject> vtkPBVRSamplingFilter::SamplePasses(int first, int count)
+{
+  const auto method = static_cast<pbvr_method>(this->SamplingMethod);
+  if (!this->Plan || this->Plan->Cells == 0 || method == PBVR_LAYERED_PAPER || first < 0 ||
+    count < 1 || first + count > 65536)
+    return nullptr;
+  vtkPBVRScenePlan& plan = *this->Plan;
+  const int keptR = plan.RepeatLevel;
+  plan.RepeatLevel = count; /* what the packing and the record read as R */
+  auto passes = vtkSmartPointer<vtkMultiBlockDataSet>::New();
+  bool ok = true;
+  for (size_t i = 0; i < this->Meshes->Size() && ok; ++i)
+  {
+    vtkNew<vtkPolyData> out;
+    passes->SetBlock(static_cast<unsigned int>(i), out);
+    vtkPBVRKeptMesh* m = this->Meshes->At(i);
+    if (!m)
+      continue;
+    pbvr_params p = this->CoreParams(method, count);
+    p.first_pass = first;
+    vtkPBVRBlockRecord record;
+    pbvr_particles parts;
+    ok = pbvr_sample(&m->Mesh, &plan.Table, &p, &parts, &record.Stats) == PBVR_OK;
+    if (!ok)
+      break;
+    const std::vector<vtkIdType> offsets =
+      vtkPBVRPackParticles(parts, plan, this->MapColors, this->NumberOfThreads, out);
+    record.Method = pbvr_method_label(method);
+    record.Tets = static_cast<vtkIdType>(m->Mesh.ncells);
+    record.RequestedRepeatLevel = count;
+    record.Seed = this->Seed;
+    vtkPBVRRecordParticles(plan, record, offsets, out);
+  }
+  plan.RepeatLevel = keptR;
+  return ok ? passes : nullptr;
 }
 
 int vtkPBVRSamplingFilter::RequestData(

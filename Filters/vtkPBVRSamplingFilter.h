@@ -181,6 +181,11 @@ public:
   /// whatever the method, made by a counting pass without placing.
   vtkSetMacro(ParticleBudget, vtkIdType);
   vtkGetMacro(ParticleBudget, vtkIdType);
+  /// Whether passes the budget leaves out are drawn by other means (the
+  /// PBVR representation's progressive passes): a lower R is then logged,
+  /// not warned of (particles made coarser are still warned of).
+  vtkSetMacro(BudgetPassesDrawnElsewhere, bool);
+  vtkGetMacro(BudgetPassesDrawnElsewhere, bool);
   ///@}
 
   ///@{
@@ -233,6 +238,16 @@ public:
 #ifndef __VTK_WRAP__
   const vtkPBVRScenePlan* GetLastPlan() const { return this->Plan.get(); }
   ///@}
+
+  /// Passes first .. first + count - 1 of the last execution's scene,
+  /// sampled anew from its plan and kept meshes (the progressive passes of
+  /// a picture: they are not kept): one vtkPolyData a block, as the
+  /// output's blocks are (field data included), in a vtkMultiBlockDataSet,
+  /// their passes numbered from 0. The same particles as passes first ..
+  /// of an execution with a RepeatLevel above them. nullptr before an
+  /// execution, without cells, for Layered (paper) (its passes share one
+  /// set), or when sampling fails. Not collective.
+  vtkSmartPointer<vtkDataObject> SamplePasses(int first, int count);
 
   /// Why no block has the array to sample, as a user reads it.
   std::string NoArrayMessage(const std::vector<vtkPBVRBlock>& blocks);
@@ -294,6 +309,7 @@ private:
   int VectorComponent = -1;
   bool MapColors = true;
   vtkIdType ParticleBudget = 0;
+  bool BudgetPassesDrawnElsewhere = false;
   int LastWarned[2] = { 0, 0 };    /* the budget's (R, coarsening) last warned of: once per change */
   std::vector<double> ViewPlanes; /* 4 a plane */
   bool UseCameraSizing = false;

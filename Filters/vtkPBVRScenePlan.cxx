@@ -1,5 +1,7 @@
 #include "vtkPBVRScenePlan.h"
 
+#include "vtkLogger.h"
+
 #include "vtkCellData.h"
 #include "vtkCommunicator.h"
 #include "vtkDataArray.h"
@@ -289,10 +291,15 @@ void vtkPBVRScenePlan::FitBudget(
     if (coarsened > 0)
       what << " even at RepeatLevel 1: sampled with RepeatLevel 1 and particles "
            << std::pow(2.0, 0.5 * coarsened) << " times larger (coarser). Raise the budget, or zoom out.";
+    else if (f->GetBudgetPassesDrawnElsewhere())
+      what << ": " << R << " passes kept, the others drawn as progressive passes.";
     else
       what << ": sampled with RepeatLevel " << R
            << " (noisier). Raise the budget, or lower ImageResolution.";
-    vtkWarningWithObjectMacro(f, << what.str());
+    if (coarsened > 0 || !f->GetBudgetPassesDrawnElsewhere())
+      vtkWarningWithObjectMacro(f, << what.str());
+    else
+      vtkVLogF(vtkLogger::VERBOSITY_INFO, "%s", what.str().c_str());
   }
   warned[0] = R;
   warned[1] = coarsened;

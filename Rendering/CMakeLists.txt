@@ -2,7 +2,7 @@
 vtk_module_add_module(PBVR::Rendering
   FORCE_STATIC
   CLASSES vtkPBVRParticleMapper
-  SOURCES vtkPBVRParticleBlocks.cxx vtkPBVRParticleMapperCPU.cxx vtkPBVRParticleMapperFrame.cxx
+  SOURCES vtkPBVRParticleBlocks.cxx vtkPBVRParticleMapperCPU.cxx vtkPBVRParticleMapperFrame.cxx vtkPBVRParticleMapperRefine.cxx
     vtkPBVRParticleMapperGL.cxx vtkPBVRPassCompositor.cxx
   HEADERS vtkPBVRLeaves.h
   PRIVATE_HEADERS vtkPBVRPassCompositor.h vtkPBVRParticleShaders.h vtkPBVRParticleBlocks.h vtkPBVRParticleMapperInternals.h)

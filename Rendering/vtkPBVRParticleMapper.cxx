@@ -231,8 +231,19 @@ void vtkPBVRParticleMapper::Render(vtkRenderer* ren, vtkVolume* vol)
     this->Select(ren, win, f, passes);
     return;
   }
-  if (!this->DrawPasses(win, f, passes, path))
-    return;
+  if (this->RefinesFrame(false, path, passes))
+  {
+    if (!this->DrawRefinedCPU(win, f, input, &passes))
+      return;
+  }
+  else
+  {
+    this->Impl->Refine.Key.clear(); /* the next still frame starts anew */
+    this->Impl->Refine.Refining = false;
+    this->LastNoise = -1.0;
+    if (!this->DrawPasses(win, f, passes, path))
+      return;
+  }
   this->Resolve(win, f, passes);
   glFinish();
   timer->StopTimer();
@@ -265,6 +276,7 @@ bool vtkPBVRParticleMapper::ChoosePasses(
     return false;
   if (!I.Ranks.Frame && I.Input.Blocks.empty())
     return false;
+  I.Interactive = interactive;
   int n = R;
   if (interactive)
     n = this->InteractiveRepeatLevel > 0 ? this->InteractiveRepeatLevel : R / 16;

@@ -75,7 +75,11 @@
 #include "PBVRRenderingModule.h"
 #include "vtkAbstractVolumeMapper.h"
 
+#include "vtkSmartPointer.h"
+
+#include <functional>
 #include <memory>
+#include <vector>
 
 class vtkMultiProcessController;
 class vtkOpenGLRenderWindow;
@@ -199,6 +203,41 @@ public:
   /// The particles this rank holds (read from its input).
   vtkIdType GetHeldParticleCount() const;
 
+  ///@{
+  /// Progressive passes (the CPU path, one process): in a still frame,
+  /// after the input's R passes, passes R, R + 1, ... made by the pass
+  /// source (first, count: a data object like the input holding passes
+  /// first .. first + count - 1, numbered from 0; nullptr when it cannot)
+  /// are added to the frame's exact sums, chunk by chunk, and not kept,
+  /// until the noise left (NoisePercentile of the covered pixels' standard
+  /// error of the mean, in 8-bit levels) is at most NoiseTarget after at
+  /// least MinimumRefinedPasses passes, or MaximumPasses passes are drawn.
+  /// RefinementSeconds > 0: a frame adds passes for at most that long and
+  /// the next still frame of the same view goes on from its sums (the GUI's
+  /// steps); 0 (default): the frame is finished before Render returns.
+  /// Anything that changes the picture (the camera, the input, the
+  /// table, the scene, a setting) starts again from the input's passes;
+  /// interactive frames draw the input's passes as before. The frame of R
+  /// passes so made is bit for bit the frame of the same R passes given at
+  /// once. MaximumPasses 0 (default): no progressive passes.
+  using PassSource = std::function<vtkSmartPointer<vtkDataObject>(int first, int count)>;
+  void SetPassSource(PassSource source);
+  vtkSetClampMacro(MaximumPasses, int, 0, 65536);
+  vtkGetMacro(MaximumPasses, int);
+  vtkSetClampMacro(NoiseTarget, double, 0.0, 255.0);
+  vtkGetMacro(NoiseTarget, double);
+  vtkSetClampMacro(NoisePercentile, double, 0.0, 1.0);
+  vtkGetMacro(NoisePercentile, double);
+  vtkSetClampMacro(RefinementSeconds, double, 0.0, 1e6);
+  vtkGetMacro(RefinementSeconds, double);
+  /// The noise left in the last frame (8-bit levels; -1 below 2 passes).
+  vtkGetMacro(LastNoise, double);
+  /// Whether the last still frame is not finished: a next still frame of
+  /// the same view adds passes to it.
+  bool GetRefining() const;
+  static constexpr int MinimumRefinedPasses = 16;
+  ///@}
+
   /// The particles (vtkPolyData or a composite dataset of them).
   void SetInputData(vtkDataObject* particles) { this->SetInputDataInternal(0, particles); }
 
@@ -232,6 +271,13 @@ protected:
   double ParticleBounds[6] = { 1.0, -1.0, 1.0, -1.0, 1.0, -1.0 };
   vtkIdType LastCompositeBytes = 0;
   vtkIdType MostHeldParticles = 0, TotalHeldParticles = 0;
+  int MaximumPasses = 0;
+  double NoiseTarget = 1.0;
+  double NoisePercentile = 0.95;
+  double RefinementSeconds = 0.0;
+  double LastNoise = -1.0;
+  /* Particles a progressive chunk holds (its passes: this over a pass's). */
+  static constexpr double PassChunkParticles = 2.0e6;
 
 private:
   vtkPBVRParticleMapper(const vtkPBVRParticleMapper&) = delete;
@@ -253,6 +299,13 @@ private:
   bool UpdateLookupTable();
   // The CPU path (vtkPBVRParticleMapperCPU.cxx).
   bool DrawPassesCPU(vtkOpenGLRenderWindow* win, const Frame& f, int passes);
+  struct pbvr_splat_view SplatViewOf(vtkOpenGLRenderWindow* win, const Frame& f, bool* useLut);
+  // The progressive passes (vtkPBVRParticleMapperRefine.cxx).
+  bool RefinesFrame(bool selecting, int path, int passes) const;
+  bool DrawRefinedCPU(vtkOpenGLRenderWindow* win, const Frame& f, vtkDataObject* input, int* passes);
+  void ReadSceneGrey(vtkOpenGLRenderWindow* win, const Frame& f);
+  std::vector<double> RefinementKey(const Frame& f, vtkDataObject* input);
+  void UpdateNoise(size_t pixels);
   // The OpenGL path and selection (vtkPBVRParticleMapperGL.cxx).
   bool UpdateLookupTexture(vtkOpenGLRenderWindow* win);
   bool BindLookupTexture(vtkOpenGLRenderWindow* win, vtkShaderProgram* prog, bool withRange);

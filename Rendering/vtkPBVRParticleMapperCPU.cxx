@@ -41,8 +41,10 @@ void SetSplatTable(pbvr_splat_view& view, const vtkPBVRColorTable::Table& table)
   view.lut_log = table.Log ? 1 : 0;
 }
 
+}
+
 /* One splat block a level of each block, at the level's side. */
-std::vector<pbvr_splat_block> SplatBlocks(
+std::vector<pbvr_splat_block> vtkPBVRSplatBlocks(
   const vtkPBVRParticleInput& input, const vtkPBVRParticleFrame& f, bool useLut)
 {
   std::vector<pbvr_splat_block> blocks;
@@ -63,14 +65,15 @@ std::vector<pbvr_splat_block> SplatBlocks(
     }
   return blocks;
 }
-}
 
-bool vtkPBVRParticleMapper::DrawPassesCPU(vtkOpenGLRenderWindow* win, const Frame& f, int passes)
+/* The frame as pbvr_splat takes it, with the scene's depth read back once
+ * and the lookup table (*useLut: whether the particles' scalars go
+ * through it). */
+pbvr_splat_view vtkPBVRParticleMapper::SplatViewOf(
+  vtkOpenGLRenderWindow* win, const Frame& f, bool* useLut)
 {
   Internals& I = *this->Impl;
-  const int w = f.Width, h = f.Height;
-  const size_t pixels = static_cast<size_t>(w) * h;
-  const bool haveDepth = this->SceneDepthOnHost(win, f); /* read back once */
+  const bool haveDepth = this->SceneDepthOnHost(win, f);
   pbvr_splat_view view = SplatView(f);
   view.seed = this->Seed;
   view.shading = this->Shading ? 1 : 0;
@@ -78,10 +81,20 @@ bool vtkPBVRParticleMapper::DrawPassesCPU(vtkOpenGLRenderWindow* win, const Fram
   view.diffuse = static_cast<float>(this->Diffuse);
   view.max_side = static_cast<int>(I.MaxPointSize);
   view.scene_depth = haveDepth ? I.CPU.SceneDepth.data() : nullptr;
-  const bool useLut = this->UpdateLookupTable();
-  if (useLut)
+  *useLut = this->UpdateLookupTable();
+  if (*useLut)
     SetSplatTable(view, I.Lut.Sampled);
-  const std::vector<pbvr_splat_block> blocks = SplatBlocks(I.Input, f, useLut);
+  return view;
+}
+
+bool vtkPBVRParticleMapper::DrawPassesCPU(vtkOpenGLRenderWindow* win, const Frame& f, int passes)
+{
+  Internals& I = *this->Impl;
+  const int w = f.Width, h = f.Height;
+  const size_t pixels = static_cast<size_t>(w) * h;
+  bool useLut = false;
+  const pbvr_splat_view view = this->SplatViewOf(win, f, &useLut);
+  const std::vector<pbvr_splat_block> blocks = vtkPBVRSplatBlocks(I.Input, f, useLut);
   const int nblocks = static_cast<int>(blocks.size());
   std::vector<float>& sum = I.Sums.HostSum;
   std::vector<float>& depthSum = I.Sums.HostDepthSum;

@@ -104,6 +104,11 @@ struct vtkPBVRParticleFrame
   int Width = 0, Height = 0, X0 = 0, Y0 = 0;
 };
 
+/* One pbvr_splat block a level of each of input's blocks, at the level's
+ * side in this frame (vtkPBVRParticleMapperCPU.cxx). */
+std::vector<pbvr_splat_block> vtkPBVRSplatBlocks(
+  const vtkPBVRParticleInput& input, const vtkPBVRParticleFrame& f, bool useLut);
+
 /* The mapper's state, by concern: where a change goes. */
 struct vtkPBVRParticleMapper::Internals
 {
@@ -161,6 +166,21 @@ struct vtkPBVRParticleMapper::Internals
     std::vector<float> HostSum, HostDepthSum;
     std::unique_ptr<vtkOpenGLQuadHelper> Resolve, Depth;
   } Sums;
+
+  /* Progressive passes (the CPU path): the still frame's exact sums, the
+   * scene's grey behind, what they were drawn for (Key), how far they got. */
+  struct Refinement
+  {
+    vtkPBVRParticleMapper::PassSource Source;
+    std::vector<uint64_t> Exact; /* PBVR_SPLAT_EXACT a pixel */
+    std::vector<float> SceneGrey;
+    std::vector<double> Key; /* empty: no frame to go on from */
+    int Passes = 0;
+    double PerPass = 1.0; /* particles a pass (the input's) */
+    double Noise = -1.0;
+    bool Refining = false, Failed = false;
+  } Refine;
+  bool Interactive = false; /* the frame is drawn while the camera moves */
 
   /* Several ranks: which pixels this one shows, their passes composited. */
   struct Ranks

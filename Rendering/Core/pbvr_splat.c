@@ -254,6 +254,27 @@ int pbvr_splat(pbvr_splat_workspace* workspace, const pbvr_splat_view* view,
   return 0;
 }
 
+int pbvr_splat_accumulate(pbvr_splat_workspace* workspace, const pbvr_splat_view* view,
+  const pbvr_splat_block* blocks, int nblocks, int first, int count, int threads, uint64_t* exact,
+  int64_t* particles)
+{
+  const size_t pixels = (size_t)view->width * (size_t)view->height;
+  if (particles)
+    *particles = 0;
+  count = drawable(blocks, nblocks, first + count) - first;
+  if (pixels == 0 || count < 1)
+    return 0;
+  call c;
+  if (begin_call(&c, workspace, view, threads) != 0)
+    return -1;
+  const int64_t drawn = draw_passes(&c, blocks, nblocks, first, count, NULL);
+  if (particles)
+    *particles = drawn;
+  pbvr_splat_collect_exact(c.ws->images, c.T, pixels, exact);
+  end_call(&c);
+  return 0;
+}
+
 int pbvr_splat_hits(pbvr_splat_workspace* workspace, const pbvr_splat_view* view,
   const pbvr_splat_block* blocks, int nblocks, int first, int count, int threads,
   pbvr_splat_hit** hits, int64_t* nhits, int64_t* particles)

@@ -46,6 +46,7 @@
 #ifndef PBVR_SPLAT_H
 #define PBVR_SPLAT_H
 
+#include <stddef.h>
 #include <stdint.h>
 
 #ifdef __cplusplus
@@ -101,6 +102,39 @@ void pbvr_splat_workspace_free(pbvr_splat_workspace* ws);
 int pbvr_splat(pbvr_splat_workspace* ws, const pbvr_splat_view* view,
   const pbvr_splat_block* blocks, int nblocks, int passes, int threads, float* sum,
   float* depth_sum, int64_t* particles);
+
+/* The exact sums of a frame, which a caller keeps to add passes to it in
+ * several calls (progressive passes): PBVR_SPLAT_EXACT integers a pixel,
+ *   Σ r, Σ g, Σ b (16-bit units), hits, Σ depth (2^-32 units),
+ *   Σ (r + g + b)² (16-bit units squared: the passes' spread),
+ * in any order the same integers, so a frame drawn in several calls is bit
+ * for bit the frame of one. */
+#define PBVR_SPLAT_EXACT 6
+
+/* Draws passes first .. first + count - 1 (at most each block's R) as
+ * pbvr_splat does and adds them to `exact` (w h PBVR_SPLAT_EXACT, the
+ * caller zeroes it for a new frame). Returns 0, or -1 when memory ran out
+ * (exact unchanged). */
+int pbvr_splat_accumulate(pbvr_splat_workspace* ws, const pbvr_splat_view* view,
+  const pbvr_splat_block* blocks, int nblocks, int first, int count, int threads, uint64_t* exact,
+  int64_t* particles);
+
+/* The exact sums as pbvr_splat writes its float ones. */
+void pbvr_splat_exact_to_float(const uint64_t* exact, size_t pixels, float* sum, float* depth_sum);
+
+/* The standard error of the mean of R passes at one pixel of exact sums
+ * e, in 8-bit levels of grey ((r + g + b) / 3): the passes' sample
+ * standard deviation over sqrt(R), each pass's value the colour of the
+ * particle it kept there or, where it kept none, the scene behind
+ * (scene_grey, its (r + g + b) / 3 in [0, 1]). 0 for R < 2 or no hit. */
+double pbvr_splat_pixel_error(const uint64_t* e, float scene_grey, int R);
+
+/* The noise left in a frame of R passes: the `percentile` (0 .. 1) of the
+ * covered pixels' (at least one hit) standard errors, in 8-bit levels;
+ * scene_grey w h greys of the scene behind (NULL: black). *covered: how
+ * many pixels were covered. -1 for R < 2 or when memory ran out. */
+double pbvr_splat_noise(const uint64_t* exact, const float* scene_grey, size_t pixels, int R,
+  double percentile, size_t* covered);
 
 /* One pixel that one pass kept: what a rank sends of its pass images to
  * the rank that composites that pixel (16 bytes). */

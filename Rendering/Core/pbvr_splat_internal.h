@@ -44,6 +44,7 @@ struct sums
   uint32_t rgb[3];   /* Σ colour, 16-bit units */
   uint32_t hits;     /* passes that hit */
   uint64_t depth;    /* Σ depth, 32-bit units */
+  uint64_t grey2;    /* Σ (r + g + b)², 16-bit units */
 };
 
 typedef struct pass_image
@@ -110,5 +111,6 @@ typedef struct sink
 void pbvr_splat_finish_pass(const frame* f, const pbvr_splat_block* blocks, int nblocks, int r,
   pass_image* im, int64_t touched, sink* out);
 void pbvr_splat_collect(pass_image* images, int T, size_t pixels, float* sum, float* depth_sum);
+void pbvr_splat_collect_exact(pass_image* images, int T, size_t pixels, uint64_t* exact);
 
 #endif

@@ -59,6 +59,8 @@ static void add_pass(const frame* f, const pbvr_splat_block* blocks, int nblocks
     s->rgb[1] += (uint32_t)((c >> 16) & 0xFFFF);
     s->rgb[2] += (uint32_t)((c >> 32) & 0xFFFF);
     s->hits += 1;
+    const uint64_t grey = (c & 0xFFFF) + ((c >> 16) & 0xFFFF) + ((c >> 32) & 0xFFFF);
+    s->grey2 += grey * grey;
     float z;
     const uint32_t zb = (uint32_t)(k >> 32);
     memcpy(&z, &zb, sizeof z);
@@ -111,6 +113,34 @@ void pbvr_splat_collect(pass_image* images, int T, size_t pixels, float* sum, fl
     }
     pbvr_splat_to_float(s5, sum + 4 * q, depth_sum + q);
   }
+}
+
+/* The threads' integer sums added to the caller's exact sums
+ * (PBVR_SPLAT_EXACT a pixel), zeroed for the next call. */
+void pbvr_splat_collect_exact(pass_image* images, int T, size_t pixels, uint64_t* exact)
+{
+  const int64_t P = (int64_t)pixels;
+#pragma omp parallel for num_threads(T) schedule(static)
+  for (int64_t q = 0; q < P; q++)
+  {
+    uint64_t* e = exact + PBVR_SPLAT_EXACT * q;
+    for (int t = 0; t < T; t++)
+    {
+      struct sums* s = images[t].sum + q;
+      for (int j = 0; j < 3; j++)
+        e[j] += s->rgb[j];
+      e[3] += s->hits;
+      e[4] += s->depth;
+      e[5] += s->grey2;
+      memset(s, 0, sizeof *s);
+    }
+  }
+}
+
+void pbvr_splat_exact_to_float(const uint64_t* exact, size_t pixels, float* sum, float* depth_sum)
+{
+  for (size_t q = 0; q < pixels; q++)
+    pbvr_splat_to_float(exact + PBVR_SPLAT_EXACT * q, sum + 4 * q, depth_sum + q);
 }
 
 void pbvr_splat_to_float(const uint64_t s[5], float* sum4, float* depth)

@@ -50,15 +50,19 @@ vtkPBVRRepresentation::vtkPBVRRepresentation()
   this->Sampler->SetMapColors(false); /* colours come from the lookup table at draw time */
   this->Sampler->SetSamplingMethod(PBVR_EXACT);
   this->Sampler->SetParticleBudget(4000000);
+  this->Sampler->SetRepeatLevel(1024);
+  this->Sampler->SetBudgetPassesDrawnElsewhere(true); /* the most passes: the budget sizes the kept ones */
   vtkNew<vtkCallbackCommand> progress;
   progress->SetCallback(ForwardProgress);
   progress->SetClientData(this);
   this->Sampler->AddObserver(vtkCommand::ProgressEvent, progress);
+  this->SetUpRefinement();
   vtkMath::UninitializeBounds(this->DataBounds);
 }
 
 vtkPBVRRepresentation::~vtkPBVRRepresentation()
 {
+  this->StopRefinementTimer();
   this->Volume->Delete();
   this->Mapper->Delete();
   this->Sampler->Delete();
@@ -151,7 +155,10 @@ void vtkPBVRRepresentation::Prepare(vtkDataObject* shown)
 
 void vtkPBVRRepresentation::OnRenderStart(vtkObject*, unsigned long, void* self, void*)
 {
-  static_cast<vtkPBVRRepresentation*>(self)->FollowView();
+  auto* me = static_cast<vtkPBVRRepresentation*>(self);
+  if (auto view = vtkPVRenderView::SafeDownCast(me->GetView()))
+    me->StepRefinement(view);
+  me->FollowView();
 }
 
 bool vtkPBVRRepresentation::FollowView()
@@ -272,6 +279,10 @@ bool vtkPBVRRepresentation::AddToView(vtkView* view)
   start->SetCallback(vtkPBVRRepresentation::OnRenderStart);
   start->SetClientData(this);
   this->RenderStartObserver = rview->GetRenderer()->AddObserver(vtkCommand::StartEvent, start, -1.0f);
+  vtkNew<vtkCallbackCommand> end;
+  end->SetCallback(vtkPBVRRepresentation::OnRenderEnd);
+  end->SetClientData(this);
+  this->RenderEndObserver = rview->GetRenderer()->AddObserver(vtkCommand::EndEvent, end);
   return this->Superclass::AddToView(view);
 }
 
@@ -283,7 +294,9 @@ bool vtkPBVRRepresentation::RemoveFromView(vtkView* view)
   rview->GetRenderer()->RemoveVolume(this->Volume);
   rview->UnRegisterPropForHardwareSelection(this, this->Volume);
   rview->GetRenderer()->RemoveObserver(this->RenderStartObserver);
-  this->RenderStartObserver = 0;
+  rview->GetRenderer()->RemoveObserver(this->RenderEndObserver);
+  this->RenderStartObserver = this->RenderEndObserver = 0;
+  this->StopRefinementTimer();
   return this->Superclass::RemoveFromView(view);
 }
 

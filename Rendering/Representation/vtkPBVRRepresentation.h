@@ -52,6 +52,7 @@ class vtkObject;
 class vtkPiecewiseFunction;
 class vtkUnstructuredGrid;
 class vtkPolyData;
+class vtkPVRenderView;
 class vtkScalarsToColors;
 class vtkVolume;
 
@@ -168,6 +169,25 @@ public:
   vtkPBVRParticleMapper* GetMapper() { return this->Mapper; }
   vtkPBVRSamplingFilter* GetSampler() { return this->Sampler; }
 
+  ///@{
+  /// Progressive passes in still frames (default on): after the kept
+  /// particles' passes, further passes up to RepeatLevel, sampled and
+  /// drawn without being kept, until the noise left is at most NoiseTarget
+  /// (8-bit levels of the 95th percentile of the covered pixels' standard
+  /// error). In the GUI they come in steps by themselves; in a script a
+  /// still Render() finishes the picture. Off: the kept passes alone (the
+  /// first picture without waiting).
+  void SetRefine(bool);
+  vtkGetMacro(Refine, bool);
+  void SetNoiseTarget(double);
+  vtkGetMacro(NoiseTarget, double);
+  /// The last frame's passes, the noise left in it (-1: not estimated) and
+  /// whether it goes on refining.
+  int GetDrawnPasses();
+  double GetNoiseLeft();
+  int GetRefining();
+  ///@}
+
 protected:
   vtkPBVRRepresentation();
   ~vtkPBVRRepresentation() override;
@@ -200,6 +220,18 @@ private:
   void ChooseMapperInput(vtkInformation* inInfo);
   static void OnRenderStart(vtkObject*, unsigned long, void* self, void*);
   unsigned long RenderStartObserver = 0;
+  unsigned long RenderEndObserver = 0;
+  /* The progressive passes (vtkPBVRRepresentationRefine.cxx). */
+  void SetUpRefinement();
+  void StepRefinement(vtkPVRenderView* view);
+  void StopRefinementTimer();
+  static void OnRenderEnd(vtkObject*, unsigned long, void* self, void*);
+  static void OnRefineTimer(vtkObject*, unsigned long, void* self, void* data);
+  bool Refine = true;
+  double NoiseTarget = 1.0;
+  int RefineTimer = 0;
+  unsigned long TimerObserver = 0;
+  vtkObject* TimerInteractor = nullptr; /* the interactor observed (not owned) */
   /* The P a sampling would use now. */
   int WantedImageResolution() const;
   /* Whether the opacity function or the view's height moved past what was sampled. */

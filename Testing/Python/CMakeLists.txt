@@ -31,6 +31,16 @@ foreach(exe IN ITEMS PVPYTHON PVBATCH)
   endif()
 endforeach()
 
+# Progressive passes: equal to one-shot, restarted by a camera move, the
+# noise target, memory flat in R.
+if(PBVR_PVPYTHON)
+  add_test(NAME render.progressive
+    COMMAND ${PBVR_PVPYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/test_progressive.py
+            $<TARGET_FILE:PBVR> ${CMAKE_CURRENT_BINARY_DIR})
+  set_tests_properties(render.progressive PROPERTIES TIMEOUT 300 LABELS render
+    PASS_REGULAR_EXPRESSION "PBVR_PROGRESSIVE_OK" FAIL_REGULAR_EXPRESSION "FAIL ;Traceback")
+endif()
+
 # The view deciding what is sampled: orbits, zooms, pans, one eighth, and
 # SPX's brightness across zooms (skipped without PBVR_DATA_DIR/spx.vtu).
 if(PBVR_PVPYTHON)

@@ -1,0 +1,114 @@
+// The progressive passes of vtkPBVRRepresentation: the mapper's pass source
+// (the sampler's passes beyond the kept set), its limits from the
+// representation's properties, and the GUI's steps: where the view has an
+// interactor (the GUI), each still frame adds passes for a short while and
+// a one-shot timer asks for the next one until the picture is finished;
+// elsewhere (pvpython, pvbatch) a still frame is finished before Render
+// returns (docs/progressive.md).
+#include "vtkPBVRRepresentation.h"
+
+#include "vtkCallbackCommand.h"
+#include "vtkPBVRParticleMapper.h"
+#include "vtkPBVRSamplingFilter.h"
+#include "vtkPVRenderView.h"
+#include "vtkRenderWindowInteractor.h"
+#include "vtkRenderer.h"
+
+namespace
+{
+/* How long a GUI frame adds passes: short enough to stay responsive. */
+constexpr double StepSeconds = 0.25;
+
+/* The view's interactor where an event loop runs its timers: the GUI's
+ * (Qt's); nullptr in pvpython and pvbatch, whose interactors (when there
+ * are) run no loop while a script renders. */
+vtkRenderWindowInteractor* GUIInteractor(vtkPVRenderView* view)
+{
+  vtkRenderWindowInteractor* iren = view ? view->GetInteractor() : nullptr;
+  return iren && iren->IsA("QVTKInteractor") ? iren : nullptr;
+}
+}
+
+void vtkPBVRRepresentation::SetUpRefinement()
+{
+  this->Mapper->SetPassSource(
+    [this](int first, int count) { return this->Sampler->SamplePasses(first, count); });
+}
+
+void vtkPBVRRepresentation::SetRefine(bool v)
+{
+  if (this->Refine == v)
+    return;
+  this->Refine = v;
+  this->Modified();
+}
+
+void vtkPBVRRepresentation::SetNoiseTarget(double v)
+{
+  if (this->NoiseTarget == v)
+    return;
+  this->NoiseTarget = v;
+  this->Modified();
+}
+
+int vtkPBVRRepresentation::GetDrawnPasses()
+{
+  return this->Mapper->GetLastPassCount();
+}
+
+double vtkPBVRRepresentation::GetNoiseLeft()
+{
+  return this->Mapper->GetLastNoise();
+}
+
+int vtkPBVRRepresentation::GetRefining()
+{
+  return this->Mapper->GetRefining() ? 1 : 0;
+}
+
+/* Before a frame: up to RepeatLevel passes, in steps where there is an
+ * interactor to time them. */
+void vtkPBVRRepresentation::StepRefinement(vtkPVRenderView* view)
+{
+  this->Mapper->SetMaximumPasses(this->Refine ? this->Sampler->GetRepeatLevel() : 0);
+  this->Mapper->SetNoiseTarget(this->NoiseTarget);
+  this->Mapper->SetRefinementSeconds(GUIInteractor(view) ? StepSeconds : 0.0);
+}
+
+/* After a frame: the next step, while the picture is not finished. */
+void vtkPBVRRepresentation::OnRenderEnd(vtkObject*, unsigned long, void* self, void*)
+{
+  auto* me = static_cast<vtkPBVRRepresentation*>(self);
+  vtkRenderWindowInteractor* iren = GUIInteractor(vtkPVRenderView::SafeDownCast(me->GetView()));
+  if (!iren || !me->Mapper->GetRefining() || me->RefineTimer != 0)
+    return;
+  if (!me->TimerObserver)
+  {
+    vtkNew<vtkCallbackCommand> tick;
+    tick->SetCallback(vtkPBVRRepresentation::OnRefineTimer);
+    tick->SetClientData(me);
+    me->TimerObserver = iren->AddObserver(vtkCommand::TimerEvent, tick);
+    me->TimerInteractor = iren;
+  }
+  me->RefineTimer = iren->CreateOneShotTimer(1);
+}
+
+void vtkPBVRRepresentation::OnRefineTimer(vtkObject*, unsigned long, void* self, void* data)
+{
+  auto* me = static_cast<vtkPBVRRepresentation*>(self);
+  if (!data || *static_cast<int*>(data) != me->RefineTimer)
+    return;
+  me->RefineTimer = 0;
+  auto view = vtkPVRenderView::SafeDownCast(me->GetView());
+  if (view && me->Mapper->GetRefining() && me->GetVisibility())
+    view->StillRender();
+}
+
+void vtkPBVRRepresentation::StopRefinementTimer()
+{
+  if (this->TimerInteractor && this->TimerObserver)
+    this->TimerInteractor->RemoveObserver(this->TimerObserver);
+  this->TimerObserver = 0;
+  this->TimerInteractor = nullptr;
+  this->RefineTimer = 0;
+}

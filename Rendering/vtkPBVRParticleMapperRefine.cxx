@@ -1,0 +1,177 @@
+// The progressive passes of vtkPBVRParticleMapper (the CPU path): a still
+// frame's passes kept as exact sums, passes beyond the input's R added to
+// them from the pass source while the view stays the same, and the noise
+// left estimated from the passes themselves (docs/progressive.md).
+#include "vtkPBVRParticleMapperInternals.h"
+
+#include "vtkDataObject.h"
+#include "vtkTimerLog.h"
+
+#include <algorithm>
+#include <cstring>
+#include <functional>
+
+namespace
+{
+/* FNV-1a over bytes: a digest of the scene's depth and colour. */
+double Digest(const void* data, size_t bytes)
+{
+  uint64_t h = UINT64_C(1469598103934665603);
+  const unsigned char* p = static_cast<const unsigned char*>(data);
+  for (size_t i = 0; i < bytes; i++)
+    h = (h ^ p[i]) * UINT64_C(1099511628211);
+  return static_cast<double>(h >> 11);
+}
+}
+
+void vtkPBVRParticleMapper::SetPassSource(PassSource source)
+{
+  this->Impl->Refine.Source = std::move(source);
+  this->Impl->Refine.Key.clear();
+  this->Modified();
+}
+
+bool vtkPBVRParticleMapper::GetRefining() const
+{
+  return this->Impl->Refine.Refining;
+}
+
+/* Progressive passes go on from this frame: a still frame of all the
+ * input's passes on the CPU, by this process alone, with a source and room
+ * for more passes. */
+bool vtkPBVRParticleMapper::RefinesFrame(bool selecting, int path, int passes) const
+{
+  const Internals& I = *this->Impl;
+  return !selecting && !I.Interactive && path == CPU && !I.Ranks.Frame && I.Refine.Source &&
+    this->MaximumPasses > passes && passes == I.Input.RepeatLevel() && this->RepeatLevel == 0;
+}
+
+/* The scene's grey ((r + g + b) / 3) behind the particles, read once per
+ * frame: what a pass shows where it kept no particle. */
+void vtkPBVRParticleMapper::ReadSceneGrey(vtkOpenGLRenderWindow* win, const Frame& f)
+{
+  Internals::Refinement& P = this->Impl->Refine;
+  vtkOpenGLState* ostate = win->GetState();
+  unsigned int frameFBO = 0, frameDrawBuffer = 0;
+  ostate->GetCurrentDrawFramebufferState(frameFBO, frameDrawBuffer);
+  const size_t pixels = static_cast<size_t>(f.Width) * f.Height;
+  std::vector<float> rgba(4 * pixels, 0.0f);
+  ostate->PushFramebufferBindings();
+  ostate->vtkglBindFramebuffer(GL_READ_FRAMEBUFFER, frameFBO);
+  ostate->vtkglPixelStorei(GL_PACK_ALIGNMENT, 4);
+  glReadPixels(f.X0, f.Y0, f.Width, f.Height, GL_RGBA, GL_FLOAT, rgba.data());
+  ostate->PopFramebufferBindings();
+  P.SceneGrey.resize(pixels);
+  for (size_t q = 0; q < pixels; q++)
+    P.SceneGrey[q] = (rgba[4 * q] + rgba[4 * q + 1] + rgba[4 * q + 2]) / 3.0f;
+}
+
+/* What the frame's sums depend on: the view, the settings that shade, the
+ * input, the lookup table, the scene behind. A still frame with the key of
+ * the sums adds passes to them. */
+std::vector<double> vtkPBVRParticleMapper::RefinementKey(const Frame& f, vtkDataObject* input)
+{
+  Internals& I = *this->Impl;
+  std::vector<double> key;
+  for (vtkMatrix4x4* m : { f.MCDC.GetPointer(), f.MCVC.GetPointer() })
+    key.insert(key.end(), m->GetData(), m->GetData() + 16);
+  key.insert(key.end(),
+    { double(f.Width), double(f.Height), double(f.X0), double(f.Y0), double(this->Seed),
+      double(this->Shading), this->Ambient, this->Diffuse, double(this->NumberOfThreads),
+      double(input ? input->GetMTime() : 0),
+      double(this->LookupTable ? this->LookupTable->GetMTime() : 0),
+      double(this->MaximumPasses), this->NoiseTarget, this->NoisePercentile,
+      Digest(I.CPU.SceneDepth.data(), I.CPU.SceneDepth.size() * sizeof(float)),
+      Digest(I.Refine.SceneGrey.data(), I.Refine.SceneGrey.size() * sizeof(float)) });
+  return key;
+}
+
+/* The noise left after P.Passes passes, and whether the frame is done. */
+void vtkPBVRParticleMapper::UpdateNoise(size_t pixels)
+{
+  Internals::Refinement& P = this->Impl->Refine;
+  size_t covered = 0;
+  P.Noise = pbvr_splat_noise(
+    P.Exact.data(), P.SceneGrey.data(), pixels, P.Passes, this->NoisePercentile, &covered);
+  const bool converged =
+    P.Passes >= MinimumRefinedPasses && P.Noise >= 0.0 && P.Noise <= this->NoiseTarget;
+  P.Refining = !converged && !P.Failed && P.Passes < this->MaximumPasses && P.Source;
+}
+
+/* A still frame on the CPU with progressive passes: the input's R passes
+ * into new exact sums (or the sums kept, when the frame's key is theirs),
+ * then further passes from the source, chunk by chunk, until the noise
+ * target or MaximumPasses is reached, or RefinementSeconds have passed
+ * (0: until done); *passes becomes the passes in the sums. */
+bool vtkPBVRParticleMapper::DrawRefinedCPU(
+  vtkOpenGLRenderWindow* win, const Frame& f, vtkDataObject* input, int* passes)
+{
+  Internals& I = *this->Impl;
+  Internals::Refinement& P = I.Refine;
+  vtkNew<vtkTimerLog> clock;
+  clock->StartTimer();
+  const size_t pixels = static_cast<size_t>(f.Width) * f.Height;
+  bool useLut = false;
+  pbvr_splat_view view = this->SplatViewOf(win, f, &useLut);
+  this->ReadSceneGrey(win, f);
+  const std::vector<double> key = this->RefinementKey(f, input);
+  const int kept = *passes;
+  const bool resume = key == P.Key && P.Passes >= kept && P.Exact.size() == 6 * pixels;
+  int64_t drawn = 0;
+  if (!resume)
+  {
+    P.Key = key;
+    P.Exact.assign(PBVR_SPLAT_EXACT * pixels, 0);
+    P.Failed = false;
+    const std::vector<pbvr_splat_block> blocks = vtkPBVRSplatBlocks(I.Input, f, useLut);
+    if (pbvr_splat_accumulate(I.CPU.Splat.get(), &view, blocks.data(), int(blocks.size()), 0, kept,
+          this->NumberOfThreads, P.Exact.data(), &drawn) != 0)
+    {
+      vtkErrorMacro("Out of memory for the CPU's pass images (" << f.Width << " x " << f.Height << ").");
+      P.Key.clear();
+      return false;
+    }
+    P.Passes = kept;
+    P.PerPass = std::max<double>(1.0, double(I.Input.Count()) / std::max(1, kept));
+    this->UpdateNoise(pixels);
+  }
+  const std::string scalarsName = this->ColorArrayName ? this->ColorArrayName : "";
+  while (P.Refining)
+  {
+    clock->StopTimer();
+    if (this->RefinementSeconds > 0.0 && clock->GetElapsedTime() >= this->RefinementSeconds)
+      break;
+    const int n = std::max(1,
+      std::min(this->MaximumPasses - P.Passes, int(PassChunkParticles / P.PerPass)));
+    vtkSmartPointer<vtkDataObject> extra = P.Source(P.Passes, n);
+    vtkPBVRParticleInput chunk;
+    bool changed = false;
+    int64_t more = 0;
+    if (!extra || !chunk.Update(extra, scalarsName, this->LookupTable != nullptr, this, &changed) ||
+      chunk.RepeatLevel() < n)
+    {
+      P.Failed = true; /* the frame stays as far as it got */
+      this->UpdateNoise(pixels);
+      break;
+    }
+    const std::vector<pbvr_splat_block> blocks = vtkPBVRSplatBlocks(chunk, f, useLut);
+    if (pbvr_splat_accumulate(I.CPU.Splat.get(), &view, blocks.data(), int(blocks.size()), 0, n,
+          this->NumberOfThreads, P.Exact.data(), &more) != 0)
+    {
+      P.Failed = true;
+      this->UpdateNoise(pixels);
+      break;
+    }
+    drawn += more;
+    P.Passes += n;
+    this->UpdateNoise(pixels);
+  }
+  I.Sums.HostSum.resize(4 * pixels);
+  I.Sums.HostDepthSum.resize(pixels);
+  pbvr_splat_exact_to_float(P.Exact.data(), pixels, I.Sums.HostSum.data(), I.Sums.HostDepthSum.data());
+  this->LastParticleCount = drawn;
+  this->LastNoise = P.Noise;
+  this->UploadSums(win, f.Width, f.Height);
+  *passes = P.Passes;
+  return true;
+}

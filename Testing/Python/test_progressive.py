@@ -1,0 +1,142 @@
+"""The progressive passes of the PBVR representation, as a script drives them.
+
+  pvpython test_progressive.py PLUGIN.so OUT_DIR
+
+On a tetrahedralised Wavelet (made here), CPU path, 128 x 128:
+  - one-shot: ParticleBudget 0, RepeatLevel 24, Progressive Passes off: the
+    24 passes kept and drawn at once;
+  - progressive: a budget that keeps 3 passes, RepeatLevel 24, Noise Target
+    0: Render() draws the 3 kept passes and samples the 21 others in chunks,
+    not kept; the picture is pixel for pixel the one-shot picture;
+  - a camera move starts again from the kept passes and finishes again;
+  - with the default Noise Target the passes stop where the noise left is
+    at most the target (or at RepeatLevel), and the noise falls with the
+    passes;
+  - memory does not grow with R: RepeatLevel 4096 drawn progressively holds
+    at most 64 MiB more than RepeatLevel 24 did.
+Prints PASS or FAIL lines; exits 1 on a failure.
+"""
+import sys
+
+import numpy as np
+from paraview.simple import *
+from vtkmodules.util.numpy_support import vtk_to_numpy
+from vtkmodules.vtkIOImage import vtkPNGReader
+
+plugin, out = sys.argv[1], sys.argv[2]
+LoadPlugin(plugin, remote=False, ns=globals())
+failures = []
+SIZE = 128
+
+
+def check(ok, what):
+    print(("PASS " if ok else "FAIL ") + what)
+    if not ok:
+        failures.append(what)
+
+
+def shot(view, name):
+    path = "%s/progressive-%s.png" % (out, name)
+    SaveScreenshot(path, view, ImageResolution=[SIZE, SIZE])
+    r = vtkPNGReader()
+    r.SetFileName(path)
+    r.Update()
+    return vtk_to_numpy(r.GetOutput().GetPointData().GetScalars()).astype(int)
+
+
+def info(display, name):
+    display.UpdatePropertyInformation()
+    return display.GetProperty(name).GetData()
+
+
+def rss_mib():
+    """The process's resident memory now (VmRSS)."""
+    with open("/proc/self/status") as f:
+        for line in f:
+            if line.startswith("VmRSS:"):
+                return int(line.split()[1]) / 1024.0
+    return 0.0
+
+
+wavelet = Wavelet(WholeExtent=[-10, 10, -10, 10, -10, 10])
+tets = Tetrahedralize(Input=wavelet)
+tets.UpdatePipeline()
+lo, hi = tets.PointData["RTData"].GetRange()
+view = CreateRenderView()
+view.ViewSize = [SIZE, SIZE]
+view.OrientationAxesVisibility = 0
+if hasattr(view, "UseColorPaletteForBackground"):
+    view.UseColorPaletteForBackground = 0
+view.Background = [0.1, 0.1, 0.15]
+display = Show(tets, view)
+ColorBy(display, ("POINTS", "RTData"))
+display.SetRepresentationType("PBVR")
+lut = GetColorTransferFunction("RTData")
+lut.RescaleTransferFunction(lo, hi)
+pwf = GetOpacityTransferFunction("RTData")
+pwf.Points = [lo, 0, 0.5, 0, hi, 0.5, 0.5, 0]
+display.RenderPath = "CPU"
+display.SamplingMethod = "Exact"
+display.ImageResolution = 96
+display.SampleForView = 0
+view.ResetCamera()
+
+# One-shot: every pass kept.
+display.ParticleBudget = 0
+display.RepeatLevel = 24
+display.Refine = 0
+Render(view)
+one_shot = shot(view, "one-shot")
+kept = info(display, "SampledRepeatLevel")
+particles = info(display, "ParticleCount")
+check(kept == 24 and info(display, "DrawnPasses") == 24,
+      "one-shot: 24 passes kept and drawn (%d, %d)" % (kept, info(display, "DrawnPasses")))
+per_pass = particles / 24.0
+
+# Progressive: 3 kept, 21 sampled and drawn without being kept.
+display.ParticleBudget = 3.5 * per_pass
+display.Refine = 1
+display.NoiseTarget = 0
+Render(view)
+progressive = shot(view, "progressive")
+check(info(display, "SampledRepeatLevel") == 3,
+      "progressive: the budget keeps 3 passes (%d)" % info(display, "SampledRepeatLevel"))
+check(info(display, "DrawnPasses") == 24 and info(display, "Refining") == 0,
+      "progressive: 24 passes drawn, finished (%d, refining %d)"
+      % (info(display, "DrawnPasses"), info(display, "Refining")))
+diff = np.abs(progressive - one_shot)
+check(diff.max() == 0, "progressive == one-shot at R = 24, pixel for pixel (%d pixels differ, by up to %d)"
+      % (int((diff.max(axis=1) > 0).sum()), diff.max()))
+noise24 = info(display, "NoiseLeft")
+rss24 = rss_mib()
+
+# A camera move: the kept passes again, then finished again.
+view.CameraPosition = [p + 5.0 for p in view.CameraPosition]
+Render(view)
+moved = shot(view, "moved")
+check(info(display, "DrawnPasses") == 24 and np.abs(moved - one_shot).max() > 0,
+      "a camera move draws the 24 passes again, of the new view (%d)" % info(display, "DrawnPasses"))
+
+# The default target: stops at the target (after 16 passes at least) or at R.
+display.RepeatLevel = 1024
+display.NoiseTarget = 3.0
+Render(view)
+drawn, noise = info(display, "DrawnPasses"), info(display, "NoiseLeft")
+check(16 <= drawn and (noise <= 3.0 or drawn == 1024),
+      "Noise Target 3: %d passes drawn, noise left %.2f levels" % (drawn, noise))
+check(noise < noise24, "the noise falls with the passes (%.2f at 24, %.2f at %d)" % (noise24, noise, drawn))
+
+# Memory does not grow with R.
+display.RepeatLevel = 4096
+display.NoiseTarget = 0
+Render(view)
+grown = rss_mib() - rss24
+check(info(display, "DrawnPasses") == 4096,
+      "RepeatLevel 4096: %d passes drawn" % info(display, "DrawnPasses"))
+check(grown <= 64.0, "RepeatLevel 4096 held %.1f MiB more than R = 24 (at most 64; %.0f particles a pass)"
+      % (grown, per_pass))
+
+if failures:
+    print("%d checks failed" % len(failures))
+    sys.exit(1)
+print("PBVR_PROGRESSIVE_OK")
