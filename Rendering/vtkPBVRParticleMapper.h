@@ -219,7 +219,8 @@ public:
   /// table, the scene, a setting) starts again from the input's passes;
   /// interactive frames draw the input's passes as before. The frame of R
   /// passes so made is bit for bit the frame of the same R passes given at
-  /// once. MaximumPasses 0 (default): no progressive passes.
+  /// once. MaximumPasses 0 (default): no progressive passes; the
+  /// environment variable PBVR_PROGRESSIVE=off turns them off too.
   using PassSource = std::function<vtkSmartPointer<vtkDataObject>(int first, int count)>;
   void SetPassSource(PassSource source);
   vtkSetClampMacro(MaximumPasses, int, 0, 65536);

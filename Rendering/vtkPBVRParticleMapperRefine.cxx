@@ -8,6 +8,8 @@
 #include "vtkTimerLog.h"
 
 #include <algorithm>
+#include <cstdlib>
+#include <string>
 #include <cstring>
 #include <functional>
 
@@ -42,6 +44,10 @@ bool vtkPBVRParticleMapper::GetRefining() const
 bool vtkPBVRParticleMapper::RefinesFrame(bool selecting, int path, int passes) const
 {
   const Internals& I = *this->Impl;
+  const char* env = std::getenv("PBVR_PROGRESSIVE");
+  const std::string off = env ? env : "";
+  if (off == "off" || off == "0")
+    return false;
   return !selecting && !I.Interactive && path == CPU && !I.Ranks.Frame && I.Refine.Source &&
     this->MaximumPasses > passes && passes == I.Input.RepeatLevel() && this->RepeatLevel == 0;
 }

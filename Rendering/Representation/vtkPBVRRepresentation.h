@@ -228,7 +228,7 @@ private:
   static void OnRenderEnd(vtkObject*, unsigned long, void* self, void*);
   static void OnRefineTimer(vtkObject*, unsigned long, void* self, void* data);
   bool Refine = true;
-  double NoiseTarget = 1.0;
+  double NoiseTarget = 4.0;
   int RefineTimer = 0;
   unsigned long TimerObserver = 0;
   vtkObject* TimerInteractor = nullptr; /* the interactor observed (not owned) */

@@ -61,3 +61,5 @@ endif()
 # The failure-mode study's stated findings, on a few of its cases.
 add_test(NAME bench.failure_study
   COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_failure_study.py $<TARGET_FILE:pbvr-bench>)
+
+pbvr_kept_passes_only()

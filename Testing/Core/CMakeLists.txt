@@ -50,6 +50,15 @@ endif()
 add_test(NAME core.test_splat COMMAND test_splat)
 set_tests_properties(core.test_splat PROPERTIES TIMEOUT 60 LABELS core)
 
+# The noise left in a frame against the spread over independent frames.
+add_executable(test_splat_noise test_splat_noise.c)
+target_link_libraries(test_splat_noise PRIVATE pbvr_splat)
+if(CMAKE_C_COMPILER_ID MATCHES "GNU|Clang")
+  target_compile_options(test_splat_noise PRIVATE -Wall -Wextra -Wshadow -Wno-unused-function)
+endif()
+add_test(NAME core.test_splat_noise COMMAND test_splat_noise)
+set_tests_properties(core.test_splat_noise PROPERTIES TIMEOUT 60 LABELS core)
+
 # Per-pass depth compositing of several ranks' pass images (Rendering/Core/pbvr_composite).
 add_executable(test_composite test_composite.c)
 target_link_libraries(test_composite PRIVATE pbvr_splat)

@@ -188,3 +188,5 @@ if(PBVR_PVPYTHON)
     COMMAND ${PBVR_PVPYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/test_bad_input.py $<TARGET_FILE:PBVR>)
   set_tests_properties(filter.bad_input PROPERTIES TIMEOUT 300 LABELS filter)
 endif()
+
+pbvr_kept_passes_only()

@@ -8,7 +8,10 @@ Without FILE it shows the embedded default: the Marschner-Lobb function
 What a user gets with every default: the grid coloured by the array (its
 colour map and opacity function are ParaView's defaults for the array: Cool
 to Warm, and an opacity ramp from 0 to 1 over the array's range), the
-representation set to PBVR, nothing else. --method, --repeat and
+representation set to PBVR, nothing else. It prints the time of the first
+picture (the passes the budget keeps) and of the finished one (the
+progressive passes drawn until the noise target is met), the passes drawn
+and the noise left; the PNG is the finished picture. --method, --repeat and
 --resolution set the representation's SamplingMethod, RepeatLevel and
 ImageResolution (default: the view's height) when given. The view is 512 x
 512 (or P x P with --resolution).
@@ -97,16 +100,25 @@ view.CameraFocalPoint = centre
 view.CameraPosition = [centre[0] + 0.6, centre[1] - 1.2, centre[2] + 0.8]
 view.CameraViewUp = [0, 0, 1]
 view.ResetCamera()
+# The first picture (the kept passes alone), then the finished one: the
+# progressive passes added to it until the noise target is met.
 t0 = time.time()
+display.Refine = 0
 Render(view)
 first = time.time() - t0
 display.UpdatePropertyInformation()
 get = lambda name: display.GetProperty(name).GetData()
-print("%s: %d cells, %s by %s, %s sampling, R = %d of %d, P = %d: %d particles; "
-      "sampling and first frame %.2f s (frame %.2f s)"
+print("%s: %d cells, %s by %s, %s sampling, %d passes kept of at most %d, P = %d: %d particles; "
+      "first picture %.2f s from Show (frame %.2f s)"
       % (args.file or "Marschner-Lobb 48^3 (embedded)", cells, association.lower(), array,
          display.SamplingMethod, get("SampledRepeatLevel"), display.RepeatLevel,
-         get("SampledImageResolution"), get("LastParticleCount"), first, get("LastRenderSeconds")))
+         get("SampledImageResolution"), get("ParticleCount"), first, get("LastRenderSeconds")))
+display.Refine = 1
+Render(view)
+finished = time.time() - t0
+display.UpdatePropertyInformation()
+print("finished picture %.2f s from Show: %d passes drawn, noise left %.2f levels (target %.1f)"
+      % (finished, get("DrawnPasses"), get("NoiseLeft"), display.NoiseTarget))
 t0 = time.time()
 SaveScreenshot(args.out, view, ImageResolution=[P, P])
 print("wrote %s (%d x %d; screenshot %.2f s)" % (args.out, P, P, time.time() - t0))

@@ -155,9 +155,11 @@ grid_pwf = GetOpacityTransferFunction("RTData")
 grid_pwf.Points = [lo, 0, 0.5, 0, hi, 0.4, 0.5, 0]
 check(grid.ScalarOpacityFunction.SMProxy is grid_pwf.SMProxy and grid.LookupTable.SMProxy is lut.SMProxy,
       "the grid's PBVR display has the array's opacity function and colour map")
-check(grid.SamplingMethod == "Exact" and grid.RepeatLevel == 144 and grid.ImageResolution == 0,
-      "defaults: Exact, R = 144, P from the view (%s, %d, %d)" % (grid.SamplingMethod, grid.RepeatLevel,
-                                                                     grid.ImageResolution))
+check(grid.SamplingMethod == "Exact" and grid.RepeatLevel == 1024 and grid.ImageResolution == 0 and
+      grid.Refine == 1 and grid.NoiseTarget == 4.0,
+      "defaults: Exact, at most 1024 passes, progressive to 4 levels of noise, P from the view "
+      "(%s, %d, %d, %d, %g)" % (grid.SamplingMethod, grid.RepeatLevel, grid.ImageResolution, grid.Refine,
+                                grid.NoiseTarget))
 grid.RepeatLevel = 64
 view.ResetCamera()
 first = shot(view, "grid-first")

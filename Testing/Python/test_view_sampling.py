@@ -233,6 +233,7 @@ else:
     view = make_view()
     d = show(reader, "density", view)
     d.ParticleBudget = 0  # R = 144 at every zoom
+    d.RepeatLevel = 144
     Render(view)
     cam = view.GetActiveCamera()
     full = shot(view, "spx-1")

@@ -136,3 +136,5 @@ add_test(NAME render.input COMMAND TestPBVRInput)
 add_test(NAME render.input.gl COMMAND TestPBVRInput)
 set_tests_properties(render.input.gl PROPERTIES ENVIRONMENT PBVR_RENDER_PATH=gl)
 set_tests_properties(render.input render.input.gl PROPERTIES TIMEOUT 120 LABELS render)
+
+pbvr_kept_passes_only()
