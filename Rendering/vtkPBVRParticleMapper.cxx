@@ -231,7 +231,7 @@ void vtkPBVRParticleMapper::Render(vtkRenderer* ren, vtkVolume* vol)
     this->Select(ren, win, f, passes);
     return;
   }
-  if (this->RefinesFrame(false, path, passes))
+  if (this->RefinesFrame(path, passes))
   {
     if (!this->DrawRefinedCPU(win, f, input, &passes))
       return;

@@ -302,7 +302,8 @@ private:
   bool DrawPassesCPU(vtkOpenGLRenderWindow* win, const Frame& f, int passes);
   struct pbvr_splat_view SplatViewOf(vtkOpenGLRenderWindow* win, const Frame& f, bool* useLut);
   // The progressive passes (vtkPBVRParticleMapperRefine.cxx).
-  bool RefinesFrame(bool selecting, int path, int passes) const;
+  bool RefinesFrame(int path, int passes) const;
+  int64_t AddSourcePasses(const Frame& f, const struct pbvr_splat_view& view, bool useLut, int n);
   bool DrawRefinedCPU(vtkOpenGLRenderWindow* win, const Frame& f, vtkDataObject* input, int* passes);
   void ReadSceneGrey(vtkOpenGLRenderWindow* win, const Frame& f);
   std::vector<double> RefinementKey(const Frame& f, vtkDataObject* input);

@@ -10,8 +10,6 @@
 #include <algorithm>
 #include <cstdlib>
 #include <string>
-#include <cstring>
-#include <functional>
 
 namespace
 {
@@ -41,14 +39,14 @@ bool vtkPBVRParticleMapper::GetRefining() const
 /* Progressive passes go on from this frame: a still frame of all the
  * input's passes on the CPU, by this process alone, with a source and room
  * for more passes. */
-bool vtkPBVRParticleMapper::RefinesFrame(bool selecting, int path, int passes) const
+bool vtkPBVRParticleMapper::RefinesFrame(int path, int passes) const
 {
   const Internals& I = *this->Impl;
   const char* env = std::getenv("PBVR_PROGRESSIVE");
   const std::string off = env ? env : "";
   if (off == "off" || off == "0")
     return false;
-  return !selecting && !I.Interactive && path == CPU && !I.Ranks.Frame && I.Refine.Source &&
+  return !I.Interactive && path == CPU && !I.Ranks.Frame && I.Refine.Source &&
     this->MaximumPasses > passes && passes == I.Input.RepeatLevel() && this->RepeatLevel == 0;
 }
 
@@ -104,6 +102,28 @@ void vtkPBVRParticleMapper::UpdateNoise(size_t pixels)
   P.Refining = !converged && !P.Failed && P.Passes < this->MaximumPasses && P.Source;
 }
 
+/* Passes P.Passes .. P.Passes + n - 1 from the source, added to the sums;
+ * the particles drawn, or -1 when the source or memory failed. */
+int64_t vtkPBVRParticleMapper::AddSourcePasses(
+  const Frame& f, const pbvr_splat_view& view, bool useLut, int n)
+{
+  Internals& I = *this->Impl;
+  Internals::Refinement& P = I.Refine;
+  vtkSmartPointer<vtkDataObject> extra = P.Source(P.Passes, n);
+  vtkPBVRParticleInput chunk;
+  bool changed = false;
+  const std::string scalarsName = this->ColorArrayName ? this->ColorArrayName : "";
+  if (!extra || !chunk.Update(extra, scalarsName, this->LookupTable != nullptr, this, &changed) ||
+    chunk.RepeatLevel() < n)
+    return -1;
+  const std::vector<pbvr_splat_block> blocks = vtkPBVRSplatBlocks(chunk, f, useLut);
+  int64_t drawn = 0;
+  if (pbvr_splat_accumulate(I.CPU.Splat.get(), &view, blocks.data(), int(blocks.size()), 0, n,
+        this->NumberOfThreads, P.Exact.data(), &drawn) != 0)
+    return -1;
+  return drawn;
+}
+
 /* A still frame on the CPU with progressive passes: the input's R passes
  * into new exact sums (or the sums kept, when the frame's key is theirs),
  * then further passes from the source, chunk by chunk, until the noise
@@ -122,7 +142,8 @@ bool vtkPBVRParticleMapper::DrawRefinedCPU(
   this->ReadSceneGrey(win, f);
   const std::vector<double> key = this->RefinementKey(f, input);
   const int kept = *passes;
-  const bool resume = key == P.Key && P.Passes >= kept && P.Exact.size() == 6 * pixels;
+  const bool resume =
+    key == P.Key && P.Passes >= kept && P.Exact.size() == PBVR_SPLAT_EXACT * pixels;
   int64_t drawn = 0;
   if (!resume)
   {
@@ -141,7 +162,6 @@ bool vtkPBVRParticleMapper::DrawRefinedCPU(
     P.PerPass = std::max<double>(1.0, double(I.Input.Count()) / std::max(1, kept));
     this->UpdateNoise(pixels);
   }
-  const std::string scalarsName = this->ColorArrayName ? this->ColorArrayName : "";
   while (P.Refining)
   {
     clock->StopTimer();
@@ -149,27 +169,10 @@ bool vtkPBVRParticleMapper::DrawRefinedCPU(
       break;
     const int n = std::max(1,
       std::min(this->MaximumPasses - P.Passes, int(PassChunkParticles / P.PerPass)));
-    vtkSmartPointer<vtkDataObject> extra = P.Source(P.Passes, n);
-    vtkPBVRParticleInput chunk;
-    bool changed = false;
-    int64_t more = 0;
-    if (!extra || !chunk.Update(extra, scalarsName, this->LookupTable != nullptr, this, &changed) ||
-      chunk.RepeatLevel() < n)
-    {
-      P.Failed = true; /* the frame stays as far as it got */
-      this->UpdateNoise(pixels);
-      break;
-    }
-    const std::vector<pbvr_splat_block> blocks = vtkPBVRSplatBlocks(chunk, f, useLut);
-    if (pbvr_splat_accumulate(I.CPU.Splat.get(), &view, blocks.data(), int(blocks.size()), 0, n,
-          this->NumberOfThreads, P.Exact.data(), &more) != 0)
-    {
-      P.Failed = true;
-      this->UpdateNoise(pixels);
-      break;
-    }
-    drawn += more;
-    P.Passes += n;
+    const int64_t more = this->AddSourcePasses(f, view, useLut, n);
+    P.Failed = more < 0; /* the frame stays as far as it got */
+    drawn += std::max<int64_t>(0, more);
+    P.Passes += P.Failed ? 0 : n;
     this->UpdateNoise(pixels);
   }
   I.Sums.HostSum.resize(4 * pixels);

@@ -93,48 +93,44 @@ void pbvr_splat_finish_pass(const frame* f, const pbvr_splat_block* blocks, int 
   add_pass(f, blocks, nblocks, r, im, touched, h);
 }
 
-/* The threads' integer sums, in any order (they are exact), into sum and
- * depth_sum, zeroed for the next call. */
+/* Pixel q of the T threads' integer sums added to e (PBVR_SPLAT_EXACT),
+ * in any order (they are exact), and zeroed for the next call. */
+static void add_thread_sums(pass_image* images, int T, int64_t q, uint64_t* e)
+{
+  for (int t = 0; t < T; t++)
+  {
+    struct sums* s = images[t].sum + q;
+    for (int j = 0; j < 3; j++)
+      e[j] += s->rgb[j];
+    e[3] += s->hits;
+    e[4] += s->depth;
+    e[5] += s->grey2;
+    memset(s, 0, sizeof *s);
+  }
+}
+
+/* The threads' integer sums into sum and depth_sum, zeroed for the next
+ * call. */
 void pbvr_splat_collect(pass_image* images, int T, size_t pixels, float* sum, float* depth_sum)
 {
   const int64_t P = (int64_t)pixels;
 #pragma omp parallel for num_threads(T) schedule(static)
   for (int64_t q = 0; q < P; q++)
   {
-    uint64_t s5[5] = { 0, 0, 0, 0, 0 };
-    for (int t = 0; t < T; t++)
-    {
-      struct sums* s = images[t].sum + q;
-      for (int j = 0; j < 3; j++)
-        s5[j] += s->rgb[j];
-      s5[3] += s->hits;
-      s5[4] += s->depth;
-      memset(s, 0, sizeof *s);
-    }
-    pbvr_splat_to_float(s5, sum + 4 * q, depth_sum + q);
+    uint64_t e[PBVR_SPLAT_EXACT] = { 0, 0, 0, 0, 0, 0 };
+    add_thread_sums(images, T, q, e);
+    pbvr_splat_to_float(e, sum + 4 * q, depth_sum + q);
   }
 }
 
-/* The threads' integer sums added to the caller's exact sums
- * (PBVR_SPLAT_EXACT a pixel), zeroed for the next call. */
+/* The threads' integer sums added to the caller's exact sums, zeroed for
+ * the next call. */
 void pbvr_splat_collect_exact(pass_image* images, int T, size_t pixels, uint64_t* exact)
 {
   const int64_t P = (int64_t)pixels;
 #pragma omp parallel for num_threads(T) schedule(static)
   for (int64_t q = 0; q < P; q++)
-  {
-    uint64_t* e = exact + PBVR_SPLAT_EXACT * q;
-    for (int t = 0; t < T; t++)
-    {
-      struct sums* s = images[t].sum + q;
-      for (int j = 0; j < 3; j++)
-        e[j] += s->rgb[j];
-      e[3] += s->hits;
-      e[4] += s->depth;
-      e[5] += s->grey2;
-      memset(s, 0, sizeof *s);
-    }
-  }
+    add_thread_sums(images, T, q, exact + PBVR_SPLAT_EXACT * q);
 }
 
 void pbvr_splat_exact_to_float(const uint64_t* exact, size_t pixels, float* sum, float* depth_sum)
