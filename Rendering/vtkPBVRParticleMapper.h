@@ -236,6 +236,10 @@ public:
   /// Whether the last still frame is not finished: a next still frame of
   /// the same view adds passes to it.
   bool GetRefining() const;
+  /// The refinements started (each a still frame drawn anew), and the
+  /// frames of the last one: passes, noise left, for each frame in turn.
+  int GetRefinementCount() const;
+  const std::vector<double>& GetRefinementHistory() const;
   static constexpr int MinimumRefinedPasses = 16;
   ///@}
 
@@ -303,6 +307,8 @@ private:
   struct pbvr_splat_view SplatViewOf(vtkOpenGLRenderWindow* win, const Frame& f, bool* useLut);
   // The progressive passes (vtkPBVRParticleMapperRefine.cxx).
   bool RefinesFrame(int path, int passes) const;
+  int ChunkPasses() const;
+  void PaceChunks(int passes, double seconds);
   int64_t AddSourcePasses(const Frame& f, const struct pbvr_splat_view& view, bool useLut, int n);
   bool DrawRefinedCPU(vtkOpenGLRenderWindow* win, const Frame& f, vtkDataObject* input, int* passes);
   void ReadSceneGrey(vtkOpenGLRenderWindow* win, const Frame& f);

@@ -176,7 +176,10 @@ struct vtkPBVRParticleMapper::Internals
     std::vector<float> SceneGrey;
     std::vector<double> Key; /* empty: no frame to go on from */
     int Passes = 0;
-    double PerPass = 1.0; /* particles a pass (the input's) */
+    double PerPass = 1.0;        /* particles a pass (the input's) */
+    int StepChunk = 1;           /* the passes of a chunk in steps (PaceChunks) */
+    int Count = 0;               /* refinements started */
+    std::vector<double> History; /* each frame of this one: its passes, its noise left */
     double Noise = -1.0;
     bool Refining = false, Failed = false;
   } Refine;

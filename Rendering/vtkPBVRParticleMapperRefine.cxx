@@ -36,6 +36,16 @@ bool vtkPBVRParticleMapper::GetRefining() const
   return this->Impl->Refine.Refining;
 }
 
+int vtkPBVRParticleMapper::GetRefinementCount() const
+{
+  return this->Impl->Refine.Count;
+}
+
+const std::vector<double>& vtkPBVRParticleMapper::GetRefinementHistory() const
+{
+  return this->Impl->Refine.History;
+}
+
 /* Progressive passes go on from this frame: a still frame of all the
  * input's passes on the CPU, by this process alone, with a source and room
  * for more passes. */
@@ -102,6 +112,31 @@ void vtkPBVRParticleMapper::UpdateNoise(size_t pixels)
   P.Refining = !converged && !P.Failed && P.Passes < this->MaximumPasses && P.Source;
 }
 
+/* The passes of the next chunk: about PassChunkParticles, at most up to
+ * MaximumPasses; in steps (RefinementSeconds > 0), at most StepChunk. */
+int vtkPBVRParticleMapper::ChunkPasses() const
+{
+  const Internals::Refinement& P = this->Impl->Refine;
+  int n = std::max(1, int(PassChunkParticles / P.PerPass));
+  if (this->RefinementSeconds > 0.0)
+    n = std::min(n, P.StepChunk);
+  return std::max(1, std::min(this->MaximumPasses - P.Passes, n));
+}
+
+/* In steps, the next chunk's passes from the last one's time: doubled while
+ * a chunk takes under half a step, halved past a step, so that a frame
+ * stays within about its step whatever a chunk's fixed costs. */
+void vtkPBVRParticleMapper::PaceChunks(int passes, double seconds)
+{
+  Internals::Refinement& P = this->Impl->Refine;
+  if (seconds < 0.5 * this->RefinementSeconds)
+    P.StepChunk = std::min(65536, 2 * passes);
+  else if (seconds > this->RefinementSeconds)
+    P.StepChunk = std::max(1, passes / 2);
+  else
+    P.StepChunk = passes;
+}
+
 /* Passes P.Passes .. P.Passes + n - 1 from the source, added to the sums;
  * the particles drawn, or -1 when the source or memory failed. */
 int64_t vtkPBVRParticleMapper::AddSourcePasses(
@@ -150,6 +185,8 @@ bool vtkPBVRParticleMapper::DrawRefinedCPU(
     P.Key = key;
     P.Exact.assign(PBVR_SPLAT_EXACT * pixels, 0);
     P.Failed = false;
+    P.History.clear();
+    P.Count++;
     const std::vector<pbvr_splat_block> blocks = vtkPBVRSplatBlocks(I.Input, f, useLut);
     if (pbvr_splat_accumulate(I.CPU.Splat.get(), &view, blocks.data(), int(blocks.size()), 0, kept,
           this->NumberOfThreads, P.Exact.data(), &drawn) != 0)
@@ -162,24 +199,31 @@ bool vtkPBVRParticleMapper::DrawRefinedCPU(
     P.PerPass = std::max<double>(1.0, double(I.Input.Count()) / std::max(1, kept));
     this->UpdateNoise(pixels);
   }
-  while (P.Refining)
+  const bool stepping = this->RefinementSeconds > 0.0;
+  for (bool frameEnds = false; P.Refining && !frameEnds;)
   {
-    clock->StopTimer();
-    if (this->RefinementSeconds > 0.0 && clock->GetElapsedTime() >= this->RefinementSeconds)
-      break;
-    const int n = std::max(1,
-      std::min(this->MaximumPasses - P.Passes, int(PassChunkParticles / P.PerPass)));
+    const int n = this->ChunkPasses();
+    vtkNew<vtkTimerLog> chunkClock;
+    chunkClock->StartTimer();
     const int64_t more = this->AddSourcePasses(f, view, useLut, n);
+    chunkClock->StopTimer();
+    this->PaceChunks(n, chunkClock->GetElapsedTime());
     P.Failed = more < 0; /* the frame stays as far as it got */
     drawn += std::max<int64_t>(0, more);
     P.Passes += P.Failed ? 0 : n;
-    this->UpdateNoise(pixels);
+    clock->StopTimer();
+    frameEnds = stepping && clock->GetElapsedTime() >= this->RefinementSeconds;
+    /* The noise (a pass over the frame's pixels) after every chunk when the
+     * frame is finished here, at the end of a step otherwise. */
+    if (!stepping || frameEnds || P.Failed || P.Passes >= this->MaximumPasses)
+      this->UpdateNoise(pixels);
   }
   I.Sums.HostSum.resize(4 * pixels);
   I.Sums.HostDepthSum.resize(pixels);
   pbvr_splat_exact_to_float(P.Exact.data(), pixels, I.Sums.HostSum.data(), I.Sums.HostDepthSum.data());
   this->LastParticleCount = drawn;
   this->LastNoise = P.Noise;
+  P.History.insert(P.History.end(), { double(P.Passes), P.Noise });
   this->UploadSums(win, f.Width, f.Height);
   *passes = P.Passes;
   return true;

@@ -12,14 +12,14 @@ endif()
 
 # The tests of pictures, timings and the GUI draw the kept passes alone
 # (PBVR_PROGRESSIVE=off: a still frame adds no progressive passes), as
-# their baselines and bounds were measured; render.progressive and the
+# their baselines and bounds were measured; the progressive tests and the
 # main job's test draw them (docs/progressive.md). Called at the end of
 # each folder whose tests draw (a test's properties are set where it is
 # made).
 function(pbvr_kept_passes_only)
   get_property(dir_tests DIRECTORY PROPERTY TESTS)
   foreach(t IN LISTS dir_tests)
-    if(NOT t STREQUAL "render.progressive" AND NOT t STREQUAL "main.picture")
+    if(NOT t MATCHES "progressive" AND NOT t STREQUAL "main.picture")
       set_property(TEST ${t} APPEND PROPERTY ENVIRONMENT PBVR_PROGRESSIVE=off)
     endif()
   endforeach()

@@ -1,6 +1,7 @@
 #include "vtkPBVRRepresentation.h"
 
 #include "vtkCallbackCommand.h"
+#include "vtkDoubleArray.h"
 #include "vtkCommand.h"
 #include "vtkCommunicator.h"
 #include "vtkCompositeDataSet.h"

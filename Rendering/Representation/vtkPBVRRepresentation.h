@@ -39,6 +39,7 @@
 
 #include "PBVRRepresentationModule.h"
 #include "vtkPVDataRepresentation.h"
+#include "vtkNew.h"
 #include "vtkSmartPointer.h"
 
 #include <memory>
@@ -51,6 +52,7 @@ class vtkPBVRViewSampling;
 class vtkObject;
 class vtkPiecewiseFunction;
 class vtkUnstructuredGrid;
+class vtkDoubleArray;
 class vtkPolyData;
 class vtkPVRenderView;
 class vtkScalarsToColors;
@@ -186,6 +188,10 @@ public:
   int GetDrawnPasses();
   double GetNoiseLeft();
   int GetRefining();
+  /// The refinements started, and the still frames of the last one (its
+  /// passes and noise left, frame after frame).
+  int GetRefinementCount();
+  vtkDoubleArray* GetRefinementHistory();
   ///@}
 
 protected:
@@ -232,6 +238,7 @@ private:
   int RefineTimer = 0;
   unsigned long TimerObserver = 0;
   vtkObject* TimerInteractor = nullptr; /* the interactor observed (not owned) */
+  vtkNew<vtkDoubleArray> RefinementHistory;
   /* The P a sampling would use now. */
   int WantedImageResolution() const;
   /* Whether the opacity function or the view's height moved past what was sampled. */

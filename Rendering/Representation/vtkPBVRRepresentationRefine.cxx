@@ -8,6 +8,7 @@
 #include "vtkPBVRRepresentation.h"
 
 #include "vtkCallbackCommand.h"
+#include "vtkDoubleArray.h"
 #include "vtkPBVRParticleMapper.h"
 #include "vtkPBVRSamplingFilter.h"
 #include "vtkPVRenderView.h"
@@ -17,7 +18,7 @@
 namespace
 {
 /* How long a GUI frame adds passes: short enough to stay responsive. */
-constexpr double StepSeconds = 0.25;
+constexpr double StepSeconds = 0.2;
 
 /* The view's interactor where an event loop runs its timers: the GUI's
  * (Qt's); nullptr in pvpython and pvbatch, whose interactors (when there
@@ -64,6 +65,19 @@ double vtkPBVRRepresentation::GetNoiseLeft()
 int vtkPBVRRepresentation::GetRefining()
 {
   return this->Mapper->GetRefining() ? 1 : 0;
+}
+
+int vtkPBVRRepresentation::GetRefinementCount()
+{
+  return this->Mapper->GetRefinementCount();
+}
+
+vtkDoubleArray* vtkPBVRRepresentation::GetRefinementHistory()
+{
+  const std::vector<double>& h = this->Mapper->GetRefinementHistory();
+  this->RefinementHistory->SetNumberOfTuples(static_cast<vtkIdType>(h.size()));
+  std::copy(h.begin(), h.end(), this->RefinementHistory->GetPointer(0));
+  return this->RefinementHistory;
 }
 
 /* Before a frame: up to RepeatLevel passes, in steps where there is an

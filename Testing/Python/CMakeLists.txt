@@ -134,10 +134,14 @@ if(PBVR_PARAVIEW)
   # The mouse in the render view: a right-button drag zooms in and the still
   # frame samples for the view; a left-button drag orbits and samples nothing.
   configure_file(gui_view_zoom.xml.in gui_view_zoom.xml @ONLY)
+  # Progressive passes in the GUI: with nothing clicked the passes rise and
+  # the noise falls until finished; a mouse drag starts them again.
+  configure_file(gui_progressive.xml.in gui_progressive.xml @ONLY)
   foreach(mesh IN LISTS pbvr_gui_meshes)
     pbvr_gui_test(pbvr gui_pbvr.xml "PBVR_GUI_PBVR_OK" "${mesh}")
     pbvr_gui_test(sampling_method gui_sampling_method.xml "PBVR_GUI_SAMPLING_OK" "${mesh}")
     pbvr_gui_test(view_zoom gui_view_zoom.xml "PBVR_GUI_VIEW_OK" "${mesh}")
+    pbvr_gui_test(progressive gui_progressive.xml "PBVR_GUI_PROGRESSIVE_OK" "${mesh}")
   endforeach()
 endif()
 
