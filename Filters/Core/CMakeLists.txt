@@ -6,6 +6,7 @@ add_library(pbvr_core STATIC
   pbvr_density.c
   pbvr_error.c
   pbvr_exact.c
+  pbvr_gradient.c
   pbvr_layered.c
   pbvr_layered_index.c
   pbvr_layered_shift.c

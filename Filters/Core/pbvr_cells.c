@@ -25,6 +25,7 @@
 #include "pbvr_cells.h"
 
 #include "pbvr_error.h"
+#include "pbvr_gradient.h"
 #include "pbvr_layered.h"
 #include "pbvr_montecarlo.h"
 #include "pbvr_previous.h"
@@ -112,8 +113,18 @@ static void emit(writer* w, const double x[3], double s, uint16_t pass)
   w->out->scalar[i] = (float)(value > FLT_MAX ? FLT_MAX : (value < -FLT_MAX ? -FLT_MAX : value));
   w->out->pass[i] = r;
   if (w->out->normal)
+  {
+    float* n = w->out->normal + 3 * i;
     for (int c = 0; c < 3; ++c)
-      w->out->normal[3 * i + (size_t)c] = w->normal[c];
+      n[c] = w->normal[c];
+    if (w->smooth)
+    {
+      double b[3];
+      pbvr_tet_barycentric(w->tet, x, b);
+      const double lam[4] = { 1.0 - b[0] - b[1] - b[2], b[0], b[1], b[2] };
+      pbvr_gradient_normal(w->G, lam, n); /* keeps the cell's where the sum is zero */
+    }
+  }
 }
 
 /* A point of the cell's local frame, with its value interpolated. */
@@ -461,6 +472,10 @@ int pbvr_cell_fill(const run_context* ctx, const pbvr_tet* tet, uint64_t key, si
   w->tet = tet;
   for (int c = 0; c < 3; ++c)
     w->normal[c] = tet->gnorm > 0.0 ? (float)(-tet->g[c] / tet->gnorm) : 0.0f;
+  w->smooth = p->point_gradients != NULL && w->out->normal != NULL;
+  for (int i = 0; i < 4 && w->smooth; ++i)
+    for (int c = 0; c < 3; ++c)
+      w->G[i][c] = p->point_gradients[3 * (size_t)w->ids[i] + (size_t)c];
   cell_fill f = { ctx, tet, key, count, N_in, s->passes, &rng, w, s, tally };
   method->fill(&f);
   return PBVR_OK;

@@ -128,7 +128,10 @@ typedef struct writer
   int first;   /* the run's first pass: pass p goes to bucket base + p - first */
   const pbvr_tet* tet;
   double range_min, width;
-  float normal[3];
+  float normal[3]; /* the cell's, -g/|g| */
+  const int64_t* ids; /* the cell's four point ids (set by the caller) */
+  int smooth;         /* normals from the points' gradients G (pbvr_gradient.h) */
+  double G[4][3];
 } writer;
 
 typedef struct cell_tallies

@@ -63,6 +63,12 @@ typedef struct pbvr_params
   int samples;               /* MONTECARLO: K points per cell */
   int threads;               /* 0: OpenMP's default */
   int compute_normals;
+  /* With compute_normals: NULL (the default), each particle's normal is its
+   * cell's, -g/|g|; otherwise 3 floats per point of the mesh, its gradient
+   * (pbvr_point_gradients, pbvr_gradient.h), and each particle's normal is
+   * -normalize(Σ λ_i G_i) over its cell's vertices, λ its barycentric
+   * coordinates (the cell's normal where that sum is zero). */
+  const float* point_gradients;
   size_t max_particles;      /* 0: no limit */
   pbvr_order order;          /* the output's order (default PBVR_ORDER_PASS) */
   /* The view: view_plane_count planes (a, b, c, d), 4 doubles each, in the
@@ -89,7 +95,8 @@ typedef struct pbvr_particles
   size_t count;
   float* xyz;      /* 3 per particle, object space */
   float* scalar;   /* data units (clamped to float32's range) */
-  float* normal;   /* 3 per particle, -g/|g| (zero in flat cells); NULL unless asked */
+  float* normal;   /* 3 per particle, -g/|g| (zero in flat cells) or the smooth normal
+                      (params.point_gradients); NULL unless asked */
   uint16_t* pass;  /* 0 .. R-1 (pass first_pass + pass) */
   size_t* pass_offsets; /* PBVR_ORDER_PASS: R + 1, pass r is [pass_offsets[r], pass_offsets[r+1]);
                            with sizing K R + 1, pass r of level level_min + k starting at

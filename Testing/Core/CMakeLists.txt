@@ -15,7 +15,8 @@ set(pbvr_core_tests
   test_degenerate
   test_culling
   test_sizing
-  test_view)
+  test_view
+  test_smooth_normals)
 
 # Which tests need the synthetic meshes.
 set(pbvr_synthetic_tests
@@ -26,7 +27,8 @@ set(pbvr_synthetic_tests
   test_threads
   test_pass_range
   test_culling
-  test_sizing)
+  test_sizing
+  test_smooth_normals)
 
 foreach(name IN LISTS pbvr_core_tests)
   add_executable(${name} ${name}.c)
