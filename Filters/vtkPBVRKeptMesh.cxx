@@ -16,6 +16,7 @@
 extern "C"
 {
 #include "pbvr_error.h"
+#include "pbvr_gradient.h"
 }
 
 #include <algorithm>
@@ -304,6 +305,19 @@ std::unique_ptr<vtkPBVRKeptMesh> vtkPBVRKeptMesh::Make(
   }
   m->Mesh.index = &m->Index;
   return m;
+}
+
+const float* vtkPBVRKeptMesh::PointGradients(int threads)
+{
+  if (this->CellScalars || this->Mesh.npoints == 0)
+    return nullptr;
+  if (this->Gradients.empty())
+  {
+    this->Gradients.resize(3 * this->Mesh.npoints);
+    if (pbvr_point_gradients(&this->Mesh, threads, this->Gradients.data()) != PBVR_OK)
+      this->Gradients.clear(); /* ids were checked with the index: memory */
+  }
+  return this->Gradients.empty() ? nullptr : this->Gradients.data();
 }
 
 vtkPBVRKeptMesh* vtkPBVRKeptMeshes::For(size_t block, const vtkPBVRMeshSource& source, int threads,

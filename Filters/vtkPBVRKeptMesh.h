@@ -11,7 +11,10 @@
  * converted into vectors of its own. Cell scalars give each tet four points
  * of its own, all with the cell's value (constant per cell). Other 3D cells
  * are split by their own vtkCell::Triangulate; 0D to 2D cells are skipped
- * and counted. */
+ * and counted. The points' gradients of the scalar (pbvr_gradient.h), for
+ * smooth normals, are computed the first time they are asked for and kept
+ * with the mesh; cell scalars have none (each tet's points are its own, its
+ * value constant: their particles keep the cell's normal). */
 #ifndef vtkPBVRKeptMesh_h
 #define vtkPBVRKeptMesh_h
 
@@ -50,6 +53,9 @@ struct vtkPBVRKeptMesh
     const vtkPBVRMeshSource& source, int threads, std::string& error);
   /* Whether it was made from `source`, neither changed since. */
   bool MadeFrom(const vtkPBVRMeshSource& source) const;
+  /* The points' gradients, 3 floats a point, computed on the first call;
+   * nullptr for cell scalars or when they could not be computed. */
+  const float* PointGradients(int threads);
 
   vtkPBVRKeptMesh() = default;
   vtkPBVRKeptMesh(const vtkPBVRKeptMesh&) = delete;
@@ -64,6 +70,7 @@ private:
   void BorrowScalars(const vtkPBVRMeshSource& s);
 
   std::vector<double> Points, Scalars;
+  std::vector<float> Gradients; /* empty until PointGradients */
   std::vector<int64_t> Tets;
   vtkSmartPointer<vtkDataArray> Borrowed[3]; /* points, scalars, connectivity */
   /* What it was made from. */

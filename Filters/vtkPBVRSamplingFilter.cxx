@@ -301,6 +301,12 @@ pbvr_params vtkPBVRSamplingFilter::CoreParams(int method, int repeatLevel) const
   return p;
 }
 
+const float* vtkPBVRSamplingFilter::PointGradientsOf(vtkPBVRKeptMesh* mesh) const
+{
+  const bool smooth = this->ComputeNormals && this->Normals == SMOOTH;
+  return smooth ? mesh->PointGradients(this->NumberOfThreads) : nullptr;
+}
+
 vtkPBVRKeptMesh* vtkPBVRSamplingFilter::BlockMesh(vtkPBVRBlock& b, size_t index, bool report)
 {
   if (!b.Array)
@@ -379,6 +385,7 @@ int vtkPBVRSamplingFilter::SampleBlock(vtkPBVRBlock& b, size_t index, double p0,
   b.Skipped = m->Skipped;
   const vtkPBVRScenePlan& plan = *this->Plan;
   pbvr_params p = this->CoreParams(this->SamplingMethod, plan.RepeatLevel);
+  p.point_gradients = this->PointGradientsOf(m);
   ProgressRange progress{ this, { p0, p1 } };
   p.progress = ReportProgress;
   p.progress_user = &progress;
@@ -478,6 +485,7 @@ vtkSmartPointer<vtkDataObject> vtkPBVRSamplingFilter::SamplePasses(int first, in
       continue;
     pbvr_params p = this->CoreParams(method, count);
     p.first_pass = first;
+    p.point_gradients = this->PointGradientsOf(m);
     vtkPBVRBlockRecord record;
     pbvr_particles parts;
     ok = pbvr_sample(&m->Mesh, &plan.Table, &p, &parts, &record.Stats) == PBVR_OK;
@@ -529,6 +537,7 @@ void vtkPBVRSamplingFilter::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "DensityTableResolution: " << this->DensityTableResolution << "\n";
   os << indent << "NumberOfThreads: " << this->NumberOfThreads << "\n";
   os << indent << "ComputeNormals: " << this->ComputeNormals << "\n";
+  os << indent << "Normals: " << (this->Normals == SMOOTH ? "Smooth" : "Flat") << "\n";
   os << indent << "MaximumNumberOfParticles: " << this->MaximumNumberOfParticles << "\n";
   os << indent << "VectorComponent: " << this->VectorComponent << "\n";
   os << indent << "MapColors: " << this->MapColors << "\n";

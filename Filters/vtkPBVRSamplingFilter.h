@@ -157,6 +157,21 @@ public:
   ///@}
 
   ///@{
+  /// Which normals: FLAT, each particle its tet's -g/|g| (constant per
+  /// cell); SMOOTH (default), -normalize(Σ λ_i G_i) with G the points'
+  /// gradients (each the volume-weighted mean of its tets' gradients,
+  /// computed once per kept mesh) and λ the particle's barycentric
+  /// coordinates. Cell scalars have no point gradients: FLAT there.
+  enum NormalsType
+  {
+    FLAT = 0,
+    SMOOTH = 1
+  };
+  vtkSetClampMacro(Normals, int, FLAT, SMOOTH);
+  vtkGetMacro(Normals, int);
+  ///@}
+
+  ///@{
   /// A memory guard: above this many particles in one block the filter
   /// fails with an error that gives the count, and makes no output
   /// (default 200,000,000, about 3 GB without normals).
@@ -288,6 +303,8 @@ private:
   double CountPerPass(std::vector<vtkPBVRBlock>& blocks);
   /* The core's settings for this execution's method and R. */
   struct pbvr_params CoreParams(int method, int repeatLevel) const;
+  /* The kept mesh's point gradients where the normals are smooth, else nullptr. */
+  const float* PointGradientsOf(vtkPBVRKeptMesh* mesh) const;
 
   std::unique_ptr<vtkPBVRKeptMeshes> Meshes; /* per block, kept for the next execution */
   std::unique_ptr<vtkPBVRScenePlan> Plan;    /* the last execution's */
@@ -305,6 +322,7 @@ private:
   int DensityTableResolution = 256;
   int NumberOfThreads = 0;
   bool ComputeNormals = true;
+  int Normals = SMOOTH;
   vtkIdType MaximumNumberOfParticles = 200000000;
   int VectorComponent = -1;
   bool MapColors = true;

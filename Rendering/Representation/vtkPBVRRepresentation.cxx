@@ -409,6 +409,7 @@ PBVR_SAMPLER_SETTING(ScalarOpacityUnitDistance, double)
 PBVR_SAMPLER_SETTING(Delta, double)
 PBVR_SAMPLER_SETTING(PregeneratedParticles, int)
 PBVR_SAMPLER_SETTING(Seed, int)
+PBVR_SAMPLER_SETTING(Normals, int)
 #undef PBVR_SAMPLER_SETTING
 
 void vtkPBVRRepresentation::SetParticleBudget(double v)

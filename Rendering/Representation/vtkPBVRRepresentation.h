@@ -89,6 +89,9 @@ public:
   void SetPregeneratedParticles(int);
   void SetSeed(int);
   void SetParticleBudget(double);
+  /// The normals Shading uses: 0 flat (per cell), 1 smooth (from the
+  /// points' gradients); the filter's Normals.
+  void SetNormals(int);
   ///@}
 
   /// The view decides what is sampled (default on); off: the whole grid at
