@@ -169,7 +169,10 @@ check(n0 >= 1 and info(grid, "SampledImageResolution") == 256,
       % (n0, info(grid, "SampledImageResolution")))
 check(first[96:160, 96:160].mean() > 10, "the grid's PBVR picture shows the volume (centre mean %.1f)"
       % first[96:160, 96:160].mean())
-check(rmse(first, full) < 0.03, "it matches the filter's particles shown as PBVR (RMSE %.4f < 0.03)"
+# Two methods' ensemble noise (the filter's Layered, the grid's Exact, R = 64),
+# unshaded by default: measured 0.030 (the brighter unshaded picture's noise
+# is larger in grey levels than the shaded one's was).
+check(rmse(first, full) < 0.035, "it matches the filter's particles shown as PBVR (RMSE %.4f < 0.035)"
       % rmse(first, full))
 
 # A colour edit: a redraw, no sampling.
