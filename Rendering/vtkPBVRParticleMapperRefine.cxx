@@ -81,8 +81,9 @@ void vtkPBVRParticleMapper::ReadSceneGrey(vtkOpenGLRenderWindow* win, const Fram
 }
 
 /* What the frame's sums depend on: the view, the settings that shade, the
- * input, the lookup table, the scene behind. A still frame with the key of
- * the sums adds passes to them. */
+ * input, the lookup table, the scene behind (not the limits, which only say
+ * when to stop). A still frame with the key of the sums adds passes to
+ * them. */
 std::vector<double> vtkPBVRParticleMapper::RefinementKey(const Frame& f, vtkDataObject* input)
 {
   Internals& I = *this->Impl;
@@ -94,7 +95,6 @@ std::vector<double> vtkPBVRParticleMapper::RefinementKey(const Frame& f, vtkData
       double(this->Shading), this->Ambient, this->Diffuse, double(this->NumberOfThreads),
       double(input ? input->GetMTime() : 0),
       double(this->LookupTable ? this->LookupTable->GetMTime() : 0),
-      double(this->MaximumPasses), this->NoiseTarget, this->NoisePercentile,
       Digest(I.CPU.SceneDepth.data(), I.CPU.SceneDepth.size() * sizeof(float)),
       Digest(I.Refine.SceneGrey.data(), I.Refine.SceneGrey.size() * sizeof(float)) });
   return key;
@@ -179,6 +179,8 @@ bool vtkPBVRParticleMapper::DrawRefinedCPU(
   const int kept = *passes;
   const bool resume =
     key == P.Key && P.Passes >= kept && P.Exact.size() == PBVR_SPLAT_EXACT * pixels;
+  if (resume)
+    this->UpdateNoise(pixels); /* under the limits as they are now */
   int64_t drawn = 0;
   if (!resume)
   {

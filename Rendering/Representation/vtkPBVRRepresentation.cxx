@@ -317,9 +317,15 @@ void vtkPBVRRepresentation::SetInteractiveRepeatLevel(int v)
   this->Mapper->SetInteractiveRepeatLevel(v);
 }
 
+/* The particles carry normals only for shading (12 of their 28 bytes,
+ * and their sampling's interpolation): turning it on samples again. */
 void vtkPBVRRepresentation::SetShading(bool v)
 {
   this->Mapper->SetShading(v);
+  if (this->Sampler->GetComputeNormals() == v)
+    return;
+  this->Sampler->SetComputeNormals(v);
+  this->MarkModified();
 }
 
 void vtkPBVRRepresentation::SetAmbient(double v)

@@ -36,20 +36,16 @@ void vtkPBVRRepresentation::SetUpRefinement()
     [this](int first, int count) { return this->Sampler->SamplePasses(first, count); });
 }
 
+/* Read by each frame (StepRefinement): the particles stay, and a lower
+ * target or a larger RepeatLevel goes on from the frame's sums. */
 void vtkPBVRRepresentation::SetRefine(bool v)
 {
-  if (this->Refine == v)
-    return;
   this->Refine = v;
-  this->Modified();
 }
 
 void vtkPBVRRepresentation::SetNoiseTarget(double v)
 {
-  if (this->NoiseTarget == v)
-    return;
   this->NoiseTarget = v;
-  this->Modified();
 }
 
 int vtkPBVRRepresentation::GetDrawnPasses()

@@ -1,5 +1,12 @@
 # Tests of the sampling core: one C11 executable per topic, each asserting
-# exact values or fixed-seed statistics with stated tolerances.
+# exact values or fixed-seed statistics with stated tolerances. Under the
+# sanitizers (PBVR_SANITIZE) they run several times slower: a longer
+# timeout there.
+if(PBVR_SANITIZE)
+  set(pbvr_core_timeout 300)
+else()
+  set(pbvr_core_timeout 60)
+endif()
 set(pbvr_core_tests
   test_density
   test_tet
@@ -40,7 +47,7 @@ foreach(name IN LISTS pbvr_core_tests)
     target_compile_options(${name} PRIVATE -Wall -Wextra -Wshadow -Wno-unused-function)
   endif()
   add_test(NAME core.${name} COMMAND ${name})
-  set_tests_properties(core.${name} PROPERTIES TIMEOUT 60 LABELS core)
+  set_tests_properties(core.${name} PROPERTIES TIMEOUT ${pbvr_core_timeout} LABELS core)
 endforeach()
 
 # The CPU splatting core of the particle mapper (Rendering/Core/pbvr_splat).
@@ -50,7 +57,7 @@ if(CMAKE_C_COMPILER_ID MATCHES "GNU|Clang")
   target_compile_options(test_splat PRIVATE -Wall -Wextra -Wshadow -Wno-unused-function)
 endif()
 add_test(NAME core.test_splat COMMAND test_splat)
-set_tests_properties(core.test_splat PROPERTIES TIMEOUT 60 LABELS core)
+set_tests_properties(core.test_splat PROPERTIES TIMEOUT ${pbvr_core_timeout} LABELS core)
 
 # The noise left in a frame against the spread over independent frames.
 add_executable(test_splat_noise test_splat_noise.c)
@@ -59,7 +66,7 @@ if(CMAKE_C_COMPILER_ID MATCHES "GNU|Clang")
   target_compile_options(test_splat_noise PRIVATE -Wall -Wextra -Wshadow -Wno-unused-function)
 endif()
 add_test(NAME core.test_splat_noise COMMAND test_splat_noise)
-set_tests_properties(core.test_splat_noise PROPERTIES TIMEOUT 60 LABELS core)
+set_tests_properties(core.test_splat_noise PROPERTIES TIMEOUT ${pbvr_core_timeout} LABELS core)
 
 # Per-pass depth compositing of several ranks' pass images (Rendering/Core/pbvr_composite).
 add_executable(test_composite test_composite.c)
@@ -68,4 +75,4 @@ if(CMAKE_C_COMPILER_ID MATCHES "GNU|Clang")
   target_compile_options(test_composite PRIVATE -Wall -Wextra -Wshadow -Wno-unused-function)
 endif()
 add_test(NAME core.test_composite COMMAND test_composite)
-set_tests_properties(core.test_composite PROPERTIES TIMEOUT 60 LABELS core)
+set_tests_properties(core.test_composite PROPERTIES TIMEOUT ${pbvr_core_timeout} LABELS core)

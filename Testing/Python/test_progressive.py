@@ -93,6 +93,20 @@ check(kept == 24 and info(display, "DrawnPasses") == 24,
       "one-shot: 24 passes kept and drawn (%d, %d)" % (kept, info(display, "DrawnPasses")))
 per_pass = particles / 24.0
 
+# Shading off (the default): the particles carry no normals; turning it
+# on samples once more, with them, and shades the picture.
+samplings = info(display, "NumberOfSamplings")
+display.Shading = 1
+Render(view)
+shaded = shot(view, "shaded")
+check(info(display, "NumberOfSamplings") == samplings + 1 and np.abs(shaded - one_shot).max() > 0,
+      "Shading on samples again, with normals, and shades (%d samplings, from %d)"
+      % (info(display, "NumberOfSamplings"), samplings))
+display.Shading = 0
+Render(view)
+check(np.array_equal(shot(view, "unshaded"), one_shot),
+      "Shading off again: the unshaded picture, pixel for pixel")
+
 # Progressive: 3 kept, 21 sampled and drawn without being kept.
 display.ParticleBudget = 3.5 * per_pass
 display.Refine = 1
