@@ -299,7 +299,7 @@ void vtkPBVRScenePlan::FitBudget(
     if (coarsened > 0 || !f->GetBudgetPassesDrawnElsewhere())
       vtkWarningWithObjectMacro(f, << what.str());
     else
-      vtkVLogF(vtkLogger::VERBOSITY_INFO, "%s", what.str().c_str());
+      vtkVLogF(vtkLogger::VERBOSITY_TRACE, "%s", what.str().c_str());
   }
   warned[0] = R;
   warned[1] = coarsened;

@@ -10,12 +10,15 @@ view, the camera reset to the grid, Cool to Warm over the array's range, an
 opacity tent from a quarter to three quarters of the range peaking at 0.6
 at its middle, unit distance D / 64 (D the bounds' diagonal), no shading.
   - Each Volume mapper: the time from Show to its first picture, the picture.
-  - PBVR with every other default: the first picture (Progressive Passes
-    off), then the progressive passes on, stopped at noise targets 16, 8,
-    6, 4 (the default), 3 and 2 levels in turn (each Render goes on from the
-    last): time since Show, passes, noise left, memory (VmRSS).
-  - PBVR's reference: RepeatLevel REF (1024; PBVR_BENCH_REF sets it) passes
-    drawn progressively to the end.
+  - PBVR with every other default, from its Show: the first picture
+    (Progressive Passes off), then the progressive passes on, stopped at
+    noise targets 16, 8, 6, 4 (the default), 3 and 2 levels in turn (each
+    Render goes on from the last): time since Show, passes, noise left,
+    memory (VmRSS).
+  - PBVR with every pass kept and sampled at once, R = 144, no budget.
+  - PBVR's reference: RepeatLevel REF (1024; PBVR_BENCH_REF sets it)
+    passes of seed 2 (independent of the others' seed 1), drawn
+    progressively to the end.
 Each picture's RMSE (0 .. 1 a channel, over all pixels) against Bunyk's
 and against PBVR's reference. The pictures are written to OUT_DIR.
 Columns: case,method,seconds,passes,noise,rmse_bunyk,rmse_reference,rss_mib
@@ -91,12 +94,6 @@ def show(source, view, array, lut, pwf, rng, diagonal, representation):
     return d
 
 
-def row(name, method, seconds, passes, noise, pic, ref, bunyk):
-    print("%s,%s,%.3f,%d,%.3f,%.4f,%.4f,%.0f" % (name, method, seconds, passes, noise, rmse(pic, bunyk),
-                                               rmse(pic, ref), rss_mib()))
-    sys.stdout.flush()
-
-
 print("case,method,seconds,passes,noise,rmse_bunyk,rmse_reference,rss_mib")
 for name, spec in cases:
     path, array = spec.rsplit(":", 1)
@@ -114,36 +111,51 @@ for name, spec in cases:
         volume[mapper] = (seconds, picture(view, "%s/%s-%s.png" % (out, name, mapper.split()[0].lower())))
         Hide(source, view)
     bunyk = volume["Bunyk ray cast"][1]
-    # PBVR: the reference first (its picture is what the timeline is measured
-    # against), then the timeline from a new Show.
-    d = show(source, view, array, lut, pwf, rng, diagonal, "PBVR")
-    d.Shading = 0
-    d.RepeatLevel = REF
-    d.NoiseTarget = 0
-    t0 = time.time()
-    Render(view)
-    ref_seconds = time.time() - t0
-    ref = picture(view, "%s/%s-pbvr-reference.png" % (out, name))
-    ref_passes = info(d, "DrawnPasses")
-    Hide(source, view)
-    for mapper, (seconds, pic) in volume.items():
-        row(name, mapper, seconds, 0, -1, pic, ref, bunyk)
+    rows = [(mapper, seconds, 0, -1, pic, rss_mib()) for mapper, (seconds, pic) in volume.items()]
+    # The timeline, from a Show of its own (the mesh converted in it).
     t0 = time.time()
     d = show(source, view, array, lut, pwf, rng, diagonal, "PBVR")
     d.Shading = 0
     d.RepeatLevel = 1024
     d.Refine = 0
     Render(view)
-    first = picture(view, "%s/%s-pbvr-first.png" % (out, name))
-    row(name, "PBVR first picture", time.time() - t0, info(d, "DrawnPasses"), -1, first, ref, bunyk)
+    seconds = time.time() - t0
+    rows.append(("PBVR first picture", seconds, info(d, "DrawnPasses"), -1,
+                 picture(view, "%s/%s-pbvr-first.png" % (out, name)), rss_mib()))
     d.Refine = 1
     for target in (16, 8, 6, 4, 3, 2):
         d.NoiseTarget = target
         Render(view)
         seconds = time.time() - t0
-        pic = picture(view, "%s/%s-pbvr-noise%d.png" % (out, name, target))
-        row(name, "PBVR progressive", seconds, info(d, "DrawnPasses"), info(d, "NoiseLeft"), pic, ref, bunyk)
-    row(name, "PBVR reference", ref_seconds, ref_passes, -1, ref, ref, bunyk)
+        rows.append(("PBVR progressive", seconds, info(d, "DrawnPasses"), info(d, "NoiseLeft"),
+                     picture(view, "%s/%s-pbvr-noise%d.png" % (out, name, target)), rss_mib()))
+    Hide(source, view)
+    # Every pass kept and sampled at once, R = 144, no budget (the accurate
+    # picture without progressive passes), from a Show of its own.
+    t0 = time.time()
+    d = show(source, view, array, lut, pwf, rng, diagonal, "PBVR")
+    d.Refine = 0
+    d.ParticleBudget = 0
+    d.RepeatLevel = 144
+    Render(view)
+    rows.append(("PBVR R = 144 kept", time.time() - t0, info(d, "DrawnPasses"), -1,
+                 picture(view, "%s/%s-pbvr-r144.png" % (out, name)), rss_mib()))
+    # The reference: REF passes of another seed (its noise independent of
+    # the pictures measured against it), drawn progressively.
+    d.ParticleBudget = 4000000
+    d.Seed = 2
+    d.RepeatLevel = REF
+    d.NoiseTarget = 0
+    d.Refine = 1
+    t0 = time.time()
+    Render(view)
+    ref = picture(view, "%s/%s-pbvr-reference.png" % (out, name))
+    rows.append(("PBVR reference (seed 2)", time.time() - t0, info(d, "DrawnPasses"), info(d, "NoiseLeft"),
+                 ref, rss_mib()))
+    for method, seconds, passes, noise, pic, rss in rows:
+        print("%s,%s,%.3f,%d,%.3f,%.4f,%.4f,%.0f" % (name, method, seconds, passes, noise, rmse(pic, bunyk),
+                                                   rmse(pic, ref), rss))
+    sys.stdout.flush()
     Delete(d)
     Delete(view)
     Delete(source)

@@ -27,7 +27,7 @@ for k, case in enumerate(cases):
             ax.annotate(r["passes"], (float(r["seconds"]), float(r[column])), fontsize=7,
                         textcoords="offset points", xytext=(3, 3))
         for r in mine:
-            if r["method"] in ("Bunyk ray cast", "Projected tetra", "Resample To Image"):
+            if r["method"] in ("Bunyk ray cast", "Projected tetra", "Resample To Image", "PBVR R = 144 kept"):
                 ax.plot(float(r["seconds"]), float(r[column]), "s", label=r["method"])
         ax.set_xscale("log")
         ax.set_title("%s: RMSE %s" % (case, title), fontsize=9)
