@@ -468,13 +468,15 @@ bool vtkPBVRSamplingFilter::SampleBlocks(std::vector<vtkPBVRBlock>& blocks)
 vtkSmartPointer<vtkDataObject> vtkPBVRSamplingFilter::SamplePasses(int first, int count)
 {
   const auto method = static_cast<pbvr_method>(this->SamplingMethod);
-  if (!this->Plan || this->Plan->Cells == 0 || method == PBVR_LAYERED_PAPER || first < 0 ||
-    count < 1 || first + count > 65536)
+  if (!this->Plan || method == PBVR_LAYERED_PAPER || first < 0 || count < 1 ||
+    first + count > 65536)
     return nullptr;
+  auto passes = vtkSmartPointer<vtkMultiBlockDataSet>::New();
+  if (this->Plan->Cells == 0)
+    return passes; /* no cells here (a rank without pieces): no particles */
   vtkPBVRScenePlan& plan = *this->Plan;
   const int keptR = plan.RepeatLevel;
   plan.RepeatLevel = count; /* what the packing and the record read as R */
-  auto passes = vtkSmartPointer<vtkMultiBlockDataSet>::New();
   bool ok = true;
   for (size_t i = 0; i < this->Meshes->Size() && ok; ++i)
   {

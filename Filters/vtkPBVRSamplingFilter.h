@@ -259,9 +259,10 @@ public:
   /// a picture: they are not kept): one vtkPolyData a block, as the
   /// output's blocks are (field data included), in a vtkMultiBlockDataSet,
   /// their passes numbered from 0. The same particles as passes first ..
-  /// of an execution with a RepeatLevel above them. nullptr before an
-  /// execution, without cells, for Layered (paper) (its passes share one
-  /// set), or when sampling fails. Not collective.
+  /// of an execution with a RepeatLevel above them; an empty multiblock
+  /// where the scene has no cells. nullptr before an execution, for
+  /// Layered (paper) (its passes share one set), or when sampling fails.
+  /// Not collective.
   vtkSmartPointer<vtkDataObject> SamplePasses(int first, int count);
 
   /// Why no block has the array to sample, as a user reads it.

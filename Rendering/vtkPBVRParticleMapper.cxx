@@ -233,7 +233,7 @@ void vtkPBVRParticleMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   }
   if (this->RefinesFrame(path, passes))
   {
-    if (!this->DrawRefinedCPU(win, f, input, &passes))
+    if (!this->DrawRefined(win, f, input, path, &passes))
       return;
   }
   else

@@ -87,6 +87,7 @@ class vtkShaderProgram;
 class vtkScalarsToColors;
 class vtkTextureObject;
 struct vtkPBVRParticleFrame;
+struct vtkPBVRParticleInput;
 
 class PBVRRENDERING_EXPORT vtkPBVRParticleMapper : public vtkAbstractVolumeMapper
 {
@@ -204,11 +205,15 @@ public:
   vtkIdType GetHeldParticleCount() const;
 
   ///@{
-  /// Progressive passes (the CPU path, one process): in a still frame,
+  /// Progressive passes (both paths; under several ranks, the CPU's
+  /// composited passes or every rank's gathered particles, not the OpenGL
+  /// path): in a still frame,
   /// after the input's R passes, passes R, R + 1, ... made by the pass
   /// source (first, count: a data object like the input holding passes
-  /// first .. first + count - 1, numbered from 0; nullptr when it cannot)
-  /// are added to the frame's exact sums, chunk by chunk, and not kept,
+  /// first .. first + count - 1, numbered from 0; nullptr when it cannot;
+  /// under several ranks every rank calls it for every chunk) are added
+  /// to the frame's sums (the CPU's exact ones, the GPU's float ones),
+  /// chunk by chunk, and not kept,
   /// until the noise left (NoisePercentile of the covered pixels' standard
   /// error of the mean, in 8-bit levels) is at most NoiseTarget after at
   /// least MinimumRefinedPasses passes, or MaximumPasses passes are drawn.
@@ -219,7 +224,8 @@ public:
   /// table, the scene, a setting) starts again from the input's passes;
   /// interactive frames draw the input's passes as before. The frame of R
   /// passes so made is bit for bit the frame of the same R passes given at
-  /// once. MaximumPasses 0 (default): no progressive passes; the
+  /// once on the same path, and under several ranks the 1-rank frame.
+  /// MaximumPasses 0 (default): no progressive passes; the
   /// environment variable PBVR_PROGRESSIVE=off turns them off too.
   using PassSource = std::function<vtkSmartPointer<vtkDataObject>(int first, int count)>;
   void SetPassSource(PassSource source);
@@ -306,24 +312,34 @@ private:
   bool DrawPassesCPU(vtkOpenGLRenderWindow* win, const Frame& f, int passes);
   struct pbvr_splat_view SplatViewOf(vtkOpenGLRenderWindow* win, const Frame& f, bool* useLut);
   // The progressive passes (vtkPBVRParticleMapperRefine.cxx).
-  bool RefinesFrame(int path, int passes) const;
+  bool RefinesFrame(int path, int passes);
   int ChunkPasses() const;
   void PaceChunks(int passes, double seconds);
-  int64_t AddSourcePasses(const Frame& f, const struct pbvr_splat_view& view, bool useLut, int n);
-  bool DrawRefinedCPU(vtkOpenGLRenderWindow* win, const Frame& f, vtkDataObject* input, int* passes);
+  bool DrawRefined(
+    vtkOpenGLRenderWindow* win, const Frame& f, vtkDataObject* input, int path, int* passes);
+  void StartRefinement(vtkOpenGLRenderWindow* win, size_t pixels);
+  int64_t AddPasses(vtkOpenGLRenderWindow* win, const Frame& f, vtkPBVRParticleInput& in, int n);
+  int64_t AddSourcePasses(vtkOpenGLRenderWindow* win, const Frame& f, int n);
+  void FinishRefinedFrame(vtkOpenGLRenderWindow* win, const Frame& f);
   void ReadSceneGrey(vtkOpenGLRenderWindow* win, const Frame& f);
-  std::vector<double> RefinementKey(const Frame& f, vtkDataObject* input);
-  void UpdateNoise(size_t pixels);
+  std::vector<double> RefinementKey(const Frame& f, vtkDataObject* input, int path);
+  void UpdateNoise(vtkOpenGLRenderWindow* win, const Frame& f);
+  double AllRanks(double value, int op) const;
   // The OpenGL path and selection (vtkPBVRParticleMapperGL.cxx).
   bool UpdateLookupTexture(vtkOpenGLRenderWindow* win);
   bool BindLookupTexture(vtkOpenGLRenderWindow* win, vtkShaderProgram* prog, bool withRange);
   vtkShaderProgram* ReadyParticleProgram(vtkOpenGLRenderWindow* win, const Frame& f);
   void Select(vtkRenderer* ren, vtkOpenGLRenderWindow* win, const Frame& f, int passes);
   bool DrawPassesGL(vtkOpenGLRenderWindow* win, const Frame& f, int passes);
+  void ClearSumsGL(vtkOpenGLRenderWindow* win);
+  vtkIdType AddPassesGL(
+    vtkOpenGLRenderWindow* win, const Frame& f, const vtkPBVRParticleInput& in, int passes);
+  void ReadExactSumsGL(vtkOpenGLRenderWindow* win, const Frame& f, uint64_t* exact);
   void SizePassImages(vtkOpenGLRenderWindow* win, int w, int h);
   vtkTextureObject* SceneDepthTexture(vtkOpenGLRenderWindow* win, const Frame& f, int origin[2]);
-  void DrawPassGL(vtkOpenGLRenderWindow* win, vtkShaderProgram* prog, const Frame& f, int r,
-    vtkTextureObject* sceneDepth, const int origin[2], bool useLut);
+  vtkIdType DrawPassGL(vtkOpenGLRenderWindow* win, vtkShaderProgram* prog, const Frame& f,
+    const vtkPBVRParticleInput& in, int r, vtkTextureObject* sceneDepth, const int origin[2],
+    bool useLut);
   void AccumulatePassGL(vtkOpenGLRenderWindow* win, int slot);
   // The scene's depth, the sums and the blend (vtkPBVRParticleMapperFrame.cxx).
   bool ReadSceneDepth(vtkOpenGLRenderWindow* win, const Frame& f, bool toHost);

@@ -10,6 +10,7 @@
 #include "vtkShaderProgram.h"
 
 #include <algorithm>
+#include <cmath>
 
 /* The scene's depth in the frame being drawn, read once: into host memory
  * (I.CPU.SceneDepth) or into the texture I.GL.SceneDepth. False, with a
@@ -94,6 +95,34 @@ void vtkPBVRParticleMapper::KeepShownPixelsGL(vtkOpenGLRenderWindow* win, const 
   I.Sums.DepthSum->Deactivate();
   I.Ranks.Frame->KeepShown(I.Sums.HostSum.data(), I.Sums.HostDepthSum.data());
   this->UploadSums(win, f.Width, f.Height);
+}
+
+/* The GPU's sums read back as exact sums (pbvr_splat_accumulate's units,
+ * rounded from the floats), for the noise left: colour and hits from the
+ * sum, Σ depth and Σ (r + g + b)² from the depth sum's red and green. */
+void vtkPBVRParticleMapper::ReadExactSumsGL(
+  vtkOpenGLRenderWindow* win, const Frame& f, uint64_t* exact)
+{
+  Internals& I = *this->Impl;
+  const size_t pixels = static_cast<size_t>(f.Width) * f.Height;
+  std::vector<float> sum(4 * pixels), depth(4 * pixels);
+  win->GetState()->vtkglPixelStorei(GL_PACK_ALIGNMENT, 4);
+  I.Sums.Sum->Activate();
+  glGetTexImage(GL_TEXTURE_2D, 0, GL_RGBA, GL_FLOAT, sum.data());
+  I.Sums.Sum->Deactivate();
+  I.Sums.DepthSum->Activate();
+  glGetTexImage(GL_TEXTURE_2D, 0, GL_RGBA, GL_FLOAT, depth.data());
+  I.Sums.DepthSum->Deactivate();
+  const double level = 65535.0, depthUnit = 4294967296.0;
+  for (size_t q = 0; q < pixels; q++)
+  {
+    uint64_t* e = exact + PBVR_SPLAT_EXACT * q;
+    for (int j = 0; j < 3; j++)
+      e[j] = static_cast<uint64_t>(std::llround(std::max(0.0f, sum[4 * q + j]) * level));
+    e[3] = static_cast<uint64_t>(std::llround(std::max(0.0f, sum[4 * q + 3])));
+    e[4] = static_cast<uint64_t>(std::llround(std::max(0.0f, depth[4 * q]) * depthUnit));
+    e[5] = static_cast<uint64_t>(std::llround(std::max(0.0f, depth[4 * q + 1]) * level * level));
+  }
 }
 
 void vtkPBVRParticleMapper::Resolve(vtkOpenGLRenderWindow* win, const Frame& f, int passes)

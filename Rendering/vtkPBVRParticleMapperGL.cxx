@@ -168,33 +168,54 @@ void vtkPBVRParticleMapper::Select(
 
 bool vtkPBVRParticleMapper::DrawPassesGL(vtkOpenGLRenderWindow* win, const Frame& f, int passes)
 {
+  this->SizePassImages(win, f.Width, f.Height);
+  this->ClearSumsGL(win);
+  const vtkIdType drawn = this->AddPassesGL(win, f, this->Impl->Input, passes);
+  this->LastParticleCount += std::max<vtkIdType>(0, drawn);
+  return drawn >= 0;
+}
+
+void vtkPBVRParticleMapper::ClearSumsGL(vtkOpenGLRenderWindow* win)
+{
+  vtkOpenGLState* ostate = win->GetState();
+  vtkOpenGLState::ScopedglClearColor clearColor(ostate);
+  ostate->PushFramebufferBindings();
+  this->Impl->Sums.SumFBO->Bind(GL_DRAW_FRAMEBUFFER);
+  ostate->vtkglClearColor(0.f, 0.f, 0.f, 0.f);
+  ostate->vtkglClear(GL_COLOR_BUFFER_BIT);
+  ostate->PopFramebufferBindings();
+}
+
+/* Passes 0 .. passes - 1 of in's blocks (their GL buffers uploaded) added
+ * to the sums on the GPU, each added while the next is drawn; the
+ * particles drawn, or -1 when the program did not compile. */
+vtkIdType vtkPBVRParticleMapper::AddPassesGL(
+  vtkOpenGLRenderWindow* win, const Frame& f, const vtkPBVRParticleInput& in, int passes)
+{
   Internals& I = *this->Impl;
   vtkShaderProgram* prog = this->ReadyParticleProgram(win, f);
   if (!prog)
-    return false;
+    return -1;
   const bool useLut = this->BindLookupTexture(win, prog, true);
   vtkPBVRGL::TextureGuard lutGuard{ useLut ? I.Lut.Texture.Get() : nullptr };
   vtkOpenGLState* ostate = win->GetState();
   vtkPBVRGL::SavedState saved(ostate);
-  this->SizePassImages(win, f.Width, f.Height);
   if (!I.GL.Accumulate)
     I.GL.Accumulate.reset(new vtkOpenGLQuadHelper(win, nullptr, vtkPBVRAccumulateFS, ""));
   int depthOrigin[2] = { 0, 0 };
   vtkTextureObject* sceneDepth = this->SceneDepthTexture(win, f, depthOrigin);
 
-  /* The passes, each added to the sum while the next is drawn. */
   ostate->PushFramebufferBindings();
   glEnable(GL_PROGRAM_POINT_SIZE);
-  I.Sums.SumFBO->Bind(GL_DRAW_FRAMEBUFFER);
   ostate->vtkglViewport(0, 0, f.Width, f.Height);
-  ostate->vtkglClearColor(0.f, 0.f, 0.f, 0.f);
-  ostate->vtkglClear(GL_COLOR_BUFFER_BIT);
+  ostate->vtkglClearColor(0.f, 0.f, 0.f, 0.f); /* the pass images' misses */
   if (sceneDepth)
     sceneDepth->Activate();
   const int slots = Internals::GLPath::Slots, lag = slots - 1;
+  vtkIdType drawn = 0;
   for (int r = 0; r < passes; r++)
   {
-    this->DrawPassGL(win, prog, f, r, sceneDepth, depthOrigin, useLut);
+    drawn += this->DrawPassGL(win, prog, f, in, r, sceneDepth, depthOrigin, useLut);
     if (r >= lag)
       this->AccumulatePassGL(win, (r - lag) % slots);
   }
@@ -204,7 +225,7 @@ bool vtkPBVRParticleMapper::DrawPassesGL(vtkOpenGLRenderWindow* win, const Frame
     sceneDepth->Deactivate();
   glDisable(GL_PROGRAM_POINT_SIZE);
   ostate->PopFramebufferBindings();
-  return true;
+  return drawn;
 }
 
 /* The frame-sized images: the ring of pass images and the sums, with their
@@ -268,9 +289,11 @@ vtkTextureObject* vtkPBVRParticleMapper::SceneDepthTexture(
 }
 
 /* Pass r into its slot of the ring: cleared, then every block's particles
- * of the pass, depth-tested against each other and the scene's depth. */
-void vtkPBVRParticleMapper::DrawPassGL(vtkOpenGLRenderWindow* win, vtkShaderProgram* prog,
-  const Frame& f, int r, vtkTextureObject* sceneDepth, const int origin[2], bool useLut)
+ * of the pass, depth-tested against each other and the scene's depth; the
+ * particles drawn. */
+vtkIdType vtkPBVRParticleMapper::DrawPassGL(vtkOpenGLRenderWindow* win, vtkShaderProgram* prog,
+  const Frame& f, const vtkPBVRParticleInput& in, int r, vtkTextureObject* sceneDepth,
+  const int origin[2], bool useLut)
 {
   Internals& I = *this->Impl;
   vtkOpenGLState* ostate = win->GetState();
@@ -288,12 +311,14 @@ void vtkPBVRParticleMapper::DrawPassGL(vtkOpenGLRenderWindow* win, vtkShaderProg
   if (sceneDepth)
     prog->SetUniformi("sceneDepth", sceneDepth->GetTextureUnit());
   prog->SetUniform2i("sceneDepthOrigin", origin);
-  for (auto& b : I.Input.Blocks)
+  vtkIdType drawn = 0;
+  for (auto& b : in.Blocks)
   {
     BindBlock(prog, *b, useLut, this->Shading);
-    this->LastParticleCount += DrawLevels(prog, *b, r, r + 1, f.PixelsAtUnitW);
+    drawn += DrawLevels(prog, *b, r, r + 1, f.PixelsAtUnitW);
     b->VAO->Release();
   }
+  return drawn;
 }
 
 /* The pass image of a slot added to the sums (colour and hits, depth). */

@@ -167,11 +167,16 @@ struct vtkPBVRParticleMapper::Internals
     std::unique_ptr<vtkOpenGLQuadHelper> Resolve, Depth;
   } Sums;
 
-  /* Progressive passes (the CPU path): the still frame's exact sums, the
-   * scene's grey behind, what they were drawn for (Key), how far they got. */
+  /* Progressive passes: the still frame's exact sums (on the OpenGL path,
+   * the GPU's sums read back for the noise), the scene's grey behind, what
+   * they were drawn for (Key), how far they got; the frame's path, and on
+   * the CPU its view. */
   struct Refinement
   {
     vtkPBVRParticleMapper::PassSource Source;
+    int Path = 0;
+    pbvr_splat_view View;
+    bool UseLut = false;
     std::vector<uint64_t> Exact; /* PBVR_SPLAT_EXACT a pixel */
     std::vector<float> SceneGrey;
     std::vector<double> Key; /* empty: no frame to go on from */

@@ -1,13 +1,17 @@
-// The progressive passes of vtkPBVRParticleMapper (the CPU path): a still
-// frame's passes kept as exact sums, passes beyond the input's R added to
-// them from the pass source while the view stays the same, and the noise
-// left estimated from the passes themselves (docs/progressive.md).
+// The progressive passes of vtkPBVRParticleMapper: a still frame's passes
+// kept as sums (the CPU's exact ones, composited under several ranks, or
+// the GPU's), passes beyond the input's R added to them from the pass
+// source while the view stays the same, and the noise left estimated from
+// the passes themselves (docs/progressive.md).
 #include "vtkPBVRParticleMapperInternals.h"
 
+#include "vtkCommunicator.h"
 #include "vtkDataObject.h"
+#include "vtkMultiProcessController.h"
 #include "vtkTimerLog.h"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdlib>
 #include <string>
 
@@ -47,17 +51,37 @@ const std::vector<double>& vtkPBVRParticleMapper::GetRefinementHistory() const
 }
 
 /* Progressive passes go on from this frame: a still frame of all the
- * input's passes on the CPU, by this process alone, with a source and room
- * for more passes. */
-bool vtkPBVRParticleMapper::RefinesFrame(int path, int passes) const
+ * input's passes, with a source and room for more passes, on either path
+ * by this process alone, or under several ranks on the CPU (composited or
+ * gathered) where every rank agrees (a rank without particles draws none
+ * of the passes). */
+bool vtkPBVRParticleMapper::RefinesFrame(int path, int passes)
 {
   const Internals& I = *this->Impl;
   const char* env = std::getenv("PBVR_PROGRESSIVE");
   const std::string off = env ? env : "";
   if (off == "off" || off == "0")
     return false;
-  return !I.Interactive && path == CPU && !I.Ranks.Frame && I.Refine.Source &&
-    this->MaximumPasses > passes && passes == I.Input.RepeatLevel() && this->RepeatLevel == 0;
+  const bool allPasses =
+    passes == I.Input.RepeatLevel() || (I.Ranks.Frame && I.Input.Blocks.empty());
+  const bool mine = !I.Interactive && I.Refine.Source && this->MaximumPasses > passes &&
+    this->RepeatLevel == 0 && allPasses && (path == CPU || (path == OPENGL && !I.Ranks.Frame));
+  if (!I.Ranks.Frame)
+    return mine;
+  int yes = mine ? 1 : 0, all = 0;
+  I.Ranks.Frame->GetController()->AllReduce(&yes, &all, 1, vtkCommunicator::MIN_OP);
+  return all == 1;
+}
+
+/* A value agreed by every rank (op: vtkCommunicator's MAX_OP, MIN_OP,
+ * SUM_OP); the value itself for one process. */
+double vtkPBVRParticleMapper::AllRanks(double value, int op) const
+{
+  vtkPBVRPassCompositor* ranks = this->Impl->Ranks.Frame;
+  double all = value;
+  if (ranks)
+    ranks->GetController()->AllReduce(&value, &all, 1, op);
+  return all;
 }
 
 /* The scene's grey ((r + g + b) / 3) behind the particles, read once per
@@ -84,14 +108,15 @@ void vtkPBVRParticleMapper::ReadSceneGrey(vtkOpenGLRenderWindow* win, const Fram
  * input, the lookup table, the scene behind (not the limits, which only say
  * when to stop). A still frame with the key of the sums adds passes to
  * them. */
-std::vector<double> vtkPBVRParticleMapper::RefinementKey(const Frame& f, vtkDataObject* input)
+std::vector<double> vtkPBVRParticleMapper::RefinementKey(
+  const Frame& f, vtkDataObject* input, int path)
 {
   Internals& I = *this->Impl;
   std::vector<double> key;
   for (vtkMatrix4x4* m : { f.MCDC.GetPointer(), f.MCVC.GetPointer() })
     key.insert(key.end(), m->GetData(), m->GetData() + 16);
   key.insert(key.end(),
-    { double(f.Width), double(f.Height), double(f.X0), double(f.Y0), double(this->Seed),
+    { double(path), double(f.Width), double(f.Height), double(f.X0), double(f.Y0), double(this->Seed),
       double(this->Shading), this->Ambient, this->Diffuse, double(this->NumberOfThreads),
       double(input ? input->GetMTime() : 0),
       double(this->LookupTable ? this->LookupTable->GetMTime() : 0),
@@ -100,26 +125,55 @@ std::vector<double> vtkPBVRParticleMapper::RefinementKey(const Frame& f, vtkData
   return key;
 }
 
-/* The noise left after P.Passes passes, and whether the frame is done. */
-void vtkPBVRParticleMapper::UpdateNoise(size_t pixels)
+/* The noise left after P.Passes passes, and whether the frame is done;
+ * under several ranks, over the pixels each shows, the same on every rank. */
+void vtkPBVRParticleMapper::UpdateNoise(vtkOpenGLRenderWindow* win, const Frame& f)
 {
-  Internals::Refinement& P = this->Impl->Refine;
+  Internals& I = *this->Impl;
+  Internals::Refinement& P = I.Refine;
+  const size_t pixels = static_cast<size_t>(f.Width) * f.Height;
+  if (P.Path == OPENGL)
+    this->ReadExactSumsGL(win, f, P.Exact.data());
   size_t covered = 0;
-  P.Noise = pbvr_splat_noise(
-    P.Exact.data(), P.SceneGrey.data(), pixels, P.Passes, this->NoisePercentile, &covered);
+  if (!I.Ranks.Frame || P.Passes < 2)
+    P.Noise = pbvr_splat_noise(
+      P.Exact.data(), P.SceneGrey.data(), pixels, P.Passes, this->NoisePercentile, &covered);
+  else
+  {
+    std::vector<unsigned char> shown(pixels);
+    for (size_t q = 0; q < pixels; q++)
+      shown[q] = I.Ranks.Frame->Shows(q) ? 1 : 0;
+    std::vector<double> errors(pixels);
+    errors.resize(pbvr_splat_pixel_errors(
+      P.Exact.data(), P.SceneGrey.data(), shown.data(), pixels, P.Passes, errors.data()));
+    P.Noise = I.Ranks.Frame->SharedPercentile(errors, this->NoisePercentile, &covered);
+  }
   const bool converged =
     P.Passes >= MinimumRefinedPasses && P.Noise >= 0.0 && P.Noise <= this->NoiseTarget;
   P.Refining = !converged && !P.Failed && P.Passes < this->MaximumPasses && P.Source;
 }
 
 /* The passes of the next chunk: about PassChunkParticles, at most up to
- * MaximumPasses; in steps (RefinementSeconds > 0), at most StepChunk. */
+ * MaximumPasses; in steps (RefinementSeconds > 0), at most StepChunk; up
+ * to MinimumRefinedPasses first, then at most what the noise asks for: it
+ * falls as 1 / sqrt(passes), so the target is reached at about passes
+ * (noise / target)² (at least an eighth of the passes so far, so that a
+ * chunk's fixed costs stay a small part). */
 int vtkPBVRParticleMapper::ChunkPasses() const
 {
   const Internals::Refinement& P = this->Impl->Refine;
   int n = std::max(1, int(PassChunkParticles / P.PerPass));
   if (this->RefinementSeconds > 0.0)
     n = std::min(n, P.StepChunk);
+  if (P.Passes < MinimumRefinedPasses) /* too few passes to tell the noise by */
+    n = std::min(n, MinimumRefinedPasses - P.Passes);
+  else if (P.Noise > 0.0 && this->NoiseTarget > 0.0)
+  {
+    const double ratio = P.Noise / this->NoiseTarget;
+    const double wanted = std::max(double(MinimumRefinedPasses), P.Passes * ratio * ratio);
+    const double more = std::max(std::ceil(wanted) - P.Passes, std::ceil(P.Passes / 8.0));
+    n = std::min(n, int(std::min(more, 65536.0)));
+  }
   return std::max(1, std::min(this->MaximumPasses - P.Passes, n));
 }
 
@@ -137,10 +191,42 @@ void vtkPBVRParticleMapper::PaceChunks(int passes, double seconds)
     P.StepChunk = passes;
 }
 
+/* Passes 0 .. n - 1 of in added to the frame's sums by its path: the
+ * particles drawn, or -1 when memory (or, on the GPU, an upload) failed
+ * (on some rank: every rank knows). */
+int64_t vtkPBVRParticleMapper::AddPasses(
+  vtkOpenGLRenderWindow* win, const Frame& f, vtkPBVRParticleInput& in, int n)
+{
+  Internals& I = *this->Impl;
+  Internals::Refinement& P = I.Refine;
+  if (P.Path == OPENGL)
+  {
+    vtkIdType failed = 0;
+    return in.UploadGL(&failed) ? this->AddPassesGL(win, f, in, n) : -1;
+  }
+  const std::vector<pbvr_splat_block> blocks = vtkPBVRSplatBlocks(in, f, P.UseLut);
+  const int nblocks = static_cast<int>(blocks.size());
+  int64_t drawn = 0;
+  vtkPBVRPassCompositor* ranks = I.Ranks.Frame;
+  if (ranks && this->CompositePasses)
+  {
+    const int rc = ranks->CompositeMore(I.CPU.Splat.get(), P.View, blocks.data(), nblocks, n,
+      this->NumberOfThreads, this->GetHeldParticleCount(), P.Exact.data(), &drawn);
+    this->LastCompositeBytes = std::max<vtkIdType>(this->LastCompositeBytes, ranks->MostBytes);
+    this->MostHeldParticles = ranks->MostHeld;
+    this->TotalHeldParticles = ranks->TotalHeld;
+    return rc == 0 ? drawn : -1;
+  }
+  return pbvr_splat_accumulate(I.CPU.Splat.get(), &P.View, blocks.data(), nblocks, 0, n,
+           this->NumberOfThreads, P.Exact.data(), &drawn) == 0
+    ? drawn
+    : -1;
+}
+
 /* Passes P.Passes .. P.Passes + n - 1 from the source, added to the sums;
- * the particles drawn, or -1 when the source or memory failed. */
-int64_t vtkPBVRParticleMapper::AddSourcePasses(
-  const Frame& f, const pbvr_splat_view& view, bool useLut, int n)
+ * the particles drawn, or -1 when the source or memory failed (on some
+ * rank: every rank knows). */
+int64_t vtkPBVRParticleMapper::AddSourcePasses(vtkOpenGLRenderWindow* win, const Frame& f, int n)
 {
   Internals& I = *this->Impl;
   Internals::Refinement& P = I.Refine;
@@ -148,58 +234,99 @@ int64_t vtkPBVRParticleMapper::AddSourcePasses(
   vtkPBVRParticleInput chunk;
   bool changed = false;
   const std::string scalarsName = this->ColorArrayName ? this->ColorArrayName : "";
-  if (!extra || !chunk.Update(extra, scalarsName, this->LookupTable != nullptr, this, &changed) ||
-    chunk.RepeatLevel() < n)
+  /* A rank without particles has no source's passes, and draws none. */
+  const bool ok = extra
+    ? chunk.Update(extra, scalarsName, this->LookupTable != nullptr, this, &changed) &&
+      (chunk.Blocks.empty() || chunk.RepeatLevel() >= n)
+    : I.Ranks.Frame && I.Input.Blocks.empty();
+  if (this->AllRanks(ok ? 1.0 : 0.0, vtkCommunicator::MIN_OP) < 1.0)
     return -1;
-  const std::vector<pbvr_splat_block> blocks = vtkPBVRSplatBlocks(chunk, f, useLut);
-  int64_t drawn = 0;
-  if (pbvr_splat_accumulate(I.CPU.Splat.get(), &view, blocks.data(), int(blocks.size()), 0, n,
-        this->NumberOfThreads, P.Exact.data(), &drawn) != 0)
-    return -1;
+  const int64_t drawn = this->AddPasses(win, f, chunk, n);
+  chunk.Release(); /* its GPU buffers, where the OpenGL path drew it */
   return drawn;
 }
 
-/* A still frame on the CPU with progressive passes: the input's R passes
- * into new exact sums (or the sums kept, when the frame's key is theirs),
+/* New sums for a still frame: zero, on the GPU too, and the ranks'
+ * composited ones dropped. */
+void vtkPBVRParticleMapper::StartRefinement(vtkOpenGLRenderWindow* win, size_t pixels)
+{
+  Internals& I = *this->Impl;
+  Internals::Refinement& P = I.Refine;
+  P.Exact.assign(PBVR_SPLAT_EXACT * pixels, 0);
+  P.Failed = false;
+  P.History.clear();
+  P.Count++;
+  if (P.Path == OPENGL)
+    this->ClearSumsGL(win);
+  if (I.Ranks.Frame && this->CompositePasses)
+    I.Ranks.Frame->RestartSums();
+}
+
+/* The sums where the resolve reads them: the CPU's as floats, uploaded
+ * (each rank's gathered particles: the pixels it shows); the GPU's are. */
+void vtkPBVRParticleMapper::FinishRefinedFrame(vtkOpenGLRenderWindow* win, const Frame& f)
+{
+  Internals& I = *this->Impl;
+  if (I.Refine.Path == OPENGL)
+    return;
+  const size_t pixels = static_cast<size_t>(f.Width) * f.Height;
+  I.Sums.HostSum.resize(4 * pixels);
+  I.Sums.HostDepthSum.resize(pixels);
+  pbvr_splat_exact_to_float(
+    I.Refine.Exact.data(), pixels, I.Sums.HostSum.data(), I.Sums.HostDepthSum.data());
+  if (I.Ranks.Frame && !this->CompositePasses)
+    I.Ranks.Frame->KeepShown(I.Sums.HostSum.data(), I.Sums.HostDepthSum.data());
+  this->UploadSums(win, f.Width, f.Height);
+}
+
+/* A still frame with progressive passes: the input's R passes into new
+ * sums (or the sums kept, when the frame's key is theirs on every rank),
  * then further passes from the source, chunk by chunk, until the noise
  * target or MaximumPasses is reached, or RefinementSeconds have passed
  * (0: until done); *passes becomes the passes in the sums. */
-bool vtkPBVRParticleMapper::DrawRefinedCPU(
-  vtkOpenGLRenderWindow* win, const Frame& f, vtkDataObject* input, int* passes)
+bool vtkPBVRParticleMapper::DrawRefined(
+  vtkOpenGLRenderWindow* win, const Frame& f, vtkDataObject* input, int path, int* passes)
 {
   Internals& I = *this->Impl;
   Internals::Refinement& P = I.Refine;
   vtkNew<vtkTimerLog> clock;
   clock->StartTimer();
   const size_t pixels = static_cast<size_t>(f.Width) * f.Height;
-  bool useLut = false;
-  pbvr_splat_view view = this->SplatViewOf(win, f, &useLut);
+  P.Path = path;
+  this->LastCompositeBytes = 0;
+  if (path == CPU)
+    P.View = this->SplatViewOf(win, f, &P.UseLut);
+  else
+  {
+    this->SizePassImages(win, f.Width, f.Height);
+    this->ReadSceneDepth(win, f, true); /* for the key: the scene behind */
+  }
   this->ReadSceneGrey(win, f);
-  const std::vector<double> key = this->RefinementKey(f, input);
+  const std::vector<double> key = this->RefinementKey(f, input, path);
   const int kept = *passes;
-  const bool resume =
+  const bool mine =
     key == P.Key && P.Passes >= kept && P.Exact.size() == PBVR_SPLAT_EXACT * pixels;
+  const bool resume = this->AllRanks(mine ? 1.0 : 0.0, vtkCommunicator::MIN_OP) == 1.0;
   if (resume)
-    this->UpdateNoise(pixels); /* under the limits as they are now */
+    this->UpdateNoise(win, f); /* under the limits as they are now */
   int64_t drawn = 0;
   if (!resume)
   {
     P.Key = key;
-    P.Exact.assign(PBVR_SPLAT_EXACT * pixels, 0);
-    P.Failed = false;
-    P.History.clear();
-    P.Count++;
-    const std::vector<pbvr_splat_block> blocks = vtkPBVRSplatBlocks(I.Input, f, useLut);
-    if (pbvr_splat_accumulate(I.CPU.Splat.get(), &view, blocks.data(), int(blocks.size()), 0, kept,
-          this->NumberOfThreads, P.Exact.data(), &drawn) != 0)
+    this->StartRefinement(win, pixels);
+    drawn = this->AddPasses(win, f, I.Input, kept);
+    if (drawn < 0)
     {
-      vtkErrorMacro("Out of memory for the CPU's pass images (" << f.Width << " x " << f.Height << ").");
+      vtkErrorMacro("Out of memory for the pass images (" << f.Width << " x " << f.Height << ").");
       P.Key.clear();
       return false;
     }
     P.Passes = kept;
-    P.PerPass = std::max<double>(1.0, double(I.Input.Count()) / std::max(1, kept));
-    this->UpdateNoise(pixels);
+    const bool own = I.Ranks.Frame && this->CompositePasses; /* each rank its own particles */
+    const double count = own ? this->AllRanks(double(I.Input.Count()), vtkCommunicator::SUM_OP)
+                             : double(I.Input.Count());
+    P.PerPass = std::max(1.0, count / std::max(1, kept));
+    this->UpdateNoise(win, f);
   }
   const bool stepping = this->RefinementSeconds > 0.0;
   for (bool frameEnds = false; P.Refining && !frameEnds;)
@@ -207,26 +334,24 @@ bool vtkPBVRParticleMapper::DrawRefinedCPU(
     const int n = this->ChunkPasses();
     vtkNew<vtkTimerLog> chunkClock;
     chunkClock->StartTimer();
-    const int64_t more = this->AddSourcePasses(f, view, useLut, n);
+    const int64_t more = this->AddSourcePasses(win, f, n);
     chunkClock->StopTimer();
-    this->PaceChunks(n, chunkClock->GetElapsedTime());
+    this->PaceChunks(n, this->AllRanks(chunkClock->GetElapsedTime(), vtkCommunicator::MAX_OP));
     P.Failed = more < 0; /* the frame stays as far as it got */
     drawn += std::max<int64_t>(0, more);
     P.Passes += P.Failed ? 0 : n;
     clock->StopTimer();
-    frameEnds = stepping && clock->GetElapsedTime() >= this->RefinementSeconds;
+    frameEnds = stepping &&
+      this->AllRanks(clock->GetElapsedTime(), vtkCommunicator::MAX_OP) >= this->RefinementSeconds;
     /* The noise (a pass over the frame's pixels) after every chunk when the
      * frame is finished here, at the end of a step otherwise. */
     if (!stepping || frameEnds || P.Failed || P.Passes >= this->MaximumPasses)
-      this->UpdateNoise(pixels);
+      this->UpdateNoise(win, f);
   }
-  I.Sums.HostSum.resize(4 * pixels);
-  I.Sums.HostDepthSum.resize(pixels);
-  pbvr_splat_exact_to_float(P.Exact.data(), pixels, I.Sums.HostSum.data(), I.Sums.HostDepthSum.data());
+  this->FinishRefinedFrame(win, f);
   this->LastParticleCount = drawn;
   this->LastNoise = P.Noise;
   P.History.insert(P.History.end(), { double(P.Passes), P.Noise });
-  this->UploadSums(win, f.Width, f.Height);
   *passes = P.Passes;
   return true;
 }

@@ -137,7 +137,8 @@ void main()
 {
   vec4 c = texture(passImage, texCoord);
   gl_FragData[0] = c;
-  gl_FragData[1] = vec4(c.a * texture(passDepth, texCoord).r, 0.0, 0.0, 0.0);
+  float grey = c.r + c.g + c.b;
+  gl_FragData[1] = vec4(c.a * texture(passDepth, texCoord).r, grey * grey, 0.0, 0.0);
 }
 )GLSL";
 

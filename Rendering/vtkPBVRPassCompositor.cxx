@@ -63,13 +63,62 @@ bool Exchange(vtkMultiProcessController* c, const T* send, const std::vector<int
   return true;
 }
 
-/* One pixel's composited sums, on its way to the rank that shows it. */
+/* One pixel's composited sums, on their way to the rank that shows it: as
+ * pbvr_splat writes them (Store into sum and depth_sum), or exact (into
+ * the exact sums progressive passes add to). */
 struct Shown
 {
   uint32_t Pixel;
   float Sum[4];
   float Depth;
+  bool Take(const pbvr_composite* band, int64_t q)
+  {
+    return pbvr_composite_sums(band, q, this->Sum, &this->Depth) > 0;
+  }
 };
+
+struct ShownExact
+{
+  uint32_t Pixel;
+  uint64_t Exact[PBVR_SPLAT_EXACT];
+  bool Take(const pbvr_composite* band, int64_t q)
+  {
+    const uint64_t* e = pbvr_composite_exact(band, q);
+    std::copy(e, e + PBVR_SPLAT_EXACT, this->Exact);
+    return e[3] > 0;
+  }
+};
+
+/* The composited pixels [lo, hi) of this rank's band that passes hit, sent
+ * to the ranks that show them (owner), and those this rank shows received
+ * and handed to store (collective: every rank calls it). Returns the bytes
+ * the pixels took on their way. */
+template <typename S, typename Store>
+int64_t SendShown(vtkMultiProcessController* c, const std::vector<int32_t>& owner,
+  const pbvr_composite* band, int64_t lo, int64_t hi, Store store)
+{
+  const int P = c->GetNumberOfProcesses();
+  std::vector<std::vector<S>> byOwner(P);
+  for (int64_t q = lo; q < hi; q++)
+  {
+    S s;
+    s.Pixel = static_cast<uint32_t>(q);
+    if (s.Take(band, q))
+      byOwner[owner[q]].push_back(s);
+  }
+  std::vector<S> shown, received;
+  std::vector<int64_t> counts(P), from;
+  for (int k = 0; k < P; k++)
+  {
+    counts[k] = static_cast<int64_t>(byOwner[k].size());
+    shown.insert(shown.end(), byOwner[k].begin(), byOwner[k].end());
+  }
+  byOwner.clear();
+  Exchange(c, shown.data(), counts, received, from);
+  for (const S& s : received)
+    store(s);
+  return static_cast<int64_t>((shown.size() + received.size()) * sizeof(S));
+}
 }
 
 vtkPBVRPassCompositor::vtkPBVRPassCompositor(vtkMultiProcessController* c)
@@ -194,11 +243,75 @@ int vtkPBVRPassCompositor::Composite(pbvr_splat_workspace* ws, pbvr_splat_view v
   const pbvr_splat_block* blocks, int nblocks, int passes, int threads, int64_t held,
   float* sum, float* depth_sum, int64_t* drawn)
 {
-  vtkMultiProcessController* c = this->Controller;
-  const int P = this->Ranks, me = this->Rank;
   const int64_t pixels = static_cast<int64_t>(view.width) * view.height;
   std::fill(sum, sum + 4 * pixels, 0.0f);
   std::fill(depth_sum, depth_sum + pixels, 0.0f);
+  const int64_t lo = pbvr_band_start(this->Rank, pixels, this->Ranks),
+                hi = pbvr_band_start(this->Rank + 1, pixels, this->Ranks);
+  pbvr_composite* band = pbvr_composite_new(lo, hi);
+  const int rc = this->CompositeBand(
+    band, ws, view, blocks, nblocks, passes, threads, held, drawn, sum, depth_sum, nullptr);
+  pbvr_composite_free(band);
+  return rc;
+}
+
+void vtkPBVRPassCompositor::RestartSums()
+{
+  pbvr_composite_free(this->Kept);
+  this->Kept = nullptr;
+  this->KeptPixels = 0;
+}
+
+vtkPBVRPassCompositor::~vtkPBVRPassCompositor()
+{
+  this->RestartSums();
+}
+
+int vtkPBVRPassCompositor::CompositeMore(pbvr_splat_workspace* ws, pbvr_splat_view view,
+  const pbvr_splat_block* blocks, int nblocks, int passes, int threads, int64_t held,
+  uint64_t* exact, int64_t* drawn)
+{
+  const int64_t pixels = static_cast<int64_t>(view.width) * view.height;
+  if (!this->Kept || this->KeptPixels != pixels)
+  {
+    this->RestartSums();
+    this->Kept = pbvr_composite_new(pbvr_band_start(this->Rank, pixels, this->Ranks),
+      pbvr_band_start(this->Rank + 1, pixels, this->Ranks));
+    this->KeptPixels = pixels;
+  }
+  const int rc = this->CompositeBand(
+    this->Kept, ws, view, blocks, nblocks, passes, threads, held, drawn, nullptr, nullptr, exact);
+  if (rc != 0)
+    this->RestartSums();
+  return rc;
+}
+
+double vtkPBVRPassCompositor::SharedPercentile(
+  const std::vector<double>& values, double percentile, size_t* n)
+{
+  vtkMultiProcessController* c = this->Controller;
+  const vtkIdType mine = static_cast<vtkIdType>(values.size());
+  std::vector<vtkIdType> counts(this->Ranks), offsets(this->Ranks, 0);
+  c->AllGather(&mine, counts.data(), 1);
+  for (int k = 1; k < this->Ranks; k++)
+    offsets[k] = offsets[k - 1] + counts[k - 1];
+  std::vector<double> all(static_cast<size_t>(offsets.back() + counts.back()));
+  c->AllGatherV(values.data(), all.data(), mine, counts.data(), offsets.data());
+  *n = all.size();
+  return pbvr_splat_percentile(all.data(), all.size(), percentile);
+}
+
+/* Passes 0 .. passes - 1 of this rank's blocks composited into band, and
+ * the pixels this rank shows received: as pbvr_splat's sums (sum and
+ * depth_sum, zero elsewhere) or as the band's exact sums (exact, left
+ * elsewhere). */
+int vtkPBVRPassCompositor::CompositeBand(pbvr_composite* band, pbvr_splat_workspace* ws,
+  pbvr_splat_view view, const pbvr_splat_block* blocks, int nblocks, int passes, int threads,
+  int64_t held, int64_t* drawn, float* sum, float* depth_sum, uint64_t* exact)
+{
+  vtkMultiProcessController* c = this->Controller;
+  const int P = this->Ranks, me = this->Rank;
+  const int64_t pixels = static_cast<int64_t>(view.width) * view.height;
   *drawn = 0;
   this->LastHitsSent = 0;
   view.scene_depth = this->Nearest.data();
@@ -208,7 +321,6 @@ int vtkPBVRPassCompositor::Composite(pbvr_splat_workspace* ws, pbvr_splat_view v
    * and received stay under 256 MiB on every rank whatever the passes hit
    * (a pass keeps at most one hit a pixel). */
   const int64_t lo = pbvr_band_start(me, pixels, P), hi = pbvr_band_start(me + 1, pixels, P);
-  pbvr_composite* band = pbvr_composite_new(lo, hi);
   const int64_t budget = int64_t(256) << 20;
   const int batch = static_cast<int>(std::max<int64_t>(1,
     std::min<int64_t>(passes, budget / std::max<int64_t>(1, 3 * pixels * int64_t(sizeof(pbvr_splat_hit))))));
@@ -217,7 +329,7 @@ int vtkPBVRPassCompositor::Composite(pbvr_splat_workspace* ws, pbvr_splat_view v
     pixels * int64_t(sizeof(unsigned long long) * 2 + sizeof(float) + sizeof(int32_t));
   PassBatches run{ c, me, P, pixels, ws, &view, blocks, nblocks, threads, band, band != nullptr };
   for (int first = 0; first < passes; first += batch)
-    run.Composite(first, batch);
+    run.Composite(first, std::min(batch, passes - first));
   *drawn = run.Drawn;
   this->LastHitsSent = run.HitsSent;
   int64_t peak = fixed + run.MostHitBytes;
@@ -231,8 +343,16 @@ int vtkPBVRPassCompositor::Composite(pbvr_splat_workspace* ws, pbvr_splat_view v
   this->TotalHeld = heldAll;
 
   /* The band's pixels that passes hit, to the ranks that show them. */
-  const int64_t shownBytes = this->SendShown(band, lo, all ? hi : lo, sum, depth_sum);
-  pbvr_composite_free(band);
+  const int64_t to = all ? hi : lo;
+  const int64_t shownBytes = exact
+    ? SendShown<ShownExact>(c, this->Owner, band, lo, to,
+        [exact](const ShownExact& s) {
+          std::copy(s.Exact, s.Exact + PBVR_SPLAT_EXACT, exact + PBVR_SPLAT_EXACT * int64_t(s.Pixel));
+        })
+    : SendShown<Shown>(c, this->Owner, band, lo, to, [sum, depth_sum](const Shown& s) {
+        std::copy(s.Sum, s.Sum + 4, sum + 4 * int64_t(s.Pixel));
+        depth_sum[s.Pixel] = s.Depth;
+      });
   peak = std::max(peak, fixed + shownBytes);
   run.Time.Lap(4);
   vtkVLog(vtkLogger::VERBOSITY_TRACE,
@@ -245,38 +365,4 @@ int vtkPBVRPassCompositor::Composite(pbvr_splat_workspace* ws, pbvr_splat_view v
   this->MostBytes = static_cast<int64_t>(most[1]);
   this->MostHeld = static_cast<int64_t>(most[2]);
   return all ? 0 : -1;
-}
-
-/* The composited pixels [lo, hi) of this rank's band that passes hit, sent
- * to the ranks that show them, and those this rank shows received into
- * sum and depth_sum (collective: every rank calls it). Returns the bytes
- * the pixels took on their way. */
-int64_t vtkPBVRPassCompositor::SendShown(
-  pbvr_composite* band, int64_t lo, int64_t hi, float* sum, float* depth_sum)
-{
-  vtkMultiProcessController* c = this->Controller;
-  const int P = this->Ranks;
-  std::vector<std::vector<Shown>> byOwner(P);
-  for (int64_t q = lo; q < hi; q++)
-  {
-    Shown s;
-    s.Pixel = static_cast<uint32_t>(q);
-    if (pbvr_composite_sums(band, q, s.Sum, &s.Depth) > 0)
-      byOwner[this->Owner[q]].push_back(s);
-  }
-  std::vector<Shown> shown, received;
-  std::vector<int64_t> counts(P), from;
-  for (int k = 0; k < P; k++)
-  {
-    counts[k] = static_cast<int64_t>(byOwner[k].size());
-    shown.insert(shown.end(), byOwner[k].begin(), byOwner[k].end());
-  }
-  byOwner.clear();
-  Exchange(c, shown.data(), counts, received, from);
-  for (const Shown& s : received)
-  {
-    std::copy(s.Sum, s.Sum + 4, sum + 4 * int64_t(s.Pixel));
-    depth_sum[s.Pixel] = s.Depth;
-  }
-  return static_cast<int64_t>((shown.size() + received.size()) * sizeof(Shown));
 }

@@ -21,6 +21,9 @@ class vtkPBVRPassCompositor
 {
 public:
   explicit vtkPBVRPassCompositor(vtkMultiProcessController* c);
+  ~vtkPBVRPassCompositor();
+  vtkPBVRPassCompositor(const vtkPBVRPassCompositor&) = delete;
+  vtkPBVRPassCompositor& operator=(const vtkPBVRPassCompositor&) = delete;
   vtkMultiProcessController* GetController() const { return this->Controller; }
 
   /* From every rank's scene depth (its own opaque geometry's, w h window
@@ -45,6 +48,21 @@ public:
     int nblocks, int passes, int threads, int64_t held, float* sum, float* depth_sum,
     int64_t* drawn);
 
+  /* Progressive passes: passes 0 .. passes - 1 of this rank's blocks
+   * composited as Composite does and added to the composited sums kept
+   * since RestartSums (or since the image's size changed); the pixels this
+   * rank shows receive the sums so far in exact (PBVR_SPLAT_EXACT
+   * integers a pixel, pbvr_splat_accumulate's form, the 1-rank sums bit
+   * for bit), the others are left as they are. Returns 0, or -1 when
+   * memory ran out on some rank (every rank knows; the kept sums go). */
+  int CompositeMore(pbvr_splat_workspace* ws, pbvr_splat_view view, const pbvr_splat_block* blocks,
+    int nblocks, int passes, int threads, int64_t held, uint64_t* exact, int64_t* drawn);
+  void RestartSums();
+
+  /* The percentile (pbvr_splat_percentile) of every rank's values
+   * together, the same on every rank; *n: how many values in all. */
+  double SharedPercentile(const std::vector<double>& values, double percentile, size_t* n);
+
   /* The last Composite: the most bytes it held at once on this rank beside
    * the particles and the sums (hits drawn, sorted and received, the
    * band's state, the scene), the most on any rank, the most particles
@@ -55,12 +73,16 @@ public:
   int LastBatch = 0;
 
 private:
-  int64_t SendShown(pbvr_composite* band, int64_t lo, int64_t hi, float* sum, float* depth_sum);
+  int CompositeBand(pbvr_composite* band, pbvr_splat_workspace* ws, pbvr_splat_view view,
+    const pbvr_splat_block* blocks, int nblocks, int passes, int threads, int64_t held,
+    int64_t* drawn, float* sum, float* depth_sum, uint64_t* exact);
 
   vtkMultiProcessController* Controller;
   int Rank = 0, Ranks = 1;
   std::vector<float> Nearest;
   std::vector<int32_t> Owner;
+  pbvr_composite* Kept = nullptr; /* CompositeMore's band */
+  int64_t KeptPixels = 0;
 };
 
 #endif

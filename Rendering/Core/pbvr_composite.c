@@ -45,7 +45,7 @@ struct pbvr_composite
   uint64_t* key;     /* the pass's nearest: depth bits above the rank; CLEARED */
   uint64_t* rgb;     /* its colour, three 16-bit words */
   int32_t* touched;  /* the pixels the pass hit (from lo) */
-  uint64_t* sum;     /* 5 a pixel: Σ r, Σ g, Σ b, hits, Σ depth */
+  uint64_t* sum;     /* PBVR_SPLAT_EXACT a pixel (pbvr_splat.h) */
 };
 
 pbvr_composite* pbvr_composite_new(int64_t lo, int64_t hi)
@@ -59,7 +59,7 @@ pbvr_composite* pbvr_composite_new(int64_t lo, int64_t hi)
   c->key = malloc((n + 1) * sizeof *c->key);
   c->rgb = malloc((n + 1) * sizeof *c->rgb);
   c->touched = malloc((n + 1) * sizeof *c->touched);
-  c->sum = calloc(5 * n + 1, sizeof *c->sum);
+  c->sum = calloc(PBVR_SPLAT_EXACT * n + 1, sizeof *c->sum);
   if (!c->key || !c->rgb || !c->touched || !c->sum)
   {
     pbvr_composite_free(c);
@@ -83,7 +83,7 @@ void pbvr_composite_free(pbvr_composite* c)
 
 int64_t pbvr_composite_bytes(const pbvr_composite* c)
 {
-  return (c->hi - c->lo) * (int64_t)(2 * sizeof(uint64_t) + sizeof(int32_t) + 5 * sizeof(uint64_t));
+  return (c->hi - c->lo) * (int64_t)(2 * sizeof(uint64_t) + sizeof(int32_t) + PBVR_SPLAT_EXACT * sizeof(uint64_t));
 }
 
 /* Adds the pass the keys hold to the sums and clears them. */
@@ -93,11 +93,16 @@ static void end_pass(pbvr_composite* c, int64_t touched)
   {
     const int32_t p = c->touched[t];
     const uint64_t k = c->key[p], rgb = c->rgb[p];
-    uint64_t* s = c->sum + 5 * (int64_t)p;
+    uint64_t* s = c->sum + PBVR_SPLAT_EXACT * (int64_t)p;
+    uint64_t grey = 0;
     for (int j = 0; j < 3; j++)
+    {
       s[j] += (rgb >> (16 * j)) & 0xFFFF;
+      grey += (rgb >> (16 * j)) & 0xFFFF;
+    }
     s[3] += 1;
     s[4] += pbvr_splat_depth_units((uint32_t)(k >> 32));
+    s[5] += grey * grey;
     c->key[p] = CLEARED;
   }
 }
@@ -143,7 +148,12 @@ void pbvr_composite_add(pbvr_composite* c, const pbvr_splat_hit* const* hits, co
 
 int64_t pbvr_composite_sums(const pbvr_composite* c, int64_t q, float* sum4, float* depth)
 {
-  const uint64_t* s = c->sum + 5 * (q - c->lo);
+  const uint64_t* s = c->sum + PBVR_SPLAT_EXACT * (q - c->lo);
   pbvr_splat_to_float(s, sum4, depth);
   return (int64_t)s[3];
+}
+
+const uint64_t* pbvr_composite_exact(const pbvr_composite* c, int64_t q)
+{
+  return c->sum + PBVR_SPLAT_EXACT * (q - c->lo);
 }

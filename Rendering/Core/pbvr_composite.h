@@ -32,7 +32,7 @@ void pbvr_hits_by_band(const pbvr_splat_hit* hits, int64_t n, int64_t pixels, in
 typedef struct pbvr_composite pbvr_composite;
 pbvr_composite* pbvr_composite_new(int64_t lo, int64_t hi);
 void pbvr_composite_free(pbvr_composite* c);
-/* The bytes it holds (60 a pixel). */
+/* The bytes it holds (68 a pixel). */
 int64_t pbvr_composite_bytes(const pbvr_composite* c);
 
 /* Composites the passes of `ranks` hit lists (hits[k]: n[k] hits of rank k,
@@ -44,6 +44,10 @@ void pbvr_composite_add(pbvr_composite* c, const pbvr_splat_hit* const* hits, co
 /* Pixel q's sums (lo <= q < hi) as pbvr_splat writes them: 4 floats of sum
  * and one of depth_sum. Returns the passes that hit it. */
 int64_t pbvr_composite_sums(const pbvr_composite* c, int64_t q, float* sum4, float* depth);
+
+/* Pixel q's exact sums (PBVR_SPLAT_EXACT integers, pbvr_splat_accumulate's
+ * form): what progressive passes add to. */
+const uint64_t* pbvr_composite_exact(const pbvr_composite* c, int64_t q);
 
 #ifdef __cplusplus
 }

@@ -136,6 +136,16 @@ double pbvr_splat_pixel_error(const uint64_t* e, float scene_grey, int R);
 double pbvr_splat_noise(const uint64_t* exact, const float* scene_grey, size_t pixels, int R,
   double percentile, size_t* covered);
 
+/* The covered pixels' standard errors (pbvr_splat_pixel_error) into
+ * errors (room for `pixels`), those where shown[q] is not 0 (shown NULL:
+ * all); returns how many. */
+size_t pbvr_splat_pixel_errors(const uint64_t* exact, const float* scene_grey,
+  const unsigned char* shown, size_t pixels, int R, double* errors);
+
+/* The `percentile` (0 .. 1) of n values, sorting them: the ceil(p n)-th
+ * smallest (the smallest for p = 0); 0 for n = 0. */
+double pbvr_splat_percentile(double* values, size_t n, double percentile);
+
 /* One pixel that one pass kept: what a rank sends of its pass images to
  * the rank that composites that pixel (16 bytes). */
 typedef struct pbvr_splat_hit

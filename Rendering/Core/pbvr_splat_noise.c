@@ -27,6 +27,28 @@ double pbvr_splat_pixel_error(const uint64_t* e, float scene_grey, int R)
   return sqrt(var / R) * 255.0 / (3.0 * 65535.0);
 }
 
+size_t pbvr_splat_pixel_errors(const uint64_t* exact, const float* scene_grey,
+  const unsigned char* shown, size_t pixels, int R, double* errors)
+{
+  size_t n = 0;
+  for (size_t q = 0; q < pixels; q++)
+  {
+    const uint64_t* e = exact + PBVR_SPLAT_EXACT * q;
+    if (e[3] > 0 && (!shown || shown[q]))
+      errors[n++] = pbvr_splat_pixel_error(e, scene_grey ? scene_grey[q] : 0.0f, R);
+  }
+  return n;
+}
+
+double pbvr_splat_percentile(double* values, size_t n, double percentile)
+{
+  if (n == 0)
+    return 0.0;
+  qsort(values, n, sizeof *values, compare_doubles);
+  const size_t k = (size_t)ceil(percentile * (double)n);
+  return values[k > 0 ? (k <= n ? k - 1 : n - 1) : 0];
+}
+
 double pbvr_splat_noise(const uint64_t* exact, const float* scene_grey, size_t pixels, int R,
   double percentile, size_t* covered)
 {
@@ -36,21 +58,8 @@ double pbvr_splat_noise(const uint64_t* exact, const float* scene_grey, size_t p
   double* errors = malloc(pixels * sizeof *errors);
   if (!errors)
     return -1.0;
-  size_t n = 0;
-  for (size_t q = 0; q < pixels; q++)
-  {
-    const uint64_t* e = exact + PBVR_SPLAT_EXACT * q;
-    if (e[3] > 0)
-      errors[n++] = pbvr_splat_pixel_error(e, scene_grey ? scene_grey[q] : 0.0f, R);
-  }
-  *covered = n;
-  double result = 0.0;
-  if (n > 0)
-  {
-    qsort(errors, n, sizeof *errors, compare_doubles);
-    size_t k = (size_t)ceil(percentile * (double)n);
-    result = errors[k > 0 ? (k <= n ? k - 1 : n - 1) : 0];
-  }
+  *covered = pbvr_splat_pixel_errors(exact, scene_grey, NULL, pixels, R, errors);
+  const double result = pbvr_splat_percentile(errors, *covered, percentile);
   free(errors);
   return result;
 }

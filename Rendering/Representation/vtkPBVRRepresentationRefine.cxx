@@ -1,5 +1,6 @@
 // The progressive passes of vtkPBVRRepresentation: the mapper's pass source
-// (the sampler's passes beyond the kept set), its limits from the
+// (the sampler's passes beyond the kept set, gathered where the ranks
+// gather the kept ones), its limits from the
 // representation's properties, and the GUI's steps: where the view has an
 // interactor (the GUI), each still frame adds passes for a short while and
 // a one-shot timer asks for the next one until the picture is finished;
@@ -8,6 +9,10 @@
 #include "vtkPBVRRepresentation.h"
 
 #include "vtkCallbackCommand.h"
+#include "vtkCommunicator.h"
+#include "vtkMultiProcessController.h"
+#include "vtkPBVRGather.h"
+#include "vtkPolyData.h"
 #include "vtkDoubleArray.h"
 #include "vtkPBVRParticleMapper.h"
 #include "vtkPBVRSamplingFilter.h"
@@ -30,10 +35,23 @@ vtkRenderWindowInteractor* GUIInteractor(vtkPVRenderView* view)
 }
 }
 
+/* The mapper's pass source: the sampler's further passes of this rank's
+ * cells; where every rank draws every particle (gathered), every rank's
+ * passes gathered like the kept ones, or none when a rank failed (the
+ * mapper calls it on every rank, for every chunk). */
 void vtkPBVRRepresentation::SetUpRefinement()
 {
-  this->Mapper->SetPassSource(
-    [this](int first, int count) { return this->Sampler->SamplePasses(first, count); });
+  this->Mapper->SetPassSource([this](int first, int count) -> vtkSmartPointer<vtkDataObject> {
+    vtkSmartPointer<vtkDataObject> passes = this->Sampler->SamplePasses(first, count);
+    if (!this->Gathered)
+      return passes;
+    vtkMultiProcessController* c = vtkMultiProcessController::GetGlobalController();
+    int mine = passes ? 1 : 0, all = 0;
+    c->AllReduce(&mine, &all, 1, vtkCommunicator::MIN_OP);
+    if (all == 0)
+      return nullptr;
+    return vtkPBVRGatherParticles(c, passes, this->Mapper->GetColorArrayName());
+  });
 }
 
 /* Read by each frame (StepRefinement): the particles stay, and a lower

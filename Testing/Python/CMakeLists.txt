@@ -31,14 +31,20 @@ foreach(exe IN ITEMS PVPYTHON PVBATCH)
   endif()
 endforeach()
 
-# Progressive passes: equal to one-shot, restarted by a camera move, the
-# noise target, memory flat in R.
+# Progressive passes, on both paths: equal to one-shot, restarted by a
+# camera move, the noise target, memory flat in R.
 if(PBVR_PVPYTHON)
-  add_test(NAME render.progressive
-    COMMAND ${PBVR_PVPYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/test_progressive.py
-            $<TARGET_FILE:PBVR> ${CMAKE_CURRENT_BINARY_DIR})
-  set_tests_properties(render.progressive PROPERTIES TIMEOUT 300 LABELS render
-    PASS_REGULAR_EXPRESSION "PBVR_PROGRESSIVE_OK" FAIL_REGULAR_EXPRESSION "FAIL ;Traceback")
+  foreach(path CPU OpenGL)
+    set(name render.progressive)
+    if(path STREQUAL "OpenGL")
+      set(name render.progressive.gl)
+    endif()
+    add_test(NAME ${name}
+      COMMAND ${PBVR_PVPYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/test_progressive.py
+              $<TARGET_FILE:PBVR> ${CMAKE_CURRENT_BINARY_DIR} ${path})
+    set_tests_properties(${name} PROPERTIES TIMEOUT 300 LABELS render
+      PASS_REGULAR_EXPRESSION "PBVR_PROGRESSIVE_OK" FAIL_REGULAR_EXPRESSION "FAIL ;Traceback")
+  endforeach()
 endif()
 
 # The view deciding what is sampled: orbits, zooms, pans, one eighth, and
@@ -185,6 +191,17 @@ foreach(mesh IN LISTS pbvr_mpi_meshes)
     endforeach()
   endif()
 endforeach()
+
+# Progressive passes under MPI: composited and gathered, the 1-rank picture.
+if(PBVR_PVPYTHON AND PBVR_PVBATCH AND PBVR_MPIEXEC)
+  add_test(NAME mpi.progressive
+    COMMAND ${PBVR_PVPYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/test_mpi_progressive.py
+            $<TARGET_FILE:PBVR> ${PBVR_MPIEXEC} ${PBVR_PVBATCH} ${CMAKE_CURRENT_BINARY_DIR}/mpi_progressive
+            ${PBVR_MESHES}/peak-16.vtu scalar 4)
+  set_tests_properties(mpi.progressive PROPERTIES TIMEOUT 600 LABELS mpi SKIP_RETURN_CODE 77
+    FIXTURES_REQUIRED pbvr_meshes
+    PASS_REGULAR_EXPRESSION "PBVR_MPI_PROGRESSIVE_OK" FAIL_REGULAR_EXPRESSION "FAIL ;Traceback")
+endif()
 
 # Bad input: the errors and warnings a user gets, asserted by their text.
 if(PBVR_PVPYTHON)

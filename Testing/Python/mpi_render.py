@@ -21,6 +21,11 @@ draws the full view, then zooms 3 times about its centre, so the still
 frame samples again for the view on every rank, and prints "view samplings
 N side_min A side_max B". "defaultbudget" (with "grid") keeps the
 representation's Particle Budget instead of none.
+"progressive" (with "grid") keeps 2 passes by the Particle Budget and draws
+RepeatLevel 48 progressively (Noise Target 0: all 48; with "target",
+RepeatLevel 1024 and Noise Target 6: as many as the noise asks), and prints "progressive kept K drawn
+D noise N refining F"; "oneshot" (with "grid") keeps and draws the 48 at
+once.
 "stats" prints one line: "stats most_held M total_held T particles N
 composite_bytes B chose C reason WHY": the most particles a rank held to
 draw and all ranks together, every rank's particles, the most bytes a
@@ -69,6 +74,18 @@ else:
     display = Show(pbvr, view)
     display.SetRepresentationType("PBVR")
 display.Shading = 0
+if "progressive" in modes or "oneshot" in modes:
+    display.RepeatLevel = 8
+    display.Refine = 0
+    Render(view)
+    display.UpdatePropertyInformation()
+    per_pass = display.GetProperty("ParticleCount").GetData() / 8.0
+    display.RepeatLevel = 48
+    display.ParticleBudget = 2.5 * per_pass if "progressive" in modes else 0
+    display.Refine = 1 if "progressive" in modes else 0
+    display.NoiseTarget = 6 if "target" in modes else 0
+    if "target" in modes:
+        display.RepeatLevel = 1024
 if "gl" in modes:
     display.RenderPath = "OpenGL"
 if "gather" in modes:
@@ -117,6 +134,12 @@ if "zoom" in modes:
     sides = display.GetProperty("ParticlePixels").GetData()
     sys.__stdout__.write("view samplings %d side_min %.3f side_max %.3f\n" % (
         display.GetProperty("NumberOfSamplings").GetData(), sides[0], sides[1]))
+    sys.__stdout__.flush()
+if "progressive" in modes:
+    display.UpdatePropertyInformation()
+    value = lambda name: display.GetProperty(name).GetData()
+    sys.__stdout__.write("progressive kept %d drawn %d noise %.6f refining %d\n" % (
+        value("SampledRepeatLevel"), value("DrawnPasses"), value("NoiseLeft"), value("Refining")))
     sys.__stdout__.flush()
 if "stats" in modes:
     display.UpdatePropertyInformation()

@@ -1,8 +1,9 @@
 """The progressive passes of the PBVR representation, as a script drives them.
 
-  pvpython test_progressive.py PLUGIN.so OUT_DIR
+  pvpython test_progressive.py PLUGIN.so OUT_DIR [CPU|OpenGL]
 
-On a tetrahedralised Wavelet (made here), CPU path, 128 x 128:
+On a tetrahedralised Wavelet (made here), on the path named (CPU by
+default; the OpenGL path sums in float on the GPU), 128 x 128:
   - one-shot: ParticleBudget 0, RepeatLevel 24, Progressive Passes off: the
     24 passes kept and drawn at once;
   - progressive: a budget that keeps 3 passes, RepeatLevel 24, Noise Target
@@ -12,8 +13,10 @@ On a tetrahedralised Wavelet (made here), CPU path, 128 x 128:
   - with the default Noise Target the passes stop where the noise left is
     at most the target (or at RepeatLevel), and the noise falls with the
     passes;
-  - memory does not grow with R: RepeatLevel 4096 drawn progressively holds
-    at most 64 MiB more than RepeatLevel 24 did.
+  - memory does not grow with R: RepeatLevel 4096 (1024 on the OpenGL
+    path) drawn progressively holds at most 64 MiB more than RepeatLevel 24
+    did (128 MiB on the OpenGL path, which also holds a chunk's GPU
+    buffers).
 Prints PASS or FAIL lines; exits 1 on a failure.
 """
 import sys
@@ -24,6 +27,7 @@ from vtkmodules.util.numpy_support import vtk_to_numpy
 from vtkmodules.vtkIOImage import vtkPNGReader
 
 plugin, out = sys.argv[1], sys.argv[2]
+PATH = sys.argv[3] if len(sys.argv) > 3 else "CPU"
 LoadPlugin(plugin, remote=False, ns=globals())
 failures = []
 SIZE = 128
@@ -36,7 +40,7 @@ def check(ok, what):
 
 
 def shot(view, name):
-    path = "%s/progressive-%s.png" % (out, name)
+    path = "%s/progressive-%s-%s.png" % (out, PATH, name)
     SaveScreenshot(path, view, ImageResolution=[SIZE, SIZE])
     r = vtkPNGReader()
     r.SetFileName(path)
@@ -75,7 +79,7 @@ lut = GetColorTransferFunction("RTData")
 lut.RescaleTransferFunction(lo, hi)
 pwf = GetOpacityTransferFunction("RTData")
 pwf.Points = [lo, 0, 0.5, 0, hi, 0.5, 0.5, 0]
-display.RenderPath = "CPU"
+display.RenderPath = PATH
 display.SamplingMethod = "Exact"
 display.ImageResolution = 96
 display.SampleForView = 0
@@ -141,14 +145,21 @@ check(16 <= drawn and (noise <= 3.0 or drawn == 1024),
 check(noise < noise24, "the noise falls with the passes (%.2f at 24, %.2f at %d)" % (noise24, noise, drawn))
 
 # Memory does not grow with R.
-display.RepeatLevel = 4096
+most = 4096 if PATH == "CPU" else 1024  # llvmpipe's OpenGL: slower passes
+display.RepeatLevel = most
 display.NoiseTarget = 0
 Render(view)
 grown = rss_mib() - rss24
-check(info(display, "DrawnPasses") == 4096,
-      "RepeatLevel 4096: %d passes drawn" % info(display, "DrawnPasses"))
-check(grown <= 64.0, "RepeatLevel 4096 held %.1f MiB more than R = 24 (at most 64; %.0f particles a pass)"
-      % (grown, per_pass))
+check(info(display, "DrawnPasses") == most,
+      "RepeatLevel %d: %d passes drawn" % (most, info(display, "DrawnPasses")))
+# The OpenGL path also holds one chunk's GPU buffers (about 2 M particles,
+# 32 bytes each in Mesa's host memory here): measured 94 MiB, flat in R.
+bound = 64.0 if PATH == "CPU" else 128.0
+check(grown <= bound, "RepeatLevel %d held %.1f MiB more than R = 24 (at most %.0f; %.0f particles a pass)"
+      % (most, grown, bound, per_pass))
+
+check(info(display, "LastRenderPath") == {"OpenGL": 1, "CPU": 2}[PATH],
+      "drawn on the %s path (LastRenderPath %d)" % (PATH, info(display, "LastRenderPath")))
 
 if failures:
     print("%d checks failed" % len(failures))
