@@ -129,9 +129,10 @@ static void split(const particles* p, int k, int ranks, rank_blocks* rb)
 static rank_blocks blocks_of[5];
 static particles all;
 
-/* The frame composited from `ranks` ranks, in batches of `batch` passes. */
+/* The frame composited from `ranks` ranks, in batches of `batch` passes;
+ * exact (when not NULL): its exact sums too. */
 static void composite(const pbvr_splat_view* v, int ranks, int threads, int batch, float* sum,
-  float* depth)
+  float* depth, uint64_t* exact)
 {
   const int64_t pixels = (int64_t)W * H;
   pbvr_composite* band[5];
@@ -177,7 +178,12 @@ static void composite(const pbvr_splat_view* v, int ranks, int threads, int batc
   for (int b = 0; b < ranks; b++)
   {
     for (int64_t q = pbvr_band_start(b, pixels, ranks); q < pbvr_band_start(b + 1, pixels, ranks); q++)
+    {
       pbvr_composite_sums(band[b], q, sum + 4 * q, depth + q);
+      if (exact)
+        memcpy(exact + PBVR_SPLAT_EXACT * q, pbvr_composite_exact(band[b], q),
+          PBVR_SPLAT_EXACT * sizeof *exact);
+    }
     pbvr_composite_free(band[b]);
   }
 }
@@ -254,12 +260,23 @@ int main(void)
         {
           memset(got, 0x7F, 4 * W * H * sizeof(float));
           memset(got_depth, 0x7F, W * H * sizeof(float));
-          composite(&v, ranks, threads, batch, got, got_depth);
+          composite(&v, ranks, threads, batch, got, got_depth, NULL);
           CHECK_MSG(memcmp(got, want, 4 * W * H * sizeof(float)) == 0 &&
               memcmp(got_depth, want_depth, W * H * sizeof(float)) == 0,
             "scene %d, %d ranks, %d threads, batches of %d: not pbvr_splat's frame", with_scene,
             ranks, threads, batch);
         }
+      /* The exact sums (the progressive passes add to them), the spread
+       * Σ (r + g + b)² included: pbvr_splat_accumulate's, bit for bit. */
+      const size_t n = (size_t)PBVR_SPLAT_EXACT * W * H;
+      uint64_t* want_exact = calloc(n, sizeof *want_exact);
+      uint64_t* got_exact = calloc(n, sizeof *got_exact);
+      CHECK_INT(pbvr_splat_accumulate(NULL, &v, reference, 2 * ranks, 0, PASSES, 2, want_exact, NULL), 0);
+      composite(&v, ranks, 2, 5, got, got_depth, got_exact);
+      CHECK_MSG(memcmp(got_exact, want_exact, n * sizeof *got_exact) == 0,
+        "scene %d, %d ranks: the composited exact sums are not pbvr_splat_accumulate's", with_scene, ranks);
+      free(want_exact);
+      free(got_exact);
     }
     /* The tie rule is what decides: the higher rank winning ties gives
      * another frame (so the test can tell). */
@@ -271,7 +288,7 @@ int main(void)
       memcpy(reversed, blocks_of[1].b, sizeof blocks_of[1].b);
       memcpy(reversed + 2, blocks_of[0].b, sizeof blocks_of[0].b);
       CHECK_INT(pbvr_splat(NULL, &v, reversed, 4, PASSES, 1, want, want_depth, NULL), 0);
-      composite(&v, ranks, 1, PASSES, got, got_depth);
+      composite(&v, ranks, 1, PASSES, got, got_depth, NULL);
       CHECK(memcmp(got, want, 4 * W * H * sizeof(float)) != 0);
     }
   }

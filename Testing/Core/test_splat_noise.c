@@ -103,6 +103,29 @@ int main(void)
       CHECK_INT(c2, covered);
       CHECK_DBL(pbvr_splat_noise(exact, scene, P, R, 0.5, &c2), errors[(covered + 1) / 2 - 1]);
       CHECK(covered > P / 2);
+      /* The errors of the pixels shown (every other one: a rank's share),
+       * and their percentile, as the ranks gather them. */
+      unsigned char* shown = malloc(P);
+      double* some = malloc(P * sizeof *some);
+      size_t want = 0;
+      for (size_t q = 0; q < P; q++)
+      {
+        shown[q] = (unsigned char)(q % 2);
+        want += shown[q] && exact[PBVR_SPLAT_EXACT * q + 3] > 0;
+      }
+      const size_t got = pbvr_splat_pixel_errors(exact, scene, shown, P, R, some);
+      CHECK(got == want && got > 0);
+      for (size_t i = 0, q = 0; q < P; q++)
+        if (shown[q] && exact[PBVR_SPLAT_EXACT * q + 3] > 0)
+          CHECK_DBL(some[i++], pbvr_splat_pixel_error(exact + PBVR_SPLAT_EXACT * q, scene[q], R));
+      const double top = pbvr_splat_percentile(some, got, 1.0);
+      for (size_t i = 1; i < got; i++)
+        CHECK(some[i - 1] <= some[i]); /* sorted */
+      CHECK_DBL(top, some[got - 1]);
+      CHECK_DBL(pbvr_splat_percentile(some, got, 0.0), some[0]);
+      CHECK_DBL(pbvr_splat_percentile(some, 0, 0.5), 0.0);
+      free(shown);
+      free(some);
     }
   }
   double est = 0.0, measured = 0.0;
