@@ -34,10 +34,14 @@ vtkStandardNewMacro(vtkPBVRRepresentation);
 
 namespace
 {
-/* The sampler's progress as this representation's (ParaView's progress bar). */
-void ForwardProgress(vtkObject*, unsigned long, void* self, void* data)
+/* The sampler's progress, and the mapper's progressive passes', as this
+ * representation's (ParaView's progress bar). */
+void ForwardProgress(vtkObject* caller, unsigned long, void* self, void* data)
 {
-  static_cast<vtkPBVRRepresentation*>(self)->UpdateProgress(*static_cast<double*>(data));
+  auto* me = static_cast<vtkPBVRRepresentation*>(self);
+  auto* from = vtkAlgorithm::SafeDownCast(caller);
+  me->SetProgressText(from ? from->GetProgressText() : nullptr);
+  me->UpdateProgress(*static_cast<double*>(data));
 }
 }
 
@@ -57,6 +61,7 @@ vtkPBVRRepresentation::vtkPBVRRepresentation()
   progress->SetCallback(ForwardProgress);
   progress->SetClientData(this);
   this->Sampler->AddObserver(vtkCommand::ProgressEvent, progress);
+  this->Mapper->AddObserver(vtkCommand::ProgressEvent, progress);
   this->SetUpRefinement();
   vtkMath::UninitializeBounds(this->DataBounds);
 }

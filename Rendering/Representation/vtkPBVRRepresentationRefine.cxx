@@ -128,8 +128,9 @@ void vtkPBVRRepresentation::OnRefineTimer(vtkObject*, unsigned long, void* self,
     return;
   me->RefineTimer = 0;
   auto view = vtkPVRenderView::SafeDownCast(me->GetView());
-  if (view && me->Mapper->GetRefining() && me->GetVisibility())
-    view->StillRender();
+  if (!view || !me->Mapper->GetRefining() || !me->GetVisibility())
+    return;
+  view->StillRender();
 }
 
 void vtkPBVRRepresentation::StopRefinementTimer()
