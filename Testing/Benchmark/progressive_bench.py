@@ -32,12 +32,8 @@ from paraview.simple import *
 from vtkmodules.util.numpy_support import vtk_to_numpy
 from vtkmodules.vtkIOImage import vtkPNGReader
 
-plugin, out = sys.argv[1], sys.argv[2]
-cases = [c.split("=", 1) for c in sys.argv[3:]]
-LoadPlugin(plugin, remote=False, ns=globals())
 REF = int(os.environ.get("PBVR_BENCH_REF", "1024"))
 SIZE = 512
-os.makedirs(out, exist_ok=True)
 
 
 def rss_mib():
@@ -94,68 +90,75 @@ def show(source, view, array, lut, pwf, rng, diagonal, representation):
     return d
 
 
-print("case,method,seconds,passes,noise,rmse_bunyk,rmse_reference,rss_mib")
-for name, spec in cases:
-    path, array = spec.rsplit(":", 1)
-    source = OpenDataFile(path)
-    source.UpdatePipeline()
-    view, lut, pwf, rng, diagonal = set_up(source, array)
-    volume = {}
-    for mapper in ("Bunyk ray cast", "Projected tetra", "Resample To Image"):
+def main(plugin, out, cases):
+    LoadPlugin(plugin, remote=False, ns=globals())
+    os.makedirs(out, exist_ok=True)
+    print("case,method,seconds,passes,noise,rmse_bunyk,rmse_reference,rss_mib")
+    for name, spec in cases:
+        path, array = spec.rsplit(":", 1)
+        source = OpenDataFile(path)
+        source.UpdatePipeline()
+        view, lut, pwf, rng, diagonal = set_up(source, array)
+        volume = {}
+        for mapper in ("Bunyk ray cast", "Projected tetra", "Resample To Image"):
+            t0 = time.time()
+            d = show(source, view, array, lut, pwf, rng, diagonal, "Volume")
+            d.SelectMapper = mapper
+            view.ResetCamera()
+            Render(view)
+            seconds = time.time() - t0
+            volume[mapper] = (seconds, picture(view, "%s/%s-%s.png" % (out, name, mapper.split()[0].lower())))
+            Hide(source, view)
+        bunyk = volume["Bunyk ray cast"][1]
+        rows = [(mapper, seconds, 0, -1, pic, rss_mib()) for mapper, (seconds, pic) in volume.items()]
+        # The timeline, from a Show of its own (the mesh converted in it).
         t0 = time.time()
-        d = show(source, view, array, lut, pwf, rng, diagonal, "Volume")
-        d.SelectMapper = mapper
-        view.ResetCamera()
+        d = show(source, view, array, lut, pwf, rng, diagonal, "PBVR")
+        d.Shading = 0
+        d.RepeatLevel = 1024
+        d.Refine = 0
         Render(view)
         seconds = time.time() - t0
-        volume[mapper] = (seconds, picture(view, "%s/%s-%s.png" % (out, name, mapper.split()[0].lower())))
+        rows.append(("PBVR first picture", seconds, info(d, "DrawnPasses"), -1,
+                     picture(view, "%s/%s-pbvr-first.png" % (out, name)), rss_mib()))
+        d.Refine = 1
+        for target in (16, 8, 6, 4, 3, 2):
+            d.NoiseTarget = target
+            Render(view)
+            seconds = time.time() - t0
+            rows.append(("PBVR progressive", seconds, info(d, "DrawnPasses"), info(d, "NoiseLeft"),
+                         picture(view, "%s/%s-pbvr-noise%d.png" % (out, name, target)), rss_mib()))
         Hide(source, view)
-    bunyk = volume["Bunyk ray cast"][1]
-    rows = [(mapper, seconds, 0, -1, pic, rss_mib()) for mapper, (seconds, pic) in volume.items()]
-    # The timeline, from a Show of its own (the mesh converted in it).
-    t0 = time.time()
-    d = show(source, view, array, lut, pwf, rng, diagonal, "PBVR")
-    d.Shading = 0
-    d.RepeatLevel = 1024
-    d.Refine = 0
-    Render(view)
-    seconds = time.time() - t0
-    rows.append(("PBVR first picture", seconds, info(d, "DrawnPasses"), -1,
-                 picture(view, "%s/%s-pbvr-first.png" % (out, name)), rss_mib()))
-    d.Refine = 1
-    for target in (16, 8, 6, 4, 3, 2):
-        d.NoiseTarget = target
+        # Every pass kept and sampled at once, R = 144, no budget (the accurate
+        # picture without progressive passes), from a Show of its own.
+        t0 = time.time()
+        d = show(source, view, array, lut, pwf, rng, diagonal, "PBVR")
+        d.Refine = 0
+        d.ParticleBudget = 0
+        d.RepeatLevel = 144
         Render(view)
-        seconds = time.time() - t0
-        rows.append(("PBVR progressive", seconds, info(d, "DrawnPasses"), info(d, "NoiseLeft"),
-                     picture(view, "%s/%s-pbvr-noise%d.png" % (out, name, target)), rss_mib()))
-    Hide(source, view)
-    # Every pass kept and sampled at once, R = 144, no budget (the accurate
-    # picture without progressive passes), from a Show of its own.
-    t0 = time.time()
-    d = show(source, view, array, lut, pwf, rng, diagonal, "PBVR")
-    d.Refine = 0
-    d.ParticleBudget = 0
-    d.RepeatLevel = 144
-    Render(view)
-    rows.append(("PBVR R = 144 kept", time.time() - t0, info(d, "DrawnPasses"), -1,
-                 picture(view, "%s/%s-pbvr-r144.png" % (out, name)), rss_mib()))
-    # The reference: REF passes of another seed (its noise independent of
-    # the pictures measured against it), drawn progressively.
-    d.ParticleBudget = 4000000
-    d.Seed = 2
-    d.RepeatLevel = REF
-    d.NoiseTarget = 0
-    d.Refine = 1
-    t0 = time.time()
-    Render(view)
-    ref = picture(view, "%s/%s-pbvr-reference.png" % (out, name))
-    rows.append(("PBVR reference (seed 2)", time.time() - t0, info(d, "DrawnPasses"), info(d, "NoiseLeft"),
-                 ref, rss_mib()))
-    for method, seconds, passes, noise, pic, rss in rows:
-        print("%s,%s,%.3f,%d,%.3f,%.4f,%.4f,%.0f" % (name, method, seconds, passes, noise, rmse(pic, bunyk),
-                                                   rmse(pic, ref), rss))
-    sys.stdout.flush()
-    Delete(d)
-    Delete(view)
-    Delete(source)
+        rows.append(("PBVR R = 144 kept", time.time() - t0, info(d, "DrawnPasses"), -1,
+                     picture(view, "%s/%s-pbvr-r144.png" % (out, name)), rss_mib()))
+        # The reference: REF passes of another seed (its noise independent of
+        # the pictures measured against it), drawn progressively.
+        d.ParticleBudget = 4000000
+        d.Seed = 2
+        d.RepeatLevel = REF
+        d.NoiseTarget = 0
+        d.Refine = 1
+        t0 = time.time()
+        Render(view)
+        ref = picture(view, "%s/%s-pbvr-reference.png" % (out, name))
+        rows.append(("PBVR reference (seed 2)", time.time() - t0, info(d, "DrawnPasses"), info(d, "NoiseLeft"),
+                     ref, rss_mib()))
+        for method, seconds, passes, noise, pic, rss in rows:
+            print("%s,%s,%.3f,%d,%.3f,%.4f,%.4f,%.0f" % (name, method, seconds, passes, noise, rmse(pic, bunyk),
+                                                       rmse(pic, ref), rss))
+        sys.stdout.flush()
+        Delete(d)
+        Delete(view)
+        Delete(source)
+
+
+if __name__ == "__main__":
+    main(sys.argv[1], sys.argv[2], [c.split("=", 1) for c in sys.argv[3:]])
