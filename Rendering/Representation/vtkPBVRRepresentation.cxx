@@ -5,6 +5,7 @@
 #include "vtkCommand.h"
 #include "vtkCommunicator.h"
 #include "vtkCompositeDataSet.h"
+#include "vtkDataObjectTree.h"
 #include "vtkDataSet.h"
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
@@ -12,6 +13,7 @@
 #include "vtkMultiBlockDataSet.h"
 #include "vtkMultiProcessController.h"
 #include "vtkObjectFactory.h"
+#include "vtkPConvertToMultiBlockDataSet.h"
 #include "vtkPBVRGather.h"
 #include "vtkPBVRLeaves.h"
 #include "vtkPBVRParallelChoice.h"
@@ -38,6 +40,23 @@ namespace
 void ForwardProgress(vtkObject*, unsigned long, void* self, void* data)
 {
   static_cast<vtkPBVRRepresentation*>(self)->UpdateProgress(*static_cast<double*>(data));
+}
+
+/* A shallow copy of what is shown, in a form a multiblock's block can be:
+ * a partitioned dataset or collection (what the IOSS Exodus reader and
+ * .vtpc files give), which a multiblock refuses, becomes the multiblock of
+ * the same tree (the same leaves and flat indices), with the same structure
+ * on every rank (their partition counts differ): collective. */
+vtkSmartPointer<vtkDataObject> AsBlock(vtkDataObject* shown)
+{
+  vtkSmartPointer<vtkDataObject> copy = vtk::TakeSmartPointer(shown->NewInstance());
+  copy->ShallowCopy(shown);
+  if (!vtkDataObjectTree::SafeDownCast(copy) || vtkMultiBlockDataSet::SafeDownCast(copy))
+    return copy;
+  vtkNew<vtkPConvertToMultiBlockDataSet> convert;
+  convert->SetInputData(copy);
+  convert->Update();
+  return convert->GetOutput();
 }
 }
 
@@ -110,12 +129,7 @@ void vtkPBVRRepresentation::Prepare(vtkDataObject* shown)
   // what is delivered.
   auto particles = vtkSmartPointer<vtkMultiBlockDataSet>::New();
   if (shown && (vtkDataSet::SafeDownCast(shown) || vtkCompositeDataSet::SafeDownCast(shown)))
-  {
-    vtkSmartPointer<vtkDataObject> copy;
-    copy.TakeReference(shown->NewInstance());
-    copy->ShallowCopy(shown);
-    particles->SetBlock(0, copy);
-  }
+    particles->SetBlock(0, AsBlock(shown));
   this->Particles = particles;
   /* Several ranks: gather every particle to every rank, or draw each
    * rank's own and composite their passes (see ProcessViewRequest). */
