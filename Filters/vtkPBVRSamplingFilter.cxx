@@ -1,6 +1,7 @@
 #include "vtkPBVRSamplingFilter.h"
 
 #include "vtkCellData.h"
+#include "vtkCellTypes.h"
 #include "vtkCommunicator.h"
 #include "vtkCompositeDataSet.h"
 #include "vtkDataArray.h"
@@ -20,6 +21,7 @@
 #include "vtkPolyData.h"
 #include "vtkScalarsToColors.h"
 #include "vtkSmartPointer.h"
+#include "vtkUnsignedCharArray.h"
 #include "vtkUnstructuredGrid.h"
 
 extern "C"
@@ -31,6 +33,7 @@ extern "C"
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -67,6 +70,20 @@ std::string BlockLabel(vtkDataObjectTreeIterator* it)
   if (it->HasCurrentMetaData() && it->GetCurrentMetaData()->Has(vtkCompositeDataSet::NAME()))
     label += std::string(" '") + it->GetCurrentMetaData()->Get(vtkCompositeDataSet::NAME()) + "'";
   return label + ": ";
+}
+
+/* The grid of a tree's leaf when it has something to sample: a 3D cell, or
+ * no cell at all (an empty block's output is empty). */
+vtkUnstructuredGrid* SampledGrid(vtkDataObject* leaf)
+{
+  auto grid = vtkUnstructuredGrid::SafeDownCast(leaf);
+  if (!grid || grid->GetNumberOfCells() == 0)
+    return grid;
+  vtkUnsignedCharArray* types = grid->GetDistinctCellTypesArray();
+  for (vtkIdType i = 0; i < types->GetNumberOfTuples(); ++i)
+    if (vtkCellTypes::GetDimension(types->GetValue(i)) == 3)
+      return grid;
+  return nullptr;
 }
 }
 
@@ -217,35 +234,49 @@ std::string vtkPBVRSamplingFilter::NoArrayMessage(const std::vector<vtkPBVRBlock
   return "the input has no point or cell array: there is nothing to sample.";
 }
 
-/* The blocks: one grid, or every leaf of a tree (the output gets the same
- * structure, a vtkPolyData for each grid), each with its array to sample. */
+/* The grids of a tree's leaves, at any depth (a multiblock, nested or not,
+ * a partitioned dataset or collection): the output gets the same structure,
+ * a vtkPolyData for each grid sampled. The leaves with no 3D cell are
+ * skipped, their outputs left empty, with one warning for all of them. */
+void vtkPBVRSamplingFilter::CollectLeaves(
+  vtkDataObjectTree* tree, vtkDataObjectTree* outTree, std::vector<vtkPBVRBlock>& blocks)
+{
+  outTree->CopyStructure(tree);
+  size_t leaves = 0, nskipped = 0;
+  std::set<std::string> skipped; /* their types */
+  vtkSmartPointer<vtkDataObjectTreeIterator> it = vtk::TakeSmartPointer(tree->NewTreeIterator());
+  for (it->InitTraversal(); !it->IsDoneWithTraversal(); it->GoToNextItem(), ++leaves)
+  {
+    vtkPBVRBlock b;
+    b.Grid = SampledGrid(it->GetCurrentDataObject());
+    if (!b.Grid)
+    {
+      skipped.insert(it->GetCurrentDataObject()->GetClassName());
+      ++nskipped;
+      continue;
+    }
+    auto pd = vtkSmartPointer<vtkPolyData>::New();
+    outTree->SetDataSet(it, pd);
+    b.Output = pd;
+    b.Label = BlockLabel(it);
+    blocks.push_back(b);
+  }
+  std::string types;
+  for (const std::string& t : skipped)
+    types += (types.empty() ? "" : ", ") + t;
+  if (nskipped > 0)
+    vtkWarningMacro(<< nskipped << " of " << leaves << " blocks have no 3D cell (" << types
+                  << "): skipped, only 3D cells are sampled.");
+}
+
+/* The blocks: one grid, or the grids of a tree; each with its array. */
 bool vtkPBVRSamplingFilter::CollectBlocks(
   vtkDataObject* input, vtkDataObject* output, std::vector<vtkPBVRBlock>& blocks)
 {
   auto tree = vtkDataObjectTree::SafeDownCast(input);
   auto outTree = vtkDataObjectTree::SafeDownCast(output);
   if (tree && outTree)
-  {
-    outTree->CopyStructure(tree);
-    vtkSmartPointer<vtkDataObjectTreeIterator> it = vtk::TakeSmartPointer(tree->NewTreeIterator());
-    for (it->InitTraversal(); !it->IsDoneWithTraversal(); it->GoToNextItem())
-    {
-      vtkPBVRBlock b;
-      b.Grid = vtkUnstructuredGrid::SafeDownCast(it->GetCurrentDataObject());
-      if (!b.Grid)
-      {
-        vtkWarningMacro("Block " << it->GetCurrentFlatIndex() << " is a "
-                                 << it->GetCurrentDataObject()->GetClassName()
-                                 << ", not an unstructured grid: not sampled.");
-        continue;
-      }
-      auto pd = vtkSmartPointer<vtkPolyData>::New();
-      outTree->SetDataSet(it, pd);
-      b.Output = pd;
-      b.Label = BlockLabel(it);
-      blocks.push_back(b);
-    }
-  }
+    this->CollectLeaves(tree, outTree, blocks);
   else
   {
     vtkPBVRBlock b;

@@ -57,6 +57,7 @@
 class vtkPiecewiseFunction;
 class vtkScalarsToColors;
 class vtkDataArray;
+class vtkDataObjectTree;
 class vtkUnstructuredGrid;
 class vtkPolyData;
 class vtkMultiProcessController;
@@ -291,6 +292,7 @@ private:
 
   /* The steps of RequestData. */
   bool CollectBlocks(vtkDataObject* input, vtkDataObject* output, std::vector<vtkPBVRBlock>& blocks);
+  void CollectLeaves(vtkDataObjectTree* tree, vtkDataObjectTree* outTree, std::vector<vtkPBVRBlock>& blocks);
   bool CheckSettings();
   bool PlanScene(std::vector<vtkPBVRBlock>& blocks);
   bool SampleBlocks(std::vector<vtkPBVRBlock>& blocks);
