@@ -93,6 +93,49 @@ if(PBVR_PVPYTHON)
     PASS_REGULAR_EXPRESSION "PBVR_MESHES_OK" FAIL_REGULAR_EXPRESSION "FAIL ;Traceback")
 endif()
 
+# Composite data as input (test_composite.py): disk_out_ref.ex2 by the IOSS
+# reader against ExodusIIReader (skipped without PBVR_DATA_DIR's file), a
+# .vtpc and a .vtpd written from peak-16.vtu against the plain grid, nested
+# multiblocks with blocks that have no 3D cell; over 2 MPI ranks, a .vtpc
+# against 1 rank (test_composite_mpi.py); in the GUI, File > Open of a .vtpc
+# and PBVR picked by XML playback (gui_composite.xml).
+if(PBVR_PVPYTHON)
+  foreach(case IN ITEMS exodus vtpc mixed)
+    set(where ${PBVR_MESHES}/peak-16.vtu)
+    if(case STREQUAL "exodus")
+      set(where ${PBVR_DATA_DIR})
+    endif()
+    add_test(NAME composite.${case}
+      COMMAND ${PBVR_PVPYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/test_composite.py
+              $<TARGET_FILE:PBVR> ${CMAKE_CURRENT_BINARY_DIR}/composite_${case} ${case} ${where})
+    set_tests_properties(composite.${case} PROPERTIES TIMEOUT 120 LABELS render SKIP_RETURN_CODE 77
+      PASS_REGULAR_EXPRESSION "PBVR_COMPOSITE_OK" FAIL_REGULAR_EXPRESSION "FAIL ;Traceback")
+    if(NOT case STREQUAL "exodus")
+      set_tests_properties(composite.${case} PROPERTIES FIXTURES_REQUIRED pbvr_meshes)
+    endif()
+  endforeach()
+endif()
+find_program(PBVR_MPIEXEC mpiexec)
+if(PBVR_PVPYTHON AND PBVR_PVBATCH AND PBVR_MPIEXEC)
+  add_test(NAME mpi.composite
+    COMMAND ${PBVR_PVPYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/test_composite_mpi.py $<TARGET_FILE:PBVR>
+            ${PBVR_MPIEXEC} ${PBVR_PVBATCH} ${CMAKE_CURRENT_BINARY_DIR}/mpi_composite
+            ${PBVR_MESHES}/peak-16.vtpc scalar)
+  set_tests_properties(mpi.composite PROPERTIES TIMEOUT 300 LABELS mpi SKIP_RETURN_CODE 77
+    FIXTURES_REQUIRED pbvr_meshes
+    PASS_REGULAR_EXPRESSION "PBVR_COMPOSITE_MPI_OK" FAIL_REGULAR_EXPRESSION "FAIL ;Traceback")
+endif()
+if(PBVR_PARAVIEW)
+  configure_file(gui_composite.xml.in gui_composite.xml @ONLY)
+  add_test(NAME gui.composite
+    COMMAND ${PBVR_PARAVIEW} --dr --plugin-search-paths=$<TARGET_FILE_DIR:PBVR> --plugins=PBVR
+            --test-script=${CMAKE_CURRENT_BINARY_DIR}/gui_composite.xml --exit)
+  set_tests_properties(gui.composite PROPERTIES TIMEOUT 300 LABELS gui FIXTURES_REQUIRED pbvr_meshes
+    ENVIRONMENT "PBVR_GUI_DIR=${CMAKE_CURRENT_BINARY_DIR}/gui_composite"
+    PASS_REGULAR_EXPRESSION "PBVR_GUI_COMPOSITE_OK"
+    FAIL_REGULAR_EXPRESSION "PBVR_GUI_FAIL;Traceback;Success =  false;event FAILED;Couldn.t find object")
+endif()
+
 # The GUI tests that open a mesh: on SPX where PBVR_DATA_DIR has it (gui.NAME)
 # and always on the synthetic mesh, peak-16.vtu (gui.NAME.synthetic), each
 # with its own baseline where it compares with one.

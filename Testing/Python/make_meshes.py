@@ -15,6 +15,9 @@ GUI test's custom range, 0.3 to 0.8, keeps the peak's core.
                        rendered mesh (4 pieces) and the GUI tests' mesh
   OUT_DIR/peak-10.vtu  10^3 cubes (6,000 tets), w = 0.5: the MPI tests'
                        second mesh (3 pieces)
+  OUT_DIR/peak-16.vtpc peak-16.vtu as a partitioned dataset collection of 2
+                       datasets of 2 partitions each (the cells in order):
+                       the composite GUI and MPI tests' file
 
 ctest runs it as the fixture synthetic.meshes; the files are made again each time.
 """
@@ -23,6 +26,7 @@ import subprocess
 import sys
 
 import numpy as np
+from pbvr_pieces import write_collection
 from vtkmodules.util.numpy_support import numpy_to_vtk, vtk_to_numpy
 from vtkmodules.vtkIOXML import vtkXMLUnstructuredGridReader, vtkXMLUnstructuredGridWriter
 
@@ -54,4 +58,6 @@ for name, n, width in (("peak-16", 16, 0.4), ("peak-10", 10, 0.5)):
     os.remove(pvtu)
     lo, hi = value.GetRange()
     print("%s.vtu: %d^3 cubes, %d tets, scalar in [%.4f, %.4f]" % (name, n, grid.GetNumberOfCells(), lo, hi))
+write_collection(os.path.join(out, "peak-16.vtu"), os.path.join(out, "peak-16.vtpc"), 2, 2)
+print("peak-16.vtpc: peak-16.vtu in 2 partitioned datasets of 2 partitions")
 print("PBVR_MESHES_OK")

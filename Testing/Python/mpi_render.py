@@ -1,5 +1,5 @@
-"""Run under `mpiexec -np N pvbatch mpi_render.py PLUGIN FILE.pvtu ARRAY SEED OUT.png [MODES]`
-by test_mpi.py: samples the pieces of each rank (EXACT, R = 32, P = 256,
+"""Run under `mpiexec -np N pvbatch mpi_render.py PLUGIN FILE ARRAY SEED OUT.png [MODES]`
+by test_mpi.py (FILE a .pvtu) and test_composite_mpi.py (a .vtpc): samples the pieces of each rank (EXACT, R = 32, P = 256,
 an opacity ramp from 0 to 0.3), shows them with the PBVR representation
 (shading off) and saves a 256 x 256 screenshot over black. With "sphere",
 an opaque sphere at the centre of the data (a Sphere source: its geometry
@@ -32,7 +32,7 @@ from paraview.simple import *
 
 plugin, path, array_name, seed, png = sys.argv[1:6]
 LoadPlugin(plugin, remote=False, ns=globals())
-reader = XMLPartitionedUnstructuredGridReader(FileName=[path])
+reader = OpenDataFile(path)  # a .pvtu, or a .vtpc (test_composite_mpi.py)
 reader.UpdatePipeline()
 lo, hi = reader.PointData[array_name].GetRange()
 modes = set(sys.argv[6].split("-")) if len(sys.argv) > 6 else set()

@@ -18,3 +18,42 @@ def write_pieces(vtu, pvtu, pieces):
     writer.SetEndPiece(pieces - 1)
     writer.Write()
     return pvtu
+
+
+def partitions(grid, count):
+    """A grid's cells in `count` runs of consecutive ids, each a grid of its
+    own (vtkExtractCells: only the points its cells use)."""
+    from vtkmodules.vtkCommonCore import vtkIdList
+    from vtkmodules.vtkFiltersCore import vtkExtractCells
+    n = grid.GetNumberOfCells()
+    parts = []
+    for k in range(count):
+        ids = vtkIdList()
+        for c in range(k * n // count, (k + 1) * n // count):
+            ids.InsertNextId(c)
+        extract = vtkExtractCells()
+        extract.SetInputData(grid)
+        extract.SetCellList(ids)
+        extract.Update()
+        parts.append(extract.GetOutput())
+    return parts
+
+
+def write_collection(vtu, vtpc, datasets, per_dataset):
+    """Writes a .vtu's grid as a .vtpc (vtkXMLPartitionedDataSetCollectionWriter):
+    `datasets` partitioned datasets of `per_dataset` partitions each, the
+    cells in order."""
+    from vtkmodules.vtkCommonDataModel import vtkPartitionedDataSetCollection
+    from vtkmodules.vtkIOParallelXML import vtkXMLPartitionedDataSetCollectionWriter
+    reader = vtkXMLUnstructuredGridReader()
+    reader.SetFileName(vtu)
+    reader.Update()
+    collection = vtkPartitionedDataSetCollection()
+    for i, part in enumerate(partitions(reader.GetOutput(), datasets * per_dataset)):
+        collection.SetPartition(i // per_dataset, i % per_dataset, part)
+    writer = vtkXMLPartitionedDataSetCollectionWriter()
+    writer.SetInputData(collection)
+    writer.SetFileName(vtpc)
+    if not writer.Write():
+        raise RuntimeError("cannot write " + vtpc)
+    return vtpc
