@@ -6,8 +6,9 @@
  * PBVRLayeredSampling, named for its default method); the PBVR
  * representation runs one inside to sample a grid (with Exact).
  *
- * Turns the 3D cells of a vtkUnstructuredGrid (or of every block of a
- * composite dataset, each an independent sub-volume) into the particles of
+ * Turns the 3D cells of a vtkUnstructuredGrid (or of every block of a tree
+ * of them, each an independent sub-volume: a multiblock, nested or not, a
+ * partitioned dataset or collection) into the particles of
  * particle-based volume rendering, with the sampling core of Filters/Core
  * (layered sampling of Sakamoto et al., the previous technique, Metropolis
  * placement and exact sampling). The particle density follows the opacity
@@ -18,7 +19,8 @@
  * voxels, wedges, pyramids, prisms, quadratic and higher-order cells) is
  * split into linear tetrahedra by its own vtkCell::Triangulate (a quadratic
  * tet gives 8); 0D, 1D and 2D cells are skipped with one warning that says
- * how many. Point scalars are interpolated linearly in each tet; cell
+ * how many; blocks with no 3D cell (polydata, grids of such cells only)
+ * are skipped with one warning that counts them. Point scalars are interpolated linearly in each tet; cell
  * scalars are constant per cell (each tet's four values equal). A vector
  * array is sampled by its magnitude, or by one component (VectorMode).
  *

@@ -4,7 +4,8 @@
  *          rendering of an unstructured grid, or of the PBVR filter's
  *          particles, by vtkPBVRParticleMapper.
  *
- * On a vtkUnstructuredGrid (or a composite dataset of them) it samples the
+ * On a vtkUnstructuredGrid (or a tree of them: a multiblock, a partitioned
+ * dataset or collection) it samples the
  * grid itself with an internal vtkPBVRSamplingFilter: the colour
  * array (ColorArrayName, the Coloring combo box) is the sampled array, the
  * ScalarOpacityFunction (the array's opacity function, linked by ParaView
