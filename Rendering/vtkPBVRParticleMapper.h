@@ -288,7 +288,7 @@ protected:
   double RefinementSeconds = 0.0;
   double LastNoise = -1.0;
   /* Particles a progressive chunk holds (its passes: this over a pass's). */
-  static constexpr double PassChunkParticles = 2.0e6;
+  static constexpr double PassChunkParticles = 8.0e6;
 
 private:
   vtkPBVRParticleMapper(const vtkPBVRParticleMapper&) = delete;

@@ -14,9 +14,8 @@ default; the OpenGL path sums in float on the GPU), 128 x 128:
     at most the target (or at RepeatLevel), and the noise falls with the
     passes;
   - memory does not grow with R: RepeatLevel 4096 (1024 on the OpenGL
-    path) drawn progressively holds at most 64 MiB more than RepeatLevel 24
-    did (128 MiB on the OpenGL path, which also holds a chunk's GPU
-    buffers).
+    path) drawn progressively holds at most 200 MiB more than RepeatLevel
+    24 did (a chunk of passes; kept, the 4096 passes would take 2 GiB).
 Prints PASS or FAIL lines; exits 1 on a failure.
 """
 import sys
@@ -152,9 +151,10 @@ Render(view)
 grown = rss_mib() - rss24
 check(info(display, "DrawnPasses") == most,
       "RepeatLevel %d: %d passes drawn" % (most, info(display, "DrawnPasses")))
-# The OpenGL path also holds one chunk's GPU buffers (about 2 M particles,
-# 32 bytes each in Mesa's host memory here): measured 94 MiB, flat in R.
-bound = 64.0 if PATH == "CPU" else 128.0
+# At most the issue's bound above the kept set: a chunk of passes (about
+# 8 M particles, some 20 bytes each while sampled and drawn; on the OpenGL
+# path also its GPU buffers, in Mesa's host memory here), flat in R.
+bound = 200.0
 check(grown <= bound, "RepeatLevel %d held %.1f MiB more than R = 24 (at most %.0f; %.0f particles a pass)"
       % (most, grown, bound, per_pass))
 
