@@ -12,10 +12,12 @@ at its middle, unit distance D / 64 (D the bounds' diagonal), no shading.
   - Each Volume mapper: the time from Show to its first picture, the picture.
   - PBVR with every other default, from its Show: the first picture
     (Progressive Passes off), then the progressive passes on, stopped at
-    noise targets 16, 8, 6, 4 (the default), 3 and 2 levels in turn (each
+    noise targets 16, 8, 6, 4 (the default), 3 and 2 levels in turn
+    (PBVR_BENCH_TARGETS, e.g. "16,8,6,4") (each
     Render goes on from the last): time since Show, passes, noise left,
     memory (VmRSS).
-  - PBVR with every pass kept and sampled at once, R = 144, no budget.
+  - PBVR with every pass kept and sampled at once, R = 144 (PBVR_BENCH_KEPT;
+    0 leaves it out), no budget.
   - PBVR's reference: RepeatLevel REF (1024; PBVR_BENCH_REF sets it)
     passes of seed 2 (independent of the others' seed 1), drawn
     progressively to the end.
@@ -33,6 +35,8 @@ from vtkmodules.util.numpy_support import vtk_to_numpy
 from vtkmodules.vtkIOImage import vtkPNGReader
 
 REF = int(os.environ.get("PBVR_BENCH_REF", "1024"))
+TARGETS = [float(t) for t in os.environ.get("PBVR_BENCH_TARGETS", "16,8,6,4,3,2").split(",")]
+KEPT = int(os.environ.get("PBVR_BENCH_KEPT", "144"))
 SIZE = 512
 
 
@@ -122,23 +126,24 @@ def main(plugin, out, cases):
         rows.append(("PBVR first picture", seconds, info(d, "DrawnPasses"), -1,
                      picture(view, "%s/%s-pbvr-first.png" % (out, name)), rss_mib()))
         d.Refine = 1
-        for target in (16, 8, 6, 4, 3, 2):
+        for target in TARGETS:
             d.NoiseTarget = target
             Render(view)
             seconds = time.time() - t0
             rows.append(("PBVR progressive", seconds, info(d, "DrawnPasses"), info(d, "NoiseLeft"),
-                         picture(view, "%s/%s-pbvr-noise%d.png" % (out, name, target)), rss_mib()))
-        Hide(source, view)
-        # Every pass kept and sampled at once, R = 144, no budget (the accurate
-        # picture without progressive passes), from a Show of its own.
-        t0 = time.time()
-        d = show(source, view, array, lut, pwf, rng, diagonal, "PBVR")
-        d.Refine = 0
-        d.ParticleBudget = 0
-        d.RepeatLevel = 144
-        Render(view)
-        rows.append(("PBVR R = 144 kept", time.time() - t0, info(d, "DrawnPasses"), -1,
-                     picture(view, "%s/%s-pbvr-r144.png" % (out, name)), rss_mib()))
+                         picture(view, "%s/%s-pbvr-noise%g.png" % (out, name, target)), rss_mib()))
+        if KEPT > 0:
+            # Every pass kept and sampled at once, R = KEPT, no budget (the
+            # accurate picture without progressive passes), from a Show of its own.
+            Hide(source, view)
+            t0 = time.time()
+            d = show(source, view, array, lut, pwf, rng, diagonal, "PBVR")
+            d.Refine = 0
+            d.ParticleBudget = 0
+            d.RepeatLevel = KEPT
+            Render(view)
+            rows.append(("PBVR R = %d kept" % KEPT, time.time() - t0, info(d, "DrawnPasses"), -1,
+                         picture(view, "%s/%s-pbvr-r%d.png" % (out, name, KEPT)), rss_mib()))
         # The reference: REF passes of another seed (its noise independent of
         # the pictures measured against it), drawn progressively.
         d.ParticleBudget = 4000000
