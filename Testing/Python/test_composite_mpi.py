@@ -14,29 +14,21 @@ and composited no rank held them all (each held partitions of its own).
 Exits 77 (skip) when the file is missing.
 """
 import os
-import subprocess
 import sys
 
 import numpy as np
-from vtkmodules.util.numpy_support import vtk_to_numpy
-from vtkmodules.vtkIOImage import vtkPNGReader
+from pbvr_mpi_render import mpi_render, picture
 
 plugin, mpiexec, pvbatch, out, path, array = sys.argv[1:7]
 if not os.path.exists(path):
     print("SKIP: %s absent" % path)
     sys.exit(77)
 os.makedirs(out, exist_ok=True)
-render = os.path.join(os.path.dirname(os.path.abspath(__file__)), "mpi_render.py")
-# pvpython initialised MPI itself: its Open MPI variables must not reach mpiexec.
-env = {k: v for k, v in os.environ.items() if not k.startswith(("OMPI_", "PMIX_", "OPAL_"))}
 failures = []
 
 
 def image(png):
-    r = vtkPNGReader()
-    r.SetFileName(png)
-    r.Update()
-    return vtk_to_numpy(r.GetOutput().GetPointData().GetScalars())[:, :3].astype(float) / 255
+    return picture(png).astype(float) / 255
 
 
 pngs, stats = {}, {}
@@ -44,17 +36,12 @@ runs = ((1, "grid-nofxaa-stats"), (2, "grid-nofxaa-composite-stats"), (2, "grid-
         (1, "nofxaa-stats"), (2, "nofxaa-composite-stats"))
 for n, modes in runs:
     png = os.path.join(out, "composite-np%d-%s.png" % (n, modes))
-    if os.path.exists(png):
-        os.remove(png)
-    run = subprocess.run([mpiexec, "--allow-run-as-root", "--oversubscribe", "-np", str(n), pvbatch,
-                          render, plugin, path, array, "1", png, modes],
-                         capture_output=True, text=True, timeout=300, env=env)
-    if run.returncode != 0 or not os.path.exists(png):
-        print(run.stdout[-2000:], run.stderr[-2000:])
+    stdout = mpi_render(mpiexec, pvbatch, plugin, path, array, n, png, modes)
+    if stdout is None:
         failures.append("%d ranks, %s: rendering failed" % (n, modes))
         continue
     pngs[(n, modes)] = image(png)
-    for line in run.stdout.splitlines():
+    for line in stdout.splitlines():
         if line.startswith("stats "):
             f = line.split()
             stats[(n, modes)] = dict(zip(f[1:10:2], map(int, f[2:11:2])))

@@ -18,13 +18,11 @@ progressively (not kept). Checks, each pixel for pixel:
     the same picture.
 """
 import os
-import subprocess
 import sys
 
 import numpy as np
+from pbvr_mpi_render import mpi_render, picture
 from pbvr_pieces import write_pieces
-from vtkmodules.util.numpy_support import vtk_to_numpy
-from vtkmodules.vtkIOImage import vtkPNGReader
 
 plugin, mpiexec, pvbatch, out, mesh, array, pieces = sys.argv[1:8]
 if not os.path.exists(mesh):
@@ -32,8 +30,6 @@ if not os.path.exists(mesh):
     sys.exit(77)
 os.makedirs(out, exist_ok=True)
 pvtu = write_pieces(mesh, os.path.join(out, "progressive.pvtu"), int(pieces))
-render = os.path.join(os.path.dirname(os.path.abspath(__file__)), "mpi_render.py")
-env = {k: v for k, v in os.environ.items() if not k.startswith(("OMPI_", "PMIX_", "OPAL_"))}
 failures = []
 
 
@@ -46,24 +42,15 @@ def check(ok, what):
 def run(ranks, modes):
     """The picture and the "progressive" line of one mpi_render.py run."""
     png = os.path.join(out, "progressive-np%d-%s.png" % (ranks, modes))
-    if os.path.exists(png):
-        os.remove(png)
-    r = subprocess.run([mpiexec, "--allow-run-as-root", "--oversubscribe", "-np", str(ranks), pvbatch,
-                        render, plugin, pvtu, array, "1", png, modes],
-                       capture_output=True, text=True, timeout=300, env=env)
-    line = [l for l in r.stdout.splitlines() if l.startswith("progressive ")]
-    if r.returncode != 0 or not os.path.exists(png):
-        print(r.stdout[-2000:], r.stderr[-2000:])
-        failures.append("%d ranks %s: exited %d" % (ranks, modes, r.returncode))
+    stdout = mpi_render(mpiexec, pvbatch, plugin, pvtu, array, ranks, png, modes)
+    if stdout is None:
+        failures.append("%d ranks %s: rendering failed" % (ranks, modes))
         return None, {}
-    reader = vtkPNGReader()
-    reader.SetFileName(png)
-    reader.Update()
-    picture = vtk_to_numpy(reader.GetOutput().GetPointData().GetScalars()).astype(int)
+    line = [l for l in stdout.splitlines() if l.startswith("progressive ")]
     fields = line[0].split()[1:] if line else []
     stats = {k: float(v) for k, v in zip(fields[::2], fields[1::2])}
     print("%d ranks, %s: %s" % (ranks, modes, line[0] if line else "(one-shot)"))
-    return picture, stats
+    return picture(png), stats
 
 
 def same(a, b):
