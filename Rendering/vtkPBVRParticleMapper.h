@@ -205,9 +205,8 @@ public:
   vtkIdType GetHeldParticleCount() const;
 
   ///@{
-  /// Progressive passes (both paths; under several ranks, the CPU's
-  /// composited passes or every rank's gathered particles, not the OpenGL
-  /// path): in a still frame,
+  /// Progressive passes (both paths, and under several ranks, composited
+  /// or gathered): in a still frame,
   /// after the input's R passes, passes R, R + 1, ... made by the pass
   /// source (first, count: a data object like the input holding passes
   /// first .. first + count - 1, numbered from 0; nullptr when it cannot;
@@ -345,7 +344,8 @@ private:
   // The scene's depth, the sums and the blend (vtkPBVRParticleMapperFrame.cxx).
   bool ReadSceneDepth(vtkOpenGLRenderWindow* win, const Frame& f, bool toHost);
   bool SceneDepthOnHost(vtkOpenGLRenderWindow* win, const Frame& f);
-  void KeepShownPixelsGL(vtkOpenGLRenderWindow* win, const Frame& f);
+  void KeepShownPixelsGL(vtkOpenGLRenderWindow* win, const Frame& f,
+    std::vector<float>* wholeSum = nullptr, std::vector<float>* wholeDepthSum = nullptr);
   void UploadSums(vtkOpenGLRenderWindow* win, int w, int h);
   void Resolve(vtkOpenGLRenderWindow* win, const Frame& f, int passes);
 };

@@ -77,10 +77,12 @@ void vtkPBVRParticleMapper::UploadSums(vtkOpenGLRenderWindow* win, int w, int h)
   I.Sums.DepthSum->Deactivate();
 }
 
-void vtkPBVRParticleMapper::KeepShownPixelsGL(vtkOpenGLRenderWindow* win, const Frame& f)
+void vtkPBVRParticleMapper::KeepShownPixelsGL(vtkOpenGLRenderWindow* win, const Frame& f,
+  std::vector<float>* wholeSum, std::vector<float>* wholeDepthSum)
 {
   /* The GPU's sums, read back, zeroed where another rank shows the pixel,
-   * and uploaded again (a few milliseconds a frame, under MPI only). */
+   * and uploaded again (a few milliseconds a frame, under MPI only); the
+   * whole sums as read into wholeSum and wholeDepthSum when given. */
   Internals& I = *this->Impl;
   const size_t pixels = static_cast<size_t>(f.Width) * f.Height;
   this->SceneDepthOnHost(win, f);
@@ -93,6 +95,11 @@ void vtkPBVRParticleMapper::KeepShownPixelsGL(vtkOpenGLRenderWindow* win, const 
   I.Sums.DepthSum->Activate();
   glGetTexImage(GL_TEXTURE_2D, 0, GL_RED, GL_FLOAT, I.Sums.HostDepthSum.data());
   I.Sums.DepthSum->Deactivate();
+  if (wholeSum && wholeDepthSum)
+  {
+    *wholeSum = I.Sums.HostSum;
+    *wholeDepthSum = I.Sums.HostDepthSum;
+  }
   I.Ranks.Frame->KeepShown(I.Sums.HostSum.data(), I.Sums.HostDepthSum.data());
   this->UploadSums(win, f.Width, f.Height);
 }

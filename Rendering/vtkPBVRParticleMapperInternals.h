@@ -178,6 +178,7 @@ struct vtkPBVRParticleMapper::Internals
     pbvr_splat_view View;
     bool UseLut = false;
     std::vector<uint64_t> Exact; /* PBVR_SPLAT_EXACT a pixel */
+    std::vector<float> WholeSum, WholeDepthSum; /* the OpenGL path under several ranks: the sums before the shown pixels were kept */
     std::vector<float> SceneGrey;
     std::vector<double> Key; /* empty: no frame to go on from */
     int Passes = 0;

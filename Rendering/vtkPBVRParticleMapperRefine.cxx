@@ -52,9 +52,8 @@ const std::vector<double>& vtkPBVRParticleMapper::GetRefinementHistory() const
 
 /* Progressive passes go on from this frame: a still frame of all the
  * input's passes, with a source and room for more passes, on either path
- * by this process alone, or under several ranks on the CPU (composited or
- * gathered) where every rank agrees (a rank without particles draws none
- * of the passes). */
+ * (under several ranks where every rank agrees; a rank without particles
+ * draws none of the passes). */
 bool vtkPBVRParticleMapper::RefinesFrame(int path, int passes)
 {
   const Internals& I = *this->Impl;
@@ -65,7 +64,7 @@ bool vtkPBVRParticleMapper::RefinesFrame(int path, int passes)
   const bool allPasses =
     passes == I.Input.RepeatLevel() || (I.Ranks.Frame && I.Input.Blocks.empty());
   const bool mine = !I.Interactive && I.Refine.Source && this->MaximumPasses > passes &&
-    this->RepeatLevel == 0 && allPasses && (path == CPU || (path == OPENGL && !I.Ranks.Frame));
+    this->RepeatLevel == 0 && allPasses && (path == CPU || path == OPENGL);
   if (!I.Ranks.Frame)
     return mine;
   int yes = mine ? 1 : 0, all = 0;
@@ -282,12 +281,19 @@ void vtkPBVRParticleMapper::StartRefinement(vtkOpenGLRenderWindow* win, size_t p
 }
 
 /* The sums where the resolve reads them: the CPU's as floats, uploaded
- * (each rank's gathered particles: the pixels it shows); the GPU's are. */
+ * (each rank's gathered particles: the pixels it shows); the GPU's are
+ * (under several ranks, kept only where this rank shows the pixel, the
+ * whole sums kept on the host for the next step). */
 void vtkPBVRParticleMapper::FinishRefinedFrame(vtkOpenGLRenderWindow* win, const Frame& f)
 {
   Internals& I = *this->Impl;
-  if (I.Refine.Path == OPENGL)
+  Internals::Refinement& P = I.Refine;
+  if (P.Path == OPENGL)
+  {
+    if (I.Ranks.Frame) /* the pixels this rank shows, the whole sums kept */
+      this->KeepShownPixelsGL(win, f, &P.WholeSum, &P.WholeDepthSum);
     return;
+  }
   const size_t pixels = static_cast<size_t>(f.Width) * f.Height;
   I.Sums.HostSum.resize(4 * pixels);
   I.Sums.HostDepthSum.resize(pixels);
@@ -318,14 +324,21 @@ bool vtkPBVRParticleMapper::DrawRefined(
   else
   {
     this->SizePassImages(win, f.Width, f.Height);
-    this->ReadSceneDepth(win, f, true); /* for the key: the scene behind */
+    this->SceneDepthOnHost(win, f); /* for the key, and the pixels each rank shows */
   }
   this->ReadSceneGrey(win, f);
   const std::vector<double> key = this->RefinementKey(f, input, path);
   const int kept = *passes;
-  const bool mine =
-    key == P.Key && P.Passes >= kept && P.Exact.size() == PBVR_SPLAT_EXACT * pixels;
+  const bool masked = path == OPENGL && I.Ranks.Frame; /* the GPU's sums, shown pixels only */
+  const bool mine = key == P.Key && P.Passes >= kept &&
+    P.Exact.size() == PBVR_SPLAT_EXACT * pixels && (!masked || P.WholeSum.size() == 4 * pixels);
   const bool resume = this->AllRanks(mine ? 1.0 : 0.0, vtkCommunicator::MIN_OP) == 1.0;
+  if (resume && masked)
+  {
+    I.Sums.HostSum = P.WholeSum;
+    I.Sums.HostDepthSum = P.WholeDepthSum;
+    this->UploadSums(win, f.Width, f.Height);
+  }
   if (resume)
     this->UpdateNoise(win, f); /* under the limits as they are now */
   int64_t drawn = 0;

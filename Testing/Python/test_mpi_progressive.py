@@ -12,6 +12,8 @@ progressively (not kept). Checks, each pixel for pixel:
     composited chunk by chunk) and gathered (every rank every particle,
     the passes gathered chunk by chunk), the 1-rank progressive picture,
     with 2 passes kept and 48 drawn, finished;
+  - on the OpenGL path, gathered on 2 ranks, the 1-rank picture of that
+    path;
   - with Noise Target 6 (RepeatLevel 1024) the ranks stop where 1 rank
     stops, between 16 and 1024 passes: the same passes
     and the same noise left (the percentile over every rank's pixels), and
@@ -74,6 +76,14 @@ for mode in ("composite", "gather"):
     check(s2.get("kept") == 2 and s2.get("drawn") == 48 and s2.get("refining") == 0,
           "2 ranks %s: 2 passes kept, 48 drawn, finished (%s)" % (mode, s2))
     check(same(two, one), "2 ranks %s == 1 rank (%s)" % (mode, differ(two, one)))
+# The OpenGL path (llvmpipe here): gathered on 2 ranks, the 1-rank picture
+# of that path, its sums kept whole between chunks though each rank shows
+# only its pixels.
+one_gl, g1 = run(1, "grid-nofxaa-progressive-gl")
+two_gl, g2 = run(2, "grid-nofxaa-progressive-gather-gl")
+check(g1.get("drawn") == 48 and g2.get("drawn") == 48 and g2.get("refining") == 0,
+      "OpenGL path: 48 passes drawn on 1 and 2 ranks (%s, %s)" % (g1, g2))
+check(same(two_gl, one_gl), "OpenGL path, 2 ranks gathered == 1 rank (%s)" % differ(two_gl, one_gl))
 one_t, t1 = run(1, "grid-nofxaa-progressive-target")
 two_t, t2 = run(2, "grid-nofxaa-progressive-target-composite")
 check(16 <= t1.get("drawn", 0) < 1024 and t1.get("noise", 99) <= 6,
