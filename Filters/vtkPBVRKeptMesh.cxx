@@ -1,14 +1,21 @@
 #include "vtkPBVRKeptMesh.h"
 
 #include "vtkCellArray.h"
+#include "vtkCellTypes.h"
 #include "vtkCellType.h"
 #include "vtkDataArray.h"
 #include "vtkDoubleArray.h"
 #include "vtkFloatArray.h"
 #include "vtkGenericCell.h"
 #include "vtkIdList.h"
+#include "vtkImageData.h"
 #include "vtkNew.h"
+#include "vtkPointSet.h"
+#include "vtkPolyData.h"
 #include "vtkPoints.h"
+#include "vtkRectilinearGrid.h"
+#include "vtkStructuredData.h"
+#include "vtkStructuredGrid.h"
 #include "vtkTypeInt64Array.h"
 #include "vtkUnsignedCharArray.h"
 #include "vtkUnstructuredGrid.h"
@@ -21,6 +28,7 @@ extern "C"
 
 #include <algorithm>
 #include <cmath>
+#include <initializer_list>
 
 namespace
 {
@@ -84,21 +92,52 @@ void CopyTets(vtkUnstructuredGrid* grid, std::vector<int64_t>& tets, std::vector
   }
 }
 
+/* The point extent of structured data (image data, a rectilinear or
+ * structured grid); false for other data sets. */
+bool StructuredExtent(vtkDataSet* grid, int extent[6])
+{
+  if (auto image = vtkImageData::SafeDownCast(grid))
+    image->GetExtent(extent);
+  else if (auto rectilinear = vtkRectilinearGrid::SafeDownCast(grid))
+    rectilinear->GetExtent(extent);
+  else if (auto structured = vtkStructuredGrid::SafeDownCast(grid))
+    structured->GetExtent(extent);
+  else
+    return false;
+  return true;
+}
+
+/* Which of its two 5-tet splits a cell's vtkCell::Triangulate takes: for
+ * structured data the parity of the cell's i + j + k in the whole extent
+ * (neighbours then share their face diagonals, also across pieces), as
+ * ParaView's Tetrahedralize splits; 0 for an unstructured grid's cells. */
+int SplitOf(vtkIdType cell, const int* extent)
+{
+  if (!extent)
+    return 0;
+  int ijk[3];
+  vtkStructuredData::ComputeCellStructuredCoordsForExtent(cell, extent, ijk);
+  return ((ijk[0] + ijk[1] + ijk[2]) % 2 + 2) % 2;
+}
+
 /* The block's cells as linear tets (point ids), 0D/1D/2D cells counted in
  * `skipped`; `source` (if not null) gets the input cell of each tet, for
  * cell data. False when a cell refers to a point that does not exist. */
-bool LinearTets(vtkUnstructuredGrid* grid, std::vector<int64_t>& tets, std::vector<vtkIdType>* source,
+bool LinearTets(vtkDataSet* grid, std::vector<int64_t>& tets, std::vector<vtkIdType>* source,
   vtkIdType& skipped)
 {
-  if (AllTets(grid))
+  auto unstructured = vtkUnstructuredGrid::SafeDownCast(grid);
+  if (unstructured && AllTets(unstructured))
   {
-    CopyTets(grid, tets, source);
+    CopyTets(unstructured, tets, source);
     return true;
   }
+  int extentStorage[6];
+  const int* extent = StructuredExtent(grid, extentStorage) ? extentStorage : nullptr;
   const vtkIdType ncells = grid->GetNumberOfCells();
   tets.reserve(4 * static_cast<size_t>(ncells));
   vtkNew<vtkGenericCell> cell;
-  vtkNew<vtkIdList> ids;
+  vtkNew<vtkIdList> ids, cellIds;
   vtkNew<vtkPoints> pts;
   for (vtkIdType c = 0; c < ncells; ++c)
   {
@@ -107,7 +146,7 @@ bool LinearTets(vtkUnstructuredGrid* grid, std::vector<int64_t>& tets, std::vect
       continue;
     vtkIdType n;
     const vtkIdType* p;
-    grid->GetCellPoints(c, n, p);
+    grid->GetCellPoints(c, n, p, cellIds);
     if (type == VTK_TETRA)
     {
       tets.insert(tets.end(), p, p + 4);
@@ -123,7 +162,7 @@ bool LinearTets(vtkUnstructuredGrid* grid, std::vector<int64_t>& tets, std::vect
       ++skipped;
       continue;
     }
-    cell->Triangulate(0, ids, pts);
+    cell->Triangulate(SplitOf(c, extent), ids, pts);
     for (vtkIdType k = 0; k + 3 < ids->GetNumberOfIds(); k += 4)
     {
       for (int j = 0; j < 4; ++j)
@@ -137,13 +176,27 @@ bool LinearTets(vtkUnstructuredGrid* grid, std::vector<int64_t>& tets, std::vect
 
 /* What the conversion reads of the grid: the points, the cells and their
  * types (the grid's own MTime moves on without them changing, under
- * ParaView). */
-vtkMTimeType GridTimeOf(vtkUnstructuredGrid* g)
+ * ParaView); of image data and rectilinear grids, their own MTime (extent,
+ * origin, spacing) and coordinates, not their arrays'. */
+vtkMTimeType GridTimeOf(vtkDataSet* g)
 {
-  vtkMTimeType t = g->GetPoints() ? g->GetPoints()->GetMTime() : 0;
-  t = std::max(t, g->GetPoints() ? g->GetPoints()->GetData()->GetMTime() : 0);
-  t = std::max(t, g->GetCells() ? g->GetCells()->GetMTime() : 0);
-  return std::max(t, g->GetCellTypesArray() ? g->GetCellTypesArray()->GetMTime() : 0);
+  if (auto ps = vtkPointSet::SafeDownCast(g))
+  {
+    vtkMTimeType t = ps->GetPoints() ? ps->GetPoints()->GetMTime() : 0;
+    t = std::max(t, ps->GetPoints() ? ps->GetPoints()->GetData()->GetMTime() : 0);
+    if (auto sg = vtkStructuredGrid::SafeDownCast(g))
+      t = std::max(t, sg->vtkObject::GetMTime()); /* its extent and blanking */
+    auto ug = vtkUnstructuredGrid::SafeDownCast(g);
+    if (!ug)
+      return t;
+    t = std::max(t, ug->GetCells() ? ug->GetCells()->GetMTime() : 0);
+    return std::max(t, ug->GetCellTypesArray() ? ug->GetCellTypesArray()->GetMTime() : 0);
+  }
+  vtkMTimeType t = g->vtkObject::GetMTime();
+  if (auto rg = vtkRectilinearGrid::SafeDownCast(g))
+    for (vtkDataArray* axis : { rg->GetXCoordinates(), rg->GetYCoordinates(), rg->GetZCoordinates() })
+      t = std::max(t, axis ? axis->GetMTime() : 0);
+  return t;
 }
 
 std::string MissingPoint(size_t npoints)
@@ -159,6 +212,39 @@ int ComponentRead(const vtkPBVRMeshSource& s)
 }
 }
 
+/* Structured data's cells are 3D when its extent is (a slab of image data
+ * has quads or pixels); an unstructured grid says which types it holds. */
+static bool Has3DCell(vtkDataSet* grid)
+{
+  int extent[6];
+  if (StructuredExtent(grid, extent))
+    return vtkStructuredData::GetDataDimension(extent) == 3;
+  std::vector<unsigned char> distinct;
+  if (auto ug = vtkUnstructuredGrid::SafeDownCast(grid))
+  {
+    vtkUnsignedCharArray* types = ug->GetDistinctCellTypesArray();
+    for (vtkIdType i = 0; i < types->GetNumberOfTuples(); ++i)
+      distinct.push_back(types->GetValue(i));
+  }
+  else
+  {
+    vtkNew<vtkCellTypes> types;
+    grid->GetCellTypes(types);
+    for (vtkIdType i = 0; i < types->GetNumberOfTypes(); ++i)
+      distinct.push_back(types->GetCellType(i));
+  }
+  return std::any_of(distinct.begin(), distinct.end(),
+    [](unsigned char type) { return vtkCellTypes::GetDimension(type) == 3; });
+}
+
+vtkDataSet* vtkPBVRSampledGrid(vtkDataObject* data, bool alone)
+{
+  auto grid = vtkDataSet::SafeDownCast(data);
+  if (!grid || vtkPolyData::SafeDownCast(grid))
+    return nullptr;
+  return alone || grid->GetNumberOfCells() == 0 || Has3DCell(grid) ? grid : nullptr;
+}
+
 bool vtkPBVRKeptMesh::MadeFrom(const vtkPBVRMeshSource& s) const
 {
   return this->Grid == s.Grid && this->GridTime == GridTimeOf(s.Grid) && this->Array == s.Array &&
@@ -169,11 +255,13 @@ bool vtkPBVRKeptMesh::MadeFrom(const vtkPBVRMeshSource& s) const
 /* The tets: a tets-only grid's 64-bit connectivity borrowed as it stands
  * (point scalars only), else converted. */
 bool vtkPBVRKeptMesh::ConvertCells(
-  vtkUnstructuredGrid* grid, bool cellScalars, std::vector<vtkIdType>& source, std::string& error)
+  vtkDataSet* grid, bool cellScalars, std::vector<vtkIdType>& source, std::string& error)
 {
+  auto unstructured = vtkUnstructuredGrid::SafeDownCast(grid);
   vtkTypeInt64Array* conn = vtkTypeInt64Array::SafeDownCast(
-    grid->GetCells() ? grid->GetCells()->GetConnectivityArray() : nullptr);
-  if (!cellScalars && conn && AllTets(grid))
+    unstructured && unstructured->GetCells() ? unstructured->GetCells()->GetConnectivityArray()
+                                             : nullptr);
+  if (!cellScalars && conn && AllTets(unstructured))
   {
     this->Borrowed[2] = conn;
     this->Mesh.tets = reinterpret_cast<const int64_t*>(conn->GetPointer(0)); /* both 64-bit */
@@ -218,10 +306,11 @@ void vtkPBVRKeptMesh::OwnPointsPerTet(const vtkPBVRMeshSource& s, const std::vec
 }
 
 /* Point scalars: the grid's float32 or float64 points as they are, others
- * converted. */
-void vtkPBVRKeptMesh::BorrowPoints(vtkUnstructuredGrid* grid)
+ * (and the implicit points of image data and rectilinear grids) converted. */
+void vtkPBVRKeptMesh::BorrowPoints(vtkDataSet* grid)
 {
-  vtkDataArray* pts = grid->GetPoints()->GetData();
+  auto pointSet = vtkPointSet::SafeDownCast(grid);
+  vtkDataArray* pts = pointSet && pointSet->GetPoints() ? pointSet->GetPoints()->GetData() : nullptr;
   this->Mesh.npoints = static_cast<size_t>(grid->GetNumberOfPoints());
   this->Borrowed[0] = pts;
   if (auto f = vtkFloatArray::SafeDownCast(pts))

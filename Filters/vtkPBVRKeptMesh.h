@@ -8,10 +8,14 @@
  * Arrays are borrowed from VTK where their layout is the core's (float32 or
  * float64 points and one-component scalars, a tets-only grid's 64-bit
  * connectivity), and held so that they stay valid; everything else is
- * converted into vectors of its own. Cell scalars give each tet four points
- * of its own, all with the cell's value (constant per cell). Other 3D cells
- * are split by their own vtkCell::Triangulate; 0D to 2D cells are skipped
- * and counted. The points' gradients of the scalar (pbvr_gradient.h), for
+ * converted into vectors of its own (the points of image data and
+ * rectilinear grids, which have no point array). Cell scalars give each tet
+ * four points of its own, all with the cell's value (constant per cell).
+ * Other 3D cells are split by their own vtkCell::Triangulate; the hexahedra
+ * and voxels of structured data (image data, rectilinear and structured
+ * grids) alternate between its two 5-tet splits by the parity of i + j + k,
+ * as ParaView's Tetrahedralize does, so that neighbours share their face
+ * diagonals; 0D to 2D cells are skipped and counted. The points' gradients of the scalar (pbvr_gradient.h), for
  * smooth normals, are computed the first time they are asked for and kept
  * with the mesh; cell scalars have none (each tet's points are its own, its
  * value constant: their particles keep the cell's normal). */
@@ -31,12 +35,21 @@ extern "C"
 #include <vector>
 
 class vtkDataArray;
-class vtkUnstructuredGrid;
+class vtkDataObject;
+class vtkDataSet;
 
-/* What a block's mesh is made from: a grid and the array sampled on it. */
+/* The grid of `data` to sample: a data set other than polydata (the
+ * particles of the PBVR filter, shown as they are, or surfaces) that has a
+ * 3D cell or no cell at all (an empty block's output is empty); nullptr
+ * otherwise. `alone`: the input itself, not a tree's leaf, whose 0D to 2D
+ * cells are then skipped and counted rather than the grid refused. */
+vtkDataSet* vtkPBVRSampledGrid(vtkDataObject* data, bool alone);
+
+/* What a block's mesh is made from: a grid (an unstructured grid, image
+ * data, a rectilinear or structured grid) and the array sampled on it. */
 struct vtkPBVRMeshSource
 {
-  vtkUnstructuredGrid* Grid = nullptr;
+  vtkDataSet* Grid = nullptr;
   vtkDataArray* Array = nullptr;
   int Component = -1;       /* of a vector array; -1: its magnitude */
   bool CellScalars = false; /* the array is cell data */
@@ -63,10 +76,10 @@ struct vtkPBVRKeptMesh
   ~vtkPBVRKeptMesh() { pbvr_mesh_index_free(&this->Index); }
 
 private:
-  bool ConvertCells(vtkUnstructuredGrid* grid, bool cellScalars, std::vector<vtkIdType>& source,
+  bool ConvertCells(vtkDataSet* grid, bool cellScalars, std::vector<vtkIdType>& source,
     std::string& error);
   void OwnPointsPerTet(const vtkPBVRMeshSource& s, const std::vector<vtkIdType>& source);
-  void BorrowPoints(vtkUnstructuredGrid* grid);
+  void BorrowPoints(vtkDataSet* grid);
   void BorrowScalars(const vtkPBVRMeshSource& s);
 
   std::vector<double> Points, Scalars;

@@ -1,11 +1,11 @@
 #include "vtkPBVRSamplingFilter.h"
 
 #include "vtkCellData.h"
-#include "vtkCellTypes.h"
 #include "vtkCommunicator.h"
 #include "vtkCompositeDataSet.h"
 #include "vtkDataArray.h"
 #include "vtkDataObjectTree.h"
+#include "vtkDataSet.h"
 #include "vtkDataObjectTreeIterator.h"
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
@@ -21,8 +21,6 @@
 #include "vtkPolyData.h"
 #include "vtkScalarsToColors.h"
 #include "vtkSmartPointer.h"
-#include "vtkUnsignedCharArray.h"
-#include "vtkUnstructuredGrid.h"
 
 extern "C"
 {
@@ -72,19 +70,6 @@ std::string BlockLabel(vtkDataObjectTreeIterator* it)
   return label + ": ";
 }
 
-/* The grid of a tree's leaf when it has something to sample: a 3D cell, or
- * no cell at all (an empty block's output is empty). */
-vtkUnstructuredGrid* SampledGrid(vtkDataObject* leaf)
-{
-  auto grid = vtkUnstructuredGrid::SafeDownCast(leaf);
-  if (!grid || grid->GetNumberOfCells() == 0)
-    return grid;
-  vtkUnsignedCharArray* types = grid->GetDistinctCellTypesArray();
-  for (vtkIdType i = 0; i < types->GetNumberOfTuples(); ++i)
-    if (vtkCellTypes::GetDimension(types->GetValue(i)) == 3)
-      return grid;
-  return nullptr;
-}
 }
 
 vtkPBVRSamplingFilter::vtkPBVRSamplingFilter()
@@ -172,7 +157,7 @@ vtkMTimeType vtkPBVRSamplingFilter::GetMTime()
 int vtkPBVRSamplingFilter::FillInputPortInformation(int, vtkInformation* info)
 {
   info->Remove(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE());
-  info->Append(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkUnstructuredGrid");
+  info->Append(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkDataSet"); /* vtkPBVRSampledGrid's */
   info->Append(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkDataObjectTree");
   return 1;
 }
@@ -206,6 +191,20 @@ int vtkPBVRSamplingFilter::RequestDataObject(
   return 1;
 }
 
+std::vector<vtkDataSet*> vtkPBVRSamplingFilter::SampledGrids(vtkDataObject* input)
+{
+  auto tree = vtkDataObjectTree::SafeDownCast(input);
+  if (!tree)
+    return vtkPBVRSampledGrid(input, true) ? std::vector<vtkDataSet*>{ vtkDataSet::SafeDownCast(input) }
+                                           : std::vector<vtkDataSet*>{};
+  std::vector<vtkDataSet*> grids;
+  vtkSmartPointer<vtkDataObjectTreeIterator> it = vtk::TakeSmartPointer(tree->NewTreeIterator());
+  for (it->InitTraversal(); !it->IsDoneWithTraversal(); it->GoToNextItem())
+    if (vtkDataSet* grid = vtkPBVRSampledGrid(it->GetCurrentDataObject(), false))
+      grids.push_back(grid);
+  return grids;
+}
+
 const char* vtkPBVRSamplingFilter::ChosenArrayName(vtkInformation* chosen)
 {
   const char* name =
@@ -213,9 +212,9 @@ const char* vtkPBVRSamplingFilter::ChosenArrayName(vtkInformation* chosen)
   return name && *name ? name : nullptr;
 }
 
-bool vtkPBVRSamplingFilter::AnyArray(const std::vector<vtkUnstructuredGrid*>& grids)
+bool vtkPBVRSamplingFilter::AnyArray(const std::vector<vtkDataSet*>& grids)
 {
-  return std::any_of(grids.begin(), grids.end(), [](vtkUnstructuredGrid* g) {
+  return std::any_of(grids.begin(), grids.end(), [](vtkDataSet* g) {
     return g && (g->GetPointData()->GetNumberOfArrays() > 0 || g->GetCellData()->GetNumberOfArrays() > 0);
   });
 }
@@ -225,7 +224,7 @@ std::string vtkPBVRSamplingFilter::NoArrayMessage(const std::vector<vtkPBVRBlock
   if (const char* name = ChosenArrayName(this->GetInputArrayInformation(0)))
     return std::string("the array '") + name +
       "' is not in the input's point or cell data: choose another with Scalars.";
-  std::vector<vtkUnstructuredGrid*> grids;
+  std::vector<vtkDataSet*> grids;
   for (const vtkPBVRBlock& b : blocks)
     grids.push_back(b.Grid);
   if (AnyArray(grids))
@@ -248,7 +247,7 @@ void vtkPBVRSamplingFilter::CollectLeaves(
   for (it->InitTraversal(); !it->IsDoneWithTraversal(); it->GoToNextItem(), ++leaves)
   {
     vtkPBVRBlock b;
-    b.Grid = SampledGrid(it->GetCurrentDataObject());
+    b.Grid = vtkPBVRSampledGrid(it->GetCurrentDataObject(), false);
     if (!b.Grid)
     {
       skipped.insert(it->GetCurrentDataObject()->GetClassName());
@@ -280,12 +279,13 @@ bool vtkPBVRSamplingFilter::CollectBlocks(
   else
   {
     vtkPBVRBlock b;
-    b.Grid = vtkUnstructuredGrid::SafeDownCast(input);
+    b.Grid = vtkPBVRSampledGrid(input, true);
     b.Output = vtkPolyData::SafeDownCast(output);
     b.Label = "Input: ";
     if (!b.Grid || !b.Output)
     {
-      vtkErrorMacro("Input must be a vtkUnstructuredGrid or a composite dataset of them.");
+      vtkErrorMacro("Input must be a grid (unstructured, structured, rectilinear, image data) "
+                    "or a composite dataset of them.");
       return false;
     }
     blocks.push_back(b);

@@ -1,14 +1,15 @@
 /**
  * @class   vtkPBVRSamplingFilter
- * @brief   Unstructured grid -> opaque particles for particle-based volume rendering.
+ * @brief   Grid -> opaque particles for particle-based volume rendering.
  *
  * ParaView offers it as the filter "PBVR Layered Sampling" (the proxy
  * PBVRLayeredSampling, named for its default method); the PBVR
  * representation runs one inside to sample a grid (with Exact).
  *
- * Turns the 3D cells of a vtkUnstructuredGrid (or of every block of a tree
- * of them, each an independent sub-volume: a multiblock, nested or not, a
- * partitioned dataset or collection) into the particles of
+ * Turns the 3D cells of a grid (a vtkUnstructuredGrid, vtkImageData,
+ * vtkRectilinearGrid or vtkStructuredGrid), or of every block of a tree
+ * of them (each an independent sub-volume: a multiblock, nested or not, a
+ * partitioned dataset or collection), into the particles of
  * particle-based volume rendering, with the sampling core of Filters/Core
  * (layered sampling of Sakamoto et al., the previous technique, Metropolis
  * placement and exact sampling). The particle density follows the opacity
@@ -18,7 +19,8 @@
  * Cells: linear tetrahedra directly; every other 3D cell (hexahedra,
  * voxels, wedges, pyramids, prisms, quadratic and higher-order cells) is
  * split into linear tetrahedra by its own vtkCell::Triangulate (a quadratic
- * tet gives 8); 0D, 1D and 2D cells are skipped with one warning that says
+ * tet gives 8; structured data's hexahedra and voxels 5 each, alternating
+ * as Tetrahedralize does, vtkPBVRKeptMesh.h); 0D, 1D and 2D cells are skipped with one warning that says
  * how many; blocks with no 3D cell (polydata, grids of such cells only)
  * are skipped with one warning that counts them. Point scalars are interpolated linearly in each tet; cell
  * scalars are constant per cell (each tet's four values equal). A vector
@@ -60,7 +62,7 @@ class vtkPiecewiseFunction;
 class vtkScalarsToColors;
 class vtkDataArray;
 class vtkDataObjectTree;
-class vtkUnstructuredGrid;
+class vtkDataSet;
 class vtkPolyData;
 class vtkMultiProcessController;
 class vtkPBVRKeptMesh;
@@ -274,7 +276,10 @@ public:
   /// nullptr when none is named.
   static const char* ChosenArrayName(vtkInformation* chosen);
   /// Whether one of the grids has a point or cell array at all.
-  static bool AnyArray(const std::vector<vtkUnstructuredGrid*>& grids);
+  static bool AnyArray(const std::vector<vtkDataSet*>& grids);
+  /// The grids of an input this filter samples: the input itself, or its
+  /// tree's leaves with a 3D cell (or none), never polydata.
+  static std::vector<vtkDataSet*> SampledGrids(vtkDataObject* input);
 #endif
 
   /// Includes the transfer functions, so editing them re-executes the filter.

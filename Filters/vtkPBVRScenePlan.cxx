@@ -12,7 +12,7 @@
 #include "vtkPointData.h"
 #include "vtkScalarsToColors.h"
 #include "vtkSmartPointer.h"
-#include "vtkUnstructuredGrid.h"
+#include "vtkDataSet.h"
 
 extern "C"
 {
@@ -86,7 +86,7 @@ void vtkPBVRScenePlan::Reduce(vtkPBVRSamplingFilter* f, const std::vector<vtkPBV
   const bool wantRange = DefaultOpacity(f) || f->IsLayered();
   for (const vtkPBVRBlock& b : blocks)
   {
-    vtkUnstructuredGrid* g = b.Grid;
+    vtkDataSet* g = b.Grid;
     if (g && g->GetNumberOfPoints() > 0)
     {
       double box[6];

@@ -34,12 +34,12 @@ class vtkDataArray;
 class vtkPBVRSamplingFilter;
 class vtkPolyData;
 class vtkScalarsToColors;
-class vtkUnstructuredGrid;
+class vtkDataSet;
 
 /* One block of the input as the filter samples it. */
 struct vtkPBVRBlock
 {
-  vtkUnstructuredGrid* Grid = nullptr;
+  vtkDataSet* Grid = nullptr; /* vtkPBVRSampledGrid's */
   vtkPolyData* Output = nullptr;
   std::string Label;           /* how messages name it: "Block 3 'wall': ", "Input: " */
   vtkDataArray* Array = nullptr; /* the array to sample; nullptr: it has none */

@@ -27,7 +27,7 @@
 #include "vtkPolyData.h"
 #include "vtkRenderer.h"
 #include "vtkScalarsToColors.h"
-#include "vtkUnstructuredGrid.h"
+#include "vtkDataSet.h"
 #include "vtkVolume.h"
 
 #include <algorithm>
@@ -99,6 +99,9 @@ int vtkPBVRRepresentation::FillInputPortInformation(int, vtkInformation* info)
 {
   info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkPolyData");
   info->Append(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkUnstructuredGrid");
+  info->Append(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkImageData");
+  info->Append(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkRectilinearGrid");
+  info->Append(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkStructuredGrid");
   info->Append(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkCompositeDataSet");
   info->Set(vtkAlgorithm::INPUT_IS_OPTIONAL(), 1);
   return 1;
@@ -112,7 +115,7 @@ int vtkPBVRRepresentation::RequestData(
     ? vtkDataObject::GetData(inputVector[0], 0)
     : nullptr;
   /* A grid is sampled here; particles are shown as they are. */
-  this->SamplesGrid = !vtkPBVRLeaves<vtkUnstructuredGrid>(input).empty();
+  this->SamplesGrid = !vtkPBVRSamplingFilter::SampledGrids(input).empty();
   vtkDataObject* shown = input;
   if (this->SamplesGrid)
     shown = this->Sample(input) ? this->Sampler->GetOutputDataObject(0) : nullptr;

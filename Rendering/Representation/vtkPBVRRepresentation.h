@@ -1,10 +1,11 @@
 /**
  * @class   vtkPBVRRepresentation
  * @brief   ParaView's "PBVR" representation: particle-based volume
- *          rendering of an unstructured grid, or of the PBVR filter's
+ *          rendering of a grid, or of the PBVR filter's
  *          particles, by vtkPBVRParticleMapper.
  *
- * On a vtkUnstructuredGrid (or a tree of them: a multiblock, a partitioned
+ * On a grid (a vtkUnstructuredGrid, vtkImageData, vtkRectilinearGrid or
+ * vtkStructuredGrid, or a tree of them: a multiblock, a partitioned
  * dataset or collection) it samples the
  * grid itself with an internal vtkPBVRSamplingFilter: the colour
  * array (ColorArrayName, the Coloring combo box) is the sampled array, the
@@ -52,7 +53,7 @@ class vtkPBVRParticleMapper;
 class vtkPBVRViewSampling;
 class vtkObject;
 class vtkPiecewiseFunction;
-class vtkUnstructuredGrid;
+class vtkDataSet;
 class vtkDoubleArray;
 class vtkPolyData;
 class vtkPVRenderView;
@@ -214,9 +215,9 @@ private:
   /* Samples the grid input; false with a message when it cannot. */
   bool Sample(vtkDataObject* input);
   /* Sample's steps. */
-  bool ChooseArray(const std::vector<vtkUnstructuredGrid*>& grids, std::string& name, int& association);
+  bool ChooseArray(const std::vector<vtkDataSet*>& grids, std::string& name, int& association);
   void WarnIfConstant(
-    const std::vector<vtkUnstructuredGrid*>& grids, const std::string& name, int association);
+    const std::vector<vtkDataSet*>& grids, const std::string& name, int association);
   void SetUpSampler(const std::string& name, int association);
   void ReadSampled(vtkDataObject* out);
   /* What the particles `shown` need before they are drawn: their bounds,

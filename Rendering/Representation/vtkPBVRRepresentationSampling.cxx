@@ -17,7 +17,7 @@
 #include "vtkPiecewiseFunction.h"
 #include "vtkPointData.h"
 #include "vtkPolyData.h"
-#include "vtkUnstructuredGrid.h"
+#include "vtkDataSet.h"
 
 #include <algorithm>
 #include <chrono>
@@ -45,10 +45,10 @@ bool vtkPBVRRepresentation::SamplingIsStale() const
 /* The array to sample (the one coloured by) and its association; false,
  * with a warning once, when there is nothing to sample. */
 bool vtkPBVRRepresentation::ChooseArray(
-  const std::vector<vtkUnstructuredGrid*>& grids, std::string& name, int& association)
+  const std::vector<vtkDataSet*>& grids, std::string& name, int& association)
 {
   vtkIdType cells = 0;
-  for (vtkUnstructuredGrid* g : grids)
+  for (vtkDataSet* g : grids)
     cells += g->GetNumberOfCells();
   vtkMultiProcessController* c = vtkMultiProcessController::GetGlobalController();
   const bool distributed = c && c->GetNumberOfProcesses() > 1;
@@ -76,10 +76,10 @@ bool vtkPBVRRepresentation::ChooseArray(
 
 /* A constant array has nothing to show: say so once. */
 void vtkPBVRRepresentation::WarnIfConstant(
-  const std::vector<vtkUnstructuredGrid*>& grids, const std::string& name, int association)
+  const std::vector<vtkDataSet*>& grids, const std::string& name, int association)
 {
   double lo = VTK_DOUBLE_MAX, hi = -VTK_DOUBLE_MAX;
-  for (vtkUnstructuredGrid* g : grids)
+  for (vtkDataSet* g : grids)
   {
     vtkDataSetAttributes* attributes = association == vtkDataObject::FIELD_ASSOCIATION_CELLS
       ? static_cast<vtkDataSetAttributes*>(g->GetCellData())
@@ -137,7 +137,7 @@ void vtkPBVRRepresentation::ReadSampled(vtkDataObject* out)
 
 bool vtkPBVRRepresentation::Sample(vtkDataObject* input)
 {
-  const std::vector<vtkUnstructuredGrid*> grids = vtkPBVRLeaves<vtkUnstructuredGrid>(input);
+  const std::vector<vtkDataSet*> grids = vtkPBVRSamplingFilter::SampledGrids(input);
   std::string name;
   int association = vtkDataObject::FIELD_ASSOCIATION_POINTS;
   if (!this->ChooseArray(grids, name, association))
