@@ -142,6 +142,18 @@ if(PBVR_PARAVIEW)
     FAIL_REGULAR_EXPRESSION "PBVR_GUI_FAIL;Traceback;Success =  false;event FAILED;Couldn.t find object")
 endif()
 
+# Structured data as input (test_structured.py): ParaView's Wavelet as image
+# data, a structured and a rectilinear grid, each against its cells
+# tetrahedralised and against ParaView's Volume; in the GUI, a Wavelet
+# source, Apply and PBVR picked by XML playback (gui_structured.xml).
+if(PBVR_PVPYTHON)
+  add_test(NAME structured
+    COMMAND ${PBVR_PVPYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/test_structured.py
+            $<TARGET_FILE:PBVR> ${CMAKE_CURRENT_BINARY_DIR}/structured)
+  set_tests_properties(structured PROPERTIES TIMEOUT 120 LABELS render
+    PASS_REGULAR_EXPRESSION "PBVR_STRUCTURED_OK" FAIL_REGULAR_EXPRESSION "FAIL ;Traceback")
+endif()
+
 # The GUI tests that open a mesh: on SPX where PBVR_DATA_DIR has it (gui.NAME)
 # and always on the synthetic mesh, peak-16.vtu (gui.NAME.synthetic), each
 # with its own baseline where it compares with one.
