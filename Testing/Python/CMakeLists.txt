@@ -153,6 +153,16 @@ if(PBVR_PVPYTHON)
   set_tests_properties(structured PROPERTIES TIMEOUT 120 LABELS render
     PASS_REGULAR_EXPRESSION "PBVR_STRUCTURED_OK" FAIL_REGULAR_EXPRESSION "FAIL ;Traceback")
 endif()
+if(PBVR_PARAVIEW)
+  configure_file(gui_structured.xml.in gui_structured.xml @ONLY)
+  add_test(NAME gui.structured
+    COMMAND ${PBVR_PARAVIEW} --dr --plugin-search-paths=$<TARGET_FILE_DIR:PBVR> --plugins=PBVR
+            --test-script=${CMAKE_CURRENT_BINARY_DIR}/gui_structured.xml --exit)
+  set_tests_properties(gui.structured PROPERTIES TIMEOUT 300 LABELS gui
+    ENVIRONMENT "PBVR_GUI_DIR=${CMAKE_CURRENT_BINARY_DIR}/gui_structured"
+    PASS_REGULAR_EXPRESSION "PBVR_GUI_STRUCTURED_OK"
+    FAIL_REGULAR_EXPRESSION "PBVR_GUI_FAIL;Traceback;Success =  false;event FAILED;Couldn.t find object")
+endif()
 
 # The GUI tests that open a mesh: on SPX where PBVR_DATA_DIR has it (gui.NAME)
 # and always on the synthetic mesh, peak-16.vtu (gui.NAME.synthetic), each
