@@ -8,6 +8,7 @@
 #include "vtkFloatArray.h"
 #include "vtkGenericCell.h"
 #include "vtkIdList.h"
+#include "vtkMatrix3x3.h"
 #include "vtkImageData.h"
 #include "vtkNew.h"
 #include "vtkPointSet.h"
@@ -174,29 +175,46 @@ bool LinearTets(vtkDataSet* grid, std::vector<int64_t>& tets, std::vector<vtkIdT
   return true;
 }
 
-/* What the conversion reads of the grid: the points, the cells and their
- * types (the grid's own MTime moves on without them changing, under
- * ParaView); of image data and rectilinear grids, their own MTime (extent,
- * origin, spacing) and coordinates, not their arrays'. */
+/* What the conversion reads of the grid's arrays: the points, the cells and
+ * their types, a rectilinear grid's axes (the grid's own MTime moves on
+ * without them changing, under ParaView: the pipeline touches structured
+ * data's own MTime at every execution). */
 vtkMTimeType GridTimeOf(vtkDataSet* g)
 {
+  vtkMTimeType t = 0;
   if (auto ps = vtkPointSet::SafeDownCast(g))
   {
-    vtkMTimeType t = ps->GetPoints() ? ps->GetPoints()->GetMTime() : 0;
+    t = ps->GetPoints() ? ps->GetPoints()->GetMTime() : 0;
     t = std::max(t, ps->GetPoints() ? ps->GetPoints()->GetData()->GetMTime() : 0);
-    if (auto sg = vtkStructuredGrid::SafeDownCast(g))
-      t = std::max(t, sg->vtkObject::GetMTime()); /* its extent and blanking */
-    auto ug = vtkUnstructuredGrid::SafeDownCast(g);
-    if (!ug)
-      return t;
-    t = std::max(t, ug->GetCells() ? ug->GetCells()->GetMTime() : 0);
-    return std::max(t, ug->GetCellTypesArray() ? ug->GetCellTypesArray()->GetMTime() : 0);
   }
-  vtkMTimeType t = g->vtkObject::GetMTime();
+  if (auto ug = vtkUnstructuredGrid::SafeDownCast(g))
+  {
+    t = std::max(t, ug->GetCells() ? ug->GetCells()->GetMTime() : 0);
+    t = std::max(t, ug->GetCellTypesArray() ? ug->GetCellTypesArray()->GetMTime() : 0);
+  }
   if (auto rg = vtkRectilinearGrid::SafeDownCast(g))
     for (vtkDataArray* axis : { rg->GetXCoordinates(), rg->GetYCoordinates(), rg->GetZCoordinates() })
       t = std::max(t, axis ? axis->GetMTime() : 0);
   return t;
+}
+
+/* The rest of what the conversion reads of structured data, by value: its
+ * extent, and image data's origin, spacing and direction; empty for other
+ * data sets. */
+std::vector<double> StructureOf(vtkDataSet* g)
+{
+  int extent[6];
+  if (!StructuredExtent(g, extent))
+    return {};
+  std::vector<double> structure(extent, extent + 6);
+  if (auto image = vtkImageData::SafeDownCast(g))
+  {
+    structure.insert(structure.end(), image->GetOrigin(), image->GetOrigin() + 3);
+    structure.insert(structure.end(), image->GetSpacing(), image->GetSpacing() + 3);
+    const double* direction = image->GetDirectionMatrix()->GetData();
+    structure.insert(structure.end(), direction, direction + 9);
+  }
+  return structure;
 }
 
 std::string MissingPoint(size_t npoints)
@@ -247,7 +265,8 @@ vtkDataSet* vtkPBVRSampledGrid(vtkDataObject* data, bool alone)
 
 bool vtkPBVRKeptMesh::MadeFrom(const vtkPBVRMeshSource& s) const
 {
-  return this->Grid == s.Grid && this->GridTime == GridTimeOf(s.Grid) && this->Array == s.Array &&
+  return this->Grid == s.Grid && this->GridTime == GridTimeOf(s.Grid) &&
+    this->Structure == StructureOf(s.Grid) && this->Array == s.Array &&
     this->ArrayTime == s.Array->GetMTime() && this->Component == ComponentRead(s) &&
     this->CellScalars == s.CellScalars;
 }
@@ -370,6 +389,7 @@ std::unique_ptr<vtkPBVRKeptMesh> vtkPBVRKeptMesh::Make(
   auto m = std::unique_ptr<vtkPBVRKeptMesh>(new vtkPBVRKeptMesh);
   m->Grid = s.Grid;
   m->GridTime = GridTimeOf(s.Grid);
+  m->Structure = StructureOf(s.Grid);
   m->Array = s.Array;
   m->ArrayTime = s.Array->GetMTime();
   m->Component = ComponentRead(s);

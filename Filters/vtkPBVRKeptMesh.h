@@ -90,6 +90,7 @@ private:
   const void* Grid = nullptr;
   const void* Array = nullptr;
   vtkMTimeType GridTime = 0, ArrayTime = 0;
+  std::vector<double> Structure; /* structured data's extent (image data's origin, spacing, direction) */
   int Component = 0;
   bool CellScalars = false;
 };

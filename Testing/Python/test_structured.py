@@ -13,7 +13,9 @@ image's axes), each coloured by RTData:
   - its PBVR picture is ParaView's Volume on the same data (its default
     mapper for the type: the smart mapper's ray caster on image data and
     rectilinear grids, projected tetrahedra on a structured grid) within
-    MAX_RMSE_VOLUME, pixel by pixel.
+    MAX_RMSE_VOLUME, pixel by pixel;
+  - the PBVR filter on it (Exact, R = 1, P = 64) converts the mesh once: an
+    opacity edit reuses it (PBVRMeshReused), a new extent converts it again.
 Every picture: Exact, R = 144, no budget, the same opacity function
 (0 to 0.4 over the range), Cool to Warm, unit distance 1, shading off, the
 same camera, 256 x 256 over black. Prints PASS or FAIL lines with the RMSE
@@ -129,6 +131,32 @@ for name, shown in (("image", wavelet), ("structured", structured), ("rectilinea
     volume, _, _ = picture(shown, "Volume", name + "-volume")
     e = rmse(pbvr, volume)
     check(e <= MAX_RMSE_VOLUME, "%s: PBVR against ParaView's Volume: RMSE %.4f <= %.2f" % (name, e, MAX_RMSE_VOLUME))
+
+
+
+def mesh_reused(sampler):
+    return servermanager.Fetch(sampler).GetFieldData().GetArray("PBVRMeshReused").GetValue(0)
+
+
+for name, shown in (("image", wavelet), ("structured", structured), ("rectilinear", rectilinear)):
+    opacity = CreatePiecewiseFunction(Points=[lo, 0, 0.5, 0, hi, 0.4, 0.5, 0])
+    sampler = PBVRLayeredSampling(Input=shown, Scalars=["POINTS", "RTData"], SamplingMethod="Exact", RepeatLevel=1,
+                                  ImageResolution=64, OpacityFunction=opacity)
+    first = mesh_reused(sampler)
+    opacity.Points = [lo, 0, 0.5, 0, hi, 0.2, 0.5, 0]
+    edited = mesh_reused(sampler)
+    wavelet.WholeExtent = [-10, 10, -10, 10, -10, 9]
+    if shown is rectilinear:
+        rectilinear.RequestInformationScript = "from paraview import util\n" \
+            "util.SetOutputWholeExtent(self, [-10, 10, -10, 10, -10, 9])"
+    resized = mesh_reused(sampler)
+    wavelet.WholeExtent = EXTENT
+    if shown is rectilinear:
+        rectilinear.RequestInformationScript = "from paraview import util\nutil.SetOutputWholeExtent(self, %r)" % EXTENT
+    check((first, edited, resized) == (0, 1, 0), "%s: the filter converts the mesh once, keeps it through an "
+          "opacity edit and converts it again for a new extent (PBVRMeshReused %d, %d, %d)"
+          % (name, first, edited, resized))
+    Delete(sampler)
 
 Delete(view)
 print("FAILED" if failures else "PBVR_STRUCTURED_OK")
