@@ -323,7 +323,6 @@ private:
   void ReadSceneGrey(vtkOpenGLRenderWindow* win, const Frame& f);
   std::vector<double> RefinementKey(const Frame& f, vtkDataObject* input, int path);
   void UpdateNoise(vtkOpenGLRenderWindow* win, const Frame& f);
-  double RefinedFraction() const;
   double AllRanks(double value, int op) const;
   // The OpenGL path and selection (vtkPBVRParticleMapperGL.cxx).
   bool UpdateLookupTexture(vtkOpenGLRenderWindow* win);

@@ -150,24 +150,6 @@ void vtkPBVRParticleMapper::UpdateNoise(vtkOpenGLRenderWindow* win, const Frame&
   const bool converged =
     P.Passes >= MinimumRefinedPasses && P.Noise >= 0.0 && P.Noise <= this->NoiseTarget;
   P.Refining = !converged && !P.Failed && P.Passes < this->MaximumPasses && P.Source;
-  this->UpdateProgress(this->RefinedFraction());
-}
-
-/* How far the refinement is, 0 .. 1 (the progress reported): the passes
- * drawn over those the noise asks for (it falls as 1 / sqrt(passes)) or
- * MaximumPasses, whichever is fewer; 1 when finished. */
-double vtkPBVRParticleMapper::RefinedFraction() const
-{
-  const Internals::Refinement& P = this->Impl->Refine;
-  if (!P.Refining)
-    return 1.0;
-  double wanted = std::max(double(MinimumRefinedPasses), double(this->MaximumPasses));
-  if (P.Noise > 0.0 && this->NoiseTarget > 0.0 && P.Passes >= MinimumRefinedPasses)
-  {
-    const double ratio = P.Noise / this->NoiseTarget;
-    wanted = std::min(wanted, P.Passes * ratio * ratio);
-  }
-  return std::min(0.99, P.Passes / std::max(1.0, wanted));
 }
 
 /* The passes of the next chunk: about PassChunkParticles, at most up to
@@ -273,7 +255,6 @@ void vtkPBVRParticleMapper::StartRefinement(vtkOpenGLRenderWindow* win, size_t p
   P.Failed = false;
   P.History.clear();
   P.Count++;
-  this->SetProgressText("PBVR: progressive passes");
   if (P.Path == OPENGL)
     this->ClearSumsGL(win);
   if (I.Ranks.Frame && this->CompositePasses)

@@ -36,14 +36,12 @@ vtkStandardNewMacro(vtkPBVRRepresentation);
 
 namespace
 {
-/* The sampler's progress, and the mapper's progressive passes', as this
- * representation's (ParaView's progress bar). */
-void ForwardProgress(vtkObject* caller, unsigned long, void* self, void* data)
+/* The sampler's progress as this representation's (ParaView's progress bar).
+ * Not the mapper's: ParaView's progress handler runs the GUI's events, and
+ * in the middle of a frame that leaves the OpenGL state out of step. */
+void ForwardProgress(vtkObject*, unsigned long, void* self, void* data)
 {
-  auto* me = static_cast<vtkPBVRRepresentation*>(self);
-  auto* from = vtkAlgorithm::SafeDownCast(caller);
-  me->SetProgressText(from ? from->GetProgressText() : nullptr);
-  me->UpdateProgress(*static_cast<double*>(data));
+  static_cast<vtkPBVRRepresentation*>(self)->UpdateProgress(*static_cast<double*>(data));
 }
 
 /* A shallow copy of what is shown, in a form a multiblock's block can be:
@@ -80,7 +78,6 @@ vtkPBVRRepresentation::vtkPBVRRepresentation()
   progress->SetCallback(ForwardProgress);
   progress->SetClientData(this);
   this->Sampler->AddObserver(vtkCommand::ProgressEvent, progress);
-  this->Mapper->AddObserver(vtkCommand::ProgressEvent, progress);
   this->SetUpRefinement();
   vtkMath::UninitializeBounds(this->DataBounds);
 }

@@ -12,7 +12,7 @@ default; the OpenGL path sums in float on the GPU), 128 x 128:
   - a camera move starts again from the kept passes and finishes again;
   - with the default Noise Target the passes stop where the noise left is
     at most the target (or at RepeatLevel), and the noise falls with the
-    passes; the representation reports their progress, ending at 1;
+    passes;
   - memory does not grow with R: RepeatLevel 4096 (1024 on the OpenGL
     path) drawn progressively holds at most 200 MiB more than RepeatLevel
     24 did (a chunk of passes; kept, the 4096 passes would take 2 GiB).
@@ -134,19 +134,10 @@ moved = shot(view, "moved")
 check(info(display, "DrawnPasses") == 24 and np.abs(moved - one_shot).max() > 0,
       "a camera move draws the 24 passes again, of the new view (%d)" % info(display, "DrawnPasses"))
 
-# The default target: stops at the target (after 16 passes at least) or at R;
-# the representation reports the passes' progress as it goes.
-progress = []
-representation = display.GetClientSideObject().GetActiveRepresentation()  # the PBVR one
-representation.AddObserver("ProgressEvent", lambda obj, event: progress.append(
-    (obj.GetProgress(), obj.GetProgressText())))
+# The default target: stops at the target (after 16 passes at least) or at R.
 display.RepeatLevel = 1024
 display.NoiseTarget = 3.0
 Render(view)
-refining = [p for p, text in progress if text == "PBVR: progressive passes"]
-check(len(refining) >= 2 and refining[-1] == 1.0 and all(0 <= p <= 1 for p in refining) and
-      any(0 < p < 1 for p in refining),
-      "the passes' progress reported, rising to 1 (%s)" % ["%.2f" % p for p in refining][:8])
 drawn, noise = info(display, "DrawnPasses"), info(display, "NoiseLeft")
 check(16 <= drawn and (noise <= 3.0 or drawn == 1024),
       "Noise Target 3: %d passes drawn, noise left %.2f levels" % (drawn, noise))
