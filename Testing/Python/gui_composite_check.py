@@ -11,26 +11,14 @@ shell captures print), which ctest matches."""
 import os
 import sys
 
-import numpy
 from paraview.simple import *
-from vtkmodules.util.numpy_support import vtk_to_numpy
-from vtkmodules.vtkIOImage import vtkPNGReader
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))  # run by runpy from the shell
+from pbvr_gui_shot import finish, lit, rmse, shot, write  # noqa: E402
 
 MIN_FILLED = 0.02
 MAX_RMSE = 1.0
-out = os.environ["PBVR_GUI_DIR"]
-os.makedirs(out, exist_ok=True)
-write = sys.__stdout__.write
 failures = []
-
-
-def shot(name):
-    path = os.path.join(out, name)
-    SaveScreenshot(path, view, ImageResolution=[400, 400])
-    r = vtkPNGReader()
-    r.SetFileName(path)
-    r.Update()
-    return vtk_to_numpy(r.GetOutput().GetPointData().GetScalars())[:, :3].astype(float)
 
 
 view = GetActiveView()
@@ -42,8 +30,8 @@ if not data or not data.IsA("vtkPartitionedDataSetCollection") or display.Repres
                                                       display.Representation if display else None))
 else:
     display.SetScalarBarVisibility(view, False)
-    picture = shot("gui-composite-vtpc.png")
-    filled = (numpy.abs(picture - picture[0]).max(axis=1) > 8).mean()
+    picture = shot(view, "gui-composite-vtpc.png")
+    filled = lit(picture)
     if filled <= MIN_FILLED:
         failures.append("the picture is empty (%.3f of the pixels differ from the background)" % filled)
     grid = XMLUnstructuredGridReader(FileName=[os.path.join(os.path.dirname(source.FileName[0]), "peak-16.vtu")])
@@ -52,13 +40,9 @@ else:
     ColorBy(plain, ("POINTS", "scalar"))
     plain.SetRepresentationType("PBVR")
     Render(view)  # sampled at the view's size first, as the .vtpc was
-    one = shot("gui-composite-vtu.png")
-    rmse = float(numpy.sqrt(((picture - one) ** 2).mean()))
-    write("the .vtpc picture: %.1f %% of the pixels lit, RMSE %.3f levels against the grid's\n" % (100 * filled, rmse))
-    if rmse > MAX_RMSE:
-        failures.append("RMSE %.3f levels against the plain grid's picture, above %.1f" % (rmse, MAX_RMSE))
-for f in failures:
-    write("PBVR_GUI_FAIL %s\n" % f)
-if not failures:
-    write("PBVR_GUI_COMPOSITE_OK\n")
-sys.__stdout__.flush()
+    one = shot(view, "gui-composite-vtu.png")
+    rmse_levels = rmse(picture, one)
+    write("the .vtpc picture: %.1f %% of the pixels lit, RMSE %.3f levels against the grid's\n" % (100 * filled, rmse_levels))
+    if rmse_levels > MAX_RMSE:
+        failures.append("RMSE %.3f levels against the plain grid's picture, above %.1f" % (rmse_levels, MAX_RMSE))
+finish(failures, "PBVR_GUI_COMPOSITE_OK")

@@ -13,26 +13,14 @@ shell captures print), which ctest matches."""
 import os
 import sys
 
-import numpy
 from paraview.simple import *
-from vtkmodules.util.numpy_support import vtk_to_numpy
-from vtkmodules.vtkIOImage import vtkPNGReader
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))  # run by runpy from the shell
+from pbvr_gui_shot import finish, lit, rmse, shot, write  # noqa: E402
 
 MIN_FILLED = 0.02
 MAX_RMSE = 1.0
-out = os.environ["PBVR_GUI_DIR"]
-os.makedirs(out, exist_ok=True)
-write = sys.__stdout__.write
 failures = []
-
-
-def shot(name):
-    path = os.path.join(out, name)
-    SaveScreenshot(path, view, ImageResolution=[400, 400])
-    r = vtkPNGReader()
-    r.SetFileName(path)
-    r.Update()
-    return vtk_to_numpy(r.GetOutput().GetPointData().GetScalars())[:, :3].astype(float)
 
 
 view = GetActiveView()
@@ -45,8 +33,8 @@ if not data or not data.IsA("vtkImageData") or display.Representation != "PBVR" 
         data.GetClassName() if data else None, display.Representation if display else None, coloured))
 else:
     display.SetScalarBarVisibility(view, False)
-    picture = shot("gui-structured-wavelet.png")
-    filled = (numpy.abs(picture - picture[0]).max(axis=1) > 8).mean()
+    picture = shot(view, "gui-structured-wavelet.png")
+    filled = lit(picture)
     if filled <= MIN_FILLED:
         failures.append("the picture is empty (%.3f of the pixels differ from the background)" % filled)
     # The particles of a grid coloured after PBVR is picked are sized for the
@@ -60,7 +48,7 @@ else:
     ColorBy(shown, ("POINTS", "RTData"))
     shown.SetRepresentationType("PBVR")
     Render(view)
-    picture = shot("gui-structured-wavelet-again.png")
+    picture = shot(view, "gui-structured-wavelet-again.png")
     tets = Tetrahedralize(Input=source)
     Hide(source, view)
     unit = shown.ScalarOpacityUnitDistance
@@ -71,14 +59,10 @@ else:
     # root of the cell count, 5 tets a hexahedron: the Wavelet's, as Volume's.
     shown.ScalarOpacityUnitDistance = unit
     Render(view)
-    same = shot("gui-structured-tets.png")
-    rmse = float(numpy.sqrt(((picture - same) ** 2).mean()))
+    same = shot(view, "gui-structured-tets.png")
+    rmse_levels = rmse(picture, same)
     write("the Wavelet's picture: %.1f %% of the pixels lit; a second Wavelet's, RMSE %.3f levels against its tets'\n"
-          % (100 * filled, rmse))
-    if rmse > MAX_RMSE:
-        failures.append("RMSE %.3f levels against the tetrahedralised Wavelet's picture, above %.1f" % (rmse, MAX_RMSE))
-for f in failures:
-    write("PBVR_GUI_FAIL %s\n" % f)
-if not failures:
-    write("PBVR_GUI_STRUCTURED_OK\n")
-sys.__stdout__.flush()
+          % (100 * filled, rmse_levels))
+    if rmse_levels > MAX_RMSE:
+        failures.append("RMSE %.3f levels against the tetrahedralised Wavelet's picture, above %.1f" % (rmse_levels, MAX_RMSE))
+finish(failures, "PBVR_GUI_STRUCTURED_OK")
