@@ -379,7 +379,10 @@ bool vtkPBVRParticleMapper::DrawPasses(
   if (!(path == CPU ? this->DrawPassesCPU(win, f, passes) : this->DrawPassesGL(win, f, passes)))
     return false;
   if (this->Impl->Ranks.Frame && path == OPENGL)
+  {
+    this->SceneDepthOnHost(win, f); /* which pixels this rank shows */
     this->KeepShownPixelsGL(win, f);
+  }
   return true;
 }
 

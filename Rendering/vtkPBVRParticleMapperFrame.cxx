@@ -80,12 +80,12 @@ void vtkPBVRParticleMapper::UploadSums(vtkOpenGLRenderWindow* win, int w, int h)
 void vtkPBVRParticleMapper::KeepShownPixelsGL(vtkOpenGLRenderWindow* win, const Frame& f,
   std::vector<float>* wholeSum, std::vector<float>* wholeDepthSum)
 {
-  /* The GPU's sums, read back, zeroed where another rank shows the pixel,
-   * and uploaded again (a few milliseconds a frame, under MPI only); the
-   * whole sums as read into wholeSum and wholeDepthSum when given. */
+  /* The GPU's sums, read back, zeroed where another rank shows the pixel
+   * (SceneDepthOnHost said which, earlier in the frame), and uploaded again
+   * (a few milliseconds a frame, under MPI only); the whole sums as read
+   * into wholeSum and wholeDepthSum when given. */
   Internals& I = *this->Impl;
   const size_t pixels = static_cast<size_t>(f.Width) * f.Height;
-  this->SceneDepthOnHost(win, f);
   I.Sums.HostSum.resize(4 * pixels);
   I.Sums.HostDepthSum.resize(pixels);
   win->GetState()->vtkglPixelStorei(GL_PACK_ALIGNMENT, 4);

@@ -271,7 +271,7 @@ void vtkPBVRParticleMapper::FinishRefinedFrame(vtkOpenGLRenderWindow* win, const
   Internals::Refinement& P = I.Refine;
   if (P.Path == OPENGL)
   {
-    if (I.Ranks.Frame) /* the pixels this rank shows, the whole sums kept */
+    if (I.Ranks.Frame) /* the pixels it shows (shared at the frame's start), the whole sums kept */
       this->KeepShownPixelsGL(win, f, &P.WholeSum, &P.WholeDepthSum);
     return;
   }
