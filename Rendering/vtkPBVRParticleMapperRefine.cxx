@@ -342,7 +342,10 @@ bool vtkPBVRParticleMapper::DrawRefined(
     this->UpdateNoise(win, f);
   }
   const bool stepping = this->RefinementSeconds > 0.0;
-  for (bool frameEnds = false; P.Refining && !frameEnds;)
+  /* In steps, a refinement's first frame is the kept passes alone, shown at
+   * once (after a drag, the still picture without a step's wait); the next
+   * frames add the passes. */
+  for (bool frameEnds = stepping && !resume; P.Refining && !frameEnds;)
   {
     const int n = this->ChunkPasses();
     vtkNew<vtkTimerLog> chunkClock;
