@@ -343,8 +343,7 @@ bool vtkPBVRParticleMapper::DrawRefined(
   }
   const bool stepping = this->RefinementSeconds > 0.0;
   /* In steps, a refinement's first frame is the kept passes alone, shown at
-   * once (after a drag, the still picture without a step's wait); the next
-   * frames add the passes. */
+   * once (after a drag, no step's wait); the next frames add the passes. */
   for (bool frameEnds = stepping && !resume; P.Refining && !frameEnds;)
   {
     const int n = this->ChunkPasses();
