@@ -30,7 +30,8 @@ constexpr double SecondsPerHit = 20e-9;
 }
 
 vtkPBVRParallelScene vtkPBVRShareParallelScene(vtkMultiProcessController* c, vtkDataObject* own,
-  const double own_bounds[6], const char* scalars, double pixels, double framesPerChange, bool gpu)
+  const double own_bounds[6], const char* scalars, double pixels, double framesPerChange, bool gpu,
+  const vtkPBVRParallelRates& measured)
 {
   vtkPBVRParallelScene s;
   s.Ranks = c->GetNumberOfProcesses();
@@ -57,11 +58,16 @@ vtkPBVRParallelScene vtkPBVRShareParallelScene(vtkMultiProcessController* c, vtk
   }
   double sums[1] = { n }, total[1];
   c->AllReduce(sums, total, 1, vtkCommunicator::SUM_OP);
-  double maxes[12] = { n, bytes, R, pixels, framesPerChange, gpu ? 1.0 : 0.0, -lo[0], -lo[1], -lo[2],
-    hi[0], hi[1], hi[2] },
-         most[12];
-  c->AllReduce(maxes, most, 12, vtkCommunicator::MAX_OP);
+  double maxes[16] = { n, bytes, R, pixels, framesPerChange, gpu ? 1.0 : 0.0, -lo[0], -lo[1], -lo[2],
+    hi[0], hi[1], hi[2], -n, measured.GatherPerByte, measured.GatheredPerParticle,
+    measured.CompositedPerParticle },
+         most[16];
+  c->AllReduce(maxes, most, 16, vtkCommunicator::MAX_OP);
   const double* top = most + 9;
+  s.LeastOnOneRank = -most[12];
+  s.Rates.GatherPerByte = most[13];
+  s.Rates.GatheredPerParticle = most[14];
+  s.Rates.CompositedPerParticle = most[15];
   s.Particles = total[0];
   s.MostOnOneRank = most[0];
   s.BytesPerParticle = most[1];
@@ -81,15 +87,21 @@ vtkPBVRParallelScene vtkPBVRShareParallelScene(vtkMultiProcessController* c, vtk
 vtkPBVRParallelCost vtkPBVRParallelEstimate(const vtkPBVRParallelScene& s)
 {
   vtkPBVRParallelCost cost;
+  const vtkPBVRParallelRates& m = s.Rates;
   const double draw = s.GPU ? GpuSecondsPerParticle : CpuSecondsPerParticle;
-  /* A gather moves every other rank's particles to each rank; each then
-   * draws all of them. Compositing draws a rank's own on the CPU and moves
-   * each pass's hits: at most a hit a particle and a pixel a pass, shared
-   * among the ranks' bands. */
-  cost.Gather = GatherSecondsPerByte * s.BytesPerParticle * (s.Particles - s.MostOnOneRank);
-  cost.GatheredFrame = draw * s.Particles;
+  /* A gather moves every other rank's particles to each rank: the rank
+   * with the fewest receives the most, and every rank then reads and draws
+   * all of them. Compositing draws a rank's own on the CPU and moves each
+   * pass's hits: at most a hit a particle and a pixel a pass, shared among
+   * the ranks' bands. */
+  const double received = s.BytesPerParticle * (s.Particles - s.LeastOnOneRank);
+  cost.Gather = (m.GatherPerByte > 0 ? m.GatherPerByte : GatherSecondsPerByte) * received;
+  cost.GatheredFrame =
+    (m.GatheredPerParticle > 0 ? m.GatheredPerParticle : draw) * s.Particles;
   const double hits = std::min(s.Particles, s.Passes * s.Pixels);
-  cost.CompositedFrame = CpuSecondsPerParticle * s.MostOnOneRank + SecondsPerHit * hits / s.Ranks;
+  cost.CompositedFrame = m.CompositedPerParticle > 0
+    ? m.CompositedPerParticle * s.MostOnOneRank
+    : CpuSecondsPerParticle * s.MostOnOneRank + SecondsPerHit * hits / s.Ranks;
   return cost;
 }
 

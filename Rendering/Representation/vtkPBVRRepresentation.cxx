@@ -17,6 +17,7 @@
 #include "vtkPBVRGather.h"
 #include "vtkPBVRLeaves.h"
 #include "vtkPBVRParallelChoice.h"
+#include "vtkTimerLog.h"
 #include "vtkLogger.h"
 #include "vtkPBVRSamplingFilter.h"
 #include "vtkPBVRParticleMapper.h"
@@ -156,8 +157,9 @@ void vtkPBVRRepresentation::Prepare(vtkDataObject* shown)
     auto view = vtkPVView::SafeDownCast(this->GetView());
     const double pixels = view ? double(view->GetSize()[0]) * view->GetSize()[1] : 512.0 * 512.0;
     const bool gpu = this->Mapper->GetChosenRenderPath() == vtkPBVRParticleMapper::OPENGL;
-    const vtkPBVRParallelScene scene = vtkPBVRShareParallelScene(
-      c, shown, bounds, this->Mapper->GetColorArrayName(), pixels, this->FramesSinceChange, gpu);
+    const vtkPBVRParallelScene scene = vtkPBVRShareParallelScene(c, shown, bounds,
+      this->Mapper->GetColorArrayName(), pixels, this->FramesSinceChange, gpu, this->MeasuredRates);
+    this->LastScene = scene;
     const bool composite = vtkPBVRChooseComposite(
       this->ParallelRendering, this->GatherBudget * 1048576.0, scene, &this->LastParallelReason);
     this->LastParallelRendering = composite ? PBVR_PARALLEL_COMPOSITE : PBVR_PARALLEL_GATHER;
@@ -169,8 +171,42 @@ void vtkPBVRRepresentation::Prepare(vtkDataObject* shown)
     this->Mapper->SetCompositePasses(composite);
     this->Mapper->SetParticleBounds(scene.Bounds);
     if (!composite)
+    {
+      vtkNew<vtkTimerLog> clock;
+      clock->StartTimer();
       this->Gathered = vtkPBVRGatherParticles(c, shown, this->Mapper->GetColorArrayName());
+      clock->StopTimer();
+      this->GatherSeconds = clock->GetElapsedTime();
+    }
   }
+}
+
+/* Under MPI, after a frame: a gather's cost is its all-gather and the
+ * first frame's reading of every particle (over the bytes the busiest
+ * receiver received, as the model counts them); a frame that drew no
+ * more than the kept passes gives the drawing time a particle (of every
+ * particle gathered, of the most on a rank composited), scaled to all R
+ * passes. Frames that refined, and frames of particles not sampled here,
+ * are not measured. */
+void vtkPBVRRepresentation::MeasureFrame()
+{
+  const vtkPBVRParallelScene& s = this->LastScene;
+  if (this->LastParallelRendering == 0 || s.Particles <= 0)
+    return;
+  const double upload = this->Mapper->GetLastUploadSeconds();
+  const double received = s.BytesPerParticle * (s.Particles - s.LeastOnOneRank);
+  if (this->Gathered && this->GatherSeconds >= 0 && received > 0)
+    this->MeasuredRates.GatherPerByte = (this->GatherSeconds + upload) / received;
+  this->GatherSeconds = -1;
+  const int passes = this->Mapper->GetLastPassCount(), R = this->SampledRepeatLevel;
+  const double draw = this->Mapper->GetLastRenderSeconds() - upload;
+  if (passes < 1 || R < passes || !(draw > 0))
+    return;
+  const double perPass = draw * R / passes;
+  if (this->Gathered)
+    this->MeasuredRates.GatheredPerParticle = perPass / s.Particles;
+  else if (s.MostOnOneRank > 0)
+    this->MeasuredRates.CompositedPerParticle = perPass / s.MostOnOneRank;
 }
 
 void vtkPBVRRepresentation::OnRenderStart(vtkObject*, unsigned long, void* self, void*)

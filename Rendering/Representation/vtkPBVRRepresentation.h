@@ -44,6 +44,8 @@
 #include "vtkNew.h"
 #include "vtkSmartPointer.h"
 
+#include "vtkPBVRParallelChoice.h"
+
 #include <memory>
 #include <string>
 #include <vector>
@@ -259,6 +261,12 @@ private:
   double GatherBudget = 1024.0;    /* MiB a rank */
   int LastParallelRendering = 0;
   std::string LastParallelReason;
+  vtkPBVRParallelScene LastScene;  /* what the last choice weighed */
+  vtkPBVRParallelRates MeasuredRates; /* this rank's last gather and still frames */
+  double GatherSeconds = -1;       /* the last gather's, until its upload is measured */
+  /* After a frame under MPI: the gather's cost with its upload, and the
+   * frame's drawing time a particle, for the next choice. */
+  void MeasureFrame();
   int FramesSinceChange = 0;       /* frames drawn since the last data change */
   double ParticleCount = 0;        /* every rank's, at the last data change */
   double DataBounds[6];

@@ -107,6 +107,7 @@ void vtkPBVRRepresentation::StepRefinement(vtkPVRenderView* view)
 void vtkPBVRRepresentation::OnRenderEnd(vtkObject*, unsigned long, void* self, void*)
 {
   auto* me = static_cast<vtkPBVRRepresentation*>(self);
+  me->MeasureFrame();
   vtkRenderWindowInteractor* iren = GUIInteractor(vtkPVRenderView::SafeDownCast(me->GetView()));
   if (!iren || !me->Mapper->GetRefining() || me->RefineTimer != 0)
     return;

@@ -4,12 +4,14 @@ against composited, as a user runs it in pvbatch: CSV on stdout.
     mpiexec -np N pvbatch mpi_composite_bench.py PLUGIN CASE [options]
 
 CASE is "wavelet" (ParaView's Wavelet source on 64^3 points, split by
-extent among the ranks as ParaView does, tetrahedralised: 1.25 M tets) or a
+extent among the ranks as ParaView does, tetrahedralised: 1.25 M tets),
+"wavelet-corner" (the Wavelet on [0, 64]^3: its largest values, and nearly
+all the particles, on the rank holding the low corner) or a
 .pvtu of pbvr-make-mesh (its array "scalar"). The grid is shown with the
 PBVR representation, coloured by its array: Exact, R = --repeat (144), no
 particle budget, on a --size (512) square view, with a ramp of opacity over
 the array's range from 0 to --alpha (0.023: about 9.5 M particles on the
-Wavelet). Then --runs (5) opacity edits (the ramp's top moved between
+Wavelet), starting at --ramp-from (a fraction of the range, default 0). Then --runs (5) opacity edits (the ramp's top moved between
 alpha and 1.04 alpha, so each is a data change: sampling and drawing
 again), each timed to the next still picture, and as many still frames
 without a change. --mode forces Parallel Rendering (Automatic, Gather or
@@ -43,6 +45,7 @@ size = int(option(args, "--size", "512"))
 repeat = int(option(args, "--repeat", "144"))
 unit = float(option(args, "--unit-distance", "0"))
 alpha = float(option(args, "--alpha", "0.023"))
+ramp_from = float(option(args, "--ramp-from", "0"))
 header = "--no-header" not in args
 args = [a for a in args if a != "--no-header"]
 if len(args) != 2:
@@ -53,11 +56,12 @@ ranks = sm.vtkProcessModule.GetProcessModule().GetNumberOfLocalPartitions()
 threads = int(os.environ.get("OMP_NUM_THREADS", os.cpu_count()))
 
 t0 = time.perf_counter()
-if case == "wavelet":
-    source, array = Wavelet(WholeExtent=[-32, 31, -32, 31, -32, 31]), "RTData"
+wavelets = {"wavelet": [-32, 31] * 3, "wavelet-corner": [0, 64] * 3}
+if case in wavelets:
+    source, array = Wavelet(WholeExtent=wavelets[case]), "RTData"
 else:
     source, array = XMLPartitionedUnstructuredGridReader(FileName=[case]), "scalar"
-grid = Tetrahedralize(Input=source) if case == "wavelet" else source
+grid = Tetrahedralize(Input=source) if case in wavelets else source
 view = CreateRenderView()
 view.ViewSize = [size, size]
 view.OrientationAxesVisibility = 0
@@ -68,7 +72,9 @@ lut = GetColorTransferFunction(array)
 lut.RescaleTransferFunction(lo, hi)
 pwf = GetOpacityTransferFunction(array)
 top = [alpha, alpha * 1.04]
-pwf.Points = [lo, 0.0, 0.5, 0.0, hi, top[0], 0.5, 0.0]
+start = lo + ramp_from * (hi - lo)
+ramp = lambda a: ([lo, 0.0, 0.5, 0.0] if start > lo else []) + [start, 0.0, 0.5, 0.0, hi, a, 0.5, 0.0]
+pwf.Points = ramp(top[0])
 display.SetRepresentationType("PBVR")
 display.SamplingMethod = "Exact"
 display.RepeatLevel = repeat
@@ -88,7 +94,7 @@ def info(name):
 
 edits, frames, sampling, drawing = [], [], [], []
 for k in range(runs):
-    pwf.Points = [lo, 0.0, 0.5, 0.0, hi, top[(k + 1) % 2], 0.5, 0.0]
+    pwf.Points = ramp(top[(k + 1) % 2])
     t0 = time.perf_counter()
     Render(view)
     edits.append(time.perf_counter() - t0)

@@ -268,6 +268,15 @@ if(PBVR_PVPYTHON AND PBVR_PVBATCH AND PBVR_MPIEXEC)
     PASS_REGULAR_EXPRESSION "PBVR_MPI_PROGRESSIVE_OK" FAIL_REGULAR_EXPRESSION "FAIL ;Traceback")
 endif()
 
+# Automatic Parallel Rendering where one rank holds nearly every particle.
+if(PBVR_PVPYTHON AND PBVR_PVBATCH AND PBVR_MPIEXEC)
+  add_test(NAME mpi.parallel_choice
+    COMMAND ${PBVR_PVPYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/test_mpi_parallel_choice.py
+            $<TARGET_FILE:PBVR> ${PBVR_MPIEXEC} ${PBVR_PVBATCH})
+  set_tests_properties(mpi.parallel_choice PROPERTIES TIMEOUT 300 LABELS mpi
+    PASS_REGULAR_EXPRESSION "PBVR_MPI_PARALLEL_CHOICE_OK" FAIL_REGULAR_EXPRESSION "FAIL ;Traceback")
+endif()
+
 # Bad input: the errors and warnings a user gets, asserted by their text.
 if(PBVR_PVPYTHON)
   add_test(NAME filter.bad_input
