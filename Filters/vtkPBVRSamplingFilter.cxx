@@ -496,46 +496,6 @@ bool vtkPBVRSamplingFilter::SampleBlocks(std::vector<vtkPBVRBlock>& blocks)
   return true;
 }
 
-vtkSmartPointer<vtkDataObject> vtkPBVRSamplingFilter::SamplePasses(int first, int count)
-{
-  const auto method = static_cast<pbvr_method>(this->SamplingMethod);
-  if (!this->Plan || method == PBVR_LAYERED_PAPER || first < 0 || count < 1 ||
-    first + count > 65536)
-    return nullptr;
-  auto passes = vtkSmartPointer<vtkMultiBlockDataSet>::New();
-  if (this->Plan->Cells == 0)
-    return passes; /* no cells here (a rank without pieces): no particles */
-  vtkPBVRScenePlan& plan = *this->Plan;
-  const int keptR = plan.RepeatLevel;
-  plan.RepeatLevel = count; /* what the packing and the record read as R */
-  bool ok = true;
-  for (size_t i = 0; i < this->Meshes->Size() && ok; ++i)
-  {
-    vtkNew<vtkPolyData> out;
-    passes->SetBlock(static_cast<unsigned int>(i), out);
-    vtkPBVRKeptMesh* m = this->Meshes->At(i);
-    if (!m)
-      continue;
-    pbvr_params p = this->CoreParams(method, count);
-    p.first_pass = first;
-    p.point_gradients = this->PointGradientsOf(m);
-    vtkPBVRBlockRecord record;
-    pbvr_particles parts;
-    ok = pbvr_sample(&m->Mesh, &plan.Table, &p, &parts, &record.Stats) == PBVR_OK;
-    if (!ok)
-      break;
-    const std::vector<vtkIdType> offsets =
-      vtkPBVRPackParticles(parts, plan, this->MapColors, this->NumberOfThreads, out);
-    record.Method = pbvr_method_label(method);
-    record.Tets = static_cast<vtkIdType>(m->Mesh.ncells);
-    record.RequestedRepeatLevel = count;
-    record.Seed = this->Seed;
-    vtkPBVRRecordParticles(plan, record, offsets, out);
-  }
-  plan.RepeatLevel = keptR;
-  return ok ? passes : nullptr;
-}
-
 int vtkPBVRSamplingFilter::RequestData(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {

@@ -69,6 +69,11 @@ struct vtkPBVRScenePlan
   /* 6. */
   int RepeatLevel = 0; /* R used: the filter's, or lower to fit its ParticleBudget */
   int Coarsening = 0;  /* levels the budget coarsened camera-sized particles by */
+  /* 7. Each block's n (and N_in, layered) per cell, written by the first
+   * run of further passes (SamplePasses) and read by the next ones
+   * (pbvr_params.cell_n). */
+  std::vector<std::vector<float>> PassN;
+  std::vector<std::vector<uint32_t>> PassNIn;
 
   /* Levels of particle sides (1 unless Sized), and the side of level k (0: coarsest). */
   int Levels() const { return this->Sized ? this->Sizing.level_max - this->Sizing.level_min + 1 : 1; }

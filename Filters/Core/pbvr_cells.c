@@ -67,6 +67,21 @@ void pbvr_scratch_free(scratch* s)
   free(s->pass_count);
 }
 
+/* The key from the mesh's keys or index, or from the cell's points v. */
+static uint64_t key_of(const pbvr_mesh* m, size_t c, const double v[4][3])
+{
+  if (m->cell_keys)
+    return m->cell_keys[c];
+  if (m->index)
+  {
+    const int64_t* ids = m->tets + 4 * c;
+    const uint64_t h[4] = { m->index->point_keys[ids[0]], m->index->point_keys[ids[1]],
+      m->index->point_keys[ids[2]], m->index->point_keys[ids[3]] };
+    return pbvr_cell_key(h);
+  }
+  return pbvr_cell_key_from_points(v);
+}
+
 int pbvr_cell_load(const run_context* ctx, size_t c, pbvr_tet* tet, uint64_t* key)
 {
   double v[4][3], S[4];
@@ -74,18 +89,18 @@ int pbvr_cell_load(const run_context* ctx, size_t c, pbvr_tet* tet, uint64_t* ke
   if (!pbvr_mesh_cell(ctx->mesh, c, v, S))
     return 0;
   pbvr_tet_setup(tet, v, S, ctx->table->range_min, ctx->inv_width);
+  *key = key_of(ctx->mesh, c, (const double(*)[3])v);
+  return 1;
+}
+
+int pbvr_cell_key_of(const run_context* ctx, size_t c, uint64_t* key)
+{
   const pbvr_mesh* m = ctx->mesh;
-  if (m->cell_keys)
-    *key = m->cell_keys[c];
-  else if (m->index)
-  {
-    const int64_t* ids = m->tets + 4 * c;
-    const uint64_t h[4] = { m->index->point_keys[ids[0]], m->index->point_keys[ids[1]],
-      m->index->point_keys[ids[2]], m->index->point_keys[ids[3]] };
-    *key = pbvr_cell_key(h);
-  }
-  else
-    *key = pbvr_cell_key_from_points(v);
+  double v[4][3], S[4];
+  *key = 0;
+  if (!m->cell_keys && !m->index && !pbvr_mesh_cell(m, c, v, S))
+    return 0;
+  *key = key_of(m, c, (const double(*)[3])v);
   return 1;
 }
 

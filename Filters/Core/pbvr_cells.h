@@ -90,6 +90,9 @@ void pbvr_scratch_free(scratch* s);
 
 /* Loads cell c: its tet and its key; returns 0 when a point id is out of range. */
 int pbvr_cell_load(const run_context* ctx, size_t c, pbvr_tet* tet, uint64_t* key);
+/* Cell c's key alone (its points read only without the mesh's index);
+ * 0 when its point ids are out of range. */
+int pbvr_cell_key_of(const run_context* ctx, size_t c, uint64_t* key);
 /* With sizing: the cell's level, from level_min (0 without sizing). */
 int pbvr_cell_level(const run_context* ctx, const pbvr_tet* tet);
 

@@ -113,8 +113,12 @@ static int arrays_alloc(pass_arrays* a, const run_context* ctx, pbvr_particles* 
   if (out)
   {
     a->counts = pbvr_alloc_large(sizeof(uint32_t) * cells);
-    a->n_in = layered ? pbvr_alloc_large(sizeof(uint32_t) * cells) : NULL;
-    a->n = independent ? pbvr_alloc_large(sizeof(float) * cells) : NULL;
+    a->n_in = layered ? (ctx->params->cell_n_in ? ctx->params->cell_n_in
+                                                : pbvr_alloc_large(sizeof(uint32_t) * cells))
+                      : NULL;
+    a->n = independent ? (ctx->params->cell_n ? ctx->params->cell_n
+                                              : pbvr_alloc_large(sizeof(float) * cells))
+                       : NULL;
     a->hist = malloc(sizeof(size_t) * (a->nblocks ? a->nblocks : 1) * ctx->buckets);
   }
   if (!a->blocks ||
@@ -123,12 +127,14 @@ static int arrays_alloc(pass_arrays* a, const run_context* ctx, pbvr_particles* 
   return PBVR_OK;
 }
 
-static void arrays_free(pass_arrays* a)
+static void arrays_free(pass_arrays* a, const pbvr_params* p)
 {
   free(a->blocks);
   free(a->counts);
-  free(a->n_in);
-  free(a->n);
+  if (a->n_in != p->cell_n_in)
+    free(a->n_in);
+  if (a->n != p->cell_n)
+    free(a->n);
   free(a->hist);
 }
 
@@ -238,13 +244,36 @@ static void tally_passes(const run_context* ctx, uint64_t key, uint64_t k, int l
     ++hl[pbvr_draw_pass(&place, R)];
 }
 
-/* Cells c .. c + n - 1 make nothing: their n_in and counts (where kept) are 0. */
+/* Cells c .. c + n - 1 make nothing: their n_in, counts and n (where kept) are 0. */
 static void no_particles(const pass_arrays* a, size_t c, size_t n)
 {
   if (a->n_in)
     memset(a->n_in + c, 0, sizeof(uint32_t) * n);
   if (a->counts)
     memset(a->counts + c, 0, sizeof(uint32_t) * n);
+  if (a->n)
+    memset(a->n + c, 0, sizeof(float) * n);
+}
+
+/* A cell whose n an earlier run wrote (params.cell_n_known): its count in
+ * each pass of this run, from n and its key alone. */
+static int count_known_cell(const run_context* ctx, size_t c, block_sums* sum, size_t* h,
+  const pass_arrays* a)
+{
+  const float n = a->n[c];
+  uint64_t k = 0;
+  if (n > 0.0f)
+  {
+    uint64_t key;
+    if (!pbvr_cell_key_of(ctx, c, &key))
+      return PBVR_ERR_MESH;
+    sum->estimate += (double)n * ctx->params->repeat_level;
+    k = count_passes(ctx, key, n, 0, h);
+  }
+  sum->particles += k;
+  if (a->counts)
+    a->counts[c] = (uint32_t)k;
+  return PBVR_OK;
 }
 
 /* A kept cell: its class of tet, n from its method (ρ_j = 2^j ρ with
@@ -308,7 +337,9 @@ static int count_chunk(const run_context* ctx, size_t c0, size_t n, scratch* s, 
     const cell_class cell = pbvr_classify_cell(ctx, c, chunk == CELL_OUTSIDE);
     if (cell == CELL_KEPT)
     {
-      int err = count_cell(ctx, c, s, sum, h, a);
+      int err = ctx->params->cell_n_known && ctx->params->cell_n
+        ? count_known_cell(ctx, c, sum, h, a)
+                                          : count_cell(ctx, c, s, sum, h, a);
       if (err != PBVR_OK)
         return err;
       continue;
@@ -425,6 +456,9 @@ static int validate(const pbvr_mesh* mesh, const pbvr_density_table* table, cons
     return PBVR_ERR_ARGUMENT;
   if (p->first_pass > 0 && pbvr_cell_method(p->method)->shared)
     return PBVR_ERR_ARGUMENT;
+  if (p->cell_n && (pbvr_cell_method(p->method)->shared || p->sizing ||
+                     (pbvr_cell_method(p->method)->pregen && !p->cell_n_in)))
+    return PBVR_ERR_ARGUMENT;
   const pbvr_sizing* z = p->sizing;
   if (z && (z->level_max < z->level_min || z->level_max - z->level_min >= 64 ||
              !(z->pixel > 0.0) || !(z->per_depth >= 0.0) || !isfinite(z->pixel) ||
@@ -499,7 +533,7 @@ static int run(const pbvr_mesh* mesh, const pbvr_density_table* table, const pbv
     if (err != PBVR_OK)
       pbvr_particles_free(out);
   }
-  arrays_free(&a);
+  arrays_free(&a, p);
   return err;
 }
 

@@ -82,6 +82,17 @@ typedef struct pbvr_params
    * cell (pbvr_sizing.h); in pass order, the output is by level, then pass:
    * K = level_max - level_min + 1 levels of R passes each. */
   const pbvr_sizing* sizing;
+  /* NULL (the default), or room for every cell's n (mesh->ncells floats),
+   * with independent passes and without sizing: a run writes each cell's n
+   * there as its counting pass rounds it (0 for a cell that makes
+   * nothing), or, with cell_n_known, reads it instead of loading and
+   * integrating each cell. Runs of further passes (first_pass) on the same
+   * mesh, table and view planes then count in time proportional to the
+   * cells and passes, not to the integrals; the particles are the same
+   * (such a run tallies no flat, zero-volume or invalid cells). */
+  float* cell_n;
+  uint32_t* cell_n_in; /* with cell_n, LAYERED: room for each cell's N_in, kept alike */
+  int cell_n_known;
   /* Called now and then from one thread with the fraction done; a non-zero
    * return aborts the run (PBVR_ERR_ABORTED, no particles). */
   int (*progress)(void* user, double fraction);

@@ -6,6 +6,9 @@
  * - the particles of each pass (xyz, scalar, normal; pass numbered from
  *   first_pass) and the pass offsets agree;
  * - the estimate of the run of R passes is R / (a + R) of the long one's;
+ * - a run that reads each cell's n (cell_n_known) written by an earlier
+ *   run of other passes holds the same particles as a run that integrates
+ *   the cells; cell_n is refused with sizing and by LAYERED_PAPER;
  * - LAYERED_PAPER refuses first_pass > 0 (its passes share one set);
  * - pass r of one seed differs from pass r of another (the check can fail).
  */
@@ -16,6 +19,7 @@
 #include "pbvr_test.h"
 
 #include <math.h>
+#include <stdlib.h>
 #include <string.h>
 
 /* Pass r of `part` (its level k of K, R passes a level) against pass
@@ -61,6 +65,38 @@ static void check_range(const pbvr_mesh* mesh, const pbvr_density_table* table, 
   pbvr_particles_free(&part);
 }
 
+/* Passes first .. first + R - 1 from the n that a run of passes 0 .. 2
+ * wrote, against the same passes integrated. */
+static void check_known_n(const pbvr_mesh* mesh, const pbvr_density_table* table, pbvr_params p,
+  int first, int R)
+{
+  float* n = malloc(sizeof(float) * mesh->ncells);
+  uint32_t* n_in = malloc(sizeof(uint32_t) * mesh->ncells);
+  pbvr_particles kept, integrated, known;
+  p.repeat_level = 3;
+  p.cell_n = n;
+  p.cell_n_in = n_in;
+  CHECK_INT(pbvr_sample(mesh, table, &p, &kept, NULL), PBVR_OK);
+  p.first_pass = first;
+  p.repeat_level = R;
+  p.cell_n_known = 1;
+  CHECK_INT(pbvr_sample(mesh, table, &p, &known, NULL), PBVR_OK);
+  p.cell_n = NULL;
+  p.cell_n_in = NULL;
+  p.cell_n_known = 0;
+  CHECK_INT(pbvr_sample(mesh, table, &p, &integrated, NULL), PBVR_OK);
+  int same = known.count == integrated.count && known.count > 1000;
+  for (int r = 0; r < R && same; ++r)
+    same &= same_pass(&known, R, r, &integrated, R, 0, 0);
+  CHECK_MSG(same, "%s: passes %d .. %d from the kept n differ from the integrated ones",
+    pbvr_method_name(p.method), first, first + R - 1);
+  pbvr_particles_free(&kept);
+  pbvr_particles_free(&known);
+  pbvr_particles_free(&integrated);
+  free(n);
+  free(n_in);
+}
+
 int main(void)
 {
   pbvr_synthetic syn;
@@ -88,17 +124,27 @@ int main(void)
       pbvr_particles o;
       p.first_pass = 1;
       CHECK_INT(pbvr_sample(&mesh, &table, &p, &o, NULL), PBVR_ERR_ARGUMENT);
+      float n[1];
+      p.first_pass = 0;
+      p.cell_n = n;
+      CHECK_INT(pbvr_sample(&mesh, &table, &p, &o, NULL), PBVR_ERR_ARGUMENT);
       continue;
     }
     check_range(&mesh, &table, p, 0, 3, 1);
     check_range(&mesh, &table, p, 5, 3, 1);
     check_range(&mesh, &table, p, 1, 1, 1);
+    check_known_n(&mesh, &table, p, 7, 4);
     /* Sizing: K = 3 levels, each of R passes. */
     pbvr_sizing z = { { 0.5, 0.5, -1.0 }, { 0, 0, 1 }, 0.004, 0.004, 0, 0 };
     pbvr_sizing_fit(&z, table.particle_side, (const double[6]){ 0, 0, 0, 1, 1, 1 });
     CHECK(z.level_max > z.level_min);
     p.sizing = &z;
     check_range(&mesh, &table, p, 4, 2, z.level_max - z.level_min + 1);
+    float n1[1];
+    pbvr_particles o;
+    p.cell_n = n1; /* n is per level with sizing: refused */
+    CHECK_INT(pbvr_sample(&mesh, &table, &p, &o, NULL), PBVR_ERR_ARGUMENT);
+    p.cell_n = NULL;
     p.sizing = NULL;
     /* Another seed: another pass 0. */
     pbvr_particles o1, o2;
