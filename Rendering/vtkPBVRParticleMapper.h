@@ -286,8 +286,13 @@ protected:
   double NoisePercentile = 0.95;
   double RefinementSeconds = 0.0;
   double LastNoise = -1.0;
-  /* Particles a progressive chunk holds (its passes: this over a pass's). */
+  /* Particles a progressive chunk holds (its passes: this over a pass's);
+   * at least ChunkPassesAtLeast passes where that holds at most
+   * PassChunkParticlesAtMost (each chunk visits every cell once: a few
+   * passes a chunk keep that visit a small part of it). */
   static constexpr double PassChunkParticles = 8.0e6;
+  static constexpr int ChunkPassesAtLeast = 4;
+  static constexpr double PassChunkParticlesAtMost = 16.0e6;
 
 private:
   vtkPBVRParticleMapper(const vtkPBVRParticleMapper&) = delete;

@@ -152,7 +152,8 @@ void vtkPBVRParticleMapper::UpdateNoise(vtkOpenGLRenderWindow* win, const Frame&
   P.Refining = !converged && !P.Failed && P.Passes < this->MaximumPasses && P.Source;
 }
 
-/* The passes of the next chunk: about PassChunkParticles, at most up to
+/* The passes of the next chunk: about PassChunkParticles (at least
+ * ChunkPassesAtLeast within PassChunkParticlesAtMost), at most up to
  * MaximumPasses; in steps (RefinementSeconds > 0), at most StepChunk; up
  * to MinimumRefinedPasses first, then at most what the noise asks for: it
  * falls as 1 / sqrt(passes), so the target is reached at about passes
@@ -161,7 +162,8 @@ void vtkPBVRParticleMapper::UpdateNoise(vtkOpenGLRenderWindow* win, const Frame&
 int vtkPBVRParticleMapper::ChunkPasses() const
 {
   const Internals::Refinement& P = this->Impl->Refine;
-  int n = std::max(1, int(PassChunkParticles / P.PerPass));
+  const int atLeast = std::min(ChunkPassesAtLeast, int(PassChunkParticlesAtMost / P.PerPass));
+  int n = std::max({ 1, atLeast, int(PassChunkParticles / P.PerPass) });
   if (this->RefinementSeconds > 0.0)
     n = std::min(n, P.StepChunk);
   if (P.Passes < MinimumRefinedPasses) /* too few passes to tell the noise by */
