@@ -13,6 +13,8 @@
  *    shifted box in the independent one), the shortage by rejection; a
  *    single-point cell (S_max - S_min < δ or flat) takes T2's n and
  *    rejection placement (pbvr_layered.h).
+ * Each particle carries its value: the sampled one, or the mesh's carried
+ * array interpolated at its position (pbvr_mesh.h), written by emit.
  * The cell's particles come pass by pass, ascending. With independent
  * passes (every method but LAYERED_PAPER) each pass's count is the
  * counting pass's rounding for (cell, pass) and each pass is placed from
@@ -108,8 +110,21 @@ static void emit(writer* w, const double x[3], double s, uint16_t pass)
   size_t i = w->next[w->by_pass ? w->base + r : 0]++;
   for (int c = 0; c < 3; ++c)
     w->out->xyz[3 * i + (size_t)c] = (float)(w->tet->v0[c] + x[c]);
+  const int smooth = w->out->normal && w->smooth, carried = w->carried;
+  double lam[4] = { 0.0, 0.0, 0.0, 0.0 }; /* the barycentric coordinates, where needed */
+  if (smooth || carried)
+  {
+    double b[3];
+    pbvr_tet_barycentric(w->tet, x, b);
+    lam[0] = 1.0 - b[0] - b[1] - b[2];
+    lam[1] = b[0];
+    lam[2] = b[1];
+    lam[3] = b[2];
+  }
   /* Data values beyond float32's range are written as its largest. */
-  double value = w->range_min + s * w->width;
+  double value = carried
+    ? lam[0] * w->C[0] + lam[1] * w->C[1] + lam[2] * w->C[2] + lam[3] * w->C[3]
+    : w->range_min + s * w->width;
   w->out->scalar[i] = (float)(value > FLT_MAX ? FLT_MAX : (value < -FLT_MAX ? -FLT_MAX : value));
   w->out->pass[i] = r;
   if (w->out->normal)
@@ -117,13 +132,8 @@ static void emit(writer* w, const double x[3], double s, uint16_t pass)
     float* n = w->out->normal + 3 * i;
     for (int c = 0; c < 3; ++c)
       n[c] = w->normal[c];
-    if (w->smooth)
-    {
-      double b[3];
-      pbvr_tet_barycentric(w->tet, x, b);
-      const double lam[4] = { 1.0 - b[0] - b[1] - b[2], b[0], b[1], b[2] };
+    if (smooth)
       pbvr_gradient_normal(w->G, lam, n); /* keeps the cell's where the sum is zero */
-    }
   }
 }
 
@@ -476,6 +486,10 @@ int pbvr_cell_fill(const run_context* ctx, const pbvr_tet* tet, uint64_t key, si
   for (int i = 0; i < 4 && w->smooth; ++i)
     for (int c = 0; c < 3; ++c)
       w->G[i][c] = p->point_gradients[3 * (size_t)w->ids[i] + (size_t)c];
+  const pbvr_mesh* m = ctx->mesh;
+  w->carried = m->carried != NULL;
+  for (int i = 0; i < 4 && w->carried; ++i)
+    w->C[i] = pbvr_read_value(m->carried, m->carried_type, (size_t)w->ids[i]);
   cell_fill f = { ctx, tet, key, count, N_in, s->passes, &rng, w, s, tally };
   method->fill(&f);
   return PBVR_OK;

@@ -132,6 +132,8 @@ typedef struct writer
   const int64_t* ids; /* the cell's four point ids (set by the caller) */
   int smooth;         /* normals from the points' gradients G (pbvr_gradient.h) */
   double G[4][3];
+  int carried;        /* the mesh carries a second array: C, its values at the four points */
+  double C[4];
 } writer;
 
 typedef struct cell_tallies

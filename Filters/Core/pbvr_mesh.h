@@ -17,6 +17,13 @@
  * goes through the exact test of its four values, so the particles and the
  * statistics are those of a run without the index, bit for bit.
  * Memory: 8 bytes per point and 8 per cell (plus 56 per chunk).
+ *
+ * A second point array (optional, `carried`): the value each particle
+ * carries. The density follows `scalars`, through the density table; each
+ * particle then carries `carried` interpolated linearly at its position in
+ * its tet (its barycentric coordinates), the value a renderer colours by
+ * (colour by one variable, opacity by another). NULL: each particle carries
+ * its sampled value, as without it, bit for bit.
  */
 #ifndef PBVR_MESH_H
 #define PBVR_MESH_H
@@ -51,6 +58,8 @@ typedef struct pbvr_mesh
   const int64_t* tets;      /* 4 point ids per cell */
   const uint64_t* cell_keys; /* NULL: keys from the points */
   const pbvr_mesh_index* index; /* NULL: none; else built for this mesh by pbvr_mesh_index_build */
+  const void* carried;      /* NULL, or 1 per point, data units: what each particle carries */
+  pbvr_type carried_type;
 } pbvr_mesh;
 
 /* Element i of an array of the given type, as a double. */

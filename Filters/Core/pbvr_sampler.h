@@ -94,7 +94,8 @@ typedef struct pbvr_particles
 {
   size_t count;
   float* xyz;      /* 3 per particle, object space */
-  float* scalar;   /* data units (clamped to float32's range) */
+  float* scalar;   /* data units (clamped to float32's range): the sampled value, or the
+                      mesh's carried array at the particle (pbvr_mesh.h) */
   float* normal;   /* 3 per particle, -g/|g| (zero in flat cells) or the smooth normal
                       (params.point_gradients); NULL unless asked */
   uint16_t* pass;  /* 0 .. R-1 (pass first_pass + pass) */

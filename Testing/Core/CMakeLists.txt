@@ -23,7 +23,8 @@ set(pbvr_core_tests
   test_culling
   test_sizing
   test_view
-  test_smooth_normals)
+  test_smooth_normals
+  test_carried)
 
 # Which tests need the synthetic meshes.
 set(pbvr_synthetic_tests
@@ -35,7 +36,8 @@ set(pbvr_synthetic_tests
   test_pass_range
   test_culling
   test_sizing
-  test_smooth_normals)
+  test_smooth_normals
+  test_carried)
 
 foreach(name IN LISTS pbvr_core_tests)
   add_executable(${name} ${name}.c)
