@@ -5,7 +5,8 @@
 vtk_module_add_module(PBVR::Filters
   FORCE_STATIC
   CLASSES vtkPBVRSamplingFilter
-  SOURCES vtkPBVRKeptMesh.cxx vtkPBVRScenePlan.cxx vtkPBVRParticleOutput.cxx
+  SOURCES vtkPBVRSamplingArrays.cxx vtkPBVRKeptMesh.cxx vtkPBVRScenePlan.cxx
+          vtkPBVRParticleOutput.cxx
   HEADERS vtkPBVRParticleFields.h vtkPBVRColorTable.h
   PRIVATE_HEADERS vtkPBVRKeptMesh.h vtkPBVRScenePlan.h vtkPBVRParticleOutput.h)
 # Public: the filter's header names the methods of the core's table.

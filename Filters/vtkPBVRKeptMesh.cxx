@@ -224,9 +224,9 @@ std::string MissingPoint(size_t npoints)
 }
 
 /* The component the conversion reads: 0 of a one-component array. */
-int ComponentRead(const vtkPBVRMeshSource& s)
+int ComponentRead(vtkDataArray* array, int component)
 {
-  return s.Array->GetNumberOfComponents() == 1 ? 0 : s.Component;
+  return array->GetNumberOfComponents() == 1 ? 0 : component;
 }
 }
 
@@ -265,22 +265,28 @@ vtkDataSet* vtkPBVRSampledGrid(vtkDataObject* data, bool alone)
 
 bool vtkPBVRKeptMesh::MadeFrom(const vtkPBVRMeshSource& s) const
 {
+  const bool carriedSame = this->CarriedArray == s.Carried &&
+    (!s.Carried ||
+      (this->CarriedTime == s.Carried->GetMTime() &&
+        this->CarriedComponent == ComponentRead(s.Carried, s.CarriedComponent) &&
+        this->CarriedCells == s.CarriedCells));
   return this->Grid == s.Grid && this->GridTime == GridTimeOf(s.Grid) &&
     this->Structure == StructureOf(s.Grid) && this->Array == s.Array &&
-    this->ArrayTime == s.Array->GetMTime() && this->Component == ComponentRead(s) &&
-    this->CellScalars == s.CellScalars;
+    this->ArrayTime == s.Array->GetMTime() && this->Component == ComponentRead(s.Array, s.Component) &&
+    this->CellScalars == s.CellScalars && carriedSame;
 }
 
 /* The tets: a tets-only grid's 64-bit connectivity borrowed as it stands
- * (point scalars only), else converted. */
+ * (shared points only), else converted; with `ownPoints`, `source` gets the
+ * input cell of each tet. */
 bool vtkPBVRKeptMesh::ConvertCells(
-  vtkDataSet* grid, bool cellScalars, std::vector<vtkIdType>& source, std::string& error)
+  vtkDataSet* grid, bool ownPoints, std::vector<vtkIdType>& source, std::string& error)
 {
   auto unstructured = vtkUnstructuredGrid::SafeDownCast(grid);
   vtkTypeInt64Array* conn = vtkTypeInt64Array::SafeDownCast(
     unstructured && unstructured->GetCells() ? unstructured->GetCells()->GetConnectivityArray()
                                              : nullptr);
-  if (!cellScalars && conn && AllTets(unstructured))
+  if (!ownPoints && conn && AllTets(unstructured))
   {
     this->Borrowed[2] = conn;
     this->Mesh.tets = reinterpret_cast<const int64_t*>(conn->GetPointer(0)); /* both 64-bit */
@@ -288,7 +294,7 @@ bool vtkPBVRKeptMesh::ConvertCells(
     return true;
   }
   const vtkIdType npoints = grid->GetNumberOfPoints();
-  if (!LinearTets(grid, this->Tets, cellScalars ? &source : nullptr, this->Skipped) ||
+  if (!LinearTets(grid, this->Tets, ownPoints ? &source : nullptr, this->Skipped) ||
     std::any_of(this->Tets.begin(), this->Tets.end(),
       [npoints](int64_t id) { return id < 0 || id >= npoints; }))
   {
@@ -299,23 +305,29 @@ bool vtkPBVRKeptMesh::ConvertCells(
   return true;
 }
 
-/* Cell scalars, constant per cell: each tet gets four points of its own,
- * all with the cell's value. */
+/* Cell data, constant per cell: each tet gets four points of its own, each
+ * array's value there its cell's (cell data) or its point's (point data). */
 void vtkPBVRKeptMesh::OwnPointsPerTet(const vtkPBVRMeshSource& s, const std::vector<vtkIdType>& source)
 {
   const size_t ntets = this->Mesh.ncells;
-  std::vector<double> values;
+  std::vector<double> values, carried;
   ScalarValues(s.Array, s.Component, values);
+  if (s.Carried)
+    ScalarValues(s.Carried, s.CarriedComponent, carried);
   this->Points.resize(12 * ntets);
   this->Scalars.resize(4 * ntets);
+  this->Carried.resize(s.Carried ? 4 * ntets : 0);
   std::vector<int64_t> own(4 * ntets);
   for (size_t t = 0; t < ntets; ++t)
     for (int k = 0; k < 4; ++k)
     {
+      const vtkIdType point = this->Tets[4 * t + k];
       double x[3];
-      s.Grid->GetPoint(this->Tets[4 * t + k], x);
+      s.Grid->GetPoint(point, x);
       std::copy(x, x + 3, &this->Points[3 * (4 * t + k)]);
-      this->Scalars[4 * t + k] = values[source[t]];
+      this->Scalars[4 * t + k] = values[s.CellScalars ? source[t] : point];
+      if (s.Carried)
+        this->Carried[4 * t + k] = carried[s.CarriedCells ? source[t] : point];
       own[4 * t + k] = static_cast<int64_t>(4 * t + k);
     }
   this->Tets.swap(own);
@@ -352,34 +364,32 @@ void vtkPBVRKeptMesh::BorrowPoints(vtkDataSet* grid)
   }
 }
 
-/* The scalars: per tet's own points, a one-component float32 or float64
- * array as it is, else converted. */
-void vtkPBVRKeptMesh::BorrowScalars(const vtkPBVRMeshSource& s)
+void vtkPBVRKeptMesh::BorrowValues(vtkDataArray* array, int component, std::vector<double>& own,
+  vtkSmartPointer<vtkDataArray>& borrowed, const void*& data, pbvr_type& type)
 {
-  vtkDataArray* array = s.Array;
   const bool one = array->GetNumberOfComponents() == 1;
-  if (!this->Scalars.empty())
+  if (!own.empty())
   {
-    this->Mesh.scalars = this->Scalars.data();
-    this->Mesh.scalars_type = PBVR_FLOAT64;
+    data = own.data();
+    type = PBVR_FLOAT64;
   }
   else if (one && vtkFloatArray::SafeDownCast(array))
   {
-    this->Borrowed[1] = array;
-    this->Mesh.scalars = vtkFloatArray::SafeDownCast(array)->GetPointer(0);
-    this->Mesh.scalars_type = PBVR_FLOAT32;
+    borrowed = array;
+    data = vtkFloatArray::SafeDownCast(array)->GetPointer(0);
+    type = PBVR_FLOAT32;
   }
   else if (one && vtkDoubleArray::SafeDownCast(array))
   {
-    this->Borrowed[1] = array;
-    this->Mesh.scalars = vtkDoubleArray::SafeDownCast(array)->GetPointer(0);
-    this->Mesh.scalars_type = PBVR_FLOAT64;
+    borrowed = array;
+    data = vtkDoubleArray::SafeDownCast(array)->GetPointer(0);
+    type = PBVR_FLOAT64;
   }
   else
   {
-    ScalarValues(array, s.Component, this->Scalars);
-    this->Mesh.scalars = this->Scalars.data();
-    this->Mesh.scalars_type = PBVR_FLOAT64;
+    ScalarValues(array, component, own);
+    data = own.data();
+    type = PBVR_FLOAT64;
   }
 }
 
@@ -392,16 +402,24 @@ std::unique_ptr<vtkPBVRKeptMesh> vtkPBVRKeptMesh::Make(
   m->Structure = StructureOf(s.Grid);
   m->Array = s.Array;
   m->ArrayTime = s.Array->GetMTime();
-  m->Component = ComponentRead(s);
+  m->Component = ComponentRead(s.Array, s.Component);
   m->CellScalars = s.CellScalars;
+  m->CarriedArray = s.Carried;
+  m->CarriedTime = s.Carried ? s.Carried->GetMTime() : 0;
+  m->CarriedComponent = s.Carried ? ComponentRead(s.Carried, s.CarriedComponent) : 0;
+  m->CarriedCells = s.Carried && s.CarriedCells;
+  m->OwnPoints = s.CellScalars || m->CarriedCells;
   std::vector<vtkIdType> source; /* the input cell of each tet */
-  if (!m->ConvertCells(s.Grid, s.CellScalars, source, error))
+  if (!m->ConvertCells(s.Grid, m->OwnPoints, source, error))
     return nullptr;
-  if (s.CellScalars)
+  if (m->OwnPoints)
     m->OwnPointsPerTet(s, source);
   else
     m->BorrowPoints(s.Grid);
-  m->BorrowScalars(s);
+  BorrowValues(s.Array, s.Component, m->Scalars, m->Borrowed[1], m->Mesh.scalars, m->Mesh.scalars_type);
+  if (s.Carried)
+    BorrowValues(s.Carried, s.CarriedComponent, m->Carried, m->Borrowed[3], m->Mesh.carried,
+      m->Mesh.carried_type);
   if (!m->Borrowed[2])
     m->Mesh.tets = m->Tets.data();
   m->Mesh.cell_keys = nullptr; /* keys from point coordinates: partition-independent */
@@ -418,7 +436,7 @@ std::unique_ptr<vtkPBVRKeptMesh> vtkPBVRKeptMesh::Make(
 
 const float* vtkPBVRKeptMesh::PointGradients(int threads)
 {
-  if (this->CellScalars || this->Mesh.npoints == 0)
+  if (this->OwnPoints || this->Mesh.npoints == 0)
     return nullptr;
   if (this->Gradients.empty())
   {

@@ -18,7 +18,13 @@
  * diagonals; 0D to 2D cells are skipped and counted. The points' gradients of the scalar (pbvr_gradient.h), for
  * smooth normals, are computed the first time they are asked for and kept
  * with the mesh; cell scalars have none (each tet's points are its own, its
- * value constant: their particles keep the cell's normal). */
+ * value constant: their particles keep the cell's normal).
+ *
+ * A second array (optional, Carried: the colour array when colour and
+ * density come from different arrays) is what each particle carries, read
+ * as the scalars are (borrowed or converted, a component or the magnitude);
+ * when either array is cell data every tet has points of its own, each
+ * array's value there its cell's or its point's. */
 #ifndef vtkPBVRKeptMesh_h
 #define vtkPBVRKeptMesh_h
 
@@ -51,8 +57,11 @@ struct vtkPBVRMeshSource
 {
   vtkDataSet* Grid = nullptr;
   vtkDataArray* Array = nullptr;
-  int Component = -1;       /* of a vector array; -1: its magnitude */
+  int Component = -1;       /* of a vector array; -1 (or past its components): its magnitude */
   bool CellScalars = false; /* the array is cell data */
+  vtkDataArray* Carried = nullptr; /* what each particle carries instead of its sampled value */
+  int CarriedComponent = -1;
+  bool CarriedCells = false;
 };
 
 struct vtkPBVRKeptMesh
@@ -80,19 +89,24 @@ private:
     std::string& error);
   void OwnPointsPerTet(const vtkPBVRMeshSource& s, const std::vector<vtkIdType>& source);
   void BorrowPoints(vtkDataSet* grid);
-  void BorrowScalars(const vtkPBVRMeshSource& s);
+  /* A one-component float32 or float64 array as it is (held in `borrowed`),
+   * else converted into `own`; `own` already filled (points per tet) is used as it is. */
+  static void BorrowValues(vtkDataArray* array, int component, std::vector<double>& own,
+    vtkSmartPointer<vtkDataArray>& borrowed, const void*& data, pbvr_type& type);
 
-  std::vector<double> Points, Scalars;
+  std::vector<double> Points, Scalars, Carried;
   std::vector<float> Gradients; /* empty until PointGradients */
   std::vector<int64_t> Tets;
-  vtkSmartPointer<vtkDataArray> Borrowed[3]; /* points, scalars, connectivity */
+  vtkSmartPointer<vtkDataArray> Borrowed[4]; /* points, scalars, connectivity, carried */
   /* What it was made from. */
   const void* Grid = nullptr;
   const void* Array = nullptr;
-  vtkMTimeType GridTime = 0, ArrayTime = 0;
+  const void* CarriedArray = nullptr;
+  vtkMTimeType GridTime = 0, ArrayTime = 0, CarriedTime = 0;
   std::vector<double> Structure; /* structured data's extent (image data's origin, spacing, direction) */
-  int Component = 0;
-  bool CellScalars = false;
+  int Component = 0, CarriedComponent = 0;
+  bool CellScalars = false, CarriedCells = false;
+  bool OwnPoints = false; /* each tet its own four points: an array is cell data */
 };
 
 /* The kept meshes of every block, by block number. */

@@ -205,34 +205,6 @@ std::vector<vtkDataSet*> vtkPBVRSamplingFilter::SampledGrids(vtkDataObject* inpu
   return grids;
 }
 
-const char* vtkPBVRSamplingFilter::ChosenArrayName(vtkInformation* chosen)
-{
-  const char* name =
-    chosen && chosen->Has(vtkDataObject::FIELD_NAME()) ? chosen->Get(vtkDataObject::FIELD_NAME()) : nullptr;
-  return name && *name ? name : nullptr;
-}
-
-bool vtkPBVRSamplingFilter::AnyArray(const std::vector<vtkDataSet*>& grids)
-{
-  return std::any_of(grids.begin(), grids.end(), [](vtkDataSet* g) {
-    return g && (g->GetPointData()->GetNumberOfArrays() > 0 || g->GetCellData()->GetNumberOfArrays() > 0);
-  });
-}
-
-std::string vtkPBVRSamplingFilter::NoArrayMessage(const std::vector<vtkPBVRBlock>& blocks)
-{
-  if (const char* name = ChosenArrayName(this->GetInputArrayInformation(0)))
-    return std::string("the array '") + name +
-      "' is not in the input's point or cell data: choose another with Scalars.";
-  std::vector<vtkDataSet*> grids;
-  for (const vtkPBVRBlock& b : blocks)
-    grids.push_back(b.Grid);
-  if (AnyArray(grids))
-    return "no array is chosen to sample, and the input has no active scalars: choose a point "
-           "or cell array with Scalars.";
-  return "the input has no point or cell array: there is nothing to sample.";
-}
-
 /* The grids of a tree's leaves, at any depth (a multiblock, nested or not,
  * a partitioned dataset or collection): the output gets the same structure,
  * a vtkPolyData for each grid sampled. The leaves with no 3D cell are
@@ -291,11 +263,7 @@ bool vtkPBVRSamplingFilter::CollectBlocks(
     blocks.push_back(b);
   }
   for (vtkPBVRBlock& b : blocks)
-  {
-    int association = vtkDataObject::FIELD_ASSOCIATION_POINTS;
-    b.Array = this->GetInputArrayToProcess(0, b.Grid, association);
-    b.CellScalars = association == vtkDataObject::FIELD_ASSOCIATION_CELLS;
-  }
+    this->ChooseArrays(b);
   return true;
 }
 
@@ -340,13 +308,14 @@ const float* vtkPBVRSamplingFilter::PointGradientsOf(vtkPBVRKeptMesh* mesh) cons
 
 vtkPBVRKeptMesh* vtkPBVRSamplingFilter::BlockMesh(vtkPBVRBlock& b, size_t index, bool report)
 {
-  if (!b.Array)
+  if (!b.Array || b.NoColorArray)
   {
     if (report)
       vtkErrorMacro(<< b.Label << this->NoArrayMessage({ b }));
     return nullptr;
   }
-  const vtkPBVRMeshSource source{ b.Grid, b.Array, this->VectorComponent, b.CellScalars };
+  const vtkPBVRMeshSource source{ b.Grid, b.Array, this->VectorComponent, b.CellScalars, b.Carried,
+    this->ColorComponent, b.CarriedCells };
   bool reused = false;
   std::string error;
   vtkPBVRKeptMesh* m = this->Meshes->For(index, source, this->NumberOfThreads, reused, error);
@@ -573,6 +542,9 @@ void vtkPBVRSamplingFilter::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "Normals: " << (this->Normals == SMOOTH ? "Smooth" : "Flat") << "\n";
   os << indent << "MaximumNumberOfParticles: " << this->MaximumNumberOfParticles << "\n";
   os << indent << "VectorComponent: " << this->VectorComponent << "\n";
+  const char* color = ChosenArrayName(this->GetInputArrayInformation(1));
+  os << indent << "ColorArray: " << (color ? color : "(none: the sampled array)") << "\n";
+  os << indent << "ColorComponent: " << this->ColorComponent << "\n";
   os << indent << "MapColors: " << this->MapColors << "\n";
   os << indent << "ParticleBudget: " << this->ParticleBudget << "\n";
   os << indent << "ViewPlanes: " << this->GetNumberOfViewPlanes();

@@ -209,9 +209,25 @@ public:
   ///@}
 
   ///@{
-  /// For vector arrays: -1 (default) samples the magnitude, 0, 1, 2 a component.
-  vtkSetClampMacro(VectorComponent, int, -1, 2);
+  /// For vector arrays: -1 (default) samples the magnitude, 0, 1, 2 ... a
+  /// component (one past the array's components: the magnitude too, as
+  /// ParaView numbers it).
+  vtkSetClampMacro(VectorComponent, int, -1, VTK_INT_MAX);
   vtkGetMacro(VectorComponent, int);
+  ///@}
+
+  ///@{
+  /// The colour array (optional): input array 1,
+  /// SetInputArrayToProcess(1, 0, 0, association, name). Unset or empty
+  /// (default), each particle carries its sampled value (input array 0)
+  /// under that array's name. Set, the density still follows input array 0
+  /// through the opacity function, and each particle carries this array's
+  /// value interpolated at its position, under this array's name: the value
+  /// the lookup table colours (colour by one array, opacity by another, as
+  /// ParaView's Volume with a separate opacity array). ColorComponent is
+  /// VectorComponent's for it (default -1: the magnitude).
+  vtkSetClampMacro(ColorComponent, int, -1, VTK_INT_MAX);
+  vtkGetMacro(ColorComponent, int);
   ///@}
 
   ///@{
@@ -272,6 +288,8 @@ public:
 
   /// Why no block has the array to sample, as a user reads it.
   std::string NoArrayMessage(const std::vector<vtkPBVRBlock>& blocks);
+  /// A block's arrays: the sampled one and the colour array, if any.
+  void ChooseArrays(vtkPBVRBlock& block);
   /// The array named by input-array information (GetInputArrayInformation);
   /// nullptr when none is named.
   static const char* ChosenArrayName(vtkInformation* chosen);
@@ -335,6 +353,7 @@ private:
   int Normals = SMOOTH;
   vtkIdType MaximumNumberOfParticles = 200000000;
   int VectorComponent = -1;
+  int ColorComponent = -1;
   bool MapColors = true;
   vtkIdType ParticleBudget = 0;
   bool BudgetPassesDrawnElsewhere = false;

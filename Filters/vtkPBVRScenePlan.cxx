@@ -99,12 +99,14 @@ void vtkPBVRScenePlan::Reduce(vtkPBVRSamplingFilter* f, const std::vector<vtkPBV
       localCells += g->GetNumberOfCells();
     }
     vtkDataArray* arr = b.Array;
-    if (arr && this->ArrayName.empty())
-      this->ArrayName = arr->GetName() && *arr->GetName() ? arr->GetName() : "Scalars";
+    vtkDataArray* carried = b.Carried ? b.Carried : arr; /* what the particles carry */
+    if (carried && this->ArrayName.empty())
+      this->ArrayName = carried->GetName() && *carried->GetName() ? carried->GetName() : "Scalars";
     if (!arr || arr->GetNumberOfTuples() == 0 || !wantRange)
       continue;
     double r[2];
-    arr->GetRange(r, arr->GetNumberOfComponents() == 1 ? 0 : f->GetVectorComponent());
+    const int nc = arr->GetNumberOfComponents(), component = f->GetVectorComponent();
+    arr->GetRange(r, nc == 1 ? 0 : (component < nc ? component : -1));
     range[0] = std::min(range[0], r[0]);
     range[1] = std::max(range[1], r[1]);
   }

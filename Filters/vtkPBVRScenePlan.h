@@ -44,6 +44,9 @@ struct vtkPBVRBlock
   std::string Label;           /* how messages name it: "Block 3 'wall': ", "Input: " */
   vtkDataArray* Array = nullptr; /* the array to sample; nullptr: it has none */
   bool CellScalars = false;
+  vtkDataArray* Carried = nullptr; /* the colour array, when it is not the sampled one */
+  bool CarriedCells = false;
+  bool NoColorArray = false; /* a colour array is named and this block has none */
   int MeshReused = -1;   /* -1: not asked for yet this execution; else whether the kept mesh served */
   vtkIdType Skipped = 0; /* its cells that are not 3D */
 };
@@ -54,7 +57,7 @@ struct vtkPBVRScenePlan
   double Bounds[6] = { 0, -1, 0, -1, 0, -1 }; /* x min, x max, y min, ... */
   vtkIdType Cells = 0;
   double ArrayRange[2] = { 0.0, 0.0 };
-  std::string ArrayName; /* the particles' scalar is named after it */
+  std::string ArrayName; /* the particles' scalar is named after it (or the colour array) */
   double D = 0.0;
   bool Distributed = false; /* several processes share the scene */
   /* 2. The particle side (the ladder's D when Sized) and u. */
