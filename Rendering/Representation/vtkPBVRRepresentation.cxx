@@ -485,6 +485,10 @@ void vtkPBVRRepresentation::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
   os << indent << "ScalarOpacityFunction: " << this->ScalarOpacityFunction << "\n";
+  os << indent << "UseSeparateOpacityArray: " << this->UseSeparateOpacityArray << "\n";
+  os << indent << "OpacityArrayName: " << this->OpacityArrayName << " ("
+     << (this->OpacityArrayAssociation ? "cells" : "points") << ", component "
+     << this->OpacityComponent << ")\n";
   os << indent << "ImageResolution: " << this->ImageResolution << "\n";
   os << indent << "SampleForView: " << this->SampleForView << "\n";
   os << indent << "ViewMargin: " << this->ViewMargin << "\n";

@@ -83,6 +83,19 @@ public:
   ///@}
 
   ///@{
+  /// A separate opacity array, as for ParaView's Volume (off by default).
+  /// On, the particle density follows the opacity array (its component
+  /// OpacityComponent; one past its components, or -1: the magnitude)
+  /// through ScalarOpacityFunction, and each particle carries the colour
+  /// array's value at its position, which the mapper colours through
+  /// LookupTable. An opacity array the grid lacks is warned of, and the
+  /// colour array sampled. Each change samples again.
+  void SetUseSeparateOpacityArray(bool);
+  void SelectOpacityArray(int idx, int port, int connection, int association, const char* name);
+  void SelectOpacityArrayComponent(int component);
+  ///@}
+
+  ///@{
   /// Sampling a grid (the filter's settings of the same names). ImageResolution
   /// 0 (default): the view's height in pixels.
   void SetSamplingMethod(int);
@@ -218,7 +231,8 @@ private:
   bool ChooseArray(const std::vector<vtkDataSet*>& grids, std::string& name, int& association);
   void WarnIfConstant(
     const std::vector<vtkDataSet*>& grids, const std::string& name, int association);
-  void SetUpSampler(const std::string& name, int association);
+  bool ChooseOpacityArray(const std::vector<vtkDataSet*>& grids, const std::string& colorName);
+  void SetUpSampler(const std::string& name, int association, bool separate);
   void ReadSampled(vtkDataObject* out);
   /* What the particles `shown` need before they are drawn: their bounds,
    * and with several ranks the choice of gathering or compositing. */
@@ -279,6 +293,11 @@ private:
   std::unique_ptr<vtkPBVRViewSampling> View;
   int NumberOfSamplings = 0;
   bool WarnedNoArray = false;
+  bool UseSeparateOpacityArray = false;
+  std::string OpacityArrayName;
+  int OpacityArrayAssociation = 0; /* vtkDataObject::FIELD_ASSOCIATION_POINTS */
+  int OpacityComponent = 0;
+  std::string WarnedNoOpacityArray; /* the opacity array last warned of as missing */
   std::string WarnedConstant; /* the constant array last warned about */
 };
 

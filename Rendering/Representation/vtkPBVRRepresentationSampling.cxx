@@ -1,8 +1,9 @@
 /* The PBVR representation's sampling of a grid: the array it is coloured
- * by, checked and warned about as a GUI user reads it; the sampler (the
- * PBVR filter) set up with the opacity function, the particle size and the
- * view; and what the sampled blocks record, read back for the information
- * properties. The rest of the class: vtkPBVRRepresentation.cxx. */
+ * by (and a separate opacity array), checked and warned about as a GUI user
+ * reads it; the sampler (the PBVR filter) set up with the arrays, the
+ * opacity function, the particle size and the view; and what the sampled
+ * blocks record, read back for the information properties. The rest of the
+ * class: vtkPBVRRepresentation.cxx. */
 #include "vtkPBVRRepresentation.h"
 
 #include "vtkCellData.h"
@@ -99,10 +100,56 @@ void vtkPBVRRepresentation::WarnIfConstant(
   this->WarnedConstant = lo == hi ? name : "";
 }
 
-/* The sampler's input, array, opacity, particle size and view. */
-void vtkPBVRRepresentation::SetUpSampler(const std::string& name, int association)
+/* Whether the density follows a separate opacity array: asked for, and in
+ * the grids (or none has a cell here); warned of once when it is missing. */
+bool vtkPBVRRepresentation::ChooseOpacityArray(
+  const std::vector<vtkDataSet*>& grids, const std::string& colorName)
 {
-  this->Sampler->SetInputArrayToProcess(0, 0, 0, association, name.c_str());
+  if (!this->UseSeparateOpacityArray || this->OpacityArrayName.empty())
+    return false;
+  const char* name = this->OpacityArrayName.c_str();
+  bool cells = false, found = false;
+  for (vtkDataSet* g : grids)
+  {
+    cells |= g->GetNumberOfCells() > 0;
+    found |= (this->OpacityArrayAssociation == vtkDataObject::FIELD_ASSOCIATION_CELLS
+                 ? static_cast<vtkDataSetAttributes*>(g->GetCellData())
+                 : static_cast<vtkDataSetAttributes*>(g->GetPointData()))
+               ->GetArray(name) != nullptr;
+  }
+  if (found || !cells)
+  {
+    this->WarnedNoOpacityArray.clear();
+    return true;
+  }
+  if (this->WarnedNoOpacityArray != this->OpacityArrayName)
+    vtkWarningMacro("The opacity array '" << name << "' is not in the grid's "
+                                          << (this->OpacityArrayAssociation ? "cell" : "point")
+                                          << " data: PBVR samples by the colour array '" << colorName
+                                          << "'. Pick another Volume Opacity Array.");
+  this->WarnedNoOpacityArray = this->OpacityArrayName;
+  return false;
+}
+
+/* The sampler's input, arrays, opacity, particle size and view. With a
+ * separate opacity array the sampler samples it (with its component) and
+ * the particles carry the colour array; otherwise they carry the array
+ * they are sampled by. */
+void vtkPBVRRepresentation::SetUpSampler(const std::string& name, int association, bool separate)
+{
+  if (separate)
+  {
+    this->Sampler->SetInputArrayToProcess(
+      0, 0, 0, this->OpacityArrayAssociation, this->OpacityArrayName.c_str());
+    this->Sampler->SetInputArrayToProcess(1, 0, 0, association, name.c_str());
+    this->Sampler->SetVectorComponent(this->OpacityComponent);
+  }
+  else
+  {
+    this->Sampler->SetInputArrayToProcess(0, 0, 0, association, name.c_str());
+    this->Sampler->SetInputArrayToProcess(1, 0, 0, association, "");
+    this->Sampler->SetVectorComponent(-1);
+  }
   this->Sampler->SetInputConnection(this->GetInternalOutputPort());
   this->Sampler->SetOpacityFunction(this->ScalarOpacityFunction);
   this->Sampler->SetImageResolution(this->WantedImageResolution());
@@ -142,8 +189,10 @@ bool vtkPBVRRepresentation::Sample(vtkDataObject* input)
   int association = vtkDataObject::FIELD_ASSOCIATION_POINTS;
   if (!this->ChooseArray(grids, name, association))
     return false;
-  this->WarnIfConstant(grids, name, association);
-  this->SetUpSampler(name, association);
+  const bool separate = this->ChooseOpacityArray(grids, name);
+  if (!separate)
+    this->WarnIfConstant(grids, name, association);
+  this->SetUpSampler(name, association, separate);
   const vtkMTimeType before = this->Sampler->GetOutputDataObject(0)
     ? this->Sampler->GetOutputDataObject(0)->GetMTime()
     : 0;
@@ -163,4 +212,33 @@ bool vtkPBVRRepresentation::Sample(vtkDataObject* input)
   this->SampledOpacityTime =
     this->ScalarOpacityFunction ? this->ScalarOpacityFunction->GetMTime() : 0;
   return out != nullptr;
+}
+
+void vtkPBVRRepresentation::SetUseSeparateOpacityArray(bool v)
+{
+  if (v != this->UseSeparateOpacityArray)
+  {
+    this->UseSeparateOpacityArray = v;
+    this->MarkModified();
+  }
+}
+
+void vtkPBVRRepresentation::SelectOpacityArray(int, int, int, int association, const char* name)
+{
+  const std::string named = name ? name : "";
+  if (named != this->OpacityArrayName || association != this->OpacityArrayAssociation)
+  {
+    this->OpacityArrayName = named;
+    this->OpacityArrayAssociation = association;
+    this->MarkModified();
+  }
+}
+
+void vtkPBVRRepresentation::SelectOpacityArrayComponent(int component)
+{
+  if (component != this->OpacityComponent)
+  {
+    this->OpacityComponent = component;
+    this->MarkModified();
+  }
 }

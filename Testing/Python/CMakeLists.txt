@@ -164,6 +164,19 @@ if(PBVR_PARAVIEW)
     FAIL_REGULAR_EXPRESSION "PBVR_GUI_FAIL;Traceback;Success =  false;event FAILED;Couldn.t find object")
 endif()
 
+# Colour by one array, opacity by another (test_opacity_array.py):
+# UseSeparateOpacityArray on peak-16-position.vtu against ParaView's Volume
+# with the same settings, the picture unchanged with it off; in the GUI, Use
+# Separate Opacity Array ticked and the array picked by XML playback
+# (gui_opacity_array.xml).
+if(PBVR_PVPYTHON)
+  add_test(NAME opacity.array
+    COMMAND ${PBVR_PVPYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/test_opacity_array.py
+            $<TARGET_FILE:PBVR> ${PBVR_MESHES}/peak-16-position.vtu ${CMAKE_CURRENT_BINARY_DIR}/opacity_array)
+  set_tests_properties(opacity.array PROPERTIES TIMEOUT 120 LABELS render FIXTURES_REQUIRED pbvr_meshes
+    PASS_REGULAR_EXPRESSION "PBVR_OPACITY_ARRAY_OK" FAIL_REGULAR_EXPRESSION "FAIL ;Traceback")
+endif()
+
 # The GUI tests that open a mesh: on SPX where PBVR_DATA_DIR has it (gui.NAME)
 # and always on the synthetic mesh, peak-16.vtu (gui.NAME.synthetic), each
 # with its own baseline where it compares with one.

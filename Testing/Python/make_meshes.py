@@ -18,6 +18,11 @@ GUI test's custom range, 0.3 to 0.8, keeps the peak's core.
   OUT_DIR/peak-16.vtpc peak-16.vtu as a partitioned dataset collection of 2
                        datasets of 2 partitions each (the cells in order):
                        the composite GUI and MPI tests' file
+  OUT_DIR/peak-16-position.vtu peak-16.vtu with a second point array,
+                       "position", (x + 1) / 2 (0 to 1 along x): colour by
+                       position and opacity by scalar, the separate opacity
+                       array's tests (not negative: ParaView's Volume colours
+                       by the magnitude there)
 
 ctest runs it as the fixture synthetic.meshes; the files are made again each time.
 """
@@ -54,6 +59,14 @@ for name, n, width in (("peak-16", 16, 0.4), ("peak-10", 10, 0.5)):
     writer.SetFileName(os.path.join(out, name + ".vtu"))
     if not writer.Write():
         sys.exit("FAIL cannot write %s.vtu" % name)
+    if name == "peak-16":
+        position = numpy_to_vtk(((xyz[:, 0] + 1) / 2).astype(np.float32), deep=True)
+        position.SetName("position")
+        grid.GetPointData().AddArray(position)
+        writer.SetFileName(os.path.join(out, name + "-position.vtu"))
+        if not writer.Write():
+            sys.exit("FAIL cannot write %s-position.vtu" % name)
+        grid.GetPointData().RemoveArray("position")
     os.remove(piece)
     os.remove(pvtu)
     lo, hi = value.GetRange()
