@@ -22,8 +22,16 @@ string(FIND "${pbvr_volume_extension}" "-->\n" pbvr_comment_end) # the file's op
 math(EXPR pbvr_comment_end "${pbvr_comment_end} + 4")
 string(SUBSTRING "${pbvr_volume_extension}" ${pbvr_comment_end} -1 pbvr_volume_extension)
 set(PBVR_VOLUME_EXTENSIONS "")
+# Volume's separate opacity array is exposed by ParaView on unstructured
+# grids and image data; on structured grids PBVR exposes its own.
 foreach(PBVR_VOLUME_REPRESENTATION IN ITEMS
     UnstructuredGridRepresentation UniformGridRepresentation StructuredGridRepresentation)
+  set(PBVR_OPACITY_ARRAY_EXPOSED "")
+  if(PBVR_VOLUME_REPRESENTATION STREQUAL "StructuredGridRepresentation")
+    foreach(name IN ITEMS UseSeparateOpacityArray OpacityArrayName OpacityComponent)
+      string(APPEND PBVR_OPACITY_ARRAY_EXPOSED "          <Property name=\"${name}\" panel_visibility=\"advanced\"/>\n")
+    endforeach()
+  endif()
   string(CONFIGURE "${pbvr_volume_extension}" extension @ONLY)
   string(APPEND PBVR_VOLUME_EXTENSIONS "${extension}")
 endforeach()

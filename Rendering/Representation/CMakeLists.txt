@@ -1,9 +1,8 @@
-# The ParaView representation "PBVR", its proxy (which links its separate
-# opacity array to Volume's), and the domain that defaults the PBVR
+# The ParaView representation "PBVR", and the domain that defaults the PBVR
 # filter's transfer functions to its array's (built by the plugin, Plugin/CMakeLists.txt).
 vtk_module_add_module(PBVR::Representation
   FORCE_STATIC
-  CLASSES vtkPBVRRepresentation vtkSMPBVRRepresentationProxy vtkSMPBVRTransferFunctionDomain
+  CLASSES vtkPBVRRepresentation vtkSMPBVRTransferFunctionDomain
   SOURCES vtkPBVRRepresentationSampling.cxx vtkPBVRRepresentationRefine.cxx vtkPBVRGather.cxx vtkPBVRParallelChoice.cxx vtkPBVRViewSampling.cxx
   PRIVATE_HEADERS vtkPBVRGather.h vtkPBVRParallelChoice.h vtkPBVRViewSampling.h)
 vtk_module_link(PBVR::Representation PRIVATE pbvr_core)

@@ -177,6 +177,17 @@ if(PBVR_PVPYTHON)
     PASS_REGULAR_EXPRESSION "PBVR_OPACITY_ARRAY_OK" FAIL_REGULAR_EXPRESSION "FAIL ;Traceback")
 endif()
 
+if(PBVR_PARAVIEW)
+  configure_file(gui_opacity_array.xml.in gui_opacity_array.xml @ONLY)
+  add_test(NAME gui.opacity_array
+    COMMAND ${PBVR_PARAVIEW} --dr --plugin-search-paths=$<TARGET_FILE_DIR:PBVR> --plugins=PBVR
+            --test-script=${CMAKE_CURRENT_BINARY_DIR}/gui_opacity_array.xml --exit)
+  set_tests_properties(gui.opacity_array PROPERTIES TIMEOUT 300 LABELS gui FIXTURES_REQUIRED pbvr_meshes
+    ENVIRONMENT "PBVR_GUI_DIR=${CMAKE_CURRENT_BINARY_DIR}/gui_opacity_array"
+    PASS_REGULAR_EXPRESSION "PBVR_GUI_OPACITY_SEPARATE_OK"
+    FAIL_REGULAR_EXPRESSION "PBVR_GUI_FAIL;Traceback;Success =  false;event FAILED;Couldn.t find object")
+endif()
+
 # The GUI tests that open a mesh: on SPX where PBVR_DATA_DIR has it (gui.NAME)
 # and always on the synthetic mesh, peak-16.vtu (gui.NAME.synthetic), each
 # with its own baseline where it compares with one.

@@ -13,9 +13,9 @@ function (the colour array's, as ParaView links it for Volume: 0 at 0.2 to
   - the colour follows position: the blob's left half (low x) is bluer than
     its right half, in both pictures;
   - the separate array changes the picture (against the same display with
-    it off: RMSE > MIN_CHANGE), and Volume's too (the plugin's PBVR
-    subproxy passes the properties on to Volume's: without that, Volume
-    would ignore them once the plugin is loaded);
+    it off: RMSE > MIN_CHANGE), and Volume's too (the properties are
+    Volume's, shared with PBVR's one way: were the plugin to expose PBVR's
+    own under the same names, Volume would no longer see them);
   - with it off again the PBVR picture is the one it was before it was
     ever turned on, pixel for pixel (the particles are bit-identical);
   - an opacity array the grid lacks is warned of and the colour array
