@@ -420,7 +420,7 @@ static int fill_block(run_context* ctx, size_t b, scratch* s, pass_arrays* a)
   const size_t R = (size_t)ctx->params->repeat_level;
   writer w = { a->out, a->hist + b * ctx->buckets, ctx->params->order == PBVR_ORDER_PASS, 0,
     ctx->params->first_pass, NULL,
-    t->range_min, t->range_max - t->range_min, { 0.0f, 0.0f, 0.0f }, NULL, 0, { { 0.0 } } };
+    t->range_min, t->range_max - t->range_min, { 0.0f, 0.0f, 0.0f }, NULL, 0, { { 0.0 } }, 0, { 0.0 } };
   cell_tallies tally = { 0, 0 };
   size_t end = (b + 1) * B < ncells ? (b + 1) * B : ncells;
   if (a->blocks[b].particles == 0) /* nothing to write: skip its cells */

@@ -198,7 +198,7 @@ int main(void)
   pbvr_synthetic syn;
   CHECK_INT(pbvr_synthetic_make(&syn, 16, PBVR_FIELD_MARSCHNER_LOBB), 0);
   pbvr_mesh mesh = { syn.npoints, syn.ncells, syn.points, PBVR_FLOAT32, syn.scalars, PBVR_FLOAT32,
-    syn.tets, NULL, NULL };
+    syn.tets, NULL, NULL, NULL, PBVR_FLOAT32 };
 
   /* The spike. */
   const double x[] = { 0.0, 0.49, 0.5, 0.51, 1.0 };

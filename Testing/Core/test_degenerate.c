@@ -103,7 +103,7 @@ int main(void)
 {
   make_mesh();
   pbvr_mesh mesh = { 4 * NCELLS, NCELLS, points, PBVR_FLOAT64, scalars, PBVR_FLOAT64, tets,
-    NULL, NULL };
+    NULL, NULL, NULL, PBVR_FLOAT32 };
   const double x[] = { 0.0, 0.3, 0.5, 1.0 };
   const double a[] = { 0.1, 0.6, 0.3, 0.8 };
   pbvr_density_table table;

@@ -267,7 +267,7 @@ static double layered_ks(pbvr_method method, double* D1, size_t* count)
   const double S[4] = { 0.0, 0.375, 0.75, 1.0 };
   const double x[] = { 0.0, 0.3, 0.5, 0.8, 1.0 };
   const double a[] = { 0.05, 0.3, 0.9, 0.3, 0.6 };
-  pbvr_mesh mesh = { 4, 1, pts, PBVR_FLOAT32, sv, PBVR_FLOAT32, ids, NULL, NULL };
+  pbvr_mesh mesh = { 4, 1, pts, PBVR_FLOAT32, sv, PBVR_FLOAT32, ids, NULL, NULL, NULL, PBVR_FLOAT32 };
   pbvr_density_table table;
   CHECK_INT(pbvr_density_build(&table, x, a, 5, 0.0, 1.0, 1.0, 0.3, 64), PBVR_OK);
   pbvr_pregen pre;
@@ -332,7 +332,7 @@ int main(void)
   pbvr_synthetic syn;
   CHECK_INT(pbvr_synthetic_make(&syn, 6, PBVR_FIELD_MARSCHNER_LOBB), 0);
   pbvr_mesh mesh = { syn.npoints, syn.ncells, syn.points, PBVR_FLOAT32, syn.scalars,
-    PBVR_FLOAT32, syn.tets, NULL, NULL };
+    PBVR_FLOAT32, syn.tets, NULL, NULL, NULL, PBVR_FLOAT32 };
   /* A peak at 0.3 (width 0.06) and a ramp from 0.6 to 1. */
   const double x[] = { 0.0, 0.27, 0.3, 0.33, 0.6, 1.0 };
   const double a[] = { 0.0, 0.0, 0.8, 0.0, 0.0, 0.3 };

@@ -28,7 +28,7 @@
 static pbvr_mesh mesh_of(const pbvr_synthetic* syn)
 {
   pbvr_mesh m = { syn->npoints, syn->ncells, syn->points, PBVR_FLOAT32, syn->scalars,
-    PBVR_FLOAT32, syn->tets, NULL, NULL };
+    PBVR_FLOAT32, syn->tets, NULL, NULL, NULL, PBVR_FLOAT32 };
   return m;
 }
 

@@ -50,7 +50,7 @@ int main(void)
     pbvr_synthetic syn;
     CHECK_INT(pbvr_synthetic_make(&syn, c->cubes, c->field), 0);
     pbvr_mesh mesh = { syn.npoints, syn.ncells, syn.points, PBVR_FLOAT32, syn.scalars,
-      PBVR_FLOAT32, syn.tets, NULL, NULL };
+      PBVR_FLOAT32, syn.tets, NULL, NULL, NULL, PBVR_FLOAT32 };
     float lo = syn.scalars[0], hi = syn.scalars[0];
     for (size_t i = 0; i < syn.npoints; ++i)
     {

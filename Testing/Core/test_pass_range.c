@@ -102,7 +102,7 @@ int main(void)
   pbvr_synthetic syn;
   CHECK_INT(pbvr_synthetic_make(&syn, 10, PBVR_FIELD_MARSCHNER_LOBB), 0);
   pbvr_mesh mesh = { syn.npoints, syn.ncells, syn.points, PBVR_FLOAT32, syn.scalars,
-    PBVR_FLOAT32, syn.tets, NULL, NULL };
+    PBVR_FLOAT32, syn.tets, NULL, NULL, NULL, PBVR_FLOAT32 };
   const double x[] = { 0.0, 0.27, 0.3, 0.33, 0.6, 1.0 };
   const double a[] = { 0.0, 0.0, 0.8, 0.0, 0.0, 0.3 };
   pbvr_density_table table;

@@ -165,7 +165,7 @@ static void test_placement(void)
     sc[i] = S[i];
   }
   const int64_t ids[4] = { 0, 1, 2, 3 };
-  pbvr_mesh mesh = { 4, 1, pts, PBVR_FLOAT64, sc, PBVR_FLOAT64, ids, NULL, NULL };
+  pbvr_mesh mesh = { 4, 1, pts, PBVR_FLOAT64, sc, PBVR_FLOAT64, ids, NULL, NULL, NULL, PBVR_FLOAT32 };
   test_bary bary;
   test_bary_init(&bary, V);
   pbvr_ref_tet r;

@@ -54,7 +54,7 @@ int main(void)
   pbvr_synthetic syn;
   CHECK_INT(pbvr_synthetic_make(&syn, 16, PBVR_FIELD_MARSCHNER_LOBB), 0);
   pbvr_mesh mesh = { syn.npoints, syn.ncells, syn.points, PBVR_FLOAT32, syn.scalars, PBVR_FLOAT32,
-    syn.tets, NULL, NULL };
+    syn.tets, NULL, NULL, NULL, PBVR_FLOAT32 };
   const double l = 0.04;
   const double x[] = { 0.0, 1.0 };
   const double a[] = { 0.02, 0.1 };

@@ -50,7 +50,7 @@ static pbvr_mesh mesh_with(const pbvr_synthetic* syn, field_fn f, double** value
   for (size_t p = 0; p < syn->npoints; ++p)
     (*values)[p] = f(syn->points + 3 * p);
   pbvr_mesh m = { syn->npoints, syn->ncells, syn->points, PBVR_FLOAT32, *values, PBVR_FLOAT64,
-    syn->tets, NULL, NULL };
+    syn->tets, NULL, NULL, NULL, PBVR_FLOAT32 };
   return m;
 }
 
@@ -140,7 +140,7 @@ static void test_bytes(void)
   pbvr_synthetic syn;
   CHECK_INT(pbvr_synthetic_make(&syn, 10, PBVR_FIELD_MARSCHNER_LOBB), 0);
   pbvr_mesh m = { syn.npoints, syn.ncells, syn.points, PBVR_FLOAT32, syn.scalars, PBVR_FLOAT32,
-    syn.tets, NULL, NULL };
+    syn.tets, NULL, NULL, NULL, PBVR_FLOAT32 };
   float* G[3];
   for (int k = 0; k < 3; ++k)
   {

@@ -102,7 +102,7 @@ int main(void)
   const size_t nc = syn.ncells;
   CHECK(nc > 2 * 2048);
   pbvr_mesh mesh = { syn.npoints, nc, syn.points, PBVR_FLOAT32, syn.scalars, PBVR_FLOAT32,
-    syn.tets, NULL, NULL };
+    syn.tets, NULL, NULL, NULL, PBVR_FLOAT32 };
   const double x[] = { 0.0, 0.27, 0.3, 0.33, 0.6, 1.0 };
   const double a[] = { 0.0, 0.0, 0.8, 0.0, 0.0, 0.3 };
   pbvr_density_table table;
