@@ -1,4 +1,5 @@
 #include "vtkPBVRKeptMesh.h"
+#include "vtkPBVRHigherOrderCells.h"
 
 #include "vtkCellArray.h"
 #include "vtkCellTypes.h"
@@ -123,9 +124,10 @@ int SplitOf(vtkIdType cell, const int* extent)
 
 /* The block's cells as linear tets (point ids), 0D/1D/2D cells counted in
  * `skipped`; `source` (if not null) gets the input cell of each tet, for
- * cell data. False when a cell refers to a point that does not exist. */
+ * cell data; higher-order cells subdivided by `refiner` where there is one.
+ * False when a cell refers to a point that does not exist. */
 bool LinearTets(vtkDataSet* grid, std::vector<int64_t>& tets, std::vector<vtkIdType>* source,
-  vtkIdType& skipped)
+  vtkIdType& skipped, vtkPBVRHigherOrderCells* refiner)
 {
   auto unstructured = vtkUnstructuredGrid::SafeDownCast(grid);
   if (unstructured && AllTets(unstructured))
@@ -163,6 +165,11 @@ bool LinearTets(vtkDataSet* grid, std::vector<int64_t>& tets, std::vector<vtkIdT
       ++skipped;
       continue;
     }
+    const size_t refined = refiner ? refiner->Append(cell, tets) : 0;
+    if (source)
+      source->insert(source->end(), refined, c);
+    if (refined > 0)
+      continue;
     cell->Triangulate(SplitOf(c, extent), ids, pts);
     for (vtkIdType k = 0; k + 3 < ids->GetNumberOfIds(); k += 4)
     {
@@ -271,11 +278,25 @@ bool vtkPBVRKeptMesh::MadeFrom(const vtkPBVRMeshSource& s) const
     this->CellScalars == s.CellScalars;
 }
 
-/* The tets: a tets-only grid's 64-bit connectivity borrowed as it stands
- * (point scalars only), else converted. */
-bool vtkPBVRKeptMesh::ConvertCells(
-  vtkDataSet* grid, bool cellScalars, std::vector<vtkIdType>& source, std::string& error)
+/* Whether the grid has a cell that vtkPBVRHigherOrderCells subdivides. */
+static bool HasHigherOrderCell(vtkDataSet* grid)
 {
+  auto ug = vtkUnstructuredGrid::SafeDownCast(grid);
+  vtkUnsignedCharArray* types = ug ? ug->GetDistinctCellTypesArray() : nullptr;
+  for (vtkIdType i = 0; types && i < types->GetNumberOfTuples(); ++i)
+    if (vtkPBVRHigherOrderCells::Splits(types->GetValue(i)))
+      return true;
+  return false;
+}
+
+/* The tets: a tets-only grid's 64-bit connectivity borrowed as it stands
+ * (point scalars only), else converted; higher-order cells subdivided, their
+ * new points interpolating the point scalars. */
+bool vtkPBVRKeptMesh::ConvertCells(
+  const vtkPBVRMeshSource& s, std::vector<vtkIdType>& source, std::string& error)
+{
+  vtkDataSet* grid = s.Grid;
+  const bool cellScalars = s.CellScalars;
   auto unstructured = vtkUnstructuredGrid::SafeDownCast(grid);
   vtkTypeInt64Array* conn = vtkTypeInt64Array::SafeDownCast(
     unstructured && unstructured->GetCells() ? unstructured->GetCells()->GetConnectivityArray()
@@ -288,15 +309,48 @@ bool vtkPBVRKeptMesh::ConvertCells(
     return true;
   }
   const vtkIdType npoints = grid->GetNumberOfPoints();
-  if (!LinearTets(grid, this->Tets, cellScalars ? &source : nullptr, this->Skipped) ||
-    std::any_of(this->Tets.begin(), this->Tets.end(),
-      [npoints](int64_t id) { return id < 0 || id >= npoints; }))
+  std::unique_ptr<vtkPBVRHigherOrderCells> refiner;
+  std::vector<double> values; /* what the new points interpolate */
+  if (HasHigherOrderCell(grid))
+  {
+    if (!cellScalars)
+      ScalarValues(s.Array, s.Component, values);
+    refiner.reset(new vtkPBVRHigherOrderCells(npoints, cellScalars ? nullptr : values.data()));
+  }
+  const bool converted =
+    LinearTets(grid, this->Tets, cellScalars ? &source : nullptr, this->Skipped, refiner.get());
+  const int64_t all = npoints + (refiner ? static_cast<int64_t>(refiner->Points.size() / 3) : 0);
+  if (!converted ||
+    std::any_of(this->Tets.begin(), this->Tets.end(), [all](int64_t id) { return id < 0 || id >= all; }))
   {
     error = MissingPoint(static_cast<size_t>(npoints));
     return false;
   }
   this->Mesh.ncells = this->Tets.size() / 4;
+  if (refiner && !refiner->Points.empty())
+    this->KeepNewPoints(grid, *refiner, values);
   return true;
+}
+
+/* The new points of higher-order cells, numbered after the grid's: with
+ * point scalars the grid's points and scalars are copied and the new ones
+ * appended (the mesh owns both); with cell scalars the new points are kept
+ * for OwnPointsPerTet. */
+void vtkPBVRKeptMesh::KeepNewPoints(
+  vtkDataSet* grid, vtkPBVRHigherOrderCells& refiner, std::vector<double>& values)
+{
+  if (refiner.Scalars.empty())
+  {
+    this->NewPoints.swap(refiner.Points);
+    return;
+  }
+  const vtkIdType n = grid->GetNumberOfPoints();
+  this->Points.resize(3 * static_cast<size_t>(n));
+  for (vtkIdType i = 0; i < n; ++i)
+    grid->GetPoint(i, &this->Points[3 * i]);
+  this->Points.insert(this->Points.end(), refiner.Points.begin(), refiner.Points.end());
+  values.insert(values.end(), refiner.Scalars.begin(), refiner.Scalars.end());
+  this->Scalars.swap(values);
 }
 
 /* Cell scalars, constant per cell: each tet gets four points of its own,
@@ -309,25 +363,39 @@ void vtkPBVRKeptMesh::OwnPointsPerTet(const vtkPBVRMeshSource& s, const std::vec
   this->Points.resize(12 * ntets);
   this->Scalars.resize(4 * ntets);
   std::vector<int64_t> own(4 * ntets);
+  const int64_t gridPoints = s.Grid->GetNumberOfPoints();
   for (size_t t = 0; t < ntets; ++t)
     for (int k = 0; k < 4; ++k)
     {
       double x[3];
-      s.Grid->GetPoint(this->Tets[4 * t + k], x);
+      const int64_t id = this->Tets[4 * t + k];
+      if (id < gridPoints)
+        s.Grid->GetPoint(id, x);
+      else /* a higher-order cell's new point */
+        std::copy(&this->NewPoints[3 * (id - gridPoints)], &this->NewPoints[3 * (id - gridPoints)] + 3, x);
       std::copy(x, x + 3, &this->Points[3 * (4 * t + k)]);
       this->Scalars[4 * t + k] = values[source[t]];
       own[4 * t + k] = static_cast<int64_t>(4 * t + k);
     }
   this->Tets.swap(own);
+  this->NewPoints = std::vector<double>();
   this->Mesh.npoints = 4 * ntets;
   this->Mesh.points = this->Points.data();
   this->Mesh.points_type = PBVR_FLOAT64;
 }
 
 /* Point scalars: the grid's float32 or float64 points as they are, others
- * (and the implicit points of image data and rectilinear grids) converted. */
+ * (and the implicit points of image data and rectilinear grids) converted;
+ * those of a grid with higher-order cells are already the mesh's own. */
 void vtkPBVRKeptMesh::BorrowPoints(vtkDataSet* grid)
 {
+  if (!this->Points.empty())
+  {
+    this->Mesh.npoints = this->Points.size() / 3;
+    this->Mesh.points = this->Points.data();
+    this->Mesh.points_type = PBVR_FLOAT64;
+    return;
+  }
   auto pointSet = vtkPointSet::SafeDownCast(grid);
   vtkDataArray* pts = pointSet && pointSet->GetPoints() ? pointSet->GetPoints()->GetData() : nullptr;
   this->Mesh.npoints = static_cast<size_t>(grid->GetNumberOfPoints());
@@ -395,7 +463,7 @@ std::unique_ptr<vtkPBVRKeptMesh> vtkPBVRKeptMesh::Make(
   m->Component = ComponentRead(s);
   m->CellScalars = s.CellScalars;
   std::vector<vtkIdType> source; /* the input cell of each tet */
-  if (!m->ConvertCells(s.Grid, s.CellScalars, source, error))
+  if (!m->ConvertCells(s, source, error))
     return nullptr;
   if (s.CellScalars)
     m->OwnPointsPerTet(s, source);

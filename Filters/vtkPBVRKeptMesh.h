@@ -11,7 +11,10 @@
  * converted into vectors of its own (the points of image data and
  * rectilinear grids, which have no point array). Cell scalars give each tet
  * four points of its own, all with the cell's value (constant per cell).
- * Other 3D cells are split by their own vtkCell::Triangulate; the hexahedra
+ * Quadratic, Lagrange and Bezier cells are subdivided by
+ * vtkPBVRHigherOrderCells, whose new points follow the grid's (the mesh then
+ * owns its points and scalars, copied); other 3D cells are split by their own
+ * vtkCell::Triangulate; the hexahedra
  * and voxels of structured data (image data, rectilinear and structured
  * grids) alternate between its two 5-tet splits by the parity of i + j + k,
  * as ParaView's Tetrahedralize does, so that neighbours share their face
@@ -37,6 +40,7 @@ extern "C"
 class vtkDataArray;
 class vtkDataObject;
 class vtkDataSet;
+class vtkPBVRHigherOrderCells;
 
 /* The grid of `data` to sample: a data set other than polydata (the
  * particles of the PBVR filter, shown as they are, or surfaces) that has a
@@ -76,13 +80,14 @@ struct vtkPBVRKeptMesh
   ~vtkPBVRKeptMesh() { pbvr_mesh_index_free(&this->Index); }
 
 private:
-  bool ConvertCells(vtkDataSet* grid, bool cellScalars, std::vector<vtkIdType>& source,
-    std::string& error);
+  bool ConvertCells(const vtkPBVRMeshSource& s, std::vector<vtkIdType>& source, std::string& error);
+  void KeepNewPoints(vtkDataSet* grid, vtkPBVRHigherOrderCells& refiner, std::vector<double>& values);
   void OwnPointsPerTet(const vtkPBVRMeshSource& s, const std::vector<vtkIdType>& source);
   void BorrowPoints(vtkDataSet* grid);
   void BorrowScalars(const vtkPBVRMeshSource& s);
 
   std::vector<double> Points, Scalars;
+  std::vector<double> NewPoints; /* higher-order cells' points, until OwnPointsPerTet */
   std::vector<float> Gradients; /* empty until PointGradients */
   std::vector<int64_t> Tets;
   vtkSmartPointer<vtkDataArray> Borrowed[3]; /* points, scalars, connectivity */

@@ -455,9 +455,14 @@ if path:
     split_to_tets(sm.Fetch(r), vtu, cell_array=arr)
     row = bench_count(vtu, "value", peak_points(lo, hi, width=0.2, alpha=0.3), "exact",
                       ("--repeat", "4", "--unit-distance", "%.17g" % field(d, "PBVRUnitDistance")))
-    check(int(row["particles"]) == d.GetNumberOfPoints(),
-          "kiefer (8 linear tets per quadratic tet, cell data): filter %d particles, core %s"
-          % (d.GetNumberOfPoints(), row["particles"]))
+    # Its curved cells are subdivided further (docs/cells.md): other tets than
+    # the 8 of vtkCell::Triangulate, the same volume, the count within noise.
+    tets = int(d.GetFieldData().GetArray("PBVRCellCounts").GetValue(0))
+    core = int(row["particles"])
+    check(tets >= 8 * r.GetDataInformation().GetNumberOfCells() and
+          abs(core - d.GetNumberOfPoints()) <= 4 * core ** 0.5,
+          "kiefer (quadratic tets, cell data): the filter's %d tets, %d particles; the core's on 8 linear tets "
+          "per quadratic tet, %d" % (tets, d.GetNumberOfPoints(), core))
     v = d.GetPointData().GetNormals()
     check(v is not None and max(abs(v.GetComponent(i, c)) for i in range(min(50, d.GetNumberOfPoints())) for c in range(3)) == 0.0,
           "cell scalars are constant per cell: zero normals")
