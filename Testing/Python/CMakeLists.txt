@@ -268,6 +268,20 @@ if(PBVR_PVPYTHON AND PBVR_PVBATCH AND PBVR_MPIEXEC)
     PASS_REGULAR_EXPRESSION "PBVR_MPI_PROGRESSIVE_OK" FAIL_REGULAR_EXPRESSION "FAIL ;Traceback")
 endif()
 
+# Higher-order and polyhedral cells (test_higher_order.py, meshes made by
+# pbvr_higher_order.py): Lagrange cells of order 4 and every quadratic type
+# against a fine linear mesh of the same bend and field; hexahedra written as
+# polyhedra (whole, and cut into prisms) against the same cells as hexahedra.
+if(PBVR_PVPYTHON)
+  foreach(case IN ITEMS lagrange quadratic quadratic-wedge-pyramid polyhedra)
+    add_test(NAME cells.${case}
+      COMMAND ${PBVR_PVPYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/test_higher_order.py
+              $<TARGET_FILE:PBVR> ${CMAKE_CURRENT_BINARY_DIR}/cells_${case} ${case})
+    set_tests_properties(cells.${case} PROPERTIES TIMEOUT 120 LABELS render
+      PASS_REGULAR_EXPRESSION "PBVR_HIGHER_ORDER_OK" FAIL_REGULAR_EXPRESSION "FAIL ;Traceback")
+  endforeach()
+endif()
+
 # Bad input: the errors and warnings a user gets, asserted by their text.
 if(PBVR_PVPYTHON)
   add_test(NAME filter.bad_input
