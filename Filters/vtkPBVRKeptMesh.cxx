@@ -1,4 +1,5 @@
 #include "vtkPBVRKeptMesh.h"
+#include "vtkPBVRHigherOrderCells.h"
 
 #include "vtkCellArray.h"
 #include "vtkCellTypes.h"
@@ -123,9 +124,10 @@ int SplitOf(vtkIdType cell, const int* extent)
 
 /* The block's cells as linear tets (point ids), 0D/1D/2D cells counted in
  * `skipped`; `source` (if not null) gets the input cell of each tet, for
- * cell data. False when a cell refers to a point that does not exist. */
+ * cell data; higher-order cells subdivided by `refiner` where there is one.
+ * False when a cell refers to a point that does not exist. */
 bool LinearTets(vtkDataSet* grid, std::vector<int64_t>& tets, std::vector<vtkIdType>* source,
-  vtkIdType& skipped)
+  vtkIdType& skipped, vtkPBVRHigherOrderCells* refiner)
 {
   auto unstructured = vtkUnstructuredGrid::SafeDownCast(grid);
   if (unstructured && AllTets(unstructured))
@@ -163,6 +165,11 @@ bool LinearTets(vtkDataSet* grid, std::vector<int64_t>& tets, std::vector<vtkIdT
       ++skipped;
       continue;
     }
+    const size_t refined = refiner ? refiner->Append(cell, tets) : 0;
+    if (source)
+      source->insert(source->end(), refined, c);
+    if (refined > 0)
+      continue;
     cell->Triangulate(SplitOf(c, extent), ids, pts);
     for (vtkIdType k = 0; k + 3 < ids->GetNumberOfIds(); k += 4)
     {
@@ -276,12 +283,26 @@ bool vtkPBVRKeptMesh::MadeFrom(const vtkPBVRMeshSource& s) const
     this->CellScalars == s.CellScalars && carriedSame;
 }
 
-/* The tets: a tets-only grid's 64-bit connectivity borrowed as it stands
- * (shared points only), else converted; with `ownPoints`, `source` gets the
- * input cell of each tet. */
-bool vtkPBVRKeptMesh::ConvertCells(
-  vtkDataSet* grid, bool ownPoints, std::vector<vtkIdType>& source, std::string& error)
+/* Whether the grid has a cell that vtkPBVRHigherOrderCells subdivides. */
+static bool HasHigherOrderCell(vtkDataSet* grid)
 {
+  auto ug = vtkUnstructuredGrid::SafeDownCast(grid);
+  vtkUnsignedCharArray* types = ug ? ug->GetDistinctCellTypesArray() : nullptr;
+  for (vtkIdType i = 0; types && i < types->GetNumberOfTuples(); ++i)
+    if (vtkPBVRHigherOrderCells::Splits(types->GetValue(i)))
+      return true;
+  return false;
+}
+
+/* The tets: a tets-only grid's 64-bit connectivity borrowed as it stands
+ * (shared points only), else converted; with OwnPoints, `source` gets the
+ * input cell of each tet. Higher-order cells are subdivided, their new
+ * points interpolating the point arrays (KeepNewPoints). */
+bool vtkPBVRKeptMesh::ConvertCells(
+  const vtkPBVRMeshSource& s, std::vector<vtkIdType>& source, std::string& error)
+{
+  vtkDataSet* grid = s.Grid;
+  const bool ownPoints = this->OwnPoints;
   auto unstructured = vtkUnstructuredGrid::SafeDownCast(grid);
   vtkTypeInt64Array* conn = vtkTypeInt64Array::SafeDownCast(
     unstructured && unstructured->GetCells() ? unstructured->GetCells()->GetConnectivityArray()
@@ -294,15 +315,46 @@ bool vtkPBVRKeptMesh::ConvertCells(
     return true;
   }
   const vtkIdType npoints = grid->GetNumberOfPoints();
-  if (!LinearTets(grid, this->Tets, ownPoints ? &source : nullptr, this->Skipped) ||
-    std::any_of(this->Tets.begin(), this->Tets.end(),
-      [npoints](int64_t id) { return id < 0 || id >= npoints; }))
+  std::unique_ptr<vtkPBVRHigherOrderCells> refiner;
+  if (HasHigherOrderCell(grid))
+  {
+    if (!s.CellScalars)
+      ScalarValues(s.Array, s.Component, this->Scalars);
+    if (s.Carried && !s.CarriedCells)
+      ScalarValues(s.Carried, s.CarriedComponent, this->Carried);
+    refiner.reset(new vtkPBVRHigherOrderCells(npoints,
+      this->Scalars.empty() ? nullptr : this->Scalars.data(),
+      this->Carried.empty() ? nullptr : this->Carried.data()));
+  }
+  const bool converted =
+    LinearTets(grid, this->Tets, ownPoints ? &source : nullptr, this->Skipped, refiner.get());
+  const int64_t all = npoints + (refiner ? static_cast<int64_t>(refiner->Points.size() / 3) : 0);
+  if (!converted ||
+    std::any_of(this->Tets.begin(), this->Tets.end(), [all](int64_t id) { return id < 0 || id >= all; }))
   {
     error = MissingPoint(static_cast<size_t>(npoints));
     return false;
   }
   this->Mesh.ncells = this->Tets.size() / 4;
+  if (refiner && !refiner->Points.empty())
+    this->KeepNewPoints(grid, *refiner);
+  else /* nothing new: the arrays are borrowed */
+    this->Scalars.clear(), this->Carried.clear();
   return true;
+}
+
+/* The new points of higher-order cells, numbered after the grid's: the
+ * grid's points copied and the new ones appended, and so each point array
+ * (read into Scalars and Carried by ConvertCells): the mesh owns them. */
+void vtkPBVRKeptMesh::KeepNewPoints(vtkDataSet* grid, vtkPBVRHigherOrderCells& refiner)
+{
+  const vtkIdType n = grid->GetNumberOfPoints();
+  this->Points.resize(3 * static_cast<size_t>(n));
+  for (vtkIdType i = 0; i < n; ++i)
+    grid->GetPoint(i, &this->Points[3 * i]);
+  this->Points.insert(this->Points.end(), refiner.Points.begin(), refiner.Points.end());
+  this->Scalars.insert(this->Scalars.end(), refiner.Scalars.begin(), refiner.Scalars.end());
+  this->Carried.insert(this->Carried.end(), refiner.Carried.begin(), refiner.Carried.end());
 }
 
 /* Cell data, constant per cell: each tet gets four points of its own, each
@@ -310,9 +362,15 @@ bool vtkPBVRKeptMesh::ConvertCells(
 void vtkPBVRKeptMesh::OwnPointsPerTet(const vtkPBVRMeshSource& s, const std::vector<vtkIdType>& source)
 {
   const size_t ntets = this->Mesh.ncells;
-  std::vector<double> values, carried;
-  ScalarValues(s.Array, s.Component, values);
-  if (s.Carried)
+  /* Each array's values: a point array's as KeepNewPoints extended it to
+   * higher-order cells' new points, or read here. */
+  std::vector<double> values, carried, points;
+  values.swap(this->Scalars);
+  carried.swap(this->Carried);
+  points.swap(this->Points); /* the grid's and the new points, or none */
+  if (values.empty())
+    ScalarValues(s.Array, s.Component, values);
+  if (s.Carried && carried.empty())
     ScalarValues(s.Carried, s.CarriedComponent, carried);
   this->Points.resize(12 * ntets);
   this->Scalars.resize(4 * ntets);
@@ -323,7 +381,10 @@ void vtkPBVRKeptMesh::OwnPointsPerTet(const vtkPBVRMeshSource& s, const std::vec
     {
       const vtkIdType point = this->Tets[4 * t + k];
       double x[3];
-      s.Grid->GetPoint(point, x);
+      if (points.empty())
+        s.Grid->GetPoint(point, x);
+      else
+        std::copy(&points[3 * point], &points[3 * point] + 3, x);
       std::copy(x, x + 3, &this->Points[3 * (4 * t + k)]);
       this->Scalars[4 * t + k] = values[s.CellScalars ? source[t] : point];
       if (s.Carried)
@@ -337,9 +398,17 @@ void vtkPBVRKeptMesh::OwnPointsPerTet(const vtkPBVRMeshSource& s, const std::vec
 }
 
 /* Point scalars: the grid's float32 or float64 points as they are, others
- * (and the implicit points of image data and rectilinear grids) converted. */
+ * (and the implicit points of image data and rectilinear grids) converted;
+ * those of a grid with higher-order cells are already the mesh's own. */
 void vtkPBVRKeptMesh::BorrowPoints(vtkDataSet* grid)
 {
+  if (!this->Points.empty())
+  {
+    this->Mesh.npoints = this->Points.size() / 3;
+    this->Mesh.points = this->Points.data();
+    this->Mesh.points_type = PBVR_FLOAT64;
+    return;
+  }
   auto pointSet = vtkPointSet::SafeDownCast(grid);
   vtkDataArray* pts = pointSet && pointSet->GetPoints() ? pointSet->GetPoints()->GetData() : nullptr;
   this->Mesh.npoints = static_cast<size_t>(grid->GetNumberOfPoints());
@@ -410,7 +479,7 @@ std::unique_ptr<vtkPBVRKeptMesh> vtkPBVRKeptMesh::Make(
   m->CarriedCells = s.Carried && s.CarriedCells;
   m->OwnPoints = s.CellScalars || m->CarriedCells;
   std::vector<vtkIdType> source; /* the input cell of each tet */
-  if (!m->ConvertCells(s.Grid, m->OwnPoints, source, error))
+  if (!m->ConvertCells(s, source, error))
     return nullptr;
   if (m->OwnPoints)
     m->OwnPointsPerTet(s, source);
