@@ -40,6 +40,7 @@ from pbvr_higher_order import higher_order, hexes, polyhedra, reference
 from vtkmodules.util.numpy_support import numpy_to_vtk, vtk_to_numpy
 from vtkmodules import vtkCommonDataModel as dm
 from vtkmodules.vtkIOImage import vtkPNGReader
+from pbvr_checks import check, failures, rmse
 
 plugin, out, case = sys.argv[1:4]
 LoadPlugin(plugin, remote=False, ns=globals())
@@ -50,7 +51,6 @@ MAX_RMSE_PYRAMID = 0.035
 MAX_RMSE_POLYHEDRA = 0.025
 BLOCKS = 2
 REFERENCE_CELLS = 48
-failures = []
 
 view = CreateRenderView(ViewSize=[256, 256])
 view.OrientationAxesVisibility = 0
@@ -59,16 +59,6 @@ view.Background = [0, 0, 0]
 Render(view)  # the first render resets the camera: the camera is set after it
 lut = GetColorTransferFunction("f")
 pwf = GetOpacityTransferFunction("f")
-
-
-def check(ok, what):
-    print(("PASS " if ok else "FAIL ") + what)
-    if not ok:
-        failures.append(what)
-
-
-def rmse(a, b):
-    return float(np.sqrt(((a - b) ** 2).mean()))
 
 
 def producer(grid):

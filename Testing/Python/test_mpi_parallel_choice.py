@@ -20,19 +20,13 @@ import subprocess
 import sys
 
 from pbvr_mpi_render import ENV
+from pbvr_checks import check, failures
 
 plugin, mpiexec, pvbatch = sys.argv[1:4]
 SCRIPT = os.path.join(os.path.dirname(os.path.abspath(__file__)), "mpi_parallel_choice.py")
 run = subprocess.run([mpiexec, "--allow-run-as-root", "--oversubscribe", "-np", "2", pvbatch, SCRIPT,
                       plugin], capture_output=True, text=True, timeout=300, env=ENV)
 print(run.stdout)
-failures = []
-
-
-def check(ok, what):
-    print(("PASS " if ok else "FAIL ") + what)
-    if not ok:
-        failures.append(what)
 
 
 steps = {}

@@ -31,23 +31,13 @@ import numpy as np
 from paraview.simple import *
 from vtkmodules.util.numpy_support import vtk_to_numpy
 from vtkmodules.vtkIOImage import vtkPNGReader
+from pbvr_checks import check, failures, rmse
 
 plugin, mesh, out = sys.argv[1:4]
 LoadPlugin(plugin, remote=False, ns=globals())
 os.makedirs(out, exist_ok=True)
 MAX_RMSE_VOLUME = 0.05
 MIN_CHANGE = 0.1
-failures = []
-
-
-def check(ok, what):
-    print(("PASS " if ok else "FAIL ") + what)
-    if not ok:
-        failures.append(what)
-
-
-def rmse(a, b):
-    return float(np.sqrt(((a - b) ** 2).mean()))
 
 
 reader = XMLUnstructuredGridReader(FileName=[mesh])

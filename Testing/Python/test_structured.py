@@ -29,6 +29,7 @@ from paraview import util
 from paraview.simple import *
 from vtkmodules.util.numpy_support import vtk_to_numpy
 from vtkmodules.vtkIOImage import vtkPNGReader
+from pbvr_checks import check, failures, rmse
 
 plugin, out = sys.argv[1:3]
 LoadPlugin(plugin, remote=False, ns=globals())
@@ -36,7 +37,6 @@ os.makedirs(out, exist_ok=True)
 EXTENT = [-10, 10, -10, 10, -10, 10]
 MAX_RMSE_TETS = 0.01
 MAX_RMSE_VOLUME = 0.05
-failures = []
 
 # The image's point coordinates as a rectilinear grid's three axes (a
 # function: the programmable filter runs its script in this interpreter's
@@ -58,16 +58,6 @@ def image_as_rectilinear(image, grid):
     grid.GetPointData().ShallowCopy(image.GetPointData())
 image_as_rectilinear(self.GetInputDataObject(0, 0), self.GetOutputDataObject(0))
 """
-
-
-def check(ok, what):
-    print(("PASS " if ok else "FAIL ") + what)
-    if not ok:
-        failures.append(what)
-
-
-def rmse(a, b):
-    return float(np.sqrt(((a - b) ** 2).mean()))
 
 
 wavelet = Wavelet(WholeExtent=EXTENT)
@@ -131,7 +121,6 @@ for name, shown in (("image", wavelet), ("structured", structured), ("rectilinea
     volume, _, _ = picture(shown, "Volume", name + "-volume")
     e = rmse(pbvr, volume)
     check(e <= MAX_RMSE_VOLUME, "%s: PBVR against ParaView's Volume: RMSE %.4f <= %.2f" % (name, e, MAX_RMSE_VOLUME))
-
 
 
 def mesh_reused(sampler):

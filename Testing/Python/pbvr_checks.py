@@ -1,0 +1,16 @@
+"""What the Python tests share: a PASS or FAIL line a check, the failed
+ones kept in `failures` (the test fails when it is not empty), and the RMSE
+of two pictures."""
+import numpy as np
+
+failures = []
+
+
+def check(ok, what):
+    print(("PASS " if ok else "FAIL ") + what)
+    if not ok:
+        failures.append(what)
+
+
+def rmse(a, b):
+    return float(np.sqrt(((np.asarray(a, float) - np.asarray(b, float)) ** 2).mean()))
