@@ -231,7 +231,7 @@ void vtkPBVRParticleMapper::Render(vtkRenderer* ren, vtkVolume* vol)
     this->Select(ren, win, f, passes);
     return;
   }
-  if (this->RefinesFrame(path, passes))
+  if (this->RefinesFrame(input, path, passes))
   {
     if (!this->DrawRefined(win, f, input, path, &passes))
       return;

@@ -228,6 +228,12 @@ public:
   /// environment variable PBVR_PROGRESSIVE=off turns them off too.
   using PassSource = std::function<vtkSmartPointer<vtkDataObject>(int first, int count)>;
   void SetPassSource(PassSource source);
+  /// The particles whose passes the source goes on with: a frame refines
+  /// only when its input holds them (the same leaves). ParaView's animation
+  /// cache can hand the mapper an earlier time step's particles, whose
+  /// further passes the source does not make: those frames draw their own
+  /// passes alone. nullptr (default): any input.
+  void SetRefinedParticles(vtkDataObject* particles);
   vtkSetClampMacro(MaximumPasses, int, 0, 65536);
   vtkGetMacro(MaximumPasses, int);
   vtkSetClampMacro(NoiseTarget, double, 0.0, 255.0);
@@ -316,7 +322,7 @@ private:
   bool DrawPassesCPU(vtkOpenGLRenderWindow* win, const Frame& f, int passes);
   struct pbvr_splat_view SplatViewOf(vtkOpenGLRenderWindow* win, const Frame& f, bool* useLut);
   // The progressive passes (vtkPBVRParticleMapperRefine.cxx).
-  bool RefinesFrame(int path, int passes);
+  bool RefinesFrame(vtkDataObject* input, int path, int passes);
   int ChunkPasses() const;
   void PaceChunks(int passes, double seconds);
   bool DrawRefined(

@@ -174,6 +174,7 @@ struct vtkPBVRParticleMapper::Internals
   struct Refinement
   {
     vtkPBVRParticleMapper::PassSource Source;
+    std::vector<const void*> Continued; /* the leaves of the particles Source goes on with (empty: any) */
     int Path = 0;
     pbvr_splat_view View;
     bool UseLut = false;

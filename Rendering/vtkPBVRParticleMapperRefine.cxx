@@ -8,6 +8,9 @@
 #include "vtkCommunicator.h"
 #include "vtkDataObject.h"
 #include "vtkMultiProcessController.h"
+#include "vtkPBVRLeaves.h"
+#include "vtkPoints.h"
+#include "vtkPolyData.h"
 #include "vtkTimerLog.h"
 
 #include <algorithm>
@@ -35,6 +38,25 @@ void vtkPBVRParticleMapper::SetPassSource(PassSource source)
   this->Modified();
 }
 
+namespace
+{
+/* A data object's particle sets, by the address of their points' array:
+ * what ParaView's delivery (a shallow copy) keeps. */
+std::vector<const void*> LeavesOf(vtkDataObject* particles)
+{
+  std::vector<const void*> leaves;
+  for (vtkPolyData* leaf : vtkPBVRLeaves<vtkPolyData>(particles))
+    leaves.push_back(leaf->GetPoints() ? static_cast<const void*>(leaf->GetPoints()->GetData())
+                                       : static_cast<const void*>(leaf));
+  return leaves;
+}
+}
+
+void vtkPBVRParticleMapper::SetRefinedParticles(vtkDataObject* particles)
+{
+  this->Impl->Refine.Continued = particles ? LeavesOf(particles) : std::vector<const void*>();
+}
+
 bool vtkPBVRParticleMapper::GetRefining() const
 {
   return this->Impl->Refine.Refining;
@@ -54,16 +76,17 @@ const std::vector<double>& vtkPBVRParticleMapper::GetRefinementHistory() const
  * input's passes, with a source and room for more passes, on either path
  * (under several ranks where every rank agrees; a rank without particles
  * draws none of the passes). */
-bool vtkPBVRParticleMapper::RefinesFrame(int path, int passes)
+bool vtkPBVRParticleMapper::RefinesFrame(vtkDataObject* input, int path, int passes)
 {
   const Internals& I = *this->Impl;
+  const bool continued = I.Refine.Continued.empty() || LeavesOf(input) == I.Refine.Continued;
   const char* env = std::getenv("PBVR_PROGRESSIVE");
   const std::string off = env ? env : "";
   if (off == "off" || off == "0")
     return false;
   const bool allPasses =
     passes == I.Input.RepeatLevel() || (I.Ranks.Frame && I.Input.Blocks.empty());
-  const bool mine = !I.Interactive && I.Refine.Source && this->MaximumPasses > passes &&
+  const bool mine = continued && !I.Interactive && I.Refine.Source && this->MaximumPasses > passes &&
     this->RepeatLevel == 0 && allPasses && (path == CPU || path == OPENGL);
   if (!I.Ranks.Frame)
     return mine;

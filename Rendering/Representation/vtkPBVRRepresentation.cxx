@@ -179,6 +179,10 @@ void vtkPBVRRepresentation::Prepare(vtkDataObject* shown)
       this->GatherSeconds = clock->GetElapsedTime();
     }
   }
+  /* The progressive passes go on from these particles only (not from an
+   * earlier time step's that ParaView's animation cache hands the mapper). */
+  this->Mapper->SetRefinedParticles(
+    this->Gathered ? static_cast<vtkDataObject*>(this->Gathered) : this->Particles.Get());
 }
 
 /* Under MPI, after a frame: a gather's cost is its all-gather and the

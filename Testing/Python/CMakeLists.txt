@@ -315,6 +315,16 @@ if(PBVR_PVPYTHON)
   endforeach()
 endif()
 
+# A time series played twice with ParaView's animation cache: each cached
+# step draws its own particles, refined only where they are the last sampled.
+if(PBVR_PVPYTHON)
+  add_test(NAME render.progressive.time_series
+    COMMAND ${PBVR_PVPYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/test_time_series.py
+            $<TARGET_FILE:PBVR> ${CMAKE_CURRENT_BINARY_DIR}/time_series)
+  set_tests_properties(render.progressive.time_series PROPERTIES TIMEOUT 300 LABELS render
+    PASS_REGULAR_EXPRESSION "PBVR_TIME_SERIES_OK" FAIL_REGULAR_EXPRESSION "FAIL ;Traceback")
+endif()
+
 # Bad input: the errors and warnings a user gets, asserted by their text.
 if(PBVR_PVPYTHON)
   add_test(NAME filter.bad_input

@@ -1,0 +1,107 @@
+"""A time series played twice with ParaView's animation cache on.
+
+  pvpython test_time_series.py PLUGIN OUT_DIR
+
+Writes a six-step .pvd series (a tetrahedralised Wavelet whose array tilts
+along x a little more each step), opens it with the PVD reader and shows it
+as PBVR coloured by that array (RepeatLevel 32, a budget that keeps fewer,
+Noise Target 0: the progressive passes bring every still frame to 32), with
+ParaView's "Cache Geometry For Animation" on. Plays it twice through the
+animation scene, then once more with Refine off. Checks:
+  - the first play samples each step once; the second samples nothing
+    (the view's cache hands the representation each step's particles);
+  - in the second play the step last sampled is refined to 32 passes, the
+    earlier steps (cached) draw their own kept passes alone: each such
+    picture is, pixel for pixel, that step's picture with Refine off, and
+    is nearer its own step's refined picture than the last step's (the
+    progressive passes of the last step's sampling must not reach them).
+"""
+import os
+import sys
+
+import numpy as np
+from paraview.simple import *
+from pbvr_checks import check, failures, rmse
+from vtkmodules.util.numpy_support import vtk_to_numpy
+from vtkmodules.vtkIOImage import vtkPNGReader
+
+plugin, out = sys.argv[1:3]
+os.makedirs(out, exist_ok=True)
+LoadPlugin(plugin, remote=False, ns=globals())
+STEPS = 6
+
+grid = Tetrahedralize(Input=Wavelet(WholeExtent=[-12, 12, -12, 12, -12, 12]))
+with open(os.path.join(out, "series.pvd"), "w") as pvd:
+    pvd.write('<VTKFile type="Collection" version="0.1"><Collection>\n')
+    for k in range(STEPS):
+        step = Calculator(Input=grid, ResultArrayName="f", Function="RTData + %d * coordsX" % (2 * k))
+        SaveData(os.path.join(out, "step%d.vtu" % k), proxy=step)
+        pvd.write('<DataSet timestep="%d" file="step%d.vtu"/>\n' % (k, k))
+    pvd.write("</Collection></VTKFile>\n")
+
+GetSettingsProxy("GeneralSettings").CacheGeometryForAnimation = 1
+reader = PVDReader(FileName=os.path.join(out, "series.pvd"))
+view = CreateRenderView()
+view.ViewSize = [256, 256]
+view.OrientationAxesVisibility = 0
+display = Show(reader, view)
+ColorBy(display, ("POINTS", "f"))
+display.SetRepresentationType("PBVR")
+display.RepeatLevel = 32
+display.ParticleBudget = 200000
+display.NoiseTarget = 0
+view.ResetCamera()
+scene = GetAnimationScene()
+scene.UpdateAnimationUsingDataTimeSteps()
+
+
+def info(name):
+    display.UpdatePropertyInformation()
+    return display.GetProperty(name).GetData()
+
+
+def picture(name):
+    png = os.path.join(out, name + ".png")
+    SaveScreenshot(png, view)
+    r = vtkPNGReader()
+    r.SetFileName(png)
+    r.Update()
+    return vtk_to_numpy(r.GetOutput().GetPointData().GetScalars())[:, :3].astype(float) / 255.0
+
+
+def play(name):
+    """Each step's picture, passes drawn and samplings so far."""
+    shots = []
+    for k in range(STEPS):
+        scene.AnimationTime = k
+        Render(view)
+        shots.append((picture("%s-%d" % (name, k)), info("DrawnPasses"), info("NumberOfSamplings")))
+    return shots
+
+
+first = play("first")
+second = play("second")
+display.Refine = 0
+kept = play("kept")
+samplings = [s for _, _, s in first]
+check(samplings[-1] - samplings[0] == STEPS - 1,
+      "the first play samples each step once (samplings %s)" % samplings)
+check(all(s == samplings[-1] for _, _, s in second + kept),
+      "the second play and the third sample nothing (samplings %s, %s)"
+      % ([s for _, _, s in second], [s for _, _, s in kept]))
+kept_passes = kept[0][1]
+check(0 < kept_passes < 32, "the budget keeps fewer than 32 passes (%d)" % kept_passes)
+check(first[-1][1] == 32 and second[-1][1] == 32,
+      "the step last sampled is refined to 32 passes in both plays (%d, %d)" % (first[-1][1], second[-1][1]))
+for k in range(STEPS - 1):
+    picture2, drawn, _ = second[k]
+    check(drawn == kept[k][1] and np.array_equal(picture2, kept[k][0]),
+          "step %d, cached: its kept %d passes alone, the picture of Refine off (drew %d)"
+          % (k, kept[k][1], drawn))
+    own, last = rmse(picture2, first[k][0]), rmse(picture2, first[-1][0])
+    check(own < last, "step %d, cached: RMSE %.4f to its own refined picture, %.4f to the last step's"
+          % (k, own, last))
+if failures:
+    print("FAIL %d check(s)" % len(failures))
+    sys.exit(1)
+print("PBVR_TIME_SERIES_OK")
