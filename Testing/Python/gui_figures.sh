@@ -7,7 +7,7 @@
 # the screenshot with xwd.
 #   bash Testing/Python/gui_figures.sh [BUILD_DIR=build] [DATA_DIR=../shared/data]
 # Needs x11-apps (xwd) and imagemagick (/usr/bin/convert); writes
-# docs/figures/gui-pbvr-render-path.png and docs/figures/gui-pbvr-zoomed.png.
+# docs/figures/gui-pbvr-render-path.png, gui-pbvr-zoomed.png and gui-pbvr-opacity-array.png.
 set -euo pipefail
 cd "$(dirname "$0")/../.."
 build=${1:-build}
@@ -79,3 +79,42 @@ viewport=pqClientMainWindow/centralwidget/MultiViewWidget/CoreWidget/qt_tabwidge
   echo '</pqevents>'
 } > "$work/zoom.xml"
 play zoom zoom
+
+# The screenshot of a separate opacity array: File > Open of make_meshes.py's
+# peak-16-position.vtu (from BUILD_DIR's test meshes: `ctest -R
+# synthetic.meshes` makes them), Apply, PBVR and "position" picked in the
+# toolbars, the advanced properties shown, Use Separate Opacity Array
+# ticked and "scalar" picked, all by XML playback; the Python shell checks
+# that the display samples by "scalar" and takes the screenshot. Writes
+# docs/figures/gui-pbvr-opacity-array.png.
+out=$PWD/docs/figures/gui-pbvr-opacity-array.png
+mesh=$PWD/$build/Testing/Python/meshes/peak-16-position.vtu
+cat > "$work/opacity.py" <<EOF3
+import subprocess
+from paraview.simple import *
+d = GetDisplayProperties(GetActiveSource(), GetActiveView())
+ok = d.UseSeparateOpacityArray == 1 and d.OpacityArrayName[1] == "scalar" and d.ColorArrayName[1] == "position"
+subprocess.run(["sh", "-c", "xwd -root -display :77 -out $work/o.xwd && /usr/bin/convert xwd:$work/o.xwd -trim +repage $out"], check=True)
+open("$work/opacity.txt", "w").write("colour by %s, opacity by %s: %s\\n" % (d.ColorArrayName[1], d.OpacityArrayName[1], "ok" if ok else "FAILED"))
+EOF3
+panel=pqClientMainWindow/propertiesDock/propertiesPanel/scrollArea/qt_scrollarea_viewport/scrollAreaWidgetContents/DisplayFrame/ProxyPanel
+cat > "$work/opacity.xml" <<EOF3
+<?xml version="1.0" ?>
+<pqevents>
+  <pqevent object="pqClientMainWindow/MainControlsToolbar/actionOpenData" command="activate" arguments="" />
+  <pqevent object="pqClientMainWindow/FileOpenDialog" command="filesSelected" arguments="$mesh" />
+  <pqevent object="pqClientMainWindow/propertiesDock/propertiesPanel/Accept" command="activate" arguments="" />
+  <pqevent object="pqClientMainWindow/representationToolbar/displayRepresentation/comboBox" command="activated" arguments="PBVR" />
+  <pqevent object="pqClientMainWindow/variableToolbar/displayColor/Variables" command="set_string" arguments="position" />
+  <pqevent object="pqClientMainWindow/propertiesDock/propertiesPanel/SearchBox/AdvancedButton" command="set_boolean" arguments="true" />
+  <pqevent object="pqClientMainWindow/propertiesDock/propertiesPanel/SearchBox/SearchLineEdit" command="set_string" arguments="Opacity Array" />
+  <pqevent object="$panel/UseSeparateOpacityArray/CheckBox" command="set_boolean" arguments="true" />
+  <pqevent object="$panel/OpacityArrayName/ComboBox" command="activated" arguments="scalar" />
+  <pqevent object="pqClientMainWindow/pythonShellDock/pythonShell/consoleWidget" command="executeCommand" arguments="import runpy; runpy.run_path('$work/opacity.py')" />
+</pqevents>
+EOF3
+DISPLAY=:77 PBVR_GUI_DIR="$work/gui" paraview --dr --plugin-search-paths="$build/lib/paraview-plugins/PBVR" \
+  --plugins=PBVR --test-script="$work/opacity.xml" --exit 2>&1 | grep -E "Traceback|Error|FAILED" || true
+cat "$work/opacity.txt"
+grep -q ": ok" "$work/opacity.txt"
+echo "wrote $out"
