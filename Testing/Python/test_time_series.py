@@ -39,7 +39,11 @@ with open(os.path.join(out, "series.pvd"), "w") as pvd:
         pvd.write('<DataSet timestep="%d" file="step%d.vtu"/>\n' % (k, k))
     pvd.write("</Collection></VTKFile>\n")
 
-GetSettingsProxy("GeneralSettings").CacheGeometryForAnimation = 1
+# ParaView keeps its settings in the user's settings file at exit: the
+# user's value is put back at the end.
+settings = GetSettingsProxy("GeneralSettings")
+users_cache = settings.CacheGeometryForAnimation
+settings.CacheGeometryForAnimation = 1
 reader = PVDReader(FileName=os.path.join(out, "series.pvd"))
 view = CreateRenderView()
 view.ViewSize = [256, 256]
@@ -101,6 +105,7 @@ for k in range(STEPS - 1):
     own, last = rmse(picture2, first[k][0]), rmse(picture2, first[-1][0])
     check(own < last, "step %d, cached: RMSE %.4f to its own refined picture, %.4f to the last step's"
           % (k, own, last))
+settings.CacheGeometryForAnimation = users_cache
 if failures:
     print("FAIL %d check(s)" % len(failures))
     sys.exit(1)
