@@ -21,6 +21,26 @@ extern "C"
 
 #include <vector>
 
+namespace
+{
+/* The run's n per cell (pbvr_params.cell_n): read where an earlier run of
+ * this plan wrote them, else written by this one. Not with sizing (n is
+ * per level there) nor for a block without cells. */
+void UseCellCounts(pbvr_params& p, vtkPBVRScenePlan::CellCounts& c, size_t ncells, bool layered)
+{
+  if (p.sizing || ncells == 0)
+    return;
+  p.cell_n_known = c.N.size() == ncells;
+  if (!p.cell_n_known)
+  {
+    c.N.assign(ncells, 0.0f);
+    c.NIn.assign(layered ? ncells : 0, 0);
+  }
+  p.cell_n = c.N.data();
+  p.cell_n_in = layered ? c.NIn.data() : nullptr;
+}
+}
+
 vtkSmartPointer<vtkDataObject> vtkPBVRSamplingFilter::SamplePasses(int first, int count)
 {
   const auto method = static_cast<pbvr_method>(this->SamplingMethod);
@@ -33,8 +53,7 @@ vtkSmartPointer<vtkDataObject> vtkPBVRSamplingFilter::SamplePasses(int first, in
   vtkPBVRScenePlan& plan = *this->Plan;
   const int keptR = plan.RepeatLevel;
   plan.RepeatLevel = count; /* what the packing and the record read as R */
-  plan.PassN.resize(this->Meshes->Size());
-  plan.PassNIn.resize(this->Meshes->Size());
+  plan.PassCounts.resize(this->Meshes->Size());
   bool ok = true;
   for (size_t i = 0; i < this->Meshes->Size() && ok; ++i)
   {
@@ -46,23 +65,15 @@ vtkSmartPointer<vtkDataObject> vtkPBVRSamplingFilter::SamplePasses(int first, in
     pbvr_params p = this->CoreParams(method, count);
     p.first_pass = first;
     p.point_gradients = this->PointGradientsOf(m);
-    std::vector<float>* n = p.sizing ? nullptr : &plan.PassN[i];
-    std::vector<uint32_t>* n_in = p.sizing ? nullptr : &plan.PassNIn[i];
-    p.cell_n_known = n && n->size() == m->Mesh.ncells;
-    if (n && !p.cell_n_known)
-    {
-      n->assign(m->Mesh.ncells, 0.0f);
-      n_in->assign(this->IsLayered() ? m->Mesh.ncells : 0, 0);
-    }
-    p.cell_n = n && !n->empty() ? n->data() : nullptr;
-    p.cell_n_in = n_in && !n_in->empty() ? n_in->data() : nullptr;
+    UseCellCounts(p, plan.PassCounts[i], m->Mesh.ncells, this->IsLayered());
     vtkPBVRBlockRecord record;
     pbvr_particles parts;
     ok = pbvr_sample(&m->Mesh, &plan.Table, &p, &parts, &record.Stats) == PBVR_OK;
-    if (!ok && n)
-      n->clear();
     if (!ok)
+    {
+      plan.PassCounts[i] = vtkPBVRScenePlan::CellCounts(); /* not written: counted again */
       break;
+    }
     const std::vector<vtkIdType> offsets =
       vtkPBVRPackParticles(parts, plan, this->MapColors, this->NumberOfThreads, out);
     record.Method = pbvr_method_label(method);

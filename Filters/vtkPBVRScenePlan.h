@@ -74,9 +74,13 @@ struct vtkPBVRScenePlan
   int Coarsening = 0;  /* levels the budget coarsened camera-sized particles by */
   /* 7. Each block's n (and N_in, layered) per cell, written by the first
    * run of further passes (SamplePasses) and read by the next ones
-   * (pbvr_params.cell_n). */
-  std::vector<std::vector<float>> PassN;
-  std::vector<std::vector<uint32_t>> PassNIn;
+   * (pbvr_params.cell_n); empty until written. */
+  struct CellCounts
+  {
+    std::vector<float> N;
+    std::vector<uint32_t> NIn;
+  };
+  std::vector<CellCounts> PassCounts;
 
   /* Levels of particle sides (1 unless Sized), and the side of level k (0: coarsest). */
   int Levels() const { return this->Sized ? this->Sizing.level_max - this->Sizing.level_min + 1 : 1; }

@@ -337,8 +337,7 @@ static int count_chunk(const run_context* ctx, size_t c0, size_t n, scratch* s, 
     const cell_class cell = pbvr_classify_cell(ctx, c, chunk == CELL_OUTSIDE);
     if (cell == CELL_KEPT)
     {
-      int err = ctx->params->cell_n_known && ctx->params->cell_n
-        ? count_known_cell(ctx, c, sum, h, a)
+      int err = ctx->params->cell_n_known ? count_known_cell(ctx, c, sum, h, a)
                                           : count_cell(ctx, c, s, sum, h, a);
       if (err != PBVR_OK)
         return err;
@@ -456,8 +455,9 @@ static int validate(const pbvr_mesh* mesh, const pbvr_density_table* table, cons
     return PBVR_ERR_ARGUMENT;
   if (p->first_pass > 0 && pbvr_cell_method(p->method)->shared)
     return PBVR_ERR_ARGUMENT;
-  if (p->cell_n && (pbvr_cell_method(p->method)->shared || p->sizing ||
-                     (pbvr_cell_method(p->method)->pregen && !p->cell_n_in)))
+  if ((p->cell_n_known && !p->cell_n) ||
+    (p->cell_n && (pbvr_cell_method(p->method)->shared || p->sizing ||
+                    (pbvr_cell_method(p->method)->pregen && !p->cell_n_in))))
     return PBVR_ERR_ARGUMENT;
   const pbvr_sizing* z = p->sizing;
   if (z && (z->level_max < z->level_min || z->level_max - z->level_min >= 64 ||

@@ -89,7 +89,8 @@ typedef struct pbvr_params
    * integrating each cell. Runs of further passes (first_pass) on the same
    * mesh, table and view planes then count in time proportional to the
    * cells and passes, not to the integrals; the particles are the same
-   * (such a run tallies no flat, zero-volume or invalid cells). */
+   * (such a run tallies no flat, zero-volume or invalid cells);
+   * cell_n_known without cell_n is an argument error. */
   float* cell_n;
   uint32_t* cell_n_in; /* with cell_n, LAYERED: room for each cell's N_in, kept alike */
   int cell_n_known;

@@ -8,7 +8,8 @@
  * - the estimate of the run of R passes is R / (a + R) of the long one's;
  * - a run that reads each cell's n (cell_n_known) written by an earlier
  *   run of other passes holds the same particles as a run that integrates
- *   the cells; cell_n is refused with sizing and by LAYERED_PAPER;
+ *   the cells; cell_n is refused with sizing and by LAYERED_PAPER, and
+ *   cell_n_known without cell_n;
  * - LAYERED_PAPER refuses first_pass > 0 (its passes share one set);
  * - pass r of one seed differs from pass r of another (the check can fail).
  */
@@ -127,6 +128,10 @@ int main(void)
       float n[1];
       p.first_pass = 0;
       p.cell_n = n;
+      CHECK_INT(pbvr_sample(&mesh, &table, &p, &o, NULL), PBVR_ERR_ARGUMENT);
+      p.method = PBVR_EXACT; /* n said known with nowhere to read it from */
+      p.cell_n = NULL;
+      p.cell_n_known = 1;
       CHECK_INT(pbvr_sample(&mesh, &table, &p, &o, NULL), PBVR_ERR_ARGUMENT);
       continue;
     }
