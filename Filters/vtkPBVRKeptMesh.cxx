@@ -237,18 +237,14 @@ int ComponentRead(vtkDataArray* array, int component)
 }
 }
 
-/* Structured data's cells are 3D when its extent is (a slab of image data
- * has quads or pixels); an unstructured grid says which types it holds. */
-static bool Has3DCell(vtkDataSet* grid)
+/* The cell types a grid holds, each once (an unstructured grid keeps them). */
+static std::vector<unsigned char> DistinctCellTypes(vtkDataSet* grid)
 {
-  int extent[6];
-  if (StructuredExtent(grid, extent))
-    return vtkStructuredData::GetDataDimension(extent) == 3;
   std::vector<unsigned char> distinct;
   if (auto ug = vtkUnstructuredGrid::SafeDownCast(grid))
   {
     vtkUnsignedCharArray* types = ug->GetDistinctCellTypesArray();
-    for (vtkIdType i = 0; i < types->GetNumberOfTuples(); ++i)
+    for (vtkIdType i = 0; types && i < types->GetNumberOfTuples(); ++i)
       distinct.push_back(types->GetValue(i));
   }
   else
@@ -258,6 +254,17 @@ static bool Has3DCell(vtkDataSet* grid)
     for (vtkIdType i = 0; i < types->GetNumberOfTypes(); ++i)
       distinct.push_back(types->GetCellType(i));
   }
+  return distinct;
+}
+
+/* Structured data's cells are 3D when its extent is (a slab of image data
+ * has quads or pixels); other grids say which types they hold. */
+static bool Has3DCell(vtkDataSet* grid)
+{
+  int extent[6];
+  if (StructuredExtent(grid, extent))
+    return vtkStructuredData::GetDataDimension(extent) == 3;
+  const std::vector<unsigned char> distinct = DistinctCellTypes(grid);
   return std::any_of(distinct.begin(), distinct.end(),
     [](unsigned char type) { return vtkCellTypes::GetDimension(type) == 3; });
 }
@@ -283,15 +290,14 @@ bool vtkPBVRKeptMesh::MadeFrom(const vtkPBVRMeshSource& s) const
     this->CellScalars == s.CellScalars && carriedSame;
 }
 
-/* Whether the grid has a cell that vtkPBVRHigherOrderCells subdivides. */
+/* Whether the grid has a cell that vtkPBVRHigherOrderCells subdivides
+ * (only unstructured grids hold them). */
 static bool HasHigherOrderCell(vtkDataSet* grid)
 {
-  auto ug = vtkUnstructuredGrid::SafeDownCast(grid);
-  vtkUnsignedCharArray* types = ug ? ug->GetDistinctCellTypesArray() : nullptr;
-  for (vtkIdType i = 0; types && i < types->GetNumberOfTuples(); ++i)
-    if (vtkPBVRHigherOrderCells::Splits(types->GetValue(i)))
-      return true;
-  return false;
+  if (!vtkUnstructuredGrid::SafeDownCast(grid))
+    return false;
+  const std::vector<unsigned char> distinct = DistinctCellTypes(grid);
+  return std::any_of(distinct.begin(), distinct.end(), vtkPBVRHigherOrderCells::Splits);
 }
 
 /* The tets: a tets-only grid's 64-bit connectivity borrowed as it stands
@@ -339,7 +345,10 @@ bool vtkPBVRKeptMesh::ConvertCells(
   if (refiner && !refiner->Points.empty())
     this->KeepNewPoints(grid, *refiner);
   else /* nothing new: the arrays are borrowed */
-    this->Scalars.clear(), this->Carried.clear();
+  {
+    this->Scalars.clear();
+    this->Carried.clear();
+  }
   return true;
 }
 
