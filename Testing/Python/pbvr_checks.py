@@ -14,3 +14,13 @@ def check(ok, what):
 
 def rmse(a, b):
     return float(np.sqrt(((np.asarray(a, float) - np.asarray(b, float)) ** 2).mean()))
+
+
+def png_rgb(png):
+    """A PNG's RGB, a row a pixel (from the bottom row, as VTK reads it), 0 .. 1."""
+    from vtkmodules.util.numpy_support import vtk_to_numpy
+    from vtkmodules.vtkIOImage import vtkPNGReader
+    r = vtkPNGReader()
+    r.SetFileName(png)
+    r.Update()
+    return vtk_to_numpy(r.GetOutput().GetPointData().GetScalars())[:, :3].astype(float) / 255

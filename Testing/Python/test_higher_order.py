@@ -39,8 +39,7 @@ from paraview.simple import *
 from pbvr_higher_order import higher_order, hexes, polyhedra, reference
 from vtkmodules.util.numpy_support import numpy_to_vtk, vtk_to_numpy
 from vtkmodules import vtkCommonDataModel as dm
-from vtkmodules.vtkIOImage import vtkPNGReader
-from pbvr_checks import check, failures, rmse
+from pbvr_checks import check, failures, rmse, png_rgb
 
 plugin, out, case = sys.argv[1:4]
 LoadPlugin(plugin, remote=False, ns=globals())
@@ -89,10 +88,7 @@ def picture(source, name, camera, seed=7):
     png = os.path.join(out, name + ".png")
     SaveScreenshot(png, view, ImageResolution=[256, 256])
     Hide(source, view)
-    r = vtkPNGReader()
-    r.SetFileName(png)
-    r.Update()
-    return vtk_to_numpy(r.GetOutput().GetPointData().GetScalars())[:, :3].astype(float) / 255
+    return png_rgb(png)
 
 
 def sampled(source, association="POINTS"):

@@ -29,9 +29,7 @@ import sys
 
 import numpy as np
 from paraview.simple import *
-from vtkmodules.util.numpy_support import vtk_to_numpy
-from vtkmodules.vtkIOImage import vtkPNGReader
-from pbvr_checks import check, failures, rmse
+from pbvr_checks import check, failures, rmse, png_rgb
 
 plugin, mesh, out = sys.argv[1:4]
 LoadPlugin(plugin, remote=False, ns=globals())
@@ -79,10 +77,7 @@ def picture(representation, name, separate, repeat=144, opacity="scalar", points
     view.CameraViewAngle = 30
     png = os.path.join(out, name + ".png")
     SaveScreenshot(png, view, ImageResolution=[256, 256])
-    r = vtkPNGReader()
-    r.SetFileName(png)
-    r.Update()
-    return vtk_to_numpy(r.GetOutput().GetPointData().GetScalars())[:, :3].astype(float).reshape(256, 256, 3) / 255
+    return png_rgb(png).reshape(256, 256, 3)
 
 
 def blueness(image):

@@ -27,9 +27,7 @@ import sys
 import numpy as np
 from paraview import util
 from paraview.simple import *
-from vtkmodules.util.numpy_support import vtk_to_numpy
-from vtkmodules.vtkIOImage import vtkPNGReader
-from pbvr_checks import check, failures, rmse
+from pbvr_checks import check, failures, rmse, png_rgb
 
 plugin, out = sys.argv[1:3]
 LoadPlugin(plugin, remote=False, ns=globals())
@@ -101,10 +99,7 @@ def picture(source, representation, name):
     png = os.path.join(out, name + ".png")
     SaveScreenshot(png, view, ImageResolution=[256, 256])
     Hide(source, view)
-    r = vtkPNGReader()
-    r.SetFileName(png)
-    r.Update()
-    image = vtk_to_numpy(r.GetOutput().GetPointData().GetScalars())[:, :3].astype(float) / 255
+    image = png_rgb(png)
     return image, offered, source.GetDataInformation().GetDataSetTypeAsString()
 
 

@@ -21,9 +21,7 @@ import sys
 
 import numpy as np
 from paraview.simple import *
-from pbvr_checks import check, failures, rmse
-from vtkmodules.util.numpy_support import vtk_to_numpy
-from vtkmodules.vtkIOImage import vtkPNGReader
+from pbvr_checks import check, failures, rmse, png_rgb
 
 plugin, out = sys.argv[1:3]
 os.makedirs(out, exist_ok=True)
@@ -67,10 +65,7 @@ def info(name):
 def picture(name):
     png = os.path.join(out, name + ".png")
     SaveScreenshot(png, view)
-    r = vtkPNGReader()
-    r.SetFileName(png)
-    r.Update()
-    return vtk_to_numpy(r.GetOutput().GetPointData().GetScalars())[:, :3].astype(float) / 255.0
+    return png_rgb(png)
 
 
 def play(name):
