@@ -17,16 +17,23 @@ trap 'kill $xvfb 2>/dev/null; rm -rf "$work"' EXIT
 Xvfb :77 -screen 0 1600x1000x24 -nolisten tcp -noreset &
 xvfb=$!
 sleep 2
-# ParaView on spx.vtu playing $work/$1.xml; the check wrote $work/$2.txt.
-play() {
+# ParaView playing $work/$1.xml (with the further arguments); the check
+# wrote $work/$2.txt.
+gui() {
+  local xml=$1 result=$2
+  shift 2
   DISPLAY=:77 PBVR_GUI_DATA="$data/spx.vtu" PBVR_GUI_DIR="$work/gui" \
     paraview --dr --plugin-search-paths="$build/lib/paraview-plugins/PBVR" --plugins=PBVR \
-    --script=Testing/Python/gui_pbvr_setup.py --test-script="$work/$1.xml" --exit 2>&1 |
-    grep -E "Traceback|Error|FAILED" || true
-  cat "$work/$2.txt"
-  grep -q ": ok" "$work/$2.txt"
+    "$@" --test-script="$work/$xml.xml" --exit 2>&1 | grep -E "Traceback|Error|FAILED" || true
+  cat "$work/$result.txt"
+  grep -q ": ok" "$work/$result.txt"
   echo "wrote $out"
 }
+# The same on spx.vtu, opened as File > Open and Apply do.
+play() { gui "$1" "$2" --script=Testing/Python/gui_pbvr_setup.py; }
+# The window's screenshot, trimmed, to the PNG named after it (run by the
+# Python shell's checks).
+grab="xwd -root -display :77 -out $work/window.xwd && /usr/bin/convert xwd:$work/window.xwd -trim +repage"
 out=$PWD/docs/figures/gui-pbvr-render-path.png
 cat > "$work/shot.py" <<EOF
 import subprocess
@@ -34,7 +41,7 @@ from paraview.simple import *
 d = GetDisplayProperties(GetActiveSource(), GetActiveView())
 d.UpdatePropertyInformation()
 path = d.GetProperty("LastRenderPath").GetData()
-subprocess.run(["sh", "-c", "xwd -root -display :77 -out $work/s.xwd && /usr/bin/convert xwd:$work/s.xwd -trim +repage $out"], check=True)
+subprocess.run(["sh", "-c", "$grab $out"], check=True)
 open("$work/result.txt", "w").write("LastRenderPath %d (2: CPU): %s\\n" % (path, "ok" if path == 2 else "FAILED"))
 EOF
 cat > "$work/shot.xml" <<EOF
@@ -61,7 +68,7 @@ d = GetDisplayProperties(GetActiveSource(), GetActiveView())
 d.UpdatePropertyInformation()
 n = d.GetProperty("NumberOfSamplings").GetData()
 sides = d.GetProperty("ParticlePixels").GetData()
-subprocess.run(["sh", "-c", "xwd -root -display :77 -out $work/z.xwd && /usr/bin/convert xwd:$work/z.xwd -trim +repage $out"], check=True)
+subprocess.run(["sh", "-c", "$grab $out"], check=True)
 ok = n == 2 and 0.7 <= sides[0] <= sides[1] <= 1.5
 open("$work/zoom.txt", "w").write("NumberOfSamplings %d, particles %.2f to %.2f pixels: %s\\n" % (n, sides[0], sides[1], "ok" if ok else "FAILED"))
 EOF2
@@ -94,7 +101,7 @@ import subprocess
 from paraview.simple import *
 d = GetDisplayProperties(GetActiveSource(), GetActiveView())
 ok = d.UseSeparateOpacityArray == 1 and d.OpacityArrayName[1] == "scalar" and d.ColorArrayName[1] == "position"
-subprocess.run(["sh", "-c", "xwd -root -display :77 -out $work/o.xwd && /usr/bin/convert xwd:$work/o.xwd -trim +repage $out"], check=True)
+subprocess.run(["sh", "-c", "$grab $out"], check=True)
 open("$work/opacity.txt", "w").write("colour by %s, opacity by %s: %s\\n" % (d.ColorArrayName[1], d.OpacityArrayName[1], "ok" if ok else "FAILED"))
 EOF3
 panel=pqClientMainWindow/propertiesDock/propertiesPanel/scrollArea/qt_scrollarea_viewport/scrollAreaWidgetContents/DisplayFrame/ProxyPanel
@@ -113,8 +120,4 @@ cat > "$work/opacity.xml" <<EOF3
   <pqevent object="pqClientMainWindow/pythonShellDock/pythonShell/consoleWidget" command="executeCommand" arguments="import runpy; runpy.run_path('$work/opacity.py')" />
 </pqevents>
 EOF3
-DISPLAY=:77 PBVR_GUI_DIR="$work/gui" paraview --dr --plugin-search-paths="$build/lib/paraview-plugins/PBVR" \
-  --plugins=PBVR --test-script="$work/opacity.xml" --exit 2>&1 | grep -E "Traceback|Error|FAILED" || true
-cat "$work/opacity.txt"
-grep -q ": ok" "$work/opacity.txt"
-echo "wrote $out"
+gui opacity opacity
