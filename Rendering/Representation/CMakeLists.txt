@@ -3,6 +3,6 @@
 vtk_module_add_module(PBVR::Representation
   FORCE_STATIC
   CLASSES vtkPBVRRepresentation vtkSMPBVRTransferFunctionDomain
-  SOURCES vtkPBVRRepresentationSampling.cxx vtkPBVRRepresentationRefine.cxx vtkPBVRGather.cxx vtkPBVRParallelChoice.cxx vtkPBVRViewSampling.cxx
-  PRIVATE_HEADERS vtkPBVRGather.h vtkPBVRParallelChoice.h vtkPBVRViewSampling.h)
+  SOURCES vtkPBVRRepresentationSampling.cxx vtkPBVRRepresentationRefine.cxx vtkPBVRRepresentationSteps.cxx vtkPBVRStepCache.cxx vtkPBVRGather.cxx vtkPBVRParallelChoice.cxx vtkPBVRViewSampling.cxx
+  PRIVATE_HEADERS vtkPBVRGather.h vtkPBVRParallelChoice.h vtkPBVRViewSampling.h vtkPBVRStepCache.h)
 vtk_module_link(PBVR::Representation PRIVATE pbvr_core)

@@ -21,6 +21,7 @@
 #include "vtkLogger.h"
 #include "vtkPBVRSamplingFilter.h"
 #include "vtkPBVRParticleMapper.h"
+#include "vtkPBVRStepCache.h"
 #include "vtkPBVRViewSampling.h"
 #include "vtkRenderWindow.h"
 #include "vtkPVRenderView.h"
@@ -65,7 +66,9 @@ vtkSmartPointer<vtkDataObject> AsBlock(vtkDataObject* shown)
 
 vtkPBVRRepresentation::vtkPBVRRepresentation()
   : View(new vtkPBVRViewSampling)
+  , Steps(new vtkPBVRStepCache)
 {
+  this->Steps->SetBudget(1024.0 * 1048576.0);
   this->Mapper = vtkPBVRParticleMapper::New();
   this->Volume = vtkVolume::New();
   this->Volume->SetMapper(this->Mapper);
@@ -121,10 +124,14 @@ int vtkPBVRRepresentation::RequestData(
     ds->GetBounds(this->DataBounds);
   else if (auto cd = vtkCompositeDataSet::SafeDownCast(input))
     cd->GetBounds(this->DataBounds);
-  this->ResampledAtRender = false;
+  this->UndeliveredParticles = false;
+  this->StepFromCache = false;
   this->Prepare(shown);
   this->FramesSinceChange = 0;
-  return this->Superclass::RequestData(request, inputVector, outputVector);
+  const int done = this->Superclass::RequestData(request, inputVector, outputVector);
+  if (this->SamplesGrid && shown && this->GetHasTemporalPipeline())
+    this->KeepStep(shown);
+  return done;
 }
 
 void vtkPBVRRepresentation::Prepare(vtkDataObject* shown)
@@ -255,14 +262,14 @@ bool vtkPBVRRepresentation::FollowView()
   }
   if (!stale)
     return false;
-  vtkDataObject* input = this->GetInputDataObject(0, 0);
-  if (!this->Sample(input))
+  if (!this->Sample(this->StepInput()))
     return false;
   this->LastSamplingReason = why.empty() ? "another rank's view" : why;
   vtkVLog(vtkLogger::VERBOSITY_TRACE, "PBVR sampled again: " << this->LastSamplingReason);
   this->Prepare(this->Sampler->GetOutputDataObject(0));
-  this->ResampledAtRender = true;
+  this->UndeliveredParticles = true;
   this->ChooseMapperInput(nullptr);
+  this->KeepStep(this->Sampler->GetOutputDataObject(0));
   this->View->Sides(now, this->ParticlePixels); /* of the new particles */
   this->FramesSinceChange = 0;
   return true;
@@ -282,7 +289,9 @@ int vtkPBVRRepresentation::ProcessViewRequest(
     if (this->SamplingIsStale())
       this->MarkModified();
   }
-  if (!this->Superclass::ProcessViewRequest(request_type, inInfo, outInfo))
+  /* A kept step needs no update (its particles are set here). */
+  const bool kept = request_type == vtkPVView::REQUEST_UPDATE() && this->TakeCachedStep();
+  if (!kept && !this->Superclass::ProcessViewRequest(request_type, inInfo, outInfo))
     return 0;
   if (request_type == vtkPVView::REQUEST_UPDATE())
   {
@@ -306,15 +315,15 @@ int vtkPBVRRepresentation::ProcessViewRequest(
 }
 
 /* The one place the mapper's input is chosen: every rank's particles
- * (gathered), this rank's own (composited, or made here by FollowView;
- * also without a render request's inInfo), or the piece ParaView
- * delivered. */
+ * (gathered), this rank's own (composited, made here by FollowView, or a
+ * kept step's; also without a render request's inInfo), or the piece
+ * ParaView delivered. */
 void vtkPBVRRepresentation::ChooseMapperInput(vtkInformation* inInfo)
 {
   if (this->Gathered)
     this->Mapper->SetInputData(this->Gathered);
   else if (!inInfo || this->LastParallelRendering == PBVR_PARALLEL_COMPOSITE ||
-    this->ResampledAtRender)
+    this->UndeliveredParticles)
     this->Mapper->SetInputData(this->Particles);
   else
     this->Mapper->SetInputConnection(vtkPVRenderView::GetPieceProducer(inInfo, this));

@@ -53,6 +53,8 @@
 class vtkPBVRSamplingFilter;
 class vtkPBVRParticleMapper;
 class vtkPBVRViewSampling;
+class vtkPBVRStepCache;
+class vtkRenderWindowInteractor;
 class vtkObject;
 class vtkPiecewiseFunction;
 class vtkDataSet;
@@ -214,6 +216,31 @@ public:
   vtkDoubleArray* GetRefinementHistory();
   ///@}
 
+  ///@{
+  /// A time series (vtkPBVRStepCache.h): each step's kept particles are
+  /// kept, within TimeStepCacheBudget MiB (default 1024; 0 keeps none, the
+  /// step used longest ago goes first), and a step shown again is drawn
+  /// from them without reading or sampling its grid. Its progressive
+  /// passes need the grid: a script's still frame with Refine on samples
+  /// the step again (the finished picture), and in the GUI a step kept
+  /// shows its kept passes at once and is sampled again, and refined, once
+  /// the view has stayed on it for a moment. Anything but the time that
+  /// changes the particles (an opacity edit, a setting, the data
+  /// upstream) empties it; a colour-map edit does not.
+  void SetTimeStepCacheBudget(double mib);
+  double GetTimeStepCacheBudget();
+  /// The steps kept now, their bytes, and whether the last step shown came from them.
+  int GetCachedSteps();
+  double GetCachedStepBytes();
+  vtkGetMacro(StepFromCache, bool);
+  /// How many times a step was shown from the kept steps.
+  vtkGetMacro(KeptStepsShown, int);
+  /// A time change marks this representation modified without emptying the
+  /// steps kept; any other MarkModified empties them.
+  void SetUpdateTime(double time) override;
+  void MarkModified() override;
+  ///@}
+
 protected:
   vtkPBVRRepresentation();
   ~vtkPBVRRepresentation() override;
@@ -260,6 +287,18 @@ private:
   unsigned long TimerObserver = 0;
   vtkObject* TimerInteractor = nullptr; /* the interactor observed (not owned) */
   vtkNew<vtkDoubleArray> RefinementHistory;
+  /* The time series' steps (vtkPBVRRepresentationSteps.cxx). */
+  bool TakeCachedStep();
+  void KeepStep(vtkDataObject* sampled);
+  vtkDataObject* StepInput();
+  void SampleShownStep();
+  /* The view's interactor where an event loop runs its timers (the GUI's); nullptr in scripts. */
+  static vtkRenderWindowInteractor* GUIInteractor(vtkPVRenderView* view);
+  std::unique_ptr<vtkPBVRStepCache> Steps;
+  bool StepFromCache = false;   /* the particles are a kept step's: the input holds another step */
+  int KeptStepsShown = 0;
+  bool InTimeChange = false;    /* within SetUpdateTime */
+  bool SampleStepOnTimer = false; /* the GUI's timer samples the kept step shown */
   /* The P a sampling would use now. */
   int WantedImageResolution() const;
   /* Whether the opacity function or the view's height moved past what was sampled. */
@@ -297,7 +336,7 @@ private:
   double ParticlePixels[2] = { 0.0, 0.0 };
   std::string LastSamplingReason;
   double SampledCellFraction = 1.0;
-  bool ResampledAtRender = false; /* the particles were made by FollowView, not delivered */
+  bool UndeliveredParticles = false; /* the particles were made by FollowView or kept for the step, not delivered */
   std::unique_ptr<vtkPBVRViewSampling> View;
   int NumberOfSamplings = 0;
   bool WarnedNoArray = false;

@@ -24,15 +24,9 @@ namespace
 {
 /* How long a GUI frame adds passes: short enough to stay responsive. */
 constexpr double StepSeconds = 0.2;
-
-/* The view's interactor where an event loop runs its timers: the GUI's
- * (Qt's); nullptr in pvpython and pvbatch, whose interactors (when there
- * are) run no loop while a script renders. */
-vtkRenderWindowInteractor* GUIInteractor(vtkPVRenderView* view)
-{
-  vtkRenderWindowInteractor* iren = view ? view->GetInteractor() : nullptr;
-  return iren && iren->IsA("QVTKInteractor") ? iren : nullptr;
-}
+/* How long the GUI's view stays on a kept time step before it is sampled
+ * again to be refined: longer than an animation's frame. */
+constexpr unsigned long KeptStepPauseMs = 400;
 }
 
 /* The mapper's pass source: the sampler's further passes of this rank's
@@ -98,19 +92,30 @@ vtkDoubleArray* vtkPBVRRepresentation::GetRefinementHistory()
  * interactor to time them. */
 void vtkPBVRRepresentation::StepRefinement(vtkPVRenderView* view)
 {
-  this->Mapper->SetMaximumPasses(this->Refine ? this->Sampler->GetRepeatLevel() : 0);
+  /* A kept step's passes need its grid: its kept ones alone until it is sampled again. */
+  const bool refine = this->Refine && !this->StepFromCache;
+  this->Mapper->SetMaximumPasses(refine ? this->Sampler->GetRepeatLevel() : 0);
   this->Mapper->SetNoiseTarget(this->NoiseTarget);
   this->Mapper->SetRefinementSeconds(GUIInteractor(view) ? StepSeconds : 0.0);
 }
 
-/* After a frame: the next step, while the picture is not finished. */
+/* After a frame: the next step, while the picture is not finished; on a
+ * kept time step, its sampling once the view has stayed on it (each new
+ * frame puts that off). */
 void vtkPBVRRepresentation::OnRenderEnd(vtkObject*, unsigned long, void* self, void*)
 {
   auto* me = static_cast<vtkPBVRRepresentation*>(self);
   me->MeasureFrame();
   vtkRenderWindowInteractor* iren = GUIInteractor(vtkPVRenderView::SafeDownCast(me->GetView()));
-  if (!iren || !me->Mapper->GetRefining() || me->RefineTimer != 0)
+  const bool keptStep = me->StepFromCache && me->Refine;
+  if (!iren || !(me->Mapper->GetRefining() || keptStep))
     return;
+  if (me->RefineTimer != 0)
+  {
+    if (!keptStep)
+      return;
+    iren->DestroyTimer(me->RefineTimer);
+  }
   if (!me->TimerObserver)
   {
     vtkNew<vtkCallbackCommand> tick;
@@ -119,7 +124,8 @@ void vtkPBVRRepresentation::OnRenderEnd(vtkObject*, unsigned long, void* self, v
     me->TimerObserver = iren->AddObserver(vtkCommand::TimerEvent, tick);
     me->TimerInteractor = iren;
   }
-  me->RefineTimer = iren->CreateOneShotTimer(1);
+  me->SampleStepOnTimer = keptStep;
+  me->RefineTimer = iren->CreateOneShotTimer(keptStep ? KeptStepPauseMs : 1);
 }
 
 void vtkPBVRRepresentation::OnRefineTimer(vtkObject*, unsigned long, void* self, void* data)
@@ -129,8 +135,10 @@ void vtkPBVRRepresentation::OnRefineTimer(vtkObject*, unsigned long, void* self,
     return;
   me->RefineTimer = 0;
   auto view = vtkPVRenderView::SafeDownCast(me->GetView());
-  if (!view || !me->Mapper->GetRefining() || !me->GetVisibility())
+  if (!view || !(me->Mapper->GetRefining() || me->SampleStepOnTimer) || !me->GetVisibility())
     return;
+  if (me->SampleStepOnTimer)
+    me->SampleShownStep();
   view->StillRender();
 }
 

@@ -43,6 +43,16 @@ public:
   /* After the filter executed: what it sampled, as its plan says (the
    * side l = D / P, or the sizing it chose). */
   void Sampled(vtkPBVRSamplingFilter* filter);
+  /* What `other` last sampled, as if this one had sampled it (the camera
+   * seen stays this one's): for particles sampled earlier and kept. */
+  void TakeSampled(const vtkPBVRViewSampling& other)
+  {
+    const pbvr_camera seen = this->Seen;
+    const bool hasSeen = this->HasSeen;
+    *this = other;
+    this->Seen = seen;
+    this->HasSeen = hasSeen;
+  }
   /* Whether `now` needs another sampling (and why, in words); sides gets the
    * smallest and largest particle side in view, in pixels. Without `sized`
    * (the side is fixed) only cells entering the view count. The camera

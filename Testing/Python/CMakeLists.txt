@@ -142,6 +142,19 @@ if(PBVR_PARAVIEW)
     FAIL_REGULAR_EXPRESSION "PBVR_GUI_FAIL;Traceback;Success =  false;event FAILED;Couldn.t find object")
 endif()
 
+# A time series in the GUI (gui_time_steps.xml): File > Open of a .pvd, PBVR,
+# Play and Play again in the VCR toolbar; the second play draws the kept steps.
+if(PBVR_PARAVIEW)
+  configure_file(gui_time_steps.xml.in gui_time_steps.xml @ONLY)
+  add_test(NAME gui.progressive.time_steps
+    COMMAND ${PBVR_PARAVIEW} --dr --plugin-search-paths=$<TARGET_FILE_DIR:PBVR> --plugins=PBVR
+            --test-script=${CMAKE_CURRENT_BINARY_DIR}/gui_time_steps.xml --exit)
+  set_tests_properties(gui.progressive.time_steps PROPERTIES TIMEOUT 300 LABELS gui FIXTURES_REQUIRED pbvr_meshes
+    ENVIRONMENT "PBVR_GUI_DIR=${CMAKE_CURRENT_BINARY_DIR}/gui_time_steps"
+    PASS_REGULAR_EXPRESSION "PBVR_GUI_TIME_STEPS_OK"
+    FAIL_REGULAR_EXPRESSION "PBVR_GUI_FAIL;Traceback;Success =  false;event FAILED;Couldn.t find object")
+endif()
+
 # Structured data as input (test_structured.py): ParaView's Wavelet as image
 # data, a structured and a rectilinear grid, each against its cells
 # tetrahedralised and against ParaView's Volume; in the GUI, a Wavelet
@@ -323,6 +336,16 @@ if(PBVR_PVPYTHON)
             $<TARGET_FILE:PBVR> ${CMAKE_CURRENT_BINARY_DIR}/time_series)
   set_tests_properties(render.progressive.time_series PROPERTIES TIMEOUT 300 LABELS render
     PASS_REGULAR_EXPRESSION "PBVR_TIME_SERIES_OK" FAIL_REGULAR_EXPRESSION "FAIL ;Traceback")
+endif()
+
+# A time series' steps kept by the representation itself (ParaView's cache
+# off): a second play samples nothing; edits keep or empty them; the budget.
+if(PBVR_PVPYTHON)
+  add_test(NAME render.progressive.time_steps
+    COMMAND ${PBVR_PVPYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/test_time_steps.py
+            $<TARGET_FILE:PBVR> ${CMAKE_CURRENT_BINARY_DIR}/time_steps)
+  set_tests_properties(render.progressive.time_steps PROPERTIES TIMEOUT 300 LABELS render
+    PASS_REGULAR_EXPRESSION "PBVR_TIME_STEPS_OK" FAIL_REGULAR_EXPRESSION "FAIL ;Traceback")
 endif()
 
 # Bad input: the errors and warnings a user gets, asserted by their text.

@@ -23,6 +23,9 @@ GUI test's custom range, 0.3 to 0.8, keeps the peak's core.
                        position and opacity by scalar, the separate opacity
                        array's tests (not negative: ParaView's Volume colours
                        by the magnitude there)
+  OUT_DIR/peak-16-series.pvd six steps of peak-16.vtu's mesh (the same
+                       points and cells), the peak at x = -0.5 + 0.2 k in
+                       step k (peak-16-step{k}.vtu): the time-series tests'
 
 ctest runs it as the fixture synthetic.meshes; the files are made again each time.
 """
@@ -34,6 +37,29 @@ import numpy as np
 from pbvr_pieces import write_collection
 from vtkmodules.util.numpy_support import numpy_to_vtk, vtk_to_numpy
 from vtkmodules.vtkIOXML import vtkXMLUnstructuredGridReader, vtkXMLUnstructuredGridWriter
+
+
+
+def write_series(grid, xyz, ml, width, steps=6):
+    """The peak moved along x, a step each, with the mesh unchanged."""
+    step_grid = grid.NewInstance()
+    step_grid.ShallowCopy(grid)  # its own point data: grid keeps its scalars
+    with open(os.path.join(out, "peak-16-series.pvd"), "w") as pvd:
+        pvd.write('<VTKFile type="Collection" version="0.1"><Collection>\n')
+        for k in range(steps):
+            centre = np.array([-0.5 + 0.2 * k, 0.0, 0.0])
+            peak = ml * np.exp(-((xyz - centre) ** 2).sum(axis=1) / width ** 2)
+            value = numpy_to_vtk((peak / peak.max()).astype(np.float32), deep=True)
+            value.SetName("scalar")
+            step_grid.GetPointData().SetScalars(value)
+            writer = vtkXMLUnstructuredGridWriter()
+            writer.SetInputData(step_grid)
+            writer.SetFileName(os.path.join(out, "peak-16-step%d.vtu" % k))
+            if not writer.Write():
+                sys.exit("FAIL cannot write peak-16-step%d.vtu" % k)
+            pvd.write('<DataSet timestep="%d" file="peak-16-step%d.vtu"/>\n' % (k, k))
+        pvd.write("</Collection></VTKFile>\n")
+
 
 make_mesh, out = sys.argv[1:3]
 os.makedirs(out, exist_ok=True)
@@ -60,6 +86,7 @@ for name, n, width in (("peak-16", 16, 0.4), ("peak-10", 10, 0.5)):
     if not writer.Write():
         sys.exit("FAIL cannot write %s.vtu" % name)
     if name == "peak-16":
+        write_series(grid, xyz, ml, width)
         position = numpy_to_vtk(((xyz[:, 0] + 1) / 2).astype(np.float32), deep=True)
         position.SetName("position")
         grid.GetPointData().AddArray(position)
