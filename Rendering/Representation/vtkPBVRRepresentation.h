@@ -182,6 +182,9 @@ public:
   vtkGetMacro(SampledImageResolution, int);
   /// The wall time of the last sampling (the internal filter's update).
   vtkGetMacro(LastSamplingSeconds, double);
+  /// Of the last sampling, the seconds its blocks' mesh conversion took
+  /// (0 where each block's converted mesh was kept).
+  vtkGetMacro(LastConversionSeconds, double);
   /// R of the last sampling (lower than RepeatLevel when the budget bit).
   vtkGetMacro(SampledRepeatLevel, int);
   /// The mapper's last frame: its wall time and the particles drawn.
@@ -329,6 +332,7 @@ private:
   int SampledImageResolution = 0; /* P of the last sampling */
   int SampledRepeatLevel = 0;     /* R of the last sampling */
   double LastSamplingSeconds = 0.0;
+  double LastConversionSeconds = 0.0;
   vtkMTimeType SampledOpacityTime = 0;
   double ResampleFactor = 2.0;
   bool SampleForView = true;

@@ -163,11 +163,13 @@ void vtkPBVRRepresentation::SetUpSampler(const std::string& name, int associatio
 }
 
 /* What the blocks' field data record: their tets and those outside the
- * view, and the R they were sampled with (the same for all). */
+ * view, the R they were sampled with (the same for all), and their meshes'
+ * conversion time. */
 void vtkPBVRRepresentation::ReadSampled(vtkDataObject* out)
 {
   double tets = 0.0, outside = 0.0;
   this->SampledRepeatLevel = 0;
+  this->LastConversionSeconds = 0.0;
   for (vtkPolyData* block : vtkPBVRLeaves<vtkPolyData>(out))
   {
     const std::vector<double> counts =
@@ -178,6 +180,10 @@ void vtkPBVRRepresentation::ReadSampled(vtkDataObject* out)
       outside += counts[2];
     }
     this->SampledRepeatLevel = vtkPBVRParticleFields::RepeatLevelOf(block, this->SampledRepeatLevel);
+    const std::vector<double> seconds =
+      vtkPBVRParticleFields::Values(block, vtkPBVRParticleFields::Seconds);
+    if (!seconds.empty())
+      this->LastConversionSeconds += seconds[0];
   }
   this->SampledCellFraction = tets > 0.0 ? 1.0 - outside / tets : 1.0;
 }

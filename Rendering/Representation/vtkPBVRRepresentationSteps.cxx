@@ -67,10 +67,10 @@ double vtkPBVRRepresentation::GetCachedStepBytes()
 bool vtkPBVRRepresentation::TakeCachedStep()
 {
   auto view = vtkPVRenderView::SafeDownCast(this->GetView());
-  if (!this->GetNeedsUpdate() || !this->GetUpdateTimeValid() || !this->SamplesGrid ||
-    (this->Refine && !GUIInteractor(view)))
+  if (!this->GetNeedsUpdate() || !this->GetUpdateTimeValid() || (this->Refine && !GUIInteractor(view)))
     return false;
-  const vtkPBVRStepCache::Step* step = this->Steps->Find(this->GetUpdateTime());
+  const vtkPBVRStepCache::Step* step =
+    this->SamplesGrid ? this->Steps->Find(this->GetUpdateTime()) : nullptr;
   int mine = step ? 1 : 0, all = mine;
   vtkMultiProcessController* c = vtkMultiProcessController::GetGlobalController();
   if (c && c->GetNumberOfProcesses() > 1)

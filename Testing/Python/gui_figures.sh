@@ -7,7 +7,8 @@
 # the screenshot with xwd.
 #   bash Testing/Python/gui_figures.sh [BUILD_DIR=build] [DATA_DIR=../shared/data]
 # Needs x11-apps (xwd) and imagemagick (/usr/bin/convert); writes
-# docs/figures/gui-pbvr-render-path.png, gui-pbvr-zoomed.png and gui-pbvr-opacity-array.png.
+# docs/figures/gui-pbvr-render-path.png, gui-pbvr-zoomed.png, gui-pbvr-opacity-array.png
+# and gui-pbvr-time-steps.png.
 set -euo pipefail
 cd "$(dirname "$0")/../.."
 build=${1:-build}
@@ -121,3 +122,39 @@ cat > "$work/opacity.xml" <<EOF3
 </pqevents>
 EOF3
 gui opacity opacity
+
+# The screenshot of a time series played again: File > Open of make_meshes.py's
+# peak-16-series.pvd (six steps), Apply, PBVR picked, Play, and Play again
+# once it stopped, the advanced properties shown and searched for "Time
+# Step" (the budget of the steps kept), all by XML playback; the Python
+# shell checks that the second play drew every step from the kept ones and
+# takes the screenshot. Writes docs/figures/gui-pbvr-time-steps.png.
+out=$PWD/docs/figures/gui-pbvr-time-steps.png
+series=$PWD/$build/Testing/Python/meshes/peak-16-series.pvd
+cat > "$work/steps.py" <<EOF4
+import subprocess
+from paraview.simple import *
+d = GetDisplayProperties(GetActiveSource(), GetActiveView())
+d.UpdatePropertyInformation()
+shown, kept = d.GetProperty("KeptStepsShown").GetData(), d.GetProperty("CachedSteps").GetData()
+subprocess.run(["sh", "-c", "$grab $out"], check=True)
+ok = shown >= 5 and kept == 6
+open("$work/steps.txt", "w").write("steps shown from the kept ones %d, kept %d: %s\\n" % (shown, kept, "ok" if ok else "FAILED"))
+EOF4
+cat > "$work/steps.xml" <<EOF4
+<?xml version="1.0" ?>
+<pqevents>
+  <pqevent object="pqClientMainWindow/MainControlsToolbar/actionOpenData" command="activate" arguments="" />
+  <pqevent object="pqClientMainWindow/FileOpenDialog" command="filesSelected" arguments="$series" />
+  <pqevent object="pqClientMainWindow/propertiesDock/propertiesPanel/Accept" command="activate" arguments="" />
+  <pqevent object="pqClientMainWindow/representationToolbar/displayRepresentation/comboBox" command="activated" arguments="PBVR" />
+  <pqevent object="pqClientMainWindow/VCRToolbar/actionVCRPlay" command="activate" arguments="" />
+  <pqevent object="pqClientMainWindow" command="process_events" arguments="10000" />
+  <pqevent object="pqClientMainWindow/VCRToolbar/actionVCRPlay" command="activate" arguments="" />
+  <pqevent object="pqClientMainWindow" command="process_events" arguments="10000" />
+  <pqevent object="pqClientMainWindow/propertiesDock/propertiesPanel/SearchBox/AdvancedButton" command="set_boolean" arguments="true" />
+  <pqevent object="pqClientMainWindow/propertiesDock/propertiesPanel/SearchBox/SearchLineEdit" command="set_string" arguments="Time Step" />
+  <pqevent object="pqClientMainWindow/pythonShellDock/pythonShell/consoleWidget" command="executeCommand" arguments="import runpy; runpy.run_path('$work/steps.py')" />
+</pqevents>
+EOF4
+gui steps steps

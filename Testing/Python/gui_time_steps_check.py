@@ -77,7 +77,10 @@ elif step == "replayed":  # noqa: F821
     if difference > MAX_RMSE:
         failures.append("the last step's picture is %.3f levels from the first play's (above %.1f)"
                         % (difference, MAX_RMSE))
+elif step == "back":  # noqa: F821
+    if not (now["time"] == STEPS - 2 and now["shown"] == state["shown"] + 1):
+        failures.append("Previous Frame: %s, not step %d from the kept steps" % (now, STEPS - 2))
 now["picture"] = picture
 builtins._pbvr_gui_time_steps = now
-if failures or step == "replayed":  # noqa: F821
+if failures or step == "back":  # noqa: F821
     finish(failures, "PBVR_GUI_TIME_STEPS_OK")
