@@ -305,6 +305,19 @@ if(PBVR_PVPYTHON AND PBVR_PVBATCH AND PBVR_MPIEXEC)
     PASS_REGULAR_EXPRESSION "PBVR_MPI_PROGRESSIVE_OK" FAIL_REGULAR_EXPRESSION "FAIL ;Traceback")
 endif()
 
+# A time series' kept steps on 2 ranks (test_time_steps.py under pvbatch):
+# the ranks agree on every kept step, and the pictures are those of the
+# first play.
+if(PBVR_PVBATCH AND PBVR_MPIEXEC)
+  add_test(NAME mpi.progressive.time_steps
+    COMMAND ${PBVR_MPIEXEC} --allow-run-as-root --oversubscribe -np 2 ${PBVR_PVBATCH}
+            ${CMAKE_CURRENT_SOURCE_DIR}/test_time_steps.py $<TARGET_FILE:PBVR>
+            ${CMAKE_CURRENT_BINARY_DIR}/mpi_time_steps ${PBVR_MESHES}/peak-16-series.pvd)
+  set_tests_properties(mpi.progressive.time_steps PROPERTIES TIMEOUT 300 LABELS mpi
+    FIXTURES_REQUIRED pbvr_meshes
+    PASS_REGULAR_EXPRESSION "PBVR_TIME_STEPS_OK" FAIL_REGULAR_EXPRESSION "FAIL ;Traceback")
+endif()
+
 # Automatic Parallel Rendering where one rank holds nearly every particle.
 if(PBVR_PVPYTHON AND PBVR_PVBATCH AND PBVR_MPIEXEC)
   add_test(NAME mpi.parallel_choice
@@ -340,11 +353,13 @@ endif()
 
 # A time series' steps kept by the representation itself (ParaView's cache
 # off): a second play samples nothing; edits keep or empty them; the budget.
+# The same on 2 ranks (mpi.progressive.time_steps, below).
 if(PBVR_PVPYTHON)
   add_test(NAME render.progressive.time_steps
     COMMAND ${PBVR_PVPYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/test_time_steps.py
-            $<TARGET_FILE:PBVR> ${CMAKE_CURRENT_BINARY_DIR}/time_steps)
+            $<TARGET_FILE:PBVR> ${CMAKE_CURRENT_BINARY_DIR}/time_steps ${PBVR_MESHES}/peak-16-series.pvd)
   set_tests_properties(render.progressive.time_steps PROPERTIES TIMEOUT 300 LABELS render
+    FIXTURES_REQUIRED pbvr_meshes
     PASS_REGULAR_EXPRESSION "PBVR_TIME_STEPS_OK" FAIL_REGULAR_EXPRESSION "FAIL ;Traceback")
 endif()
 

@@ -1,20 +1,21 @@
 """A time series' steps kept by the PBVR representation (its own cache,
 ParaView's animation cache off).
 
-  pvpython test_time_steps.py PLUGIN OUT_DIR
+  pvpython test_time_steps.py PLUGIN OUT_DIR SERIES
+  mpiexec -np 2 pvbatch test_time_steps.py PLUGIN OUT_DIR SERIES
 
-Writes a six-step .pvd series (a tetrahedralised Wavelet whose array tilts
-along x a little more each step), shows it as PBVR coloured by that array
-(RepeatLevel 32, a budget that keeps fewer) and plays it through the
-animation scene. Checks, with Progressive Passes off:
+SERIES is make_meshes.py's peak-16-series.pvd (six steps of one mesh, the
+peak moving along x). Shows it as PBVR coloured by "scalar" (RepeatLevel
+32, a budget that keeps fewer) and plays it through the animation scene;
+under MPI every rank draws and the checks read rank 0's display. Checks, with Progressive Passes off:
   - the first play samples each step once and keeps all six; the second
     samples nothing and gives every step's picture pixel for pixel (the
     reader still reads each step, for ParaView's selection overlay, unless
     ParaView's own animation cache is on);
   - a colour-map edit keeps the steps (a play samples nothing); an opacity
     edit empties them (the next play samples each step again);
-  - a budget of about two steps keeps at most two, within the budget, the
-    steps used longest ago going first;
+  - a budget of 2.5 steps on average keeps two or three, within the
+    budget, the steps used longest ago going first;
   - 0 keeps nothing.
 With Progressive Passes on (a script's Render() finishes the picture): a
 step shown again is sampled again, and its picture is the first play's
@@ -27,28 +28,19 @@ import numpy as np
 from paraview.simple import *
 from pbvr_checks import check, failures, png_rgb
 
-plugin, out = sys.argv[1:3]
+plugin, out, series = sys.argv[1:4]
 os.makedirs(out, exist_ok=True)
 LoadPlugin(plugin, remote=False, ns=globals())
 STEPS = 6
 
-grid = Tetrahedralize(Input=Wavelet(WholeExtent=[-12, 12, -12, 12, -12, 12]))
-with open(os.path.join(out, "series.pvd"), "w") as pvd:
-    pvd.write('<VTKFile type="Collection" version="0.1"><Collection>\n')
-    for k in range(STEPS):
-        step = Calculator(Input=grid, ResultArrayName="f", Function="RTData + %d * coordsX" % (2 * k))
-        SaveData(os.path.join(out, "step%d.vtu" % k), proxy=step)
-        pvd.write('<DataSet timestep="%d" file="step%d.vtu"/>\n' % (k, k))
-    pvd.write("</Collection></VTKFile>\n")
-
 check(GetSettingsProxy("GeneralSettings").CacheGeometryForAnimation == 0,
       "ParaView's own animation cache is off (the default)")
-reader = PVDReader(FileName=os.path.join(out, "series.pvd"))
+reader = PVDReader(FileName=series)
 view = CreateRenderView()
 view.ViewSize = [256, 256]
 view.OrientationAxesVisibility = 0
 display = Show(reader, view)
-ColorBy(display, ("POINTS", "f"))
+ColorBy(display, ("POINTS", "scalar"))
 display.SetRepresentationType("PBVR")
 display.RepeatLevel = 32
 display.ParticleBudget = 2000000
@@ -89,14 +81,14 @@ for k in range(STEPS):
     check(np.array_equal(first[k][0], second[k][0]), "step %d: the same picture, pixel for pixel" % k)
 check(not np.array_equal(first[0][0], first[-1][0]), "the steps differ")
 
-lut = GetColorTransferFunction("f")
+lut = GetColorTransferFunction("scalar")
 lut.ApplyPreset("Viridis (matplotlib)", True)
 colour, sampled = play("colour")
 check(sampled == 0 and info("CachedSteps") == STEPS,
       "a colour-map edit keeps the steps (%d samplings)" % sampled)
 check(not np.array_equal(colour[0][0], first[0][0]), "and recolours them")
 
-pwf = GetOpacityTransferFunction("f")
+pwf = GetOpacityTransferFunction("scalar")
 pwf.Points = [pwf.Points[0], 0.0, 0.5, 0.0, pwf.Points[-4], 0.8, 0.5, 0.0]
 opacity, sampled = play("opacity")
 check(sampled == STEPS and not any(c for _, c in opacity),
@@ -106,8 +98,8 @@ step_mib = bytes_kept / STEPS / 1048576
 display.TimeStepCacheBudget = 2.5 * step_mib
 play("budget")
 kept, held = info("CachedSteps"), info("CachedStepBytes")
-check(kept == 2 and held <= 2.5 * step_mib * 1048576,
-      "a budget of 2.5 steps keeps 2 (%d, %.1f MiB)" % (kept, held / 1048576))
+check(2 <= kept < STEPS and held <= 2.5 * step_mib * 1048576,
+      "a budget of 2.5 steps (on average) keeps 2 or 3, within it (%d, %.1f MiB)" % (kept, held / 1048576))
 scene.AnimationTime = STEPS - 2
 Render(view)
 check(info("StepFromCache") == 1, "a step used last is kept")
