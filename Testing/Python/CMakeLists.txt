@@ -346,8 +346,9 @@ endif()
 if(PBVR_PVPYTHON)
   add_test(NAME render.progressive.time_series
     COMMAND ${PBVR_PVPYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/test_time_series.py
-            $<TARGET_FILE:PBVR> ${CMAKE_CURRENT_BINARY_DIR}/time_series)
+            $<TARGET_FILE:PBVR> ${CMAKE_CURRENT_BINARY_DIR}/time_series ${PBVR_MESHES}/peak-16-series.pvd)
   set_tests_properties(render.progressive.time_series PROPERTIES TIMEOUT 300 LABELS render
+    FIXTURES_REQUIRED pbvr_meshes
     PASS_REGULAR_EXPRESSION "PBVR_TIME_SERIES_OK" FAIL_REGULAR_EXPRESSION "FAIL ;Traceback")
 endif()
 

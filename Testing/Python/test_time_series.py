@@ -1,10 +1,10 @@
 """A time series played twice with ParaView's animation cache on.
 
-  pvpython test_time_series.py PLUGIN OUT_DIR
+  pvpython test_time_series.py PLUGIN OUT_DIR SERIES
 
-Writes a six-step .pvd series (a tetrahedralised Wavelet whose array tilts
-along x a little more each step), opens it with the PVD reader and shows it
-as PBVR coloured by that array (RepeatLevel 32, a budget that keeps fewer,
+SERIES is make_meshes.py's peak-16-series.pvd (six steps of one mesh, the
+peak moving along x), opened with the PVD reader and shown as PBVR coloured
+by "scalar" (RepeatLevel 32, a budget that keeps fewer,
 Noise Target 0: the progressive passes bring every still frame to 32), with
 ParaView's "Cache Geometry For Animation" on. Plays it twice through the
 animation scene, then once more with Refine off. Checks:
@@ -22,44 +22,24 @@ import sys
 import numpy as np
 from paraview.simple import *
 from pbvr_checks import check, failures, rmse, png_rgb
+from pbvr_series import information, show_series
 
-plugin, out = sys.argv[1:3]
+plugin, out, series = sys.argv[1:4]
 os.makedirs(out, exist_ok=True)
 LoadPlugin(plugin, remote=False, ns=globals())
 STEPS = 6
-
-grid = Tetrahedralize(Input=Wavelet(WholeExtent=[-12, 12, -12, 12, -12, 12]))
-with open(os.path.join(out, "series.pvd"), "w") as pvd:
-    pvd.write('<VTKFile type="Collection" version="0.1"><Collection>\n')
-    for k in range(STEPS):
-        step = Calculator(Input=grid, ResultArrayName="f", Function="RTData + %d * coordsX" % (2 * k))
-        SaveData(os.path.join(out, "step%d.vtu" % k), proxy=step)
-        pvd.write('<DataSet timestep="%d" file="step%d.vtu"/>\n' % (k, k))
-    pvd.write("</Collection></VTKFile>\n")
 
 # ParaView keeps its settings in the user's settings file at exit: the
 # user's value is put back at the end.
 settings = GetSettingsProxy("GeneralSettings")
 users_cache = settings.CacheGeometryForAnimation
 settings.CacheGeometryForAnimation = 1
-reader = PVDReader(FileName=os.path.join(out, "series.pvd"))
-view = CreateRenderView()
-view.ViewSize = [256, 256]
-view.OrientationAxesVisibility = 0
-display = Show(reader, view)
-ColorBy(display, ("POINTS", "f"))
-display.SetRepresentationType("PBVR")
-display.RepeatLevel = 32
-display.ParticleBudget = 200000
+reader, view, display, scene = show_series(series, "scalar", 32, 200000)
 display.NoiseTarget = 0
-view.ResetCamera()
-scene = GetAnimationScene()
-scene.UpdateAnimationUsingDataTimeSteps()
 
 
 def info(name):
-    display.UpdatePropertyInformation()
-    return display.GetProperty(name).GetData()
+    return information(display, name)
 
 
 def picture(name):

@@ -27,6 +27,7 @@ import sys
 import numpy as np
 from paraview.simple import *
 from pbvr_checks import check, failures, png_rgb
+from pbvr_series import information, show_series
 
 plugin, out, series = sys.argv[1:4]
 os.makedirs(out, exist_ok=True)
@@ -35,24 +36,12 @@ STEPS = 6
 
 check(GetSettingsProxy("GeneralSettings").CacheGeometryForAnimation == 0,
       "ParaView's own animation cache is off (the default)")
-reader = PVDReader(FileName=series)
-view = CreateRenderView()
-view.ViewSize = [256, 256]
-view.OrientationAxesVisibility = 0
-display = Show(reader, view)
-ColorBy(display, ("POINTS", "scalar"))
-display.SetRepresentationType("PBVR")
-display.RepeatLevel = 32
-display.ParticleBudget = 2000000
+reader, view, display, scene = show_series(series, "scalar", 32, 2000000)
 display.Refine = 0
-view.ResetCamera()
-scene = GetAnimationScene()
-scene.UpdateAnimationUsingDataTimeSteps()
 
 
 def info(name):
-    display.UpdatePropertyInformation()
-    return display.GetProperty(name).GetData()
+    return information(display, name)
 
 
 def play(name):
