@@ -7,6 +7,7 @@ add_library(pbvr_core STATIC
   pbvr_error.c
   pbvr_exact.c
   pbvr_gradient.c
+  pbvr_hash.c
   pbvr_layered.c
   pbvr_layered_index.c
   pbvr_layered_shift.c

@@ -24,7 +24,8 @@ set(pbvr_core_tests
   test_sizing
   test_view
   test_smooth_normals
-  test_carried)
+  test_carried
+  test_hash)
 
 # Which tests need the synthetic meshes.
 set(pbvr_synthetic_tests
