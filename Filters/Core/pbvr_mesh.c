@@ -83,6 +83,65 @@ static float float_above(double v)
   return (double)f < v ? nextafterf(f, INFINITY) : f;
 }
 
+/* Cell c's range of values as floats rounded outward (a NaN among them:
+ * -inf, inf), its points added to `box` (min x, y, z, max x, y, z) unless
+ * box is NULL; 0 when a point id is out of range (the range then -inf, inf). */
+static inline int cell_range(const pbvr_mesh* m, size_t c, float r[2], double* box)
+{
+  double lo = INFINITY, hi = -INFINITY;
+  int nan = 0, ok = 1;
+  for (int i = 0; i < 4; ++i)
+  {
+    int64_t id = m->tets[4 * c + (size_t)i];
+    if (id < 0 || (uint64_t)id >= m->npoints)
+    {
+      ok = 0;
+      nan = 1;
+      break;
+    }
+    double S = pbvr_read_value(m->scalars, m->scalars_type, (size_t)id);
+    nan |= isnan(S);
+    for (int k = 0; box && k < 3; ++k)
+    {
+      const double x = pbvr_read_value(m->points, m->points_type, 3 * (size_t)id + (size_t)k);
+      box[k] = x < box[k] ? x : box[k];
+      box[3 + k] = x > box[3 + k] ? x : box[3 + k];
+    }
+    lo = S < lo ? S : lo;
+    hi = S > hi ? S : hi;
+  }
+  r[0] = nan ? -INFINITY : float_below(lo);
+  r[1] = nan ? INFINITY : float_above(hi);
+  return ok;
+}
+
+/* Chunk b's cells' ranges and its own, and its box unless with_box is 0;
+ * 0 when a cell of it refers to a point that does not exist. The build and
+ * the update of the ranges both go through here: their ranges are the
+ * same, bit for bit. */
+static int chunk_ranges(pbvr_mesh_index* ix, const pbvr_mesh* m, size_t b, int with_box)
+{
+  float blo = INFINITY, bhi = -INFINITY;
+  double* box = with_box ? ix->chunk_box + 6 * b : NULL;
+  for (int k = 0; box && k < 3; ++k)
+  {
+    box[k] = INFINITY;
+    box[3 + k] = -INFINITY;
+  }
+  int ok = 1;
+  size_t end = (b + 1) * PBVR_CHUNK < m->ncells ? (b + 1) * PBVR_CHUNK : m->ncells;
+  for (size_t c = b * PBVR_CHUNK; c < end; ++c)
+  {
+    float* r = ix->cell_range + 2 * c;
+    ok &= cell_range(m, c, r, box);
+    blo = r[0] < blo ? r[0] : blo;
+    bhi = r[1] > bhi ? r[1] : bhi;
+  }
+  ix->chunk_range[2 * b] = blo;
+  ix->chunk_range[2 * b + 1] = bhi;
+  return ok;
+}
+
 int pbvr_mesh_index_build(pbvr_mesh_index* ix, const pbvr_mesh* m, int threads)
 {
   memset(ix, 0, sizeof(*ix));
@@ -113,50 +172,29 @@ int pbvr_mesh_index_build(pbvr_mesh_index* ix, const pbvr_mesh* m, int threads)
     }
 #pragma omp for schedule(static)
     for (size_t b = 0; b < nchunks; ++b)
-    {
-      float blo = INFINITY, bhi = -INFINITY;
-      double* box = ix->chunk_box + 6 * b;
-      for (int k = 0; k < 3; ++k)
-      {
-        box[k] = INFINITY;
-        box[3 + k] = -INFINITY;
-      }
-      size_t end = (b + 1) * PBVR_CHUNK < m->ncells ? (b + 1) * PBVR_CHUNK : m->ncells;
-      for (size_t c = b * PBVR_CHUNK; c < end; ++c)
-      {
-        double lo = INFINITY, hi = -INFINITY;
-        int nan = 0;
-        for (int i = 0; i < 4; ++i)
-        {
-          int64_t id = m->tets[4 * c + (size_t)i];
-          if (id < 0 || (uint64_t)id >= m->npoints)
-          {
-            atomic_store(&bad, 1);
-            nan = 1;
-            break;
-          }
-          double S = pbvr_read_value(m->scalars, m->scalars_type, (size_t)id);
-          nan |= isnan(S);
-          for (int k = 0; k < 3; ++k)
-          {
-            const double x = pbvr_read_value(m->points, m->points_type, 3 * (size_t)id + (size_t)k);
-            box[k] = x < box[k] ? x : box[k];
-            box[3 + k] = x > box[3 + k] ? x : box[3 + k];
-          }
-          lo = S < lo ? S : lo;
-          hi = S > hi ? S : hi;
-        }
-        float flo = nan ? -INFINITY : float_below(lo);
-        float fhi = nan ? INFINITY : float_above(hi);
-        ix->cell_range[2 * c] = flo;
-        ix->cell_range[2 * c + 1] = fhi;
-        blo = flo < blo ? flo : blo;
-        bhi = fhi > bhi ? fhi : bhi;
-      }
-      ix->chunk_range[2 * b] = blo;
-      ix->chunk_range[2 * b + 1] = bhi;
-    }
+      if (!chunk_ranges(ix, m, b, 1))
+        atomic_store(&bad, 1);
   }
+  if (atomic_load(&bad))
+  {
+    pbvr_mesh_index_free(ix);
+    return PBVR_ERR_MESH;
+  }
+  return PBVR_OK;
+}
+
+int pbvr_mesh_index_update_ranges(pbvr_mesh_index* ix, const pbvr_mesh* m, int threads)
+{
+  if (!ix->cell_range || !ix->chunk_range || ix->npoints != m->npoints || ix->ncells != m->ncells)
+    return PBVR_ERR_ARGUMENT;
+  const size_t nchunks = (m->ncells + PBVR_CHUNK - 1) / PBVR_CHUNK;
+  atomic_int bad;
+  atomic_init(&bad, 0);
+  int nthreads = threads > 0 ? threads : omp_get_max_threads();
+#pragma omp parallel for schedule(static) num_threads(nthreads)
+  for (size_t b = 0; b < nchunks; ++b)
+    if (!chunk_ranges(ix, m, b, 0))
+      atomic_store(&bad, 1);
   if (atomic_load(&bad))
   {
     pbvr_mesh_index_free(ix);

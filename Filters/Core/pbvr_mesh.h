@@ -82,6 +82,14 @@ int pbvr_mesh_cell(const pbvr_mesh* mesh, size_t c, double v[4][3], double S[4])
  * threads (0: the default). Returns PBVR_OK, PBVR_ERR_MEMORY, or
  * PBVR_ERR_MESH for a point id out of range (then the index is empty). */
 int pbvr_mesh_index_build(pbvr_mesh_index* index, const pbvr_mesh* mesh, int threads);
+/* Recomputes the cell and chunk ranges of `index`, built for a mesh with
+ * the same points and tets as `mesh`, from mesh's scalars now (a new time
+ * step on the same cells); the point keys and chunk boxes, which depend on
+ * the points alone, are kept. The ranges are those pbvr_mesh_index_build
+ * gives, bit for bit. Returns PBVR_OK, PBVR_ERR_ARGUMENT when the index is
+ * empty or its counts are not the mesh's (then it is left as it was), or
+ * PBVR_ERR_MESH for a point id out of range (then the index is empty). */
+int pbvr_mesh_index_update_ranges(pbvr_mesh_index* index, const pbvr_mesh* mesh, int threads);
 void pbvr_mesh_index_free(pbvr_mesh_index* index);
 
 #endif

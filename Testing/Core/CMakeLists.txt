@@ -25,7 +25,8 @@ set(pbvr_core_tests
   test_view
   test_smooth_normals
   test_carried
-  test_hash)
+  test_hash
+  test_index_update)
 
 # Which tests need the synthetic meshes.
 set(pbvr_synthetic_tests
@@ -38,7 +39,8 @@ set(pbvr_synthetic_tests
   test_culling
   test_sizing
   test_smooth_normals
-  test_carried)
+  test_carried
+  test_index_update)
 
 foreach(name IN LISTS pbvr_core_tests)
   add_executable(${name} ${name}.c)
