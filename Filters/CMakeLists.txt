@@ -6,8 +6,8 @@ vtk_module_add_module(PBVR::Filters
   FORCE_STATIC
   CLASSES vtkPBVRSamplingFilter
   SOURCES vtkPBVRSamplingArrays.cxx vtkPBVRSamplingFilterPasses.cxx vtkPBVRKeptMesh.cxx
-          vtkPBVRHigherOrderCells.cxx vtkPBVRScenePlan.cxx vtkPBVRParticleOutput.cxx
+          vtkPBVRKeptMeshStructure.cxx vtkPBVRHigherOrderCells.cxx vtkPBVRScenePlan.cxx vtkPBVRParticleOutput.cxx
   HEADERS vtkPBVRParticleFields.h vtkPBVRColorTable.h
-  PRIVATE_HEADERS vtkPBVRKeptMesh.h vtkPBVRHigherOrderCells.h vtkPBVRScenePlan.h vtkPBVRParticleOutput.h)
+  PRIVATE_HEADERS vtkPBVRKeptMesh.h vtkPBVRKeptMeshStructure.h vtkPBVRHigherOrderCells.h vtkPBVRScenePlan.h vtkPBVRParticleOutput.h)
 # Public: the filter's header names the methods of the core's table.
 vtk_module_link(PBVR::Filters PUBLIC pbvr_core)

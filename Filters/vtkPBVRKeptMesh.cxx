@@ -1,5 +1,6 @@
 #include "vtkPBVRKeptMesh.h"
 #include "vtkPBVRHigherOrderCells.h"
+#include "vtkPBVRKeptMeshStructure.h"
 
 #include "vtkCellArray.h"
 #include "vtkCellTypes.h"
@@ -9,7 +10,6 @@
 #include "vtkFloatArray.h"
 #include "vtkGenericCell.h"
 #include "vtkIdList.h"
-#include "vtkMatrix3x3.h"
 #include "vtkImageData.h"
 #include "vtkNew.h"
 #include "vtkPointSet.h"
@@ -94,21 +94,6 @@ void CopyTets(vtkUnstructuredGrid* grid, std::vector<int64_t>& tets, std::vector
   }
 }
 
-/* The point extent of structured data (image data, a rectilinear or
- * structured grid); false for other data sets. */
-bool StructuredExtent(vtkDataSet* grid, int extent[6])
-{
-  if (auto image = vtkImageData::SafeDownCast(grid))
-    image->GetExtent(extent);
-  else if (auto rectilinear = vtkRectilinearGrid::SafeDownCast(grid))
-    rectilinear->GetExtent(extent);
-  else if (auto structured = vtkStructuredGrid::SafeDownCast(grid))
-    structured->GetExtent(extent);
-  else
-    return false;
-  return true;
-}
-
 /* Which of its two 5-tet splits a cell's vtkCell::Triangulate takes: for
  * structured data the parity of the cell's i + j + k in the whole extent
  * (neighbours then share their face diagonals, also across pieces), as
@@ -136,7 +121,7 @@ bool LinearTets(vtkDataSet* grid, std::vector<int64_t>& tets, std::vector<vtkIdT
     return true;
   }
   int extentStorage[6];
-  const int* extent = StructuredExtent(grid, extentStorage) ? extentStorage : nullptr;
+  const int* extent = vtkPBVRStructuredExtent(grid, extentStorage) ? extentStorage : nullptr;
   const vtkIdType ncells = grid->GetNumberOfCells();
   tets.reserve(4 * static_cast<size_t>(ncells));
   vtkNew<vtkGenericCell> cell;
@@ -205,25 +190,6 @@ vtkMTimeType GridTimeOf(vtkDataSet* g)
   return t;
 }
 
-/* The rest of what the conversion reads of structured data, by value: its
- * extent, and image data's origin, spacing and direction; empty for other
- * data sets. */
-std::vector<double> StructureOf(vtkDataSet* g)
-{
-  int extent[6];
-  if (!StructuredExtent(g, extent))
-    return {};
-  std::vector<double> structure(extent, extent + 6);
-  if (auto image = vtkImageData::SafeDownCast(g))
-  {
-    structure.insert(structure.end(), image->GetOrigin(), image->GetOrigin() + 3);
-    structure.insert(structure.end(), image->GetSpacing(), image->GetSpacing() + 3);
-    const double* direction = image->GetDirectionMatrix()->GetData();
-    structure.insert(structure.end(), direction, direction + 9);
-  }
-  return structure;
-}
-
 std::string MissingPoint(size_t npoints)
 {
   return "a cell refers to a point that does not exist (the ids must lie in [0, " +
@@ -262,7 +228,7 @@ static std::vector<unsigned char> DistinctCellTypes(vtkDataSet* grid)
 static bool Has3DCell(vtkDataSet* grid)
 {
   int extent[6];
-  if (StructuredExtent(grid, extent))
+  if (vtkPBVRStructuredExtent(grid, extent))
     return vtkStructuredData::GetDataDimension(extent) == 3;
   const std::vector<unsigned char> distinct = DistinctCellTypes(grid);
   return std::any_of(distinct.begin(), distinct.end(),
@@ -285,7 +251,7 @@ bool vtkPBVRKeptMesh::MadeFrom(const vtkPBVRMeshSource& s) const
         this->CarriedComponent == ComponentRead(s.Carried, s.CarriedComponent) &&
         this->CarriedCells == s.CarriedCells));
   return this->Grid == s.Grid && this->GridTime == GridTimeOf(s.Grid) &&
-    this->Structure == StructureOf(s.Grid) && this->Array == s.Array &&
+    this->Made.Shape == vtkPBVRStructureOf(s.Grid) && this->Array == s.Array &&
     this->ArrayTime == s.Array->GetMTime() && this->Component == ComponentRead(s.Array, s.Component) &&
     this->CellScalars == s.CellScalars && carriedSame;
 }
@@ -342,7 +308,8 @@ bool vtkPBVRKeptMesh::ConvertCells(
     return false;
   }
   this->Mesh.ncells = this->Tets.size() / 4;
-  if (refiner && !refiner->Points.empty())
+  this->Refined = refiner && !refiner->Points.empty();
+  if (this->Refined)
     this->KeepNewPoints(grid, *refiner);
   else /* nothing new: the arrays are borrowed */
   {
@@ -421,7 +388,7 @@ void vtkPBVRKeptMesh::BorrowPoints(vtkDataSet* grid)
   auto pointSet = vtkPointSet::SafeDownCast(grid);
   vtkDataArray* pts = pointSet && pointSet->GetPoints() ? pointSet->GetPoints()->GetData() : nullptr;
   this->Mesh.npoints = static_cast<size_t>(grid->GetNumberOfPoints());
-  this->Borrowed[0] = pts;
+  this->Borrowed[0] = vtkFloatArray::SafeDownCast(pts) || vtkDoubleArray::SafeDownCast(pts) ? pts : nullptr;
   if (auto f = vtkFloatArray::SafeDownCast(pts))
   {
     this->Mesh.points = f->GetPointer(0);
@@ -471,33 +438,46 @@ void vtkPBVRKeptMesh::BorrowValues(vtkDataArray* array, int component, std::vect
   }
 }
 
+void vtkPBVRKeptMesh::ReadArrays(const vtkPBVRMeshSource& s)
+{
+  BorrowValues(s.Array, s.Component, this->Scalars, this->Borrowed[1], this->Mesh.scalars,
+    this->Mesh.scalars_type);
+  if (s.Carried)
+    BorrowValues(s.Carried, s.CarriedComponent, this->Carried, this->Borrowed[3], this->Mesh.carried,
+      this->Mesh.carried_type);
+}
+
+void vtkPBVRKeptMesh::Remember(const vtkPBVRMeshSource& s, const vtkPBVRMeshStructure& made)
+{
+  this->Grid = s.Grid;
+  this->GridTime = GridTimeOf(s.Grid);
+  this->Made = made;
+  this->Array = s.Array;
+  this->ArrayTime = s.Array->GetMTime();
+  this->Component = ComponentRead(s.Array, s.Component);
+  this->CellScalars = s.CellScalars;
+  this->CarriedArray = s.Carried;
+  this->CarriedTime = s.Carried ? s.Carried->GetMTime() : 0;
+  this->CarriedComponent = s.Carried ? ComponentRead(s.Carried, s.CarriedComponent) : 0;
+  this->CarriedCells = s.Carried && s.CarriedCells;
+}
+
 std::unique_ptr<vtkPBVRKeptMesh> vtkPBVRKeptMesh::Make(
-  const vtkPBVRMeshSource& s, int threads, std::string& error)
+  const vtkPBVRMeshSource& s, vtkPBVRMeshStructure made, int threads, std::string& error)
 {
   auto m = std::unique_ptr<vtkPBVRKeptMesh>(new vtkPBVRKeptMesh);
-  m->Grid = s.Grid;
-  m->GridTime = GridTimeOf(s.Grid);
-  m->Structure = StructureOf(s.Grid);
-  m->Array = s.Array;
-  m->ArrayTime = s.Array->GetMTime();
-  m->Component = ComponentRead(s.Array, s.Component);
-  m->CellScalars = s.CellScalars;
-  m->CarriedArray = s.Carried;
-  m->CarriedTime = s.Carried ? s.Carried->GetMTime() : 0;
-  m->CarriedComponent = s.Carried ? ComponentRead(s.Carried, s.CarriedComponent) : 0;
-  m->CarriedCells = s.Carried && s.CarriedCells;
+  m->Remember(s, made);
   m->OwnPoints = s.CellScalars || m->CarriedCells;
   std::vector<vtkIdType> source; /* the input cell of each tet */
   if (!m->ConvertCells(s, source, error))
     return nullptr;
+  if (!m->OwnPoints && !m->Refined && !m->Made.Hashed) /* what a later grid is compared with */
+    m->Made.HashArrays(s.Grid, threads);
   if (m->OwnPoints)
     m->OwnPointsPerTet(s, source);
   else
     m->BorrowPoints(s.Grid);
-  BorrowValues(s.Array, s.Component, m->Scalars, m->Borrowed[1], m->Mesh.scalars, m->Mesh.scalars_type);
-  if (s.Carried)
-    BorrowValues(s.Carried, s.CarriedComponent, m->Carried, m->Borrowed[3], m->Mesh.carried,
-      m->Mesh.carried_type);
+  m->ReadArrays(s);
   if (!m->Borrowed[2])
     m->Mesh.tets = m->Tets.data();
   m->Mesh.cell_keys = nullptr; /* keys from point coordinates: partition-independent */
@@ -526,15 +506,20 @@ const float* vtkPBVRKeptMesh::PointGradients(int threads)
 }
 
 vtkPBVRKeptMesh* vtkPBVRKeptMeshes::For(size_t block, const vtkPBVRMeshSource& source, int threads,
-  bool& reused, std::string& error)
+  vtkPBVRMeshUse& use, std::string& error)
 {
   if (this->Meshes.size() <= block)
     this->Meshes.resize(block + 1);
   std::unique_ptr<vtkPBVRKeptMesh>& slot = this->Meshes[block];
-  reused = slot && slot->MadeFrom(source);
-  if (reused)
+  use = vtkPBVRMeshUse::Reused;
+  if (slot && slot->MadeFrom(source))
     return slot.get();
+  vtkPBVRMeshStructure now = vtkPBVRMeshStructure::Of(source.Grid);
+  use = vtkPBVRMeshUse::StructureKept;
+  if (slot && slot->KeepStructure(source, now, threads))
+    return slot.get();
+  use = vtkPBVRMeshUse::Converted;
   slot.reset(); /* its memory first */
-  slot = vtkPBVRKeptMesh::Make(source, threads, error);
+  slot = vtkPBVRKeptMesh::Make(source, now, threads, error);
   return slot.get();
 }

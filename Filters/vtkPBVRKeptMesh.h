@@ -3,7 +3,15 @@
  * tetrahedra, and the index that lets a run skip cells outside the transfer
  * function's support or the view. Kept between executions: what it was made
  * from is remembered, and an execution on the same grid and array, unchanged
- * since (a transfer-function edit, a camera move), reuses it.
+ * since (a transfer-function edit, a camera move), reuses it. A new grid
+ * with the same points and cells (a time step of a static mesh, which a
+ * reader hands as a new grid; vtkPBVRKeptMeshStructure.h tells it) keeps
+ * the structure: the tets, the points and the index's point keys and chunk
+ * boxes; the arrays are read again (borrowed anew, the old grid's
+ * released), the index's ranges recomputed and the gradients dropped.
+ * Limit: a mesh whose points are its own because an array is cell data or
+ * because higher-order cells added points (which interpolate the arrays)
+ * is converted again.
  *
  * Arrays are borrowed from VTK where their layout is the core's (float32 or
  * float64 points and one-component scalars, a tets-only grid's 64-bit
@@ -31,6 +39,7 @@
 #ifndef vtkPBVRKeptMesh_h
 #define vtkPBVRKeptMesh_h
 
+#include "vtkPBVRKeptMeshStructure.h"
 #include "vtkSmartPointer.h"
 #include "vtkType.h"
 
@@ -68,17 +77,32 @@ struct vtkPBVRMeshSource
   bool CarriedCells = false;
 };
 
+/* How an execution had a block's mesh: converted, the kept one as it was,
+ * or the kept one's structure with its arrays read again. */
+enum class vtkPBVRMeshUse
+{
+  Converted = 0,
+  Reused = 1,
+  StructureKept = 2
+};
+
 struct vtkPBVRKeptMesh
 {
   pbvr_mesh Mesh{};
   pbvr_mesh_index Index{};
   vtkIdType Skipped = 0; /* 0D, 1D and 2D cells */
 
-  /* The mesh of `source` (with its index), or nullptr with `error` set. */
-  static std::unique_ptr<vtkPBVRKeptMesh> Make(
-    const vtkPBVRMeshSource& source, int threads, std::string& error);
+  /* The mesh of `source` (with its index), or nullptr with `error` set;
+   * `made` is vtkPBVRMeshStructure::Of its grid, hashed here if not yet. */
+  static std::unique_ptr<vtkPBVRKeptMesh> Make(const vtkPBVRMeshSource& source,
+    vtkPBVRMeshStructure made, int threads, std::string& error);
   /* Whether it was made from `source`, neither changed since. */
   bool MadeFrom(const vtkPBVRMeshSource& source) const;
+  /* Whether `source`'s grid (its structure `now`) has the points and cells
+   * this mesh was made from: then its arrays are read in and true returned
+   * (vtkPBVRKeptMeshStructure.cxx); false, unchanged or not, when the mesh
+   * must be made again. */
+  bool KeepStructure(const vtkPBVRMeshSource& source, vtkPBVRMeshStructure& now, int threads);
   /* The points' gradients, 3 floats a point, computed on the first call;
    * nullptr for cell scalars or when they could not be computed. */
   const float* PointGradients(int threads);
@@ -93,6 +117,10 @@ private:
   void KeepNewPoints(vtkDataSet* grid, vtkPBVRHigherOrderCells& refiner);
   void OwnPointsPerTet(const vtkPBVRMeshSource& s, const std::vector<vtkIdType>& source);
   void BorrowPoints(vtkDataSet* grid);
+  /* The scalars and the carried array, borrowed or converted. */
+  void ReadArrays(const vtkPBVRMeshSource& s);
+  /* What it is made from now: `s`, whose grid's structure is `made`. */
+  void Remember(const vtkPBVRMeshSource& s, const vtkPBVRMeshStructure& made);
   /* A one-component float32 or float64 array as it is (held in `borrowed`),
    * else converted into `own`; `own` already filled (points per tet) is used as it is. */
   static void BorrowValues(vtkDataArray* array, int component, std::vector<double>& own,
@@ -107,21 +135,23 @@ private:
   const void* Array = nullptr;
   const void* CarriedArray = nullptr;
   vtkMTimeType GridTime = 0, ArrayTime = 0, CarriedTime = 0;
-  std::vector<double> Structure; /* structured data's extent (image data's origin, spacing, direction) */
+  vtkPBVRMeshStructure Made; /* its grid's structure, hashed */
   int Component = 0, CarriedComponent = 0;
   bool CellScalars = false, CarriedCells = false;
   bool OwnPoints = false; /* each tet its own four points: an array is cell data */
+  bool Refined = false;   /* new points of higher-order cells, the arrays interpolated there */
 };
 
 /* The kept meshes of every block, by block number. */
 class vtkPBVRKeptMeshes
 {
 public:
-  /* Block `block`'s mesh: the kept one when it was made from `source`, else
-   * made anew (the old one released first); nullptr with `error` set when
-   * the grid cannot be sampled. `reused` tells which. */
-  vtkPBVRKeptMesh* For(size_t block, const vtkPBVRMeshSource& source, int threads, bool& reused,
-    std::string& error);
+  /* Block `block`'s mesh: the kept one when it was made from `source`, or
+   * its structure with `source`'s arrays when its grid has the same points
+   * and cells, else made anew (the old one released first); nullptr with
+   * `error` set when the grid cannot be sampled. `use` tells which. */
+  vtkPBVRKeptMesh* For(size_t block, const vtkPBVRMeshSource& source, int threads,
+    vtkPBVRMeshUse& use, std::string& error);
   /* Keeps the first `blocks` (those of the input now). */
   void Resize(size_t blocks) { this->Meshes.resize(blocks); }
   /* The blocks, and block `block`'s kept mesh (nullptr: none kept). */

@@ -42,6 +42,7 @@ constexpr const char* Seconds = "PBVRSeconds";               /* conversion, samp
 constexpr const char* RepeatLevel = "PBVRRepeatLevel";       /* int: R used */
 constexpr const char* RequestedRepeatLevel = "PBVRRequestedRepeatLevel"; /* int: R asked for */
 constexpr const char* MeshReused = "PBVRMeshReused";         /* int: 1 the kept mesh served */
+constexpr const char* MeshStructureKept = "PBVRMeshStructureKept"; /* int: 1 its structure, arrays re-read */
 constexpr const char* Seed = "PBVRSeed";                     /* int */
 constexpr const char* PregeneratedParticles = "PBVRPregeneratedParticles"; /* int: N (Layered) */
 constexpr const char* PassOffsets = "PBVRPassOffsets"; /* vtkIdType: K R + 1, by level then pass */

@@ -32,7 +32,8 @@ struct vtkPBVRBlockRecord
   pbvr_stats Stats{};
   double Seconds[3] = { 0, 0, 0 }; /* conversion, sampling, packing */
   int RequestedRepeatLevel = 0;
-  bool MeshReused = false;
+  bool MeshReused = false;        /* the kept mesh served as it was */
+  bool MeshStructureKept = false; /* its structure kept, the arrays read again */
   int Seed = 0;
   int PregeneratedParticles = 0; /* 0 unless LAYERED */
   double Delta = 0.0;

@@ -316,13 +316,13 @@ vtkPBVRKeptMesh* vtkPBVRSamplingFilter::BlockMesh(vtkPBVRBlock& b, size_t index,
   }
   const vtkPBVRMeshSource source{ b.Grid, b.Array, this->VectorComponent, b.CellScalars, b.Carried,
     this->ColorComponent, b.CarriedCells };
-  bool reused = false;
+  vtkPBVRMeshUse use = vtkPBVRMeshUse::Converted;
   std::string error;
-  vtkPBVRKeptMesh* m = this->Meshes->For(index, source, this->NumberOfThreads, reused, error);
+  vtkPBVRKeptMesh* m = this->Meshes->For(index, source, this->NumberOfThreads, use, error);
   if (!m)
     vtkErrorMacro(<< (report ? b.Label : std::string()) << error);
-  if (m && b.MeshReused < 0)
-    b.MeshReused = reused ? 1 : 0;
+  if (m && b.MeshUse < 0)
+    b.MeshUse = static_cast<int>(use);
   return m;
 }
 
@@ -419,7 +419,8 @@ int vtkPBVRSamplingFilter::SampleBlock(vtkPBVRBlock& b, size_t index, double p0,
   const double seconds[3] = { T1 - T0, T2 - T1, Now() - T2 };
   std::copy(seconds, seconds + 3, record.Seconds);
   record.RequestedRepeatLevel = this->RepeatLevel;
-  record.MeshReused = b.MeshReused == 1;
+  record.MeshReused = b.MeshUse == static_cast<int>(vtkPBVRMeshUse::Reused);
+  record.MeshStructureKept = b.MeshUse == static_cast<int>(vtkPBVRMeshUse::StructureKept);
   record.Seed = this->Seed;
   record.PregeneratedParticles = this->IsLayered() ? this->PregeneratedParticles : 0;
   record.Delta = this->Delta;

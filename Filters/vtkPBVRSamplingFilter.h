@@ -40,7 +40,8 @@
  * processes' outputs before rendering them.
  *
  * The work is split by idea: vtkPBVRKeptMesh (each block's mesh as the core
- * reads it, kept between executions), vtkPBVRScenePlan (what the whole
+ * reads it, kept between executions; its structure kept through a time
+ * series of a static mesh, vtkPBVRKeptMeshStructure.h), vtkPBVRScenePlan (what the whole
  * scene decides: l, u, ρ, pre-generation, colours, the budget's R and the
  * camera sizing), vtkPBVRParticleOutput (the core's particles as the output
  * and its field data); RequestData only runs them in order.

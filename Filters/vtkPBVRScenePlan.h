@@ -47,7 +47,7 @@ struct vtkPBVRBlock
   vtkDataArray* Carried = nullptr; /* the colour array, when it is not the sampled one */
   bool CarriedCells = false;
   bool NoColorArray = false; /* a colour array is named and this block has none */
-  int MeshReused = -1;   /* -1: not asked for yet this execution; else whether the kept mesh served */
+  int MeshUse = -1;      /* -1: not asked for yet this execution; else its vtkPBVRMeshUse */
   vtkIdType Skipped = 0; /* its cells that are not 3D */
 };
 

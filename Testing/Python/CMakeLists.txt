@@ -364,6 +364,18 @@ if(PBVR_PVPYTHON)
     PASS_REGULAR_EXPRESSION "PBVR_TIME_STEPS_OK" FAIL_REGULAR_EXPRESSION "FAIL ;Traceback")
 endif()
 
+# A time series of a static mesh through the filter (test_static_mesh.py):
+# tets, hexahedra and image data read from .pvd series, and a Calculator on
+# one grid; the later steps keep the first step's converted structure and
+# make, bit for bit, a fresh filter's particles; moved points convert again.
+if(PBVR_PVPYTHON)
+  add_test(NAME filter.static_mesh
+    COMMAND ${PBVR_PVPYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/test_static_mesh.py
+            $<TARGET_FILE:PBVR> ${CMAKE_CURRENT_BINARY_DIR}/static_mesh)
+  set_tests_properties(filter.static_mesh PROPERTIES TIMEOUT 300 LABELS filter
+    PASS_REGULAR_EXPRESSION "PBVR_STATIC_MESH_OK" FAIL_REGULAR_EXPRESSION "FAIL ;Traceback")
+endif()
+
 # Bad input: the errors and warnings a user gets, asserted by their text.
 if(PBVR_PVPYTHON)
   add_test(NAME filter.bad_input

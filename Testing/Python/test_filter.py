@@ -191,7 +191,7 @@ check(all(abs(bounds_shown[2 * c] - xyz[:, c].min()) < 1e-6 and abs(bounds_shown
 
 # Editing the transfer function re-executes the filter on the mesh it kept
 # (PBVRMeshReused): the same particles as a fresh filter's.
-check(field(d, "PBVRMeshReused") == 0, "the first execution converts the mesh")
+check(field(d, "PBVRMeshReused") == 0 and field(d, "PBVRMeshStructureKept") == 0, "the first execution converts the mesh")
 first_xyz = vtk_to_numpy(d.GetPoints().GetData()).copy()
 pwf.Points = peak_points(lo, hi, width=0.04)
 f.UpdatePipeline()
@@ -205,15 +205,19 @@ back = sm.Fetch(f)
 check(back.GetNumberOfPoints() == n_exact and field(back, "PBVRMeshReused") == 1 and
       (vtk_to_numpy(back.GetPoints().GetData()) == first_xyz).all(),
       "restoring the TF restores the particles, bit for bit, from the kept mesh")
-# A change of the data converts again.
+# A change of the data on the same points and cells (a new grid from
+# Tetrahedralize) keeps the converted structure and reads the array again
+# (PBVRMeshStructureKept; docs/time-series.md).
 wavelet.Maximum = 300.0
 f.UpdatePipeline()
 changed = sm.Fetch(f)
-check(field(changed, "PBVRMeshReused") == 0, "new data: the mesh is converted again")
+check(field(changed, "PBVRMeshReused") == 0 and field(changed, "PBVRMeshStructureKept") == 1,
+      "new data on the same cells: the array is read again, the structure kept")
 wavelet.Maximum = 255.0
 f.UpdatePipeline()
-check(field(sm.Fetch(f), "PBVRMeshReused") == 0 and sm.Fetch(f).GetNumberOfPoints() == n_exact,
-      "the data restored: converted again, the same particles")
+check(field(sm.Fetch(f), "PBVRMeshReused") == 0 and field(sm.Fetch(f), "PBVRMeshStructureKept") == 1 and
+      (vtk_to_numpy(sm.Fetch(f).GetPoints().GetData()) == first_xyz).all(),
+      "the data restored: the structure kept, the same particles bit for bit")
 
 # Same count as the core run directly, for every method.
 tmp = tempfile.mkdtemp()
