@@ -16,7 +16,7 @@
  * (pbvr_hash.h: a change of one 8-byte word is always seen, other changes
  * are missed with odds of about 2^-64 per comparison). The hash of the
  * structure a mesh is made from is taken when it is made (its cost:
- * pbvr_hash.h, docs/time-series.md). Other data sets (an explicit
+ * pbvr_hash.h, docs/static-mesh.md). Other data sets (an explicit
  * structured grid, say) are never found alike: they are converted again. */
 #ifndef vtkPBVRKeptMeshStructure_h
 #define vtkPBVRKeptMeshStructure_h

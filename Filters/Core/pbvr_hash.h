@@ -19,11 +19,10 @@
  * of about 2^-64 (5.4e-20) per comparison. It is not a cryptographic hash:
  * inputs made on purpose to collide can be found.
  *
- * Cost: it reads memory at about 20 GB/s on one core of the project's
- * 2-core machine (a second thread adds nothing there: the memory is the
- * limit), so about 2 ms per million tets of a tets-only grid, whose points,
- * connectivity, offsets and cell types take 43 bytes a tet
- * (docs/time-series.md).
+ * Cost (test_hash prints it): 20 GB/s on one core of the project's 2-core
+ * machine, 35 GB/s on both: 2.1 ms (1.2 ms) per million tets of a
+ * tets-only grid, whose points, connectivity, offsets and cell types take
+ * 43 bytes a tet (docs/static-mesh.md).
  */
 #ifndef PBVR_HASH_H
 #define PBVR_HASH_H

@@ -11,7 +11,8 @@
  * - a trailing zero byte, another seed, two blocks swapped, the lengths
  *   0 to 40 of one buffer: each hashes differently;
  * - pbvr_hash_combine depends on both its values and their order.
- * Prints the throughput of one thread and of the default count.
+ * Prints the throughput of one thread and of the default count on the 43
+ * MB of a million tets.
  */
 #include "pbvr_hash.h"
 #include "pbvr_test.h"
@@ -111,19 +112,30 @@ static void other_inputs(unsigned char* big, size_t N)
   CHECK(pbvr_hash_combine(1, 2) != pbvr_hash_combine(0, 2));
 }
 
-static void throughput(const unsigned char* big, size_t N)
+/* The hash's speed on the bytes of a million tets of a tets-only grid (43
+ * bytes a tet: points, connectivity, offsets, types), fresh memory beyond
+ * the caches: best of 20, one thread and the default count. */
+static void throughput(void)
 {
+  const size_t N = 43000000;
+  unsigned char* p = malloc(N);
+  fill(p, N, 3);
   const int counts[] = { 1, 0 };
   for (int k = 0; k < 2; ++k)
   {
     volatile uint64_t sink = 0;
-    const double t0 = omp_get_wtime();
+    double best = 1e30;
     for (int rep = 0; rep < 20; ++rep)
-      sink ^= pbvr_hash_bytes(big, N, (uint64_t)rep, counts[k]);
-    const double s = (omp_get_wtime() - t0) / 20;
-    printf("%d thread(s): %.2f GB/s (%.3f ms for %.1f MB)\n",
-      counts[k] ? counts[k] : omp_get_max_threads(), N / s * 1e-9, 1e3 * s, N * 1e-6);
+    {
+      const double t0 = omp_get_wtime();
+      sink ^= pbvr_hash_bytes(p, N, (uint64_t)rep, counts[k]);
+      const double s = omp_get_wtime() - t0;
+      best = s < best ? s : best;
+    }
+    printf("%d thread(s): %.1f GB/s, %.2f ms per million tets (%.0f MB)\n",
+      counts[k] ? counts[k] : omp_get_max_threads(), N / best * 1e-9, 1e3 * best, N * 1e-6);
   }
+  free(p);
 }
 
 int main(void)
@@ -137,7 +149,7 @@ int main(void)
   n += large_buffer(hashes + n, big, N);
   CHECK_MSG(distinct(hashes, n), "the %zu hashes of flipped bits are distinct", n);
   other_inputs(big, N);
-  throughput(big, N);
+  throughput();
   free(hashes);
   free(big);
   PBVR_TEST_END();

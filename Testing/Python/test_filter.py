@@ -207,7 +207,7 @@ check(back.GetNumberOfPoints() == n_exact and field(back, "PBVRMeshReused") == 1
       "restoring the TF restores the particles, bit for bit, from the kept mesh")
 # A change of the data on the same points and cells (a new grid from
 # Tetrahedralize) keeps the converted structure and reads the array again
-# (PBVRMeshStructureKept; docs/time-series.md).
+# (PBVRMeshStructureKept; docs/static-mesh.md).
 wavelet.Maximum = 300.0
 f.UpdatePipeline()
 changed = sm.Fetch(f)

@@ -14,7 +14,7 @@ changes on one grid (the same point and cell arrays: the fast path):
   - calculator: a Calculator over one tetrahedralised Wavelet, Exact,
     three functions;
   - cell data: the same with a cell array, which gives each tet points of
-    its own: converted at every step (a limit, docs/time-series.md).
+    its own: converted at every step (a limit, docs/static-mesh.md).
 Checks, for each: the first step converts the mesh (PBVRMeshReused 0,
 PBVRMeshStructureKept 0), the later steps keep its structure
 (PBVRMeshStructureKept 1, PBVRMeshReused 0), the moved step converts again
