@@ -20,7 +20,9 @@ PBVRMeshStructureKept 0), the later steps keep its structure
 (PBVRMeshStructureKept 1, PBVRMeshReused 0), the moved step converts again
 and the step after it keeps the moved structure; and every step's
 particles (positions, scalars, colours, normals, field counts) are bit for
-bit those of a fresh filter on that step's data alone, with the same seed.
+bit those of a fresh filter on that step's data alone, with the same seed,
+the index's ranges culling most tets. Going back from a tets step to
+another, the arrays borrowed of the grid before are released.
 """
 import os
 import sys
@@ -186,6 +188,17 @@ reader = PVDReader(FileName=os.path.join(out, "tets.pvd"))
 f = sampler(reader, "Layered", False)
 check_series("tets", [lambda k=k: run(f, k) for k in range(5)], [CONVERTED, KEPT, KEPT, CONVERTED, KEPT],
              lambda k: XMLUnstructuredGridReader(FileName=[files[k]]), "Layered")
+# Back to step 3 (the moved points of step 4): the structure kept, and the
+# arrays borrowed from step 4's grid (its points, its connectivity, f)
+# released: only this script holds them then.
+grid = reader.GetClientSideObject().GetOutputDataObject(0)
+held = [grid.GetPoints().GetData(), grid.GetCells().GetConnectivityArray(), grid.GetPointData().GetArray("f")]
+del grid
+_, fields = run(f, 3)
+counts = [a.GetReferenceCount() for a in held]
+check(fields == KEPT and counts == [1, 1, 1],
+      "tets, step 4 then 3: the structure kept, step 4's arrays released (references %s)" % counts)
+del held
 Delete(f)
 
 # hex: three steps, the particles carrying g.
