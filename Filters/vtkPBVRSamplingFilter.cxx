@@ -318,7 +318,9 @@ vtkPBVRKeptMesh* vtkPBVRSamplingFilter::BlockMesh(vtkPBVRBlock& b, size_t index,
     this->ColorComponent, b.CarriedCells };
   vtkPBVRMeshUse use = vtkPBVRMeshUse::Converted;
   std::string error;
+  const double T0 = Now();
   vtkPBVRKeptMesh* m = this->Meshes->For(index, source, this->NumberOfThreads, use, error);
+  b.MeshSeconds += Now() - T0;
   if (!m)
     vtkErrorMacro(<< (report ? b.Label : std::string()) << error);
   if (m && b.MeshUse < 0)
@@ -378,6 +380,7 @@ int vtkPBVRSamplingFilter::SampleBlock(vtkPBVRBlock& b, size_t index, double p0,
   output->Initialize();
   if (b.Grid->GetNumberOfCells() == 0)
     return 1;
+  const double earlier = b.MeshSeconds;
   const double T0 = Now(); /* conversion, sampling and packing are timed */
   vtkPBVRKeptMesh* m = this->BlockMesh(b, index, true);
   if (!m)
@@ -416,7 +419,8 @@ int vtkPBVRSamplingFilter::SampleBlock(vtkPBVRBlock& b, size_t index, double p0,
     vtkPBVRPackParticles(parts, plan, this->MapColors, this->NumberOfThreads, output);
   record.Method = pbvr_method_label(static_cast<pbvr_method>(this->SamplingMethod));
   record.Tets = static_cast<vtkIdType>(m->Mesh.ncells);
-  const double seconds[3] = { T1 - T0, T2 - T1, Now() - T2 };
+  /* The conversion: here, and where the execution asked for the mesh before (the budget's count). */
+  const double seconds[3] = { earlier + (T1 - T0), T2 - T1, Now() - T2 };
   std::copy(seconds, seconds + 3, record.Seconds);
   record.RequestedRepeatLevel = this->RepeatLevel;
   record.MeshReused = b.MeshUse == static_cast<int>(vtkPBVRMeshUse::Reused);

@@ -48,6 +48,7 @@ struct vtkPBVRBlock
   bool CarriedCells = false;
   bool NoColorArray = false; /* a colour array is named and this block has none */
   int MeshUse = -1;      /* -1: not asked for yet this execution; else its vtkPBVRMeshUse */
+  double MeshSeconds = 0.0; /* this execution's time getting its kept mesh (conversion, or the checks) */
   vtkIdType Skipped = 0; /* its cells that are not 3D */
 };
 

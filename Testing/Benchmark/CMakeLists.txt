@@ -48,6 +48,17 @@ if(ParaView_FOUND AND PBVR_BIG_MESH_PVBATCH AND PBVR_BENCH_MPIEXEC)
     PASS_REGULAR_EXPRESSION "PBVR_MPI_COMPOSITE_BENCH_OK")
 endif()
 
+# The time-series benchmark (time_series_bench.py) runs and its plays do
+# what it states, on make_meshes.py's series (the synthetic.meshes fixture).
+if(ParaView_FOUND AND PBVR_BIG_MESH_PVBATCH)
+  add_test(NAME bench.time_series
+    COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_time_series.py ${PBVR_BIG_MESH_PVBATCH}
+            $<TARGET_FILE:PBVR> ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/time_series
+            ${CMAKE_BINARY_DIR}/Testing/Python/meshes/peak-16-series.pvd)
+  set_tests_properties(bench.time_series PROPERTIES TIMEOUT 600 FIXTURES_REQUIRED pbvr_meshes
+    PASS_REGULAR_EXPRESSION "PBVR_TIME_SERIES_BENCH_OK" FAIL_REGULAR_EXPRESSION "FAIL")
+endif()
+
 # The view-sampling benchmark (view_sampling_bench.py) runs and measures what
 # it states, on a small mesh.
 if(ParaView_FOUND AND PBVR_BIG_MESH_PVBATCH)

@@ -12,8 +12,8 @@ the opacity tent of progressive_bench.py, every other setting default:
   - read: the reader alone, each step read (the time to read a step).
   - pbvr: PBVR with Progressive Passes off (the frames a play shows),
     ParaView's animation cache off (its default): the series played twice
-    through the animation scene, then one still frame on the last step (a
-    Render with nothing changed, the still frame's time).
+    through the animation scene, then three still frames on the last step
+    (Render with nothing changed: a still frame's time).
   - pvcache: the same with ParaView's "Cache Geometry For Animation" on
     (put back afterwards).
 Rows: case,mode,play,step,wall_s,sampling_s,convert_s,from_cache,rss_mib
@@ -107,10 +107,12 @@ def play(name, mode, number, view, d, scene, times, rows):
         rows.append((name, mode, number, k, wall) + report(d, before) + (rss_mib(),))
 
 
-def still(name, mode, view, d, rows, step):
-    t0 = time.time()
-    view.StillRender()
-    rows.append((name, mode, "still", step, time.time() - t0, 0.0, 0.0, int(info(d, "StepFromCache")), rss_mib()))
+def still(name, mode, view, d, rows, step, frames=3):
+    """Still frames with nothing changed, as Render() draws them: each a row."""
+    for _ in range(frames):
+        t0 = time.time()
+        Render(view)
+        rows.append((name, mode, "still", step, time.time() - t0, 0.0, 0.0, int(info(d, "StepFromCache")), rss_mib()))
 
 
 def run_case(name, pvd, array, rows):
