@@ -17,7 +17,8 @@ the opacity tent of progressive_bench.py, every other setting default:
   - pvcache: the same with ParaView's "Cache Geometry For Animation" on
     (put back afterwards).
 Rows: case,mode,play,step,wall_s,sampling_s,convert_s,from_cache,rss_mib
-  wall_s     from setting the time to the picture (Render returned)
+  wall_s     setting the time: the animation scene updates and renders its
+             views, a frame of Play (a still frame: Render with nothing changed)
   sampling_s the representation's last sampling (0 when it did not sample)
   convert_s  its mesh conversion (LastConversionSeconds: 0 where kept)
   from_cache 1 when the step came from the kept steps
@@ -97,12 +98,11 @@ def set_up(source, array):
     return view, lut, pwf
 
 
-def play(name, mode, number, view, d, scene, times, rows):
+def play(name, mode, number, d, scene, times, rows):
     for k, t in enumerate(times):
         before = info(d, "NumberOfSamplings")
         t0 = time.time()
-        scene.AnimationTime = t
-        Render(view)
+        scene.AnimationTime = t  # the scene's tick updates and renders its views, as Play does
         wall = time.time() - t0
         rows.append((name, mode, number, k, wall) + report(d, before) + (rss_mib(),))
 
@@ -138,7 +138,7 @@ def run_case(name, pvd, array, rows):
         view.ResetCamera()
         Render(view)
         for number in (1, 2):
-            play(name, mode, number, view, d, scene, times, rows)
+            play(name, mode, number, d, scene, times, rows)
         still(name, mode, view, d, rows, len(times) - 1)
         Delete(d)
         Delete(view)

@@ -1,5 +1,6 @@
 """Charts time_series_bench.py's CSV: for each case, each step's time from
-setting the time to the picture, in the first play and the second, PBVR's
+setting the time to the picture (the first play's first step, already
+shown, left out), in the first play and the second, PBVR's
 kept steps (ParaView's cache off) beside ParaView's own cache, with the
 step's reading alone and a still frame as lines.
 
@@ -21,7 +22,8 @@ for k, case in enumerate(cases):
     mine = [r for r in rows if r["case"] == case]
     for mode, label in (("pbvr", "PBVR's kept steps"), ("pvcache", "ParaView's cache")):
         for play, style in (("1", "o-"), ("2", "s--")):
-            line = [r for r in mine if r["mode"] == mode and r["play"] == play]
+            line = [r for r in mine if r["mode"] == mode and r["play"] == play
+                    and not (play == "1" and r["step"] == "0")]  # already shown: no frame
             ax.plot([int(r["step"]) for r in line], [float(r["wall_s"]) for r in line], style,
                     label="%s, play %s" % (label, play))
     read = [float(r["wall_s"]) for r in mine if r["mode"] == "read"]
@@ -29,11 +31,11 @@ for k, case in enumerate(cases):
     if read:
         ax.axhline(sum(read) / len(read), color="grey", linestyle=":", label="reading a step")
     if still:
-        ax.axhline(still[0], color="black", linestyle="-.", label="a still frame")
+        ax.axhline(sorted(still)[len(still) // 2], color="black", linestyle="-.", label="a still frame (median)")
     ax.set_yscale("log")
     ax.set_title(case, fontsize=9)
     ax.set_xlabel("step")
-    ax.set_ylabel("seconds to the picture")
+    ax.set_ylabel("seconds a step")
     ax.grid(True, alpha=0.3)
     if k == 0:
         ax.legend(fontsize=7)
