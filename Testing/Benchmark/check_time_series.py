@@ -6,7 +6,8 @@ Runs time_series_bench.py on make_meshes.py's peak-16-series.pvd (six steps)
 and checks its CSV: both modes' first play sampled every step after the
 first and took none from the kept steps; their second play sampled nothing
 and took every step from the kept steps; the three still frames and the
-six reads are there, with times above 0.
+six reads are there, with times above 0 (but the first play's first step,
+shown before the play: setting its time draws nothing).
 """
 import csv
 import io
@@ -34,7 +35,7 @@ for mode in ("pbvr", "pvcache"):
         failures.append("%s: the first play did not sample each step" % mode)
     if not all(float(r["sampling_s"]) == 0 and r["from_cache"] == "1" for r in second):
         failures.append("%s: the second play sampled, or not from the kept steps" % mode)
-    if not all(float(r["wall_s"]) > 0 for r in first + second + still):
+    if not all(float(r["wall_s"]) > 0 for r in first[1:] + second + still):  # first[0]: shown already
         failures.append("%s: a time of 0" % mode)
 if len([r for r in rows if r["mode"] == "read"]) != 6:
     failures.append("not six reads")
