@@ -129,8 +129,8 @@ int vtkPBVRRepresentation::RequestData(
   this->Prepare(shown);
   this->FramesSinceChange = 0;
   const int done = this->Superclass::RequestData(request, inputVector, outputVector);
-  if (this->SamplesGrid && shown && this->GetHasTemporalPipeline())
-    this->KeepStep(shown);
+  if (this->SamplesGrid)
+    this->KeepStep(shown); /* a time series' step */
   return done;
 }
 
@@ -266,13 +266,21 @@ bool vtkPBVRRepresentation::FollowView()
     return false;
   this->LastSamplingReason = why.empty() ? "another rank's view" : why;
   vtkVLog(vtkLogger::VERBOSITY_TRACE, "PBVR sampled again: " << this->LastSamplingReason);
-  this->Prepare(this->Sampler->GetOutputDataObject(0));
+  this->ShowSampledHere();
+  this->View->Sides(now, this->ParticlePixels); /* of the new particles */
+  return true;
+}
+
+/* The particles just sampled during a frame (not delivered by ParaView):
+ * prepared, given to the mapper and kept for the step shown. */
+void vtkPBVRRepresentation::ShowSampledHere()
+{
+  vtkDataObject* out = this->Sampler->GetOutputDataObject(0);
+  this->Prepare(out);
   this->UndeliveredParticles = true;
   this->ChooseMapperInput(nullptr);
-  this->KeepStep(this->Sampler->GetOutputDataObject(0));
-  this->View->Sides(now, this->ParticlePixels); /* of the new particles */
+  this->KeepStep(out);
   this->FramesSinceChange = 0;
-  return true;
 }
 
 int vtkPBVRRepresentation::ProcessViewRequest(

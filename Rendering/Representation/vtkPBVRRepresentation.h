@@ -273,6 +273,8 @@ private:
    * (true), and gives the mapper the new particles. Called at the start of
    * the renderer's frame (OnRenderStart). */
   bool FollowView();
+  /* Shows the particles sampled during a frame (FollowView, a kept step sampled again). */
+  void ShowSampledHere();
   /* Gives the mapper its input (inInfo: the render request's, or null). */
   void ChooseMapperInput(vtkInformation* inInfo);
   static void OnRenderStart(vtkObject*, unsigned long, void* self, void*);

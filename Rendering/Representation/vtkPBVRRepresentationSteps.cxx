@@ -92,7 +92,7 @@ bool vtkPBVRRepresentation::TakeCachedStep()
   return true;
 }
 
-/* Keeps the particles just sampled for the time shown. */
+/* Keeps the particles just sampled for the time shown (of a time series only). */
 void vtkPBVRRepresentation::KeepStep(vtkDataObject* sampled)
 {
   if (!this->GetUpdateTimeValid() || !sampled || !this->GetHasTemporalPipeline())
@@ -136,12 +136,6 @@ vtkDataObject* vtkPBVRRepresentation::StepInput()
 void vtkPBVRRepresentation::SampleShownStep()
 {
   this->SampleStepOnTimer = false;
-  if (!this->StepFromCache || !this->Sample(this->StepInput()))
-    return;
-  vtkDataObject* out = this->Sampler->GetOutputDataObject(0);
-  this->Prepare(out);
-  this->UndeliveredParticles = true;
-  this->ChooseMapperInput(nullptr);
-  this->KeepStep(out);
-  this->FramesSinceChange = 0;
+  if (this->StepFromCache && this->Sample(this->StepInput()))
+    this->ShowSampledHere();
 }

@@ -201,23 +201,15 @@ check(fields == KEPT and counts == [1, 1, 1],
 del held
 Delete(f)
 
-# hex: three steps, the particles carrying g.
-hexes = hex_grid()
-files = write_series("hex", [with_values(hexes, k) for k in range(3)])
-reader = PVDReader(FileName=os.path.join(out, "hex.pvd"))
-f = sampler(reader, "Exact", True)
-check_series("hex", [lambda k=k: run(f, k) for k in range(3)], [CONVERTED, KEPT, KEPT],
-             lambda k: XMLUnstructuredGridReader(FileName=[files[k]]), "Exact", carried=True)
-Delete(f)
-
-# image data: three steps.
-image = image_grid()
-files = write_series("image", [with_values(image, k) for k in range(3)])
-reader = PVDReader(FileName=os.path.join(out, "image.pvd"))
-f = sampler(reader, "Exact", False)
-check_series("image", [lambda k=k: run(f, k) for k in range(3)], [CONVERTED, KEPT, KEPT],
-             lambda k: XMLImageDataReader(FileName=[files[k]]), "Exact")
-Delete(f)
+# hex (the particles carrying g) and image data: three steps each.
+for name, grid, read, carried in (("hex", hex_grid(), XMLUnstructuredGridReader, True),
+                                  ("image", image_grid(), XMLImageDataReader, False)):
+    files = write_series(name, [with_values(grid, k) for k in range(3)])
+    reader = PVDReader(FileName=os.path.join(out, name + ".pvd"))
+    f = sampler(reader, "Exact", carried)
+    check_series(name, [lambda k=k: run(f, k) for k in range(3)], [CONVERTED, KEPT, KEPT],
+                 lambda k, files=files, read=read: read(FileName=[files[k]]), "Exact", carried=carried)
+    Delete(f)
 
 # calculator: the same point and cell arrays each step (the fast path).
 base = Tetrahedralize(Input=Wavelet(WholeExtent=[-8, 8, -8, 8, -8, 8]))
