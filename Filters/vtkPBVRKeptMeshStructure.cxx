@@ -165,16 +165,12 @@ bool vtkPBVRKeptMesh::KeepStructure(
   const bool ownPoints = s.CellScalars || (s.Carried && s.CarriedCells);
   if (this->OwnPoints || this->Refined || ownPoints || !this->Made.Matches(now, s.Grid, threads))
     return false;
-  vtkTypeInt64Array* conn = nullptr;
   if (this->Borrowed[2])
   {
     auto ug = vtkUnstructuredGrid::SafeDownCast(s.Grid);
-    conn = vtkTypeInt64Array::SafeDownCast(ug->GetCells()->GetConnectivityArray());
+    auto conn = vtkTypeInt64Array::SafeDownCast(ug->GetCells()->GetConnectivityArray());
     if (!conn) /* the hash says it is: never so */
       return false;
-  }
-  if (conn)
-  {
     this->Borrowed[2] = conn;
     this->Mesh.tets = reinterpret_cast<const int64_t*>(conn->GetPointer(0));
   }
