@@ -8,6 +8,7 @@ add_library(pbvr_core STATIC
   pbvr_exact.c
   pbvr_gradient.c
   pbvr_hash.c
+  pbvr_hierarchy.c
   pbvr_layered.c
   pbvr_layered_index.c
   pbvr_layered_shift.c
@@ -20,6 +21,7 @@ add_library(pbvr_core STATIC
   pbvr_sampler.c
   pbvr_sizing.c
   pbvr_tet.c
+  pbvr_thinning.c
   pbvr_view.c)
 target_include_directories(pbvr_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(pbvr_core PUBLIC OpenMP::OpenMP_C m)

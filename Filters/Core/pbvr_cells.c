@@ -86,12 +86,19 @@ static uint64_t key_of(const pbvr_mesh* m, size_t c, const double v[4][3])
 
 int pbvr_cell_load(const run_context* ctx, size_t c, pbvr_tet* tet, uint64_t* key)
 {
+  return pbvr_cell_load_keyed(ctx, c, tet, key, 0);
+}
+
+int pbvr_cell_load_keyed(const run_context* ctx, size_t c, pbvr_tet* tet, uint64_t* key, int known)
+{
   double v[4][3], S[4];
-  *key = 0;
+  if (!known)
+    *key = 0;
   if (!pbvr_mesh_cell(ctx->mesh, c, v, S))
     return 0;
   pbvr_tet_setup(tet, v, S, ctx->table->range_min, ctx->inv_width);
-  *key = key_of(ctx->mesh, c, (const double(*)[3])v);
+  if (!known)
+    *key = key_of(ctx->mesh, c, (const double(*)[3])v);
   return 1;
 }
 
@@ -418,12 +425,12 @@ static void fill_layered_shifted(cell_fill* f)
 /* ---- the table ----------------------------------------------------------- */
 
 static const cell_method methods[PBVR_METHOD_COUNT] = {
-  [PBVR_LAYERED] = { count_layered, fill_layered_shifted, 1, 1, 0 },
-  [PBVR_EXACT] = { count_exact, fill_exact, 0, 0, 0 },
-  [PBVR_PREVIOUS] = { count_previous, fill_previous, 0, 0, 0 },
-  [PBVR_METROPOLIS] = { count_previous, fill_metropolis, 0, 0, 0 },
-  [PBVR_LAYERED_PAPER] = { count_layered, fill_layered_paper, 1, 0, 1 },
-  [PBVR_MONTECARLO] = { count_montecarlo, fill_montecarlo, 0, 0, 0 },
+  [PBVR_LAYERED] = { count_layered, fill_layered_shifted, 1, 1, 0, 0 },
+  [PBVR_EXACT] = { count_exact, fill_exact, 0, 0, 0, 1 },
+  [PBVR_PREVIOUS] = { count_previous, fill_previous, 0, 0, 0, 1 },
+  [PBVR_METROPOLIS] = { count_previous, fill_metropolis, 0, 0, 0, 1 },
+  [PBVR_LAYERED_PAPER] = { count_layered, fill_layered_paper, 1, 0, 1, 0 },
+  [PBVR_MONTECARLO] = { count_montecarlo, fill_montecarlo, 0, 0, 0, 1 },
 };
 
 const cell_method* pbvr_cell_method(pbvr_method method)

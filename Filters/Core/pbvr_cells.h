@@ -46,6 +46,8 @@ typedef struct run_context
    * or starts above surely_hi (data units) is culled without the exact test. */
   float surely_lo, surely_hi;
   int viewed;     /* view planes were given */
+  int thin;       /* thinning (pbvr_params.thinning) applies to this run */
+  const struct thin_table* thin_table; /* with thin: ρ's bounds per bucket (pbvr_thinning.c) */
   int independent; /* passes drawn per (cell, pass) (every method but LAYERED_PAPER) */
   size_t block;   /* cells per block */
   size_t buckets; /* output buckets: K R in pass order (K levels), 1 in cell order */
@@ -70,6 +72,35 @@ cell_class pbvr_classify_chunk(const run_context* ctx, size_t c);
  * point id out of range gives CELL_KEPT (pbvr_cell_load reports it). */
 cell_class pbvr_classify_cell(const run_context* ctx, size_t c, int chunk_outside);
 
+/* ---- thinning (pbvr_thinning.c) ---- */
+
+/* What a chunk's cells are bounded with: 2^j at the finest level of the
+ * chunk's box (the bound) and at its centre (the thinned cells' estimate). */
+typedef struct chunk_scale
+{
+  double bound, centre;
+} chunk_scale;
+
+/* Runs of more passes are not thinned (pbvr_thinning.c). */
+#define PBVR_THIN_MAX_PASSES 16
+/* ρ per bucket of s, for the bounds: PBVR_THIN_BUCKETS over [0, 1]. */
+#define PBVR_THIN_BUCKETS 1024
+typedef struct thin_table
+{
+  double max[PBVR_THIN_BUCKETS + 2]; /* [0]: s < 0, [1 + j]: bucket j, [last]: s >= 1 */
+  double cum[PBVR_THIN_BUCKETS + 1]; /* ∫_0 ρ at each bucket's edge */
+} thin_table;
+
+/* The table's buckets; NULL when out of memory (free it with free). */
+thin_table* pbvr_thin_table(const pbvr_density_table* table);
+chunk_scale pbvr_thin_chunk(const run_context* ctx, size_t c0);
+/* 1 when kept cell c makes no particle in any pass of the run, from its
+ * index entries and key alone (pbvr_params.thinning); then *estimate is
+ * its V ρ̄ 2^j' R. 0 when it must be counted in full; *key is then its
+ * key when non-zero (0: not computed). */
+int pbvr_thin_cell(
+  const run_context* ctx, size_t c, const chunk_scale* scale, double* estimate, uint64_t* key);
+
 /* ---- one cell's work (pbvr_cells.c) ---- */
 
 /* Per-thread scratch. */
@@ -90,6 +121,8 @@ void pbvr_scratch_free(scratch* s);
 
 /* Loads cell c: its tet and its key; returns 0 when a point id is out of range. */
 int pbvr_cell_load(const run_context* ctx, size_t c, pbvr_tet* tet, uint64_t* key);
+/* The same, with *key already cell c's key where known is non-zero. */
+int pbvr_cell_load_keyed(const run_context* ctx, size_t c, pbvr_tet* tet, uint64_t* key, int known);
 /* Cell c's key alone (its points read only without the mesh's index);
  * 0 when its point ids are out of range. */
 int pbvr_cell_key_of(const run_context* ctx, size_t c, uint64_t* key);
@@ -169,6 +202,7 @@ typedef struct cell_method
   int pregen;       /* needs the pre-generated particles, selects per pass (passes sorted) */
   int shifted;      /* selects from a shifted box per (cell, pass) */
   int shared;       /* one set for all passes (LAYERED_PAPER): one draw for R, no first_pass */
+  int bounded;      /* n <= V max ρ over the cell's values (thinning may use it) */
 } cell_method;
 
 /* The row of a method of pbvr_method.h (one that validate accepted). */

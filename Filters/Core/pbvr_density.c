@@ -235,6 +235,18 @@ double pbvr_density_eval(const pbvr_density_table* t, double s)
   return t->rho[k] + (s - t->s[k]) / w * (t->rho[k + 1] - t->rho[k]);
 }
 
+double pbvr_density_integral(const pbvr_density_table* t, double s)
+{
+  if (t->n == 0)
+    return 0.0;
+  if (s <= 0.0)
+    return t->rho[0] * s;
+  if (s >= 1.0)
+    return t->M + t->rho[t->n - 1] * (s - 1.0);
+  int k = pbvr_density_interval(t, s);
+  return t->cum[k] + 0.5 * (s - t->s[k]) * (t->rho[k] + pbvr_density_eval(t, s));
+}
+
 double pbvr_density_max(const pbvr_density_table* t, double a, double b)
 {
   if (t->n == 0)

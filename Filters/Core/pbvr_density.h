@@ -82,6 +82,8 @@ static inline int pbvr_knot_search(const double* knots, int lo, int hi, double x
 /* ρ(s), constant beyond [0, 1]. */
 double pbvr_density_eval(const pbvr_density_table* table, double s);
 
+/* ∫_0^s ρ (negative below 0; ρ constant beyond [0, 1]). */
+double pbvr_density_integral(const pbvr_density_table* table, double s);
 /* max ρ over [a, b]. */
 double pbvr_density_max(const pbvr_density_table* table, double a, double b);
 

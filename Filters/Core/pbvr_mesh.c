@@ -1,6 +1,7 @@
 #include "pbvr_mesh.h"
 
 #include "pbvr_error.h"
+#include "pbvr_hierarchy.h"
 #include "pbvr_rng.h"
 
 #include <math.h>
@@ -66,8 +67,10 @@ void pbvr_mesh_index_free(pbvr_mesh_index* index)
 {
   free(index->point_keys);
   free(index->cell_range);
+  free(index->cell_volume);
   free(index->chunk_range);
   free(index->chunk_box);
+  pbvr_hierarchy_free(index);
   memset(index, 0, sizeof(*index));
 }
 
@@ -83,11 +86,28 @@ static float float_above(double v)
   return (double)f < v ? nextafterf(f, INFINITY) : f;
 }
 
-/* Cell c's range of values as floats rounded outward (a NaN among them:
- * -inf, inf), its points added to `box` (min x, y, z, max x, y, z) unless
- * box is NULL; 0 when a point id is out of range (the range then -inf, inf). */
-static inline int cell_range(const pbvr_mesh* m, size_t c, float r[2], double* box)
+/* The volume of the tet of these points, as a float rounded up (INFINITY
+ * for a NaN or infinite one). */
+static float tet_volume_above(const double v[4][3])
 {
+  double e[3][3];
+  for (int i = 0; i < 3; ++i)
+    for (int k = 0; k < 3; ++k)
+      e[i][k] = v[i + 1][k] - v[0][k];
+  const double det = e[0][0] * (e[1][1] * e[2][2] - e[1][2] * e[2][1]) -
+    e[0][1] * (e[1][0] * e[2][2] - e[1][2] * e[2][0]) +
+    e[0][2] * (e[1][0] * e[2][1] - e[1][1] * e[2][0]);
+  const double V = fabs(det) / 6.0;
+  return isfinite(V) ? float_above(V) : INFINITY;
+}
+
+/* Cell c's range of values as floats rounded outward (a NaN among them:
+ * -inf, inf), its volume rounded up, its points added to `box` (min x, y,
+ * z, max x, y, z) unless box is NULL (then the volume is not written); 0
+ * when a point id is out of range (the range then -inf, inf). */
+static inline int cell_range(const pbvr_mesh* m, size_t c, float r[2], float* volume, double* box)
+{
+  double v[4][3];
   double lo = INFINITY, hi = -INFINITY;
   int nan = 0, ok = 1;
   for (int i = 0; i < 4; ++i)
@@ -104,6 +124,7 @@ static inline int cell_range(const pbvr_mesh* m, size_t c, float r[2], double* b
     for (int k = 0; box && k < 3; ++k)
     {
       const double x = pbvr_read_value(m->points, m->points_type, 3 * (size_t)id + (size_t)k);
+      v[i][k] = x;
       box[k] = x < box[k] ? x : box[k];
       box[3 + k] = x > box[3 + k] ? x : box[3 + k];
     }
@@ -112,6 +133,8 @@ static inline int cell_range(const pbvr_mesh* m, size_t c, float r[2], double* b
   }
   r[0] = nan ? -INFINITY : float_below(lo);
   r[1] = nan ? INFINITY : float_above(hi);
+  if (box)
+    *volume = ok ? tet_volume_above((const double(*)[3])v) : INFINITY;
   return ok;
 }
 
@@ -133,7 +156,7 @@ static int chunk_ranges(pbvr_mesh_index* ix, const pbvr_mesh* m, size_t b, int w
   for (size_t c = b * PBVR_CHUNK; c < end; ++c)
   {
     float* r = ix->cell_range + 2 * c;
-    ok &= cell_range(m, c, r, box);
+    ok &= cell_range(m, c, r, ix->cell_volume + c, box);
     blo = r[0] < blo ? r[0] : blo;
     bhi = r[1] > bhi ? r[1] : bhi;
   }
@@ -150,9 +173,10 @@ int pbvr_mesh_index_build(pbvr_mesh_index* ix, const pbvr_mesh* m, int threads)
   ix->ncells = m->ncells;
   ix->point_keys = malloc(sizeof(uint64_t) * (m->npoints ? m->npoints : 1));
   ix->cell_range = malloc(sizeof(float) * 2 * (m->ncells ? m->ncells : 1));
+  ix->cell_volume = malloc(sizeof(float) * (m->ncells ? m->ncells : 1));
   ix->chunk_range = malloc(sizeof(float) * 2 * (nchunks ? nchunks : 1));
   ix->chunk_box = malloc(sizeof(double) * 6 * (nchunks ? nchunks : 1));
-  if (!ix->point_keys || !ix->cell_range || !ix->chunk_range || !ix->chunk_box)
+  if (!ix->point_keys || !ix->cell_range || !ix->cell_volume || !ix->chunk_range || !ix->chunk_box)
   {
     pbvr_mesh_index_free(ix);
     return PBVR_ERR_MEMORY;
@@ -180,6 +204,11 @@ int pbvr_mesh_index_build(pbvr_mesh_index* ix, const pbvr_mesh* m, int threads)
     pbvr_mesh_index_free(ix);
     return PBVR_ERR_MESH;
   }
+  if (pbvr_hierarchy_build(ix) != PBVR_OK)
+  {
+    pbvr_mesh_index_free(ix);
+    return PBVR_ERR_MEMORY;
+  }
   return PBVR_OK;
 }
 
@@ -200,5 +229,6 @@ int pbvr_mesh_index_update_ranges(pbvr_mesh_index* ix, const pbvr_mesh* m, int t
     pbvr_mesh_index_free(ix);
     return PBVR_ERR_MESH;
   }
+  pbvr_hierarchy_update_ranges(ix);
   return PBVR_OK;
 }

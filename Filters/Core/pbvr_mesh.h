@@ -9,14 +9,19 @@
  * but not on the transfer function, so a run after a TF edit reads less:
  *  - each point's hash, from which a cell key is four lookups and a sort;
  *  - each cell's range of data values [min, max] as floats rounded outward;
+ *  - each cell's volume V as a float rounded up (the bound thinning draws
+ *    against, pbvr_sampler.h);
  *  - the range of each chunk of PBVR_CHUNK consecutive cells, and the
- *    bounding box of its cells' points (for the view planes, pbvr_sampler.h).
+ *    bounding box of its cells' points (for the view planes, pbvr_sampler.h);
+ *  - the nodes over the chunks, PBVR_NODE_CHUNKS chunks each, with their
+ *    range, box and volume per bin of value (pbvr_hierarchy.h).
  * With an index, a chunk or a cell whose range lies surely outside the TF's
  * support is skipped without reading its points; "surely" allows for the
  * rounding of the floats and of the normalisation, and a cell near the edge
  * goes through the exact test of its four values, so the particles and the
  * statistics are those of a run without the index, bit for bit.
- * Memory: 8 bytes per point and 8 per cell (plus 56 per chunk).
+ * Memory: 8 bytes per point and 12 per cell (plus 56 per chunk and
+ * 56 + 8 PBVR_NODE_BINS per node: 0.26 bytes per cell).
  *
  * A second point array (optional, `carried`): the value each particle
  * carries. The density follows `scalars`, through the density table; each
@@ -32,6 +37,8 @@
 #include <stdint.h>
 
 #define PBVR_CHUNK 64
+#define PBVR_NODE_CHUNKS 64 /* chunks per node of the hierarchy: 4096 cells */
+#define PBVR_NODE_BINS 128  /* bins of value per node */
 
 typedef enum pbvr_type
 {
@@ -44,8 +51,15 @@ typedef struct pbvr_mesh_index
   size_t npoints, ncells;
   uint64_t* point_keys; /* 1 per point */
   float* cell_range;    /* 2 per cell: min, max (NaN in a value: -inf, inf) */
+  float* cell_volume;   /* 1 per cell: V rounded up (NaN or infinite: INFINITY) */
   float* chunk_range;   /* 2 per chunk of PBVR_CHUNK cells */
   double* chunk_box;    /* 6 per chunk: min x, y, z, then max x, y, z of its cells' points */
+  /* The hierarchy (pbvr_hierarchy.h): nodes of PBVR_NODE_CHUNKS chunks. */
+  size_t nnodes;
+  float* node_range;    /* 2 per node */
+  double* node_box;     /* 6 per node */
+  double bins_lo, bins_hi; /* the bins' range, data units (lo > hi: not binned yet) */
+  double* node_bins;    /* PBVR_NODE_BINS per node: its cells' volume in each bin of value */
 } pbvr_mesh_index;
 
 typedef struct pbvr_mesh

@@ -86,7 +86,7 @@ static void set_error(run_context* ctx, int code)
 typedef struct block_sums
 {
   double estimate;
-  size_t particles, flat, zero_volume, invalid, delta, shortage, fallbacks, culled, outside;
+  size_t particles, flat, zero_volume, invalid, delta, shortage, fallbacks, culled, outside, thinned;
 } block_sums;
 
 /* What the passes share: per block, per cell, per (block, bucket). */
@@ -150,6 +150,7 @@ static void add_sums(pbvr_stats* st, const block_sums* blocks, size_t nblocks)
     st->cells_delta += blocks[b].delta;
     st->cells_culled += blocks[b].culled;
     st->cells_outside_view += blocks[b].outside;
+    st->cells_thinned += blocks[b].thinned;
   }
 }
 
@@ -276,16 +277,15 @@ static int count_known_cell(const run_context* ctx, size_t c, block_sums* sum, s
   return PBVR_OK;
 }
 
-/* A kept cell: its class of tet, n from its method (ρ_j = 2^j ρ with
+/* A kept cell (its key, or 0 for one to compute): its class of tet, n from its method (ρ_j = 2^j ρ with
  * sizing, exactly), its count in each pass rounded (LAYERED_PAPER: R n
  * rounded, its particles' passes drawn), tallied by pass. */
-static int count_cell(const run_context* ctx, size_t c, scratch* s, block_sums* sum, size_t* h,
-  const pass_arrays* a)
+static int count_cell(const run_context* ctx, size_t c, uint64_t key, scratch* s, block_sums* sum,
+  size_t* h, const pass_arrays* a)
 {
   const pbvr_params* p = ctx->params;
   pbvr_tet tet;
-  uint64_t key;
-  if (!pbvr_cell_load(ctx, c, &tet, &key))
+  if (!pbvr_cell_load_keyed(ctx, c, &tet, &key, key != 0))
     return PBVR_ERR_MESH;
   sum->flat += tet.status == PBVR_TET_FLAT;
   sum->zero_volume += tet.status == PBVR_TET_ZERO_VOLUME;
@@ -332,15 +332,34 @@ static int count_chunk(const run_context* ctx, size_t c0, size_t n, scratch* s, 
     no_particles(a, c0, n);
     return PBVR_OK;
   }
+  const chunk_scale scale = ctx->thin ? pbvr_thin_chunk(ctx, c0) : (chunk_scale){ 1.0, 1.0 };
   for (size_t c = c0; c < c0 + n; ++c)
   {
     const cell_class cell = pbvr_classify_cell(ctx, c, chunk == CELL_OUTSIDE);
     if (cell == CELL_KEPT)
     {
-      int err = ctx->params->cell_n_known ? count_known_cell(ctx, c, sum, h, a)
-                                          : count_cell(ctx, c, s, sum, h, a);
-      if (err != PBVR_OK)
-        return err;
+      double thinned_estimate;
+      uint64_t key = 0;
+      if (ctx->params->cell_n_known && !isnan(a->n[c]))
+      {
+        int err = count_known_cell(ctx, c, sum, h, a);
+        if (err != PBVR_OK)
+          return err;
+      }
+      else if (ctx->thin && pbvr_thin_cell(ctx, c, &scale, &thinned_estimate, &key))
+      {
+        sum->thinned += 1;
+        sum->estimate += thinned_estimate;
+        no_particles(a, c, 1);
+        if (a->n)
+          a->n[c] = NAN; /* not known: a later run counts it anew */
+      }
+      else
+      {
+        int err = count_cell(ctx, c, key, s, sum, h, a);
+        if (err != PBVR_OK)
+          return err;
+      }
       continue;
     }
     sum->culled += cell == CELL_CULLED;
@@ -491,6 +510,10 @@ static void context_init(run_context* ctx, const pbvr_mesh* mesh, const pbvr_den
   pbvr_classify_init(ctx);
   ctx->viewed = p->view_planes && p->view_plane_count > 0;
   ctx->independent = !pbvr_cell_method(p->method)->shared;
+  ctx->thin_table = NULL;
+  ctx->thin = p->thinning && mesh->index && ctx->independent &&
+    p->repeat_level <= PBVR_THIN_MAX_PASSES &&
+    pbvr_cell_method(p->method)->bounded && table->n > 0;
   const size_t K = p->sizing ? (size_t)(p->sizing->level_max - p->sizing->level_min + 1) : 1;
   ctx->buckets = p->order == PBVR_ORDER_PASS ? K * (size_t)p->repeat_level : 1;
   ctx->block = block_cells(mesh->ncells, (int)ctx->buckets);
@@ -507,8 +530,12 @@ static int run(const pbvr_mesh* mesh, const pbvr_density_table* table, const pbv
     return err;
   run_context ctx;
   context_init(&ctx, mesh, table, p);
+  thin_table* thin = ctx.thin ? pbvr_thin_table(table) : NULL;
+  ctx.thin_table = thin;
   pass_arrays a;
   err = arrays_alloc(&a, &ctx, out);
+  if (ctx.thin && !thin)
+    err = PBVR_ERR_MEMORY;
   if (err == PBVR_OK)
   {
     double t0 = omp_get_wtime();
@@ -534,6 +561,7 @@ static int run(const pbvr_mesh* mesh, const pbvr_density_table* table, const pbv
       pbvr_particles_free(out);
   }
   arrays_free(&a, p);
+  free(thin);
   return err;
 }
 

@@ -94,6 +94,23 @@ typedef struct pbvr_params
   float* cell_n;
   uint32_t* cell_n_in; /* with cell_n, LAYERED: room for each cell's N_in, kept alike */
   int cell_n_known;
+  /* Thinning (0, the default: off). With the mesh's index, independent
+   * passes, at most 16 of them (PBVR_THIN_MAX_PASSES), and a method whose
+   * n is at most V max ρ over the cell's values (EXACT, PREVIOUS,
+   * METROPOLIS, MONTECARLO), a cell of bound b = V max ρ 2^j (j the finest
+   * level of its chunk's box) with R b < 2 whose
+   * rounding draws u_r (the ones the counting pass rounds n with) are all
+   * at least b makes no particle in any pass of the run, since n <= b:
+   * it is left out from its index entries and key alone, before its tet is
+   * set up or its n integrated (stats.cells_thinned). Every other cell is
+   * counted as without thinning, so the particles are the same, bit for
+   * bit. stats.estimate then holds the exact Σ R n of the cells counted and
+   * V ρ̄ 2^j' R for each thinned cell (ρ̄ the mean of ρ over its value
+   * range, j' the level at its chunk's centre): close to the exact sum,
+   * not equal to it; the cell classes (flat, zero volume, invalid) count
+   * the cells counted only. cell_n gets NaN for a thinned cell, and a run
+   * with cell_n_known counts such a cell as a new one. */
+  int thinning;
   /* Called now and then from one thread with the fraction done; a non-zero
    * return aborts the run (PBVR_ERR_ABORTED, no particles). */
   int (*progress)(void* user, double fraction);
@@ -126,6 +143,7 @@ typedef struct pbvr_stats
                           skipped before their geometry is read */
   size_t cells_outside_view; /* of the cells not culled: outside a view plane, skipped */
   size_t cells_flat, cells_zero_volume, cells_invalid; /* pbvr_tet.h, of the cells kept */
+  size_t cells_thinned;        /* of the cells kept: left out by thinning (params.thinning) */
   size_t cells_delta;          /* LAYERED: single-point cells, S_max - S_min < δ or flat */
   size_t cells_shortage;       /* LAYERED: cells with a pass short of pre-generated particles */
   size_t rejection_fallbacks;  /* rejection draws that gave up and drew exactly */

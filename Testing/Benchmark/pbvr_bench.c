@@ -8,6 +8,7 @@
  * EXACT's formula); rel_error = |estimate - exact| / exact.
  */
 #include "pbvr_error.h"
+#include "pbvr_hierarchy.h"
 #include "pbvr_layered.h"
 #include "pbvr_reference.h"
 #include "pbvr_sampler.h"
@@ -33,7 +34,7 @@ static void usage(FILE* f)
     "                  [--pregen N[,N...]] [--samples K[,K...]] [--delta D] [--threads T[,T...]]\n"
     "                  [--seed S] [--trials T] [--repeat R] [--resolution P] [--unit-distance U]\n"
     "                  [--tf FILE.json] [--peak-width W] [--field marschner-lobb|distance]\n"
-    "                  [--table-resolution T] [--count-only] [--no-index] [--no-header]\n"
+    "                  [--table-resolution T] [--count-only] [--no-index] [--thinning] [--no-header]\n"
     "                  [--dataset NAME]\n"
     "\n"
     "  --input FILE       a .vtu (or legacy .vtk) unstructured grid; its linear tets are sampled\n"
@@ -60,6 +61,7 @@ static void usage(FILE* f)
     "                     and full width W of the data range at its centre (default 0.01)\n"
     "  --table-resolution T  uniform intervals of the density table (default 256)\n"
     "  --count-only       the counting pass alone (no particles): integration time and accuracy\n"
+    "  --thinning         leave out the cells whose bound says they make nothing (pbvr_params.thinning)\n"
     "  --no-index         sample without the mesh's index (pbvr_mesh.h): every cell's values are\n"
     "                     read to cull it, and cell keys hash the points each time\n"
     "  --reference R      the exact column: quadrature (independent long-double quadrature, about\n"
@@ -71,9 +73,13 @@ static void usage(FILE* f)
     "\n"
     "columns: dataset,cells,method,pregen,samples,threads,seconds,pregen_seconds,particles,\n"
     "         estimate,exact,rel_error,seed,repeat,resolution,delta,cells_delta,cells_shortage,\n"
-    "         rejection_fallbacks,reference,index_seconds,cells_culled,cells_outside_view\n"
+    "         rejection_fallbacks,reference,index_seconds,cells_culled,cells_outside_view,\n"
+    "         cells_thinned,hierarchy_estimate,hierarchy_seconds\n"
     "  index_seconds: building the mesh's index (point keys, cell ranges), once per mesh,\n"
-    "                 outside `seconds`; 0 with --no-index\n");
+    "                 outside `seconds`; 0 with --no-index\n"
+    "  cells_thinned: cells thinning left out; hierarchy_estimate, hierarchy_seconds: the\n"
+    "                 node summaries' Σ R Ê (pbvr_hierarchy.h) and its time (binning excluded),\n"
+    "                 with the index\n");
 }
 
 static int parse_list(const char* arg, double* out)
@@ -145,7 +151,7 @@ int main(int argc, char** argv)
   int synthetic = 0, single_tet = 0, trials = 1, repeat = 144, table_resolution = 256;
   double tet_points[MAX_LIST], tet_values[MAX_LIST];
   int have_tet_points = 0, have_tet_values = 0;
-  int count_only = 0, header = 1, use_index = 1, use_view = 0;
+  int count_only = 0, header = 1, use_index = 1, use_view = 0, thinning = 0;
   double view_box[MAX_LIST] = { 0, 1, 0, 1, 0, 1 }, planes[24];
   const char* reference = NULL;
   pbvr_field field = PBVR_FIELD_MARSCHNER_LOBB;
@@ -328,6 +334,8 @@ int main(int argc, char** argv)
       count_only = 1;
     else if (!strcmp(a, "--no-index"))
       use_index = 0;
+    else if (!strcmp(a, "--thinning"))
+      thinning = 1;
     else if (!strcmp(a, "--no-header"))
       header = 0;
     else
@@ -499,7 +507,8 @@ int main(int argc, char** argv)
   if (header)
     printf("dataset,cells,method,pregen,samples,threads,seconds,pregen_seconds,particles,"
            "estimate,exact,rel_error,seed,repeat,resolution,delta,cells_delta,cells_shortage,"
-           "rejection_fallbacks,reference,index_seconds,cells_culled,cells_outside_view\n");
+           "rejection_fallbacks,reference,index_seconds,cells_culled,cells_outside_view,"
+           "cells_thinned,hierarchy_estimate,hierarchy_seconds\n");
   for (int mi = 0; mi < nmethods; ++mi)
   {
     const pbvr_method method = (pbvr_method)methods[mi];
@@ -546,6 +555,14 @@ int main(int argc, char** argv)
               p.view_planes = planes;
               p.view_plane_count = 6;
             }
+            p.thinning = thinning;
+            double hierarchy_estimate = 0.0, hierarchy_seconds = 0.0;
+            if (use_index && pbvr_hierarchy_bin(&index, d.range[0], d.range[1], p.threads) == PBVR_OK)
+            {
+              const double th = omp_get_wtime();
+              pbvr_hierarchy_estimate(&d.mesh, &table, &p, &hierarchy_estimate);
+              hierarchy_seconds = omp_get_wtime() - th;
+            }
             pbvr_stats st;
             pbvr_particles out;
             double t0 = omp_get_wtime();
@@ -561,12 +578,12 @@ int main(int argc, char** argv)
               pbvr_particles_free(&out);
             int used_threads = p.threads > 0 ? p.threads : omp_get_max_threads();
             double rel = exact > 0.0 ? fabs(st.estimate - exact) / exact : 0.0;
-            printf("%s,%zu,%s,%zu,%d,%d,%.6g,%.6g,%zu,%.10g,%.10g,%.6g,%llu,%d,%g,%g,%zu,%zu,%zu,%s,%.6g,%zu,%zu\n",
+            printf("%s,%zu,%s,%zu,%d,%d,%.6g,%.6g,%zu,%.10g,%.10g,%.6g,%llu,%d,%g,%g,%zu,%zu,%zu,%s,%.6g,%zu,%zu,%zu,%.10g,%.6g\n",
               d.name, d.mesh.ncells, name, N, K, used_threads, seconds,
               pregen_seconds, st.particles, st.estimate, exact, rel, s, repeat, resolution,
               layered ? delta : 0.0, st.cells_delta, st.cells_shortage,
               st.rejection_fallbacks, reference, index_seconds, st.cells_culled,
-              st.cells_outside_view);
+              st.cells_outside_view, st.cells_thinned, hierarchy_estimate, hierarchy_seconds);
             fflush(stdout);
             pbvr_pregen_free(&pre);
           }

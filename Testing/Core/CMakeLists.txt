@@ -26,7 +26,8 @@ set(pbvr_core_tests
   test_smooth_normals
   test_carried
   test_hash
-  test_index_update)
+  test_index_update
+  test_hierarchy)
 
 # Which tests need the synthetic meshes.
 set(pbvr_synthetic_tests
@@ -40,7 +41,8 @@ set(pbvr_synthetic_tests
   test_sizing
   test_smooth_normals
   test_carried
-  test_index_update)
+  test_index_update
+  test_hierarchy)
 
 foreach(name IN LISTS pbvr_core_tests)
   add_executable(${name} ${name}.c)

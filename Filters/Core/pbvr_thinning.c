@@ -1,0 +1,137 @@
+/* Thinning (pbvr_sampler.h, params.thinning): a kept cell whose bound says
+ * it makes no particle in any pass of the run is left out before its tet
+ * is set up.
+ *
+ * The bound. n <= V max ρ over the cell's values for the bounded methods
+ * (an integral, a mean or a point value of ρ over the cell, times V), and
+ * with sizing n is that times 2^j, j <= the finest level of the chunk's box
+ * (levels fall with depth, and the box's nearest corner is at least as
+ * near as the cell's centroid). The index holds V rounded up and the
+ * values' range rounded outward; max ρ is taken over that range widened by
+ * 1e-9, bounded above by the maxima of ρ on PBVR_THIN_BUCKETS buckets of s
+ * (max ρ is reached at a knot or an end of a piece, both inside the
+ * buckets the range meets), and the bound b is raised by 1e-6 more, far
+ * above the rounding of n, of its float and of the normalisation.
+ *
+ * The draw. With independent passes a cell's count in pass r is
+ * floor(n) + [u_r < n - floor(n)], u_r the r-th draw of its rounding
+ * stream. For b < 1 (so n < 1) the count is [u_r < n], and u_r >= b
+ * implies it is 0: a cell whose u_r are all at least b makes nothing in
+ * the run. The same u_r decide the count of a cell that is counted, so the
+ * particles are those of a run without thinning. The expected number of
+ * cells counted is Σ (1 - (1 - b)^R) over the cells below 1, against the
+ * Σ (1 - (1 - n)^R) that make particles.
+ *
+ * The cost. The test makes up to R draws and the cell's key; counting a
+ * cell in full (its tet set up, n integrated) costs about as much as 100 to
+ * 150 draws. So the test is made only for runs of at most
+ * PBVR_THIN_MAX_PASSES passes, and for cells with R b < 2 (a cell above
+ * is left out with a chance of at most e^-2).
+ */
+#include "pbvr_cells.h"
+
+#include <math.h>
+#include <stdlib.h>
+
+static int level_at(const run_context* ctx, const double x[3])
+{
+  return pbvr_sizing_level(ctx->params->sizing, ctx->table->particle_side, x);
+}
+
+chunk_scale pbvr_thin_chunk(const run_context* ctx, size_t c0)
+{
+  chunk_scale s = { 1.0, 1.0 };
+  if (!ctx->params->sizing)
+    return s;
+  const double* box = ctx->mesh->index->chunk_box + 6 * (c0 / PBVR_CHUNK);
+  int finest = ctx->params->sizing->level_min;
+  for (int k = 0; k < 8; ++k)
+  {
+    const double x[3] = { box[(k & 1) ? 3 : 0], box[(k & 2) ? 4 : 1], box[(k & 4) ? 5 : 2] };
+    const int j = level_at(ctx, x);
+    finest = j > finest ? j : finest;
+  }
+  const double centre[3] = { 0.5 * (box[0] + box[3]), 0.5 * (box[1] + box[4]),
+    0.5 * (box[2] + box[5]) };
+  s.bound = ldexp(1.0, finest);
+  s.centre = ldexp(1.0, level_at(ctx, centre));
+  return s;
+}
+
+thin_table* pbvr_thin_table(const pbvr_density_table* t)
+{
+  thin_table* b = malloc(sizeof(thin_table));
+  if (!b)
+    return NULL;
+  const double w = 1.0 / PBVR_THIN_BUCKETS;
+  b->max[0] = pbvr_density_eval(t, -1.0);
+  b->max[PBVR_THIN_BUCKETS + 1] = pbvr_density_eval(t, 2.0);
+  for (int j = 0; j < PBVR_THIN_BUCKETS; ++j)
+    b->max[1 + j] = pbvr_density_max(t, j * w, (j + 1) * w);
+  for (int j = 0; j <= PBVR_THIN_BUCKETS; ++j)
+    b->cum[j] = pbvr_density_integral(t, j * w);
+  return b;
+}
+
+/* The bucket of s: 0 below 0, 1 + j in bucket j, the last from 1 on. */
+static int bucket_of(double s)
+{
+  if (!(s >= 0.0)) /* NaN too: a bound over everything below */
+    return 0;
+  return s >= 1.0 ? PBVR_THIN_BUCKETS + 1 : 1 + (int)(s * PBVR_THIN_BUCKETS);
+}
+
+/* max ρ over [a, b], bounded above by the buckets' maxima. */
+static double max_density(const thin_table* b, double a, double c)
+{
+  const int j0 = bucket_of(a), j1 = isnan(c) ? PBVR_THIN_BUCKETS + 1 : bucket_of(c);
+  double m = 0.0;
+  for (int j = j0; j <= j1; ++j)
+    m = b->max[j] > m ? b->max[j] : m;
+  return m;
+}
+
+/* ∫_0^s ρ, linear in each bucket (an estimate's, not a bound's). */
+static double integral_at(const thin_table* b, const pbvr_density_table* t, double s)
+{
+  if (s <= 0.0)
+    return b->max[0] * s;
+  if (s >= 1.0)
+    return t->M + b->max[PBVR_THIN_BUCKETS + 1] * (s - 1.0);
+  const double x = s * PBVR_THIN_BUCKETS;
+  const int j = (int)x;
+  return b->cum[j] + (x - j) * (b->cum[j + 1] - b->cum[j]);
+}
+
+/* The mean of ρ over [a, b] (normalised), about; ρ(a) for a point. */
+static double mean_density(const thin_table* b, const pbvr_density_table* t, double a, double c)
+{
+  if (!(c > a))
+    return pbvr_density_eval(t, a);
+  return (integral_at(b, t, c) - integral_at(b, t, a)) / (c - a);
+}
+
+int pbvr_thin_cell(
+  const run_context* ctx, size_t c, const chunk_scale* scale, double* estimate, uint64_t* key)
+{
+  *key = 0;
+  const pbvr_mesh_index* ix = ctx->mesh->index;
+  const pbvr_density_table* t = ctx->table;
+  const pbvr_params* p = ctx->params;
+  const double a = ((double)ix->cell_range[2 * c] - t->range_min) * ctx->inv_width;
+  const double b = ((double)ix->cell_range[2 * c + 1] - t->range_min) * ctx->inv_width;
+  const double V = (double)ix->cell_volume[c];
+  const double margin = 1e-9 * (1.0 + fabs(a) + fabs(b));
+  const double bound =
+    V * max_density(ctx->thin_table, a - margin, b + margin) * scale->bound * (1.0 + 1e-6);
+  if (!(bound * p->repeat_level < 2.0)) /* NaN too; (1 - b)^R > e^-2 below */
+    return 0;
+  if (!pbvr_cell_key_of(ctx, c, key))
+    return 0; /* counted in full, which reports it */
+  const pbvr_rng round = pbvr_rng_make(p->seed, *key, PBVR_STREAM_ROUND);
+  for (int r = 0; r < p->repeat_level; ++r)
+    if (pbvr_rng_uniform_at(&round, (uint64_t)(p->first_pass + r)) < bound)
+      return 0;
+  *estimate = V * mean_density(ctx->thin_table, t, a, b) * scale->centre * p->repeat_level;
+  return 1;
+}
