@@ -25,6 +25,7 @@
 extern "C"
 {
 #include "pbvr_error.h"
+#include "pbvr_hierarchy.h"
 #include "pbvr_sampler.h"
 }
 
@@ -297,6 +298,7 @@ pbvr_params vtkPBVRSamplingFilter::CoreParams(int method, int repeatLevel) const
   p.view_planes = this->ViewPlanes.empty() ? nullptr : this->ViewPlanes.data();
   p.view_plane_count = this->GetNumberOfViewPlanes();
   p.sizing = this->Plan && this->Plan->Sized ? &this->Plan->Sizing : nullptr;
+  p.thinning = 1; /* the same particles, fewer cells counted in full */
   return p;
 }
 
@@ -328,6 +330,22 @@ vtkPBVRKeptMesh* vtkPBVRSamplingFilter::BlockMesh(vtkPBVRBlock& b, size_t index,
   return m;
 }
 
+/* From the hierarchy's node summaries (pbvr_hierarchy.h), binned over the
+ * scene's range (the same bins on every process); by the counting pass
+ * where there is no index or the range is a single value. */
+double vtkPBVRSamplingFilter::BlockCountPerPass(vtkPBVRKeptMesh* m)
+{
+  pbvr_params p = this->CoreParams(PBVR_EXACT, 1);
+  p.max_particles = 0; /* a count, not a sampling: the guard is not its business */
+  const double* range = this->Plan->ArrayRange;
+  double estimate = 0.0;
+  if (m->Mesh.index && pbvr_hierarchy_bin(&m->Index, range[0], range[1], p.threads) == PBVR_OK &&
+    pbvr_hierarchy_estimate(&m->Mesh, &this->Plan->Table, &p, &estimate) == PBVR_OK)
+    return estimate;
+  pbvr_stats stats;
+  return pbvr_count(&m->Mesh, &this->Plan->Table, &p, &stats) == PBVR_OK ? stats.estimate : 0.0;
+}
+
 double vtkPBVRSamplingFilter::CountPerPass(std::vector<vtkPBVRBlock>& blocks)
 {
   double perPass = 0.0;
@@ -339,11 +357,7 @@ double vtkPBVRSamplingFilter::CountPerPass(std::vector<vtkPBVRBlock>& blocks)
     vtkPBVRKeptMesh* m = this->BlockMesh(b, i, false);
     if (!m)
       continue;
-    pbvr_params p = this->CoreParams(PBVR_EXACT, 1);
-    p.max_particles = 0; /* a count, not a sampling: the guard is not its business */
-    pbvr_stats stats;
-    if (pbvr_count(&m->Mesh, &this->Plan->Table, &p, &stats) == PBVR_OK)
-      perPass += stats.estimate;
+    perPass += this->BlockCountPerPass(m);
   }
   if (this->Plan->Distributed)
   {

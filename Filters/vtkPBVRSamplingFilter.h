@@ -330,6 +330,7 @@ private:
   /* EXACT's expected count per pass over every block and process (one
    * all-reduce that every process makes). */
   double CountPerPass(std::vector<vtkPBVRBlock>& blocks);
+  double BlockCountPerPass(vtkPBVRKeptMesh* mesh);
   /* The core's settings for this execution's method and R. */
   struct pbvr_params CoreParams(int method, int repeatLevel) const;
   /* The kept mesh's point gradients where the normals are smooth, else nullptr. */
