@@ -20,6 +20,7 @@ add_library(pbvr_core STATIC
   pbvr_rejection.c
   pbvr_sampler.c
   pbvr_sizing.c
+  pbvr_staging.c
   pbvr_tet.c
   pbvr_thinning.c
   pbvr_view.c)

@@ -1,6 +1,6 @@
 /* One cell's work, method by method (pbvr_cells.h): the expected count per
  * pass n that the counting pass rounds, and the placement of the cell's
- * particles that the filling pass writes.
+ * particles that the counting pass then writes (in the same visit).
  *
  *  - EXACT: n the analytic integral of ρ over the cell; each particle an
  *    exact draw (pbvr_exact.h), through an alias table for many;
@@ -75,12 +75,7 @@ static uint64_t key_of(const pbvr_mesh* m, size_t c, const double v[4][3])
   if (m->cell_keys)
     return m->cell_keys[c];
   if (m->index)
-  {
-    const int64_t* ids = m->tets + 4 * c;
-    const uint64_t h[4] = { m->index->point_keys[ids[0]], m->index->point_keys[ids[1]],
-      m->index->point_keys[ids[2]], m->index->point_keys[ids[3]] };
-    return pbvr_cell_key(h);
-  }
+    return m->index->cell_keys[c];
   return pbvr_cell_key_from_points(v);
 }
 
@@ -129,10 +124,12 @@ int pbvr_cell_level(const run_context* ctx, const pbvr_tet* tet)
 static void emit(writer* w, const double x[3], double s, uint16_t pass)
 {
   const uint16_t r = (uint16_t)(pass - w->first);
-  size_t i = w->next[w->by_pass ? w->base + r : 0]++;
+  pbvr_particles* out = &w->stage->p;
+  const size_t i = out->count++;
+  w->stage->bucket[i] = (uint32_t)(w->by_pass ? w->base + r : 0);
   for (int c = 0; c < 3; ++c)
-    w->out->xyz[3 * i + (size_t)c] = (float)(w->tet->v0[c] + x[c]);
-  const int smooth = w->out->normal && w->smooth, carried = w->carried;
+    out->xyz[3 * i + (size_t)c] = (float)(w->tet->v0[c] + x[c]);
+  const int smooth = out->normal && w->smooth, carried = w->carried;
   double lam[4] = { 0.0, 0.0, 0.0, 0.0 }; /* the barycentric coordinates, where needed */
   if (smooth || carried)
   {
@@ -147,11 +144,11 @@ static void emit(writer* w, const double x[3], double s, uint16_t pass)
   double value = carried
     ? lam[0] * w->C[0] + lam[1] * w->C[1] + lam[2] * w->C[2] + lam[3] * w->C[3]
     : w->range_min + s * w->width;
-  w->out->scalar[i] = (float)(value > FLT_MAX ? FLT_MAX : (value < -FLT_MAX ? -FLT_MAX : value));
-  w->out->pass[i] = r;
-  if (w->out->normal)
+  out->scalar[i] = (float)(value > FLT_MAX ? FLT_MAX : (value < -FLT_MAX ? -FLT_MAX : value));
+  out->pass[i] = r;
+  if (out->normal)
   {
-    float* n = w->out->normal + 3 * i;
+    float* n = out->normal + 3 * i;
     for (int c = 0; c < 3; ++c)
       n[c] = w->normal[c];
     if (smooth)
@@ -198,7 +195,11 @@ static void emit_by_rejection(cell_fill* f, double rho_max, size_t* npieces, uin
 static cell_count count_exact(const run_context* ctx, const pbvr_tet* tet, pbvr_rng* rng, scratch* s)
 {
   (void)rng;
-  return (cell_count){ pbvr_exact_count(ctx->table, tet, s->pieces), 0, 0 };
+  double n;
+  if (pbvr_exact_count_on_one_piece(ctx->table, tet, &n))
+    return (cell_count){ n, 0, 0 };
+  s->npieces = pbvr_exact_pieces(ctx->table, tet, s->pieces); /* kept for its fill */
+  return (cell_count){ s->npieces ? tet->volume * s->pieces[s->npieces - 1].cum : 0.0, 0, 0 };
 }
 
 static cell_count count_previous(
@@ -219,7 +220,7 @@ static cell_count count_montecarlo(
 static void fill_exact(cell_fill* f)
 {
   scratch* s = f->s;
-  const size_t npieces = pbvr_exact_pieces(f->ctx->table, f->tet, s->pieces);
+  const size_t npieces = s->npieces ? s->npieces : pbvr_exact_pieces(f->ctx->table, f->tet, s->pieces);
   int built = 0;
   double x[3], v;
   for (size_t j = 0; j < f->count;)
@@ -504,7 +505,7 @@ int pbvr_cell_fill(const run_context* ctx, const pbvr_tet* tet, uint64_t key, si
   w->tet = tet;
   for (int c = 0; c < 3; ++c)
     w->normal[c] = tet->gnorm > 0.0 ? (float)(-tet->g[c] / tet->gnorm) : 0.0f;
-  w->smooth = p->point_gradients != NULL && w->out->normal != NULL;
+  w->smooth = p->point_gradients != NULL && p->compute_normals;
   for (int i = 0; i < 4 && w->smooth; ++i)
     for (int c = 0; c < 3; ++c)
       w->G[i][c] = p->point_gradients[3 * (size_t)w->ids[i] + (size_t)c];

@@ -11,7 +11,7 @@
  *  - the counting pass: its expected count per pass n (the method's
  *    integral of ρ over the cell: EXACT's analytic one, LAYERED's eq. 6,
  *    PREVIOUS's single point, MONTECARLO's estimate);
- *  - the filling pass: its particles, given their number and their passes
+ *  - the filling, in the same visit: its particles, given their number and their passes
  *    (the method's placement).
  * The last two are one table, pbvr_cell_methods, one row per method of
  * pbvr_method.h (pbvr_cells.c). Every draw of a cell comes from the streams
@@ -23,6 +23,7 @@
 #include "pbvr_exact.h"
 #include "pbvr_rng.h"
 #include "pbvr_sampler.h"
+#include "pbvr_staging.h"
 #include "pbvr_tet.h"
 
 #include <math.h>
@@ -85,9 +86,12 @@ typedef struct chunk_scale
 #define PBVR_THIN_MAX_PASSES 16
 /* ρ per bucket of s, for the bounds: PBVR_THIN_BUCKETS over [0, 1]. */
 #define PBVR_THIN_BUCKETS 1024
+#define PBVR_THIN_LEVELS 11 /* 2^11 > PBVR_THIN_BUCKETS + 2 */
 typedef struct thin_table
 {
-  double max[PBVR_THIN_BUCKETS + 2]; /* [0]: s < 0, [1 + j]: bucket j, [last]: s >= 1 */
+  /* max[L][i]: max ρ over entries i .. i + 2^L - 1 of [0]: s < 0, [1 + j]:
+   * bucket j, [PBVR_THIN_BUCKETS + 1]: s >= 1 (a sparse table) */
+  double max[PBVR_THIN_LEVELS][PBVR_THIN_BUCKETS + 2];
   double cum[PBVR_THIN_BUCKETS + 1]; /* ∫_0 ρ at each bucket's edge */
 } thin_table;
 
@@ -114,6 +118,7 @@ typedef struct scratch
   uint16_t* passes;
   size_t passes_cap;
   size_t* pass_count; /* R counters, for cells with many particles */
+  size_t npieces;     /* EXACT: the pieces the counting of the cell built (0: none) */
 } scratch;
 
 int pbvr_scratch_init(scratch* s, const run_context* ctx);
@@ -154,12 +159,12 @@ typedef struct cell_count
   size_t N_in; /* layered: the pre-generated particles inside Tet'' */
 } cell_count;
 
-/* Where the filling pass writes a cell's particles. */
+/* Where a cell's particles go: appended to its block's stage, each with
+ * its output bucket (pbvr_staging.h). */
 typedef struct writer
 {
-  pbvr_particles* out;
-  size_t* next; /* per bucket (a level's pass, or one for cell order): where the next goes */
-  int by_pass;
+  block_stage* stage;
+  int by_pass; /* the output is in pass order: the bucket is base + p - first (else 0) */
   size_t base; /* the cell's level's first bucket */
   int first;   /* the run's first pass: pass p goes to bucket base + p - first */
   const pbvr_tet* tet;
@@ -211,9 +216,11 @@ const cell_method* pbvr_cell_method(pbvr_method method);
 /* The counting pass's n of a cell (0 for no volume or an empty table). */
 cell_count pbvr_cell_expected(const run_context* ctx, const pbvr_tet* tet, pbvr_rng* rng, scratch* s);
 
-/* The filling pass: the cell's `count` particles, through w; n: its
- * expected count per pass, as the counting pass rounded it (independent
- * passes). Returns PBVR_OK or PBVR_ERR_MEMORY. */
+/* The cell's `count` particles, through w (its stage with room for them),
+ * right after pbvr_cell_expected counted the same tet with the same
+ * scratch, or with s->npieces 0; n: its expected count per pass, as the
+ * counting rounded it (independent passes). Returns PBVR_OK or
+ * PBVR_ERR_MEMORY. */
 int pbvr_cell_fill(const run_context* ctx, const pbvr_tet* tet, uint64_t key, size_t count,
   double n, size_t N_in, writer* w, scratch* s, cell_tallies* tally);
 

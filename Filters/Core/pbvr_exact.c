@@ -149,8 +149,10 @@ size_t pbvr_exact_pieces(const pbvr_density_table* t, const pbvr_tet* tet, pbvr_
  * the cell, whose mean is the mean of the four vertex values: n = V ρ(t̄)
  * with no pieces to build. Returns 0 when ρ is not one linear piece there
  * (or the piece has zero width). */
-static int count_on_one_piece(const pbvr_density_table* t, const pbvr_tet* tet, double* n)
+int pbvr_exact_count_on_one_piece(const pbvr_density_table* t, const pbvr_tet* tet, double* n)
 {
+  if (t->n == 0 || tet->status != PBVR_TET_OK)
+    return 0;
   double a = tet->t0, b = tet->t0 + tet->d[3];
   double mean = tet->t0 + 0.25 * (tet->d[1] + tet->d[2] + tet->d[3]);
   double r;
@@ -176,7 +178,7 @@ static int count_on_one_piece(const pbvr_density_table* t, const pbvr_tet* tet, 
 double pbvr_exact_count(const pbvr_density_table* t, const pbvr_tet* tet, pbvr_exact_piece* scratch)
 {
   double n;
-  if (t->n > 0 && tet->status == PBVR_TET_OK && count_on_one_piece(t, tet, &n))
+  if (pbvr_exact_count_on_one_piece(t, tet, &n))
     return n;
   size_t np = pbvr_exact_pieces(t, tet, scratch);
   return np ? tet->volume * scratch[np - 1].cum : 0.0;

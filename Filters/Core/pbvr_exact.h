@@ -53,6 +53,10 @@ static inline size_t pbvr_exact_max_pieces(const pbvr_density_table* table)
 size_t pbvr_exact_pieces(
   const pbvr_density_table* table, const pbvr_tet* tet, pbvr_exact_piece* pieces);
 
+/* n = V ρ(mean value) where ρ is one linear piece over the cell's values
+ * (then ∫ ρ M ds is ρ at M's mean, the mean of the four values): 1 and *n
+ * set; 0 when it is not (or for an empty table or a cell not PBVR_TET_OK). */
+int pbvr_exact_count_on_one_piece(const pbvr_density_table* table, const pbvr_tet* tet, double* n);
 /* The expected number of particles: V ∫ ρ M ds. */
 double pbvr_exact_count(
   const pbvr_density_table* table, const pbvr_tet* tet, pbvr_exact_piece* scratch);

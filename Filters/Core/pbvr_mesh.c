@@ -66,6 +66,7 @@ int pbvr_mesh_cell(const pbvr_mesh* m, size_t c, double v[4][3], double S[4])
 void pbvr_mesh_index_free(pbvr_mesh_index* index)
 {
   free(index->point_keys);
+  free(index->cell_keys);
   free(index->cell_range);
   free(index->cell_volume);
   free(index->chunk_range);
@@ -165,6 +166,20 @@ static int chunk_ranges(pbvr_mesh_index* ix, const pbvr_mesh* m, size_t b, int w
   return ok;
 }
 
+/* Cell c's key from its points' hashes (0 for a point id out of range). */
+static uint64_t cell_key_of_points(const pbvr_mesh_index* ix, const pbvr_mesh* m, size_t c)
+{
+  uint64_t h[4];
+  for (int i = 0; i < 4; ++i)
+  {
+    const int64_t id = m->tets[4 * c + (size_t)i];
+    if (id < 0 || (uint64_t)id >= m->npoints)
+      return 0;
+    h[i] = ix->point_keys[id];
+  }
+  return pbvr_cell_key(h);
+}
+
 int pbvr_mesh_index_build(pbvr_mesh_index* ix, const pbvr_mesh* m, int threads)
 {
   memset(ix, 0, sizeof(*ix));
@@ -174,9 +189,11 @@ int pbvr_mesh_index_build(pbvr_mesh_index* ix, const pbvr_mesh* m, int threads)
   ix->point_keys = malloc(sizeof(uint64_t) * (m->npoints ? m->npoints : 1));
   ix->cell_range = malloc(sizeof(float) * 2 * (m->ncells ? m->ncells : 1));
   ix->cell_volume = malloc(sizeof(float) * (m->ncells ? m->ncells : 1));
+  ix->cell_keys = malloc(sizeof(uint64_t) * (m->ncells ? m->ncells : 1));
   ix->chunk_range = malloc(sizeof(float) * 2 * (nchunks ? nchunks : 1));
   ix->chunk_box = malloc(sizeof(double) * 6 * (nchunks ? nchunks : 1));
-  if (!ix->point_keys || !ix->cell_range || !ix->cell_volume || !ix->chunk_range || !ix->chunk_box)
+  if (!ix->point_keys || !ix->cell_keys || !ix->cell_range || !ix->cell_volume || !ix->chunk_range ||
+    !ix->chunk_box)
   {
     pbvr_mesh_index_free(ix);
     return PBVR_ERR_MEMORY;
@@ -198,6 +215,9 @@ int pbvr_mesh_index_build(pbvr_mesh_index* ix, const pbvr_mesh* m, int threads)
     for (size_t b = 0; b < nchunks; ++b)
       if (!chunk_ranges(ix, m, b, 1))
         atomic_store(&bad, 1);
+#pragma omp for schedule(static)
+    for (size_t c = 0; c < m->ncells; ++c)
+      ix->cell_keys[c] = cell_key_of_points(ix, m, c);
   }
   if (atomic_load(&bad))
   {

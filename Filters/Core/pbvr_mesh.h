@@ -7,7 +7,7 @@
  *
  * The index (optional) holds what depends on the mesh and its data values
  * but not on the transfer function, so a run after a TF edit reads less:
- *  - each point's hash, from which a cell key is four lookups and a sort;
+ *  - each point's hash, and each cell's key from its four points' hashes;
  *  - each cell's range of data values [min, max] as floats rounded outward;
  *  - each cell's volume V as a float rounded up (the bound thinning draws
  *    against, pbvr_sampler.h);
@@ -20,7 +20,7 @@
  * rounding of the floats and of the normalisation, and a cell near the edge
  * goes through the exact test of its four values, so the particles and the
  * statistics are those of a run without the index, bit for bit.
- * Memory: 8 bytes per point and 12 per cell (plus 56 per chunk and
+ * Memory: 8 bytes per point and 20 per cell (plus 56 per chunk and
  * 56 + 8 PBVR_NODE_BINS per node: 0.26 bytes per cell).
  *
  * A second point array (optional, `carried`): the value each particle
@@ -50,6 +50,7 @@ typedef struct pbvr_mesh_index
 {
   size_t npoints, ncells;
   uint64_t* point_keys; /* 1 per point */
+  uint64_t* cell_keys;  /* 1 per cell: pbvr_cell_key of its points' keys */
   float* cell_range;    /* 2 per cell: min, max (NaN in a value: -inf, inf) */
   float* cell_volume;   /* 1 per cell: V rounded up (NaN or infinite: INFINITY) */
   float* chunk_range;   /* 2 per chunk of PBVR_CHUNK cells */

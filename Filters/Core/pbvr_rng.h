@@ -8,8 +8,8 @@
  *
  * Streams: one cell uses PBVR_STREAM_COUNT for the decisions that fix its
  * particle count (rounding, Monte Carlo points) and PBVR_STREAM_PLACE for the
- * particles themselves, so the counting pass and the filling pass agree on
- * the count without replaying each other's draws. LAYERED's shift of the
+ * particles themselves, so the count and the placement (made in the same
+ * visit of the cell) do not depend on each other's draws. LAYERED's shift of the
  * pre-generated box for pass r of a cell is the stream PBVR_STREAM_SHIFT +
  * 4 r, so it depends on (seed, key, r) alone.
  *

@@ -1,13 +1,15 @@
-/* The cell loop's passes (pbvr_sampler.h): count, scan, fill.
+/* The cell loop's passes (pbvr_sampler.h): count (and fill), scan, scatter.
  *
  * Both passes run over fixed blocks of cells, OpenMP-scheduled, through one
  * loop (for_each_block): per-thread scratch, a dynamic schedule, the stop
  * check, the progress report and the abort. The counting pass classifies
- * each chunk and cell (pbvr_classify.c), takes each kept cell's expected
- * count per pass n from its method (pbvr_cells.c), rounds R n, and tallies
- * each particle's pass per block and bucket; the scan turns the tallies
- * into each (block, bucket)'s slice of the output; the filling pass has
- * each block write its cells' particles into its slices. Sums are kept per
+ * each chunk and cell (pbvr_classify.c), leaves out the cells thinning
+ * says make nothing (pbvr_thinning.c), takes each kept cell's expected
+ * count per pass n from its method (pbvr_cells.c), rounds R n, tallies
+ * each particle's pass per block and bucket, and has a cell that makes
+ * particles write them to its block's stage at once; the scan turns the
+ * tallies into each (block, bucket)'s slice of the output; the scatter
+ * moves each block's staged particles into its slices. Sums are kept per
  * block and added block by block, in order.
  */
 #include "pbvr_sampler.h"
@@ -94,47 +96,44 @@ typedef struct pass_arrays
 {
   size_t nblocks;
   block_sums* blocks;
-  uint32_t* counts;    /* per cell: its particles (NULL: the counting pass alone) */
-  uint32_t* n_in;      /* per cell, layered: N_in (else NULL) */
-  float* n;            /* per cell, independent passes: n as rounded (else NULL) */
+  block_stage* stages; /* per block: its particles, made as it is counted (NULL: counting alone) */
+  uint32_t* n_in;      /* per cell, layered: N_in kept for later runs (params.cell_n_in, else NULL) */
+  float* n;            /* per cell, independent passes: n kept for later runs (params.cell_n, else NULL) */
   size_t* hist;        /* hist[b buckets + r]: block b's particles in bucket r; then where they start */
   pbvr_particles* out; /* NULL: the counting pass alone */
+  atomic_size_t made;  /* particles counted by the blocks done (with params.max_particles) */
+  atomic_int over;     /* made passed max_particles: the blocks after count alone */
 } pass_arrays;
 
 static int arrays_alloc(pass_arrays* a, const run_context* ctx, pbvr_particles* out)
 {
-  const size_t ncells = ctx->mesh->ncells, cells = ncells ? ncells : 1;
-  const int layered = pbvr_cell_method(ctx->params->method)->pregen;
-  const int independent = ctx->independent;
+  const size_t ncells = ctx->mesh->ncells;
+  const pbvr_params* p = ctx->params;
   memset(a, 0, sizeof(*a));
+  atomic_init(&a->made, 0);
+  atomic_init(&a->over, 0);
   a->out = out;
   a->nblocks = (ncells + ctx->block - 1) / ctx->block;
-  a->blocks = calloc(a->nblocks ? a->nblocks : 1, sizeof(block_sums));
+  const size_t nblocks = a->nblocks ? a->nblocks : 1;
+  a->blocks = calloc(nblocks, sizeof(block_sums));
   if (out)
   {
-    a->counts = pbvr_alloc_large(sizeof(uint32_t) * cells);
-    a->n_in = layered ? (ctx->params->cell_n_in ? ctx->params->cell_n_in
-                                                : pbvr_alloc_large(sizeof(uint32_t) * cells))
-                      : NULL;
-    a->n = independent ? (ctx->params->cell_n ? ctx->params->cell_n
-                                              : pbvr_alloc_large(sizeof(float) * cells))
-                       : NULL;
-    a->hist = malloc(sizeof(size_t) * (a->nblocks ? a->nblocks : 1) * ctx->buckets);
+    a->stages = calloc(nblocks, sizeof(block_stage));
+    a->n_in = pbvr_cell_method(p->method)->pregen ? p->cell_n_in : NULL;
+    a->n = ctx->independent ? p->cell_n : NULL;
+    a->hist = malloc(sizeof(size_t) * nblocks * ctx->buckets);
   }
-  if (!a->blocks ||
-    (out && (!a->counts || !a->hist || (layered && !a->n_in) || (independent && !a->n))))
+  if (!a->blocks || (out && (!a->stages || !a->hist)))
     return PBVR_ERR_MEMORY;
   return PBVR_OK;
 }
 
-static void arrays_free(pass_arrays* a, const pbvr_params* p)
+static void arrays_free(pass_arrays* a)
 {
   free(a->blocks);
-  free(a->counts);
-  if (a->n_in != p->cell_n_in)
-    free(a->n_in);
-  if (a->n != p->cell_n)
-    free(a->n);
+  for (size_t b = 0; a->stages && b < a->nblocks; ++b)
+    pbvr_stage_free(&a->stages[b]);
+  free(a->stages);
   free(a->hist);
 }
 
@@ -151,6 +150,8 @@ static void add_sums(pbvr_stats* st, const block_sums* blocks, size_t nblocks)
     st->cells_culled += blocks[b].culled;
     st->cells_outside_view += blocks[b].outside;
     st->cells_thinned += blocks[b].thinned;
+    st->cells_shortage += blocks[b].shortage;
+    st->rejection_fallbacks += blocks[b].fallbacks;
   }
 }
 
@@ -207,7 +208,7 @@ static uint64_t round_count(double total, pbvr_rng* rng)
 }
 
 /* Independent passes: the cell's count in each pass of the run, rounded
- * from n (the float the filling pass reads again), tallied in the buckets
+ * from n (the float the filling reads again), tallied in the buckets
  * of its level (h: the block's buckets, or NULL); their sum. */
 static uint64_t count_passes(const run_context* ctx, uint64_t key, float n, int level, size_t* h)
 {
@@ -245,48 +246,70 @@ static void tally_passes(const run_context* ctx, uint64_t key, uint64_t k, int l
     ++hl[pbvr_draw_pass(&place, R)];
 }
 
-/* Cells c .. c + n - 1 make nothing: their n_in, counts and n (where kept) are 0. */
+/* Cells c .. c + n - 1 make nothing: their n_in and n (where kept) are 0. */
 static void no_particles(const pass_arrays* a, size_t c, size_t n)
 {
   if (a->n_in)
     memset(a->n_in + c, 0, sizeof(uint32_t) * n);
-  if (a->counts)
-    memset(a->counts + c, 0, sizeof(uint32_t) * n);
   if (a->n)
     memset(a->n + c, 0, sizeof(float) * n);
 }
 
+/* Where a block's cells put their particles as they are counted (NULL:
+ * the counting pass alone): its stage, through a writer. */
+typedef struct block_output
+{
+  writer w;
+  cell_tallies tally;
+} block_output;
+
+/* Cell c's k particles, into its block's stage: the tet the counting just
+ * set up, n as it rounded it. */
+static int fill_cell(const run_context* ctx, size_t c, const pbvr_tet* tet, uint64_t key,
+  uint64_t k, double n, size_t N_in, int level, block_output* o, scratch* s)
+{
+  int err = pbvr_stage_reserve(o->w.stage, (size_t)k, ctx->params->compute_normals);
+  if (err != PBVR_OK)
+    return err;
+  o->w.base = (size_t)level * (size_t)ctx->params->repeat_level;
+  o->w.ids = ctx->mesh->tets + 4 * c;
+  return pbvr_cell_fill(ctx, tet, key, (size_t)k, n, N_in, &o->w, s, &o->tally);
+}
+
 /* A cell whose n an earlier run wrote (params.cell_n_known): its count in
- * each pass of this run, from n and its key alone. */
+ * each pass of this run, from n and its key alone; its tet set up only
+ * when it makes particles. */
 static int count_known_cell(const run_context* ctx, size_t c, block_sums* sum, size_t* h,
-  const pass_arrays* a)
+  const pass_arrays* a, block_output* o, scratch* s)
 {
   const float n = a->n[c];
-  uint64_t k = 0;
-  if (n > 0.0f)
-  {
-    uint64_t key;
-    if (!pbvr_cell_key_of(ctx, c, &key))
-      return PBVR_ERR_MESH;
-    sum->estimate += (double)n * ctx->params->repeat_level;
-    k = count_passes(ctx, key, n, 0, h);
-  }
+  if (!(n > 0.0f))
+    return PBVR_OK;
+  uint64_t key;
+  if (!pbvr_cell_key_of(ctx, c, &key))
+    return PBVR_ERR_MESH;
+  sum->estimate += (double)n * ctx->params->repeat_level;
+  const uint64_t k = count_passes(ctx, key, n, 0, h);
   sum->particles += k;
-  if (a->counts)
-    a->counts[c] = (uint32_t)k;
-  return PBVR_OK;
+  if (k == 0 || !o)
+    return PBVR_OK;
+  pbvr_tet tet;
+  pbvr_cell_load_keyed(ctx, c, &tet, &key, 1);
+  s->npieces = 0;
+  return fill_cell(ctx, c, &tet, key, k, n, a->n_in ? a->n_in[c] : 0, 0, o, s);
 }
 
 /* A kept cell (its key, or 0 for one to compute): its class of tet, n from its method (ρ_j = 2^j ρ with
  * sizing, exactly), its count in each pass rounded (LAYERED_PAPER: R n
  * rounded, its particles' passes drawn), tallied by pass. */
 static int count_cell(const run_context* ctx, size_t c, uint64_t key, scratch* s, block_sums* sum,
-  size_t* h, const pass_arrays* a)
+  size_t* h, const pass_arrays* a, block_output* o)
 {
   const pbvr_params* p = ctx->params;
   pbvr_tet tet;
   if (!pbvr_cell_load_keyed(ctx, c, &tet, &key, key != 0))
     return PBVR_ERR_MESH;
+  s->npieces = 0;
   sum->flat += tet.status == PBVR_TET_FLAT;
   sum->zero_volume += tet.status == PBVR_TET_ZERO_VOLUME;
   sum->invalid += tet.status == PBVR_TET_INVALID;
@@ -302,9 +325,9 @@ static int count_cell(const run_context* ctx, size_t c, uint64_t key, scratch* s
   if (!(total < 4294967295.0 - p->repeat_level))
     return PBVR_ERR_TOO_MANY;
   uint64_t k;
+  const float nf = (float)n; /* independent passes: the value the count and the fill round */
   if (ctx->independent)
   {
-    const float nf = (float)n; /* the value both passes round */
     k = count_passes(ctx, key, nf, level, h);
     if (a->n)
       a->n[c] = nf;
@@ -315,15 +338,15 @@ static int count_cell(const run_context* ctx, size_t c, uint64_t key, scratch* s
     tally_passes(ctx, key, k, level, h);
   }
   sum->particles += k;
-  if (a->counts)
-    a->counts[c] = (uint32_t)k;
-  return PBVR_OK;
+  if (k == 0 || !o)
+    return PBVR_OK;
+  return fill_cell(ctx, c, &tet, key, k, ctx->independent ? nf : 0.0, cc.N_in, level, o, s);
 }
 
 /* The n cells of the chunk starting at c0: whole where the index decides
  * it, else cell by cell. */
 static int count_chunk(const run_context* ctx, size_t c0, size_t n, scratch* s, block_sums* sum,
-  size_t* h, const pass_arrays* a)
+  size_t* h, const pass_arrays* a, block_output* o)
 {
   const cell_class chunk = ctx->mesh->index ? pbvr_classify_chunk(ctx, c0) : CELL_KEPT;
   if (chunk == CELL_CULLED)
@@ -342,7 +365,7 @@ static int count_chunk(const run_context* ctx, size_t c0, size_t n, scratch* s, 
       uint64_t key = 0;
       if (ctx->params->cell_n_known && !isnan(a->n[c]))
       {
-        int err = count_known_cell(ctx, c, sum, h, a);
+        int err = count_known_cell(ctx, c, sum, h, a, o, s);
         if (err != PBVR_OK)
           return err;
       }
@@ -356,7 +379,7 @@ static int count_chunk(const run_context* ctx, size_t c0, size_t n, scratch* s, 
       }
       else
       {
-        int err = count_cell(ctx, c, key, s, sum, h, a);
+        int err = count_cell(ctx, c, key, s, sum, h, a, o);
         if (err != PBVR_OK)
           return err;
       }
@@ -379,10 +402,22 @@ static int count_block(run_context* ctx, size_t b, scratch* s, pass_arrays* a)
   size_t* h = a->hist ? a->hist + b * ctx->buckets : NULL;
   if (h)
     memset(h, 0, sizeof(size_t) * ctx->buckets);
+  const pbvr_params* p = ctx->params;
+  const int fill = a->stages && !atomic_load(&a->over);
+  block_output o = { { fill ? &a->stages[b] : NULL, p->order == PBVR_ORDER_PASS, 0, p->first_pass,
+                       NULL, ctx->table->range_min, ctx->table->range_max - ctx->table->range_min,
+                       { 0.0f, 0.0f, 0.0f }, NULL, 0, { { 0.0 } }, 0, { 0.0 } },
+    { 0, 0 } };
   int err = PBVR_OK;
   for (size_t c0 = b * B; c0 < end && err == PBVR_OK; c0 += PBVR_CHUNK)
-    err = count_chunk(ctx, c0, end - c0 < PBVR_CHUNK ? end - c0 : PBVR_CHUNK, s, &sum, h, a);
+    err = count_chunk(
+      ctx, c0, end - c0 < PBVR_CHUNK ? end - c0 : PBVR_CHUNK, s, &sum, h, a, fill ? &o : NULL);
+  sum.shortage = o.tally.shortage;
+  sum.fallbacks = o.tally.fallbacks;
   a->blocks[b] = sum; /* as far as it got */
+  if (fill && p->max_particles > 0 &&
+    atomic_fetch_add(&a->made, sum.particles) + sum.particles > p->max_particles)
+    atomic_store(&a->over, 1); /* the run fails: the blocks after only count */
   return err;
 }
 
@@ -428,37 +463,14 @@ static int scan(const run_context* ctx, size_t n, pass_arrays* a)
   return PBVR_OK;
 }
 
-/* ---- the filling pass ---------------------------------------------------- */
+/* ---- the scatter ---------------------------------------------------------- */
 
-/* Block b of the filling pass: its cells' particles into its slices. */
-static int fill_block(run_context* ctx, size_t b, scratch* s, pass_arrays* a)
+/* Block b's staged particles into its slices of the output. */
+static int scatter_block(run_context* ctx, size_t b, scratch* s, pass_arrays* a)
 {
-  const pbvr_density_table* t = ctx->table;
-  const size_t B = ctx->block, ncells = ctx->mesh->ncells;
-  const size_t R = (size_t)ctx->params->repeat_level;
-  writer w = { a->out, a->hist + b * ctx->buckets, ctx->params->order == PBVR_ORDER_PASS, 0,
-    ctx->params->first_pass, NULL,
-    t->range_min, t->range_max - t->range_min, { 0.0f, 0.0f, 0.0f }, NULL, 0, { { 0.0 } }, 0, { 0.0 } };
-  cell_tallies tally = { 0, 0 };
-  size_t end = (b + 1) * B < ncells ? (b + 1) * B : ncells;
-  if (a->blocks[b].particles == 0) /* nothing to write: skip its cells */
-    end = b * B;
-  int err = PBVR_OK;
-  for (size_t c = b * B; c < end && err == PBVR_OK; ++c)
-  {
-    if (a->counts[c] == 0)
-      continue;
-    pbvr_tet tet;
-    uint64_t key;
-    pbvr_cell_load(ctx, c, &tet, &key); /* ids were checked by the counting pass */
-    w.base = (size_t)pbvr_cell_level(ctx, &tet) * R;
-    w.ids = ctx->mesh->tets + 4 * c;
-    err = pbvr_cell_fill(ctx, &tet, key, a->counts[c], a->n ? a->n[c] : 0.0,
-      a->n_in ? a->n_in[c] : 0, &w, s, &tally);
-  }
-  a->blocks[b].shortage = tally.shortage;
-  a->blocks[b].fallbacks = tally.fallbacks;
-  return err;
+  (void)s;
+  pbvr_stage_scatter(&a->stages[b], a->out, a->hist + b * ctx->buckets);
+  return PBVR_OK;
 }
 
 /* ---- a run ---------------------------------------------------------------- */
@@ -539,7 +551,7 @@ static int run(const pbvr_mesh* mesh, const pbvr_density_table* table, const pbv
   if (err == PBVR_OK)
   {
     double t0 = omp_get_wtime();
-    err = for_each_block(&ctx, &a, count_block, 0.0, 0.5);
+    err = for_each_block(&ctx, &a, count_block, 0.0, out ? 0.9 : 1.0);
     add_sums(st, a.blocks, a.nblocks);
     st->count_seconds = omp_get_wtime() - t0;
     if (err == PBVR_OK && out && p->max_particles > 0 && st->particles > p->max_particles)
@@ -550,17 +562,12 @@ static int run(const pbvr_mesh* mesh, const pbvr_density_table* table, const pbv
   if (err == PBVR_OK && out)
   {
     double t1 = omp_get_wtime();
-    err = for_each_block(&ctx, &a, fill_block, 0.5, 1.0);
-    for (size_t b = 0; b < a.nblocks; ++b)
-    {
-      st->cells_shortage += a.blocks[b].shortage;
-      st->rejection_fallbacks += a.blocks[b].fallbacks;
-    }
+    err = for_each_block(&ctx, &a, scatter_block, 0.9, 1.0);
     st->fill_seconds = omp_get_wtime() - t1;
     if (err != PBVR_OK)
       pbvr_particles_free(out);
   }
-  arrays_free(&a, p);
+  arrays_free(&a);
   free(thin);
   return err;
 }

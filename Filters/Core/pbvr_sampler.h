@@ -1,13 +1,17 @@
 /* The cell loop: a tetrahedral mesh and a density table -> particles.
  *
- * Two passes over the cells, OpenMP over fixed blocks of cells:
- *  1. count: each cell's expected count per pass n (by the chosen method),
- *     and its integer count in each pass r: floor(n) plus one with
- *     probability equal to the fraction, drawn for (cell, r) alone (the
- *     same rounding for every method), tallied per block and pass; an
- *     exclusive scan of the tallies, pass by pass, gives each (block, pass)
- *     its slice;
- *  2. fill: each block writes its particles into its slices.
+ * One pass over the cells, OpenMP over fixed blocks of cells, then a
+ * scatter:
+ *  1. count and fill: each cell's expected count per pass n (by the chosen
+ *     method), and its integer count in each pass r: floor(n) plus one
+ *     with probability equal to the fraction, drawn for (cell, r) alone
+ *     (the same rounding for every method), tallied per block and pass; a
+ *     cell that makes particles makes them in the same visit (its tet and
+ *     its method's work done once), staged per block with their pass
+ *     (pbvr_staging.h);
+ *  2. an exclusive scan of the tallies, pass by pass, gives each (block,
+ *     pass) its slice, and each block's staged particles are scattered
+ *     into its slices.
  * The output is in pass order (pass_offsets), ready to draw pass by pass;
  * or, with PBVR_ORDER_CELL, in cell order (one slice per cell, no tally).
  * No locks and nothing to merge. Every random draw of a cell comes from
@@ -69,7 +73,8 @@ typedef struct pbvr_params
    * -normalize(Σ λ_i G_i) over its cell's vertices, λ its barycentric
    * coordinates (the cell's normal where that sum is zero). */
   const float* point_gradients;
-  size_t max_particles;      /* 0: no limit */
+  size_t max_particles;      /* 0: no limit; above it the run fails (PBVR_ERR_TOO_MANY), the blocks
+                                after the one that passed it counted alone */
   pbvr_order order;          /* the output's order (default PBVR_ORDER_PASS) */
   /* The view: view_plane_count planes (a, b, c, d), 4 doubles each, in the
    * mesh's coordinates, inside where a x + b y + c z + d >= 0. A cell whose
@@ -147,7 +152,7 @@ typedef struct pbvr_stats
   size_t cells_delta;          /* LAYERED: single-point cells, S_max - S_min < δ or flat */
   size_t cells_shortage;       /* LAYERED: cells with a pass short of pre-generated particles */
   size_t rejection_fallbacks;  /* rejection draws that gave up and drew exactly */
-  double count_seconds, fill_seconds;
+  double count_seconds, fill_seconds; /* the counting (and filling) pass; the scan and scatter */
 } pbvr_stats;
 
 /* Samples the mesh. On success fills `out` (owned by the caller: free it

@@ -64,10 +64,17 @@ thin_table* pbvr_thin_table(const pbvr_density_table* t)
   if (!b)
     return NULL;
   const double w = 1.0 / PBVR_THIN_BUCKETS;
-  b->max[0] = pbvr_density_eval(t, -1.0);
-  b->max[PBVR_THIN_BUCKETS + 1] = pbvr_density_eval(t, 2.0);
+  const int n = PBVR_THIN_BUCKETS + 2;
+  b->max[0][0] = pbvr_density_eval(t, -1.0);
+  b->max[0][n - 1] = pbvr_density_eval(t, 2.0);
   for (int j = 0; j < PBVR_THIN_BUCKETS; ++j)
-    b->max[1 + j] = pbvr_density_max(t, j * w, (j + 1) * w);
+    b->max[0][1 + j] = pbvr_density_max(t, j * w, (j + 1) * w);
+  for (int L = 1; L < PBVR_THIN_LEVELS; ++L)
+    for (int i = 0; i + (1 << L) <= n; ++i)
+    {
+      const double x = b->max[L - 1][i], y = b->max[L - 1][i + (1 << (L - 1))];
+      b->max[L][i] = x > y ? x : y;
+    }
   for (int j = 0; j <= PBVR_THIN_BUCKETS; ++j)
     b->cum[j] = pbvr_density_integral(t, j * w);
   return b;
@@ -81,23 +88,23 @@ static int bucket_of(double s)
   return s >= 1.0 ? PBVR_THIN_BUCKETS + 1 : 1 + (int)(s * PBVR_THIN_BUCKETS);
 }
 
-/* max ρ over [a, b], bounded above by the buckets' maxima. */
+/* max ρ over [a, b], bounded above by the buckets' maxima (two lookups
+ * of the sparse table). */
 static double max_density(const thin_table* b, double a, double c)
 {
   const int j0 = bucket_of(a), j1 = isnan(c) ? PBVR_THIN_BUCKETS + 1 : bucket_of(c);
-  double m = 0.0;
-  for (int j = j0; j <= j1; ++j)
-    m = b->max[j] > m ? b->max[j] : m;
-  return m;
+  const int L = 31 - __builtin_clz((unsigned)(j1 - j0 + 1)); /* floor(log2(length)) */
+  const double x = b->max[L][j0], y = b->max[L][j1 - (1 << L) + 1];
+  return x > y ? x : y;
 }
 
 /* ∫_0^s ρ, linear in each bucket (an estimate's, not a bound's). */
 static double integral_at(const thin_table* b, const pbvr_density_table* t, double s)
 {
   if (s <= 0.0)
-    return b->max[0] * s;
+    return b->max[0][0] * s;
   if (s >= 1.0)
-    return t->M + b->max[PBVR_THIN_BUCKETS + 1] * (s - 1.0);
+    return t->M + b->max[0][PBVR_THIN_BUCKETS + 1] * (s - 1.0);
   const double x = s * PBVR_THIN_BUCKETS;
   const int j = (int)x;
   return b->cum[j] + (x - j) * (b->cum[j + 1] - b->cum[j]);

@@ -16,7 +16,7 @@
  * - max_particles below the count: PBVR_ERR_TOO_MANY, stats.particles set,
  *   empty output;
  * - a progress callback that returns 1: PBVR_ERR_ABORTED, empty output,
- *   with one thread and with two; one that aborts in the filling pass too;
+ *   with one thread and with two; one that aborts in the scatter too;
  * - an all-zero TF: 0 particles and no error (and the cell classes still
  *   counted as for any TF);
  * - a cell count beyond 32 bits: PBVR_ERR_TOO_MANY; bad parameters:
@@ -80,11 +80,11 @@ static int abort_now(void* user, double fraction)
   return 1;
 }
 
-/* Lets the counting pass finish, then aborts (in the filling pass). */
+/* Lets the counting pass finish, then aborts (in the scatter into the output). */
 static int abort_in_fill(void* user, double fraction)
 {
   ++*(int*)user;
-  return fraction > 0.5;
+  return fraction > 0.95; /* the scatter into the output, after the counting pass filled */
 }
 
 static int count_calls(void* user, double fraction)
@@ -260,7 +260,7 @@ int main(void)
       CHECK(is_empty(&o));
       pbvr_particles_free(&o);
     }
-    /* Aborted in the filling pass. */
+    /* Aborted in the scatter, the last tenth. */
     {
       pbvr_params q = p;
       int calls = 0;

@@ -1,0 +1,54 @@
+/* A block's staged particles (pbvr_staging.h). */
+#include "pbvr_staging.h"
+
+#include "pbvr_error.h"
+
+#include <stdlib.h>
+#include <string.h>
+
+void pbvr_stage_free(block_stage* st)
+{
+  pbvr_particles_free(&st->p);
+  free(st->bucket);
+  memset(st, 0, sizeof(*st));
+}
+
+/* *array grown to cap elements of size bytes; 0 when out of memory. */
+static int grow(void** array, size_t cap, size_t size)
+{
+  void* g = realloc(*array, cap * size);
+  if (!g)
+    return 0;
+  *array = g;
+  return 1;
+}
+
+int pbvr_stage_grow(block_stage* st, size_t more, int normals)
+{
+  const size_t need = st->p.count + more;
+  size_t cap = st->cap ? 2 * st->cap : 1024;
+  cap = cap < need ? need : cap;
+  if (!grow((void**)&st->p.xyz, cap, 3 * sizeof(float)) ||
+    !grow((void**)&st->p.scalar, cap, sizeof(float)) ||
+    !grow((void**)&st->p.pass, cap, sizeof(uint16_t)) ||
+    !grow((void**)&st->bucket, cap, sizeof(uint32_t)) ||
+    (normals && !grow((void**)&st->p.normal, cap, 3 * sizeof(float))))
+    return PBVR_ERR_MEMORY;
+  st->cap = cap;
+  return PBVR_OK;
+}
+
+void pbvr_stage_scatter(block_stage* st, pbvr_particles* out, size_t* next)
+{
+  const pbvr_particles* p = &st->p;
+  for (size_t i = 0; i < p->count; ++i)
+  {
+    const size_t j = next[st->bucket[i]]++;
+    memcpy(out->xyz + 3 * j, p->xyz + 3 * i, 3 * sizeof(float));
+    out->scalar[j] = p->scalar[i];
+    out->pass[j] = p->pass[i];
+    if (out->normal)
+      memcpy(out->normal + 3 * j, p->normal + 3 * i, 3 * sizeof(float));
+  }
+  pbvr_stage_free(st);
+}

@@ -1,0 +1,37 @@
+/* A block's particles as the counting pass makes them (an internal header
+ * of the core): each cell is counted and, where it makes particles, filled
+ * in the same visit (its tet set up once, its exact pieces built once), its
+ * particles appended in cell order with their bucket; after the scan each
+ * block's particles are scattered into their slices of the output, in the
+ * order a separate filling pass would write them (bucket by bucket, block
+ * by block, cell by cell), so the output is the same, byte for byte.
+ * Memory: the staged particles and the output are both held during the
+ * scatter, block by block freed as it goes.
+ */
+#ifndef PBVR_STAGING_H
+#define PBVR_STAGING_H
+
+#include "pbvr_sampler.h"
+
+#include <stddef.h>
+#include <stdint.h>
+
+typedef struct block_stage
+{
+  pbvr_particles p; /* count, xyz, scalar, normal (with normals), pass; no offsets */
+  uint32_t* bucket; /* per particle: its output bucket */
+  size_t cap;
+} block_stage;
+
+/* Room for `more` particles after the stage's count; PBVR_OK or PBVR_ERR_MEMORY. */
+int pbvr_stage_grow(block_stage* stage, size_t more, int normals);
+static inline int pbvr_stage_reserve(block_stage* stage, size_t more, int normals)
+{
+  return stage->p.count + more <= stage->cap ? 0 : pbvr_stage_grow(stage, more, normals);
+}
+void pbvr_stage_free(block_stage* stage);
+/* The stage's particles into out at next[bucket]++ (next: the block's
+ * starts per bucket, from the scan), then the stage freed. */
+void pbvr_stage_scatter(block_stage* stage, pbvr_particles* out, size_t* next);
+
+#endif
