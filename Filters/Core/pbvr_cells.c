@@ -124,9 +124,11 @@ int pbvr_cell_level(const run_context* ctx, const pbvr_tet* tet)
 static void emit(writer* w, const double x[3], double s, uint16_t pass)
 {
   const uint16_t r = (uint16_t)(pass - w->first);
-  pbvr_particles* out = &w->stage->p;
-  const size_t i = out->count++;
-  w->stage->bucket[i] = (uint32_t)(w->by_pass ? w->base + r : 0);
+  const size_t bucket = w->by_pass ? w->base + r : 0;
+  pbvr_particles* out = w->stage ? &w->stage->p : w->out;
+  const size_t i = w->stage ? out->count++ : w->next[bucket]++;
+  if (w->stage)
+    w->stage->bucket[i] = (uint32_t)bucket;
   for (int c = 0; c < 3; ++c)
     out->xyz[3 * i + (size_t)c] = (float)(w->tet->v0[c] + x[c]);
   const int smooth = out->normal && w->smooth, carried = w->carried;

@@ -49,6 +49,7 @@ typedef struct run_context
   int viewed;     /* view planes were given */
   int thin;       /* thinning (pbvr_params.thinning) applies to this run */
   const struct thin_table* thin_table; /* with thin: ρ's bounds per bucket (pbvr_thinning.c) */
+  double thin_below;  /* with thin: cells of bound below it are tested (pbvr_thin_limit) */
   int independent; /* passes drawn per (cell, pass) (every method but LAYERED_PAPER) */
   size_t block;   /* cells per block */
   size_t buckets; /* output buckets: K R in pass order (K levels), 1 in cell order */
@@ -82,8 +83,6 @@ typedef struct chunk_scale
   double bound, centre;
 } chunk_scale;
 
-/* Runs of more passes are not thinned (pbvr_thinning.c). */
-#define PBVR_THIN_MAX_PASSES 16
 /* ρ per bucket of s, for the bounds: PBVR_THIN_BUCKETS over [0, 1]. */
 #define PBVR_THIN_BUCKETS 1024
 #define PBVR_THIN_LEVELS 11 /* 2^11 > PBVR_THIN_BUCKETS + 2 */
@@ -95,6 +94,8 @@ typedef struct thin_table
   double cum[PBVR_THIN_BUCKETS + 1]; /* ∫_0 ρ at each bucket's edge */
 } thin_table;
 
+/* The bound below which the test pays for R passes (0: none does). */
+double pbvr_thin_limit(int R);
 /* The table's buckets; NULL when out of memory (free it with free). */
 thin_table* pbvr_thin_table(const pbvr_density_table* table);
 chunk_scale pbvr_thin_chunk(const run_context* ctx, size_t c0);
@@ -119,6 +120,7 @@ typedef struct scratch
   size_t passes_cap;
   size_t* pass_count; /* R counters, for cells with many particles */
   size_t npieces;     /* EXACT: the pieces the counting of the cell built (0: none) */
+  size_t staged;      /* particles the thread's last block staged */
 } scratch;
 
 int pbvr_scratch_init(scratch* s, const run_context* ctx);
@@ -160,10 +162,13 @@ typedef struct cell_count
 } cell_count;
 
 /* Where a cell's particles go: appended to its block's stage, each with
- * its output bucket (pbvr_staging.h). */
+ * its output bucket (pbvr_staging.h), or, without a stage, straight into
+ * the output at next[bucket]++. */
 typedef struct writer
 {
   block_stage* stage;
+  pbvr_particles* out; /* without a stage */
+  size_t* next;        /* without a stage: per bucket, where the next goes */
   int by_pass; /* the output is in pass order: the bucket is base + p - first (else 0) */
   size_t base; /* the cell's level's first bucket */
   int first;   /* the run's first pass: pass p goes to bucket base + p - first */

@@ -150,8 +150,6 @@ static void add_sums(pbvr_stats* st, const block_sums* blocks, size_t nblocks)
     st->cells_culled += blocks[b].culled;
     st->cells_outside_view += blocks[b].outside;
     st->cells_thinned += blocks[b].thinned;
-    st->cells_shortage += blocks[b].shortage;
-    st->rejection_fallbacks += blocks[b].fallbacks;
   }
 }
 
@@ -268,6 +266,8 @@ typedef struct block_output
 static int fill_cell(const run_context* ctx, size_t c, const pbvr_tet* tet, uint64_t key,
   uint64_t k, double n, size_t N_in, int level, block_output* o, scratch* s)
 {
+  if (k > PBVR_STAGE_MAX_PER_CELL)
+    return pbvr_stage_defer(o->w.stage, c, (size_t)k, n, N_in);
   int err = pbvr_stage_reserve(o->w.stage, (size_t)k, ctx->params->compute_normals);
   if (err != PBVR_OK)
     return err;
@@ -404,14 +404,19 @@ static int count_block(run_context* ctx, size_t b, scratch* s, pass_arrays* a)
     memset(h, 0, sizeof(size_t) * ctx->buckets);
   const pbvr_params* p = ctx->params;
   const int fill = a->stages && !atomic_load(&a->over);
-  block_output o = { { fill ? &a->stages[b] : NULL, p->order == PBVR_ORDER_PASS, 0, p->first_pass,
+  block_output o = { { fill ? &a->stages[b] : NULL, NULL, NULL, p->order == PBVR_ORDER_PASS, 0,
+                       p->first_pass,
                        NULL, ctx->table->range_min, ctx->table->range_max - ctx->table->range_min,
                        { 0.0f, 0.0f, 0.0f }, NULL, 0, { { 0.0 } }, 0, { 0.0 } },
     { 0, 0 } };
+  if (fill)
+    a->stages[b].hint = s->staged + s->staged / 4;
   int err = PBVR_OK;
   for (size_t c0 = b * B; c0 < end && err == PBVR_OK; c0 += PBVR_CHUNK)
     err = count_chunk(
       ctx, c0, end - c0 < PBVR_CHUNK ? end - c0 : PBVR_CHUNK, s, &sum, h, a, fill ? &o : NULL);
+  if (fill)
+    s->staged = a->stages[b].p.count;
   sum.shortage = o.tally.shortage;
   sum.fallbacks = o.tally.fallbacks;
   a->blocks[b] = sum; /* as far as it got */
@@ -465,12 +470,37 @@ static int scan(const run_context* ctx, size_t n, pass_arrays* a)
 
 /* ---- the scatter ---------------------------------------------------------- */
 
-/* Block b's staged particles into its slices of the output. */
+/* Block b's staged particles into its slices of the output, its deferred
+ * cells filled there in their places; its stage freed. */
 static int scatter_block(run_context* ctx, size_t b, scratch* s, pass_arrays* a)
 {
-  (void)s;
-  pbvr_stage_scatter(&a->stages[b], a->out, a->hist + b * ctx->buckets);
-  return PBVR_OK;
+  const pbvr_params* p = ctx->params;
+  block_stage* st = &a->stages[b];
+  size_t* next = a->hist + b * ctx->buckets;
+  writer w = { NULL, a->out, next, p->order == PBVR_ORDER_PASS, 0, p->first_pass, NULL,
+    ctx->table->range_min, ctx->table->range_max - ctx->table->range_min, { 0.0f, 0.0f, 0.0f },
+    NULL, 0, { { 0.0 } }, 0, { 0.0 } };
+  cell_tallies tally = { 0, 0 };
+  size_t from = 0;
+  int err = PBVR_OK;
+  for (size_t d = 0; d < st->ndeferred && err == PBVR_OK; ++d)
+  {
+    const deferred_cell* dc = &st->deferred[d];
+    pbvr_stage_scatter(st, from, dc->at, a->out, next);
+    from = dc->at;
+    pbvr_tet tet;
+    uint64_t key;
+    pbvr_cell_load(ctx, dc->c, &tet, &key); /* ids were checked by the counting pass */
+    w.base = (size_t)pbvr_cell_level(ctx, &tet) * (size_t)p->repeat_level;
+    w.ids = ctx->mesh->tets + 4 * dc->c;
+    s->npieces = 0;
+    err = pbvr_cell_fill(ctx, &tet, key, dc->count, dc->n, dc->N_in, &w, s, &tally);
+  }
+  pbvr_stage_scatter(st, from, st->p.count, a->out, next);
+  pbvr_stage_free(st);
+  a->blocks[b].shortage += tally.shortage;
+  a->blocks[b].fallbacks += tally.fallbacks;
+  return err;
 }
 
 /* ---- a run ---------------------------------------------------------------- */
@@ -523,8 +553,8 @@ static void context_init(run_context* ctx, const pbvr_mesh* mesh, const pbvr_den
   ctx->viewed = p->view_planes && p->view_plane_count > 0;
   ctx->independent = !pbvr_cell_method(p->method)->shared;
   ctx->thin_table = NULL;
-  ctx->thin = p->thinning && mesh->index && ctx->independent &&
-    p->repeat_level <= PBVR_THIN_MAX_PASSES &&
+  ctx->thin_below = pbvr_thin_limit(p->repeat_level);
+  ctx->thin = p->thinning && mesh->index && ctx->independent && ctx->thin_below > 0.0 &&
     pbvr_cell_method(p->method)->bounded && table->n > 0;
   const size_t K = p->sizing ? (size_t)(p->sizing->level_max - p->sizing->level_min + 1) : 1;
   ctx->buckets = p->order == PBVR_ORDER_PASS ? K * (size_t)p->repeat_level : 1;
@@ -563,6 +593,11 @@ static int run(const pbvr_mesh* mesh, const pbvr_density_table* table, const pbv
   {
     double t1 = omp_get_wtime();
     err = for_each_block(&ctx, &a, scatter_block, 0.9, 1.0);
+    for (size_t b = 0; b < a.nblocks; ++b)
+    {
+      st->cells_shortage += a.blocks[b].shortage;
+      st->rejection_fallbacks += a.blocks[b].fallbacks;
+    }
     st->fill_seconds = omp_get_wtime() - t1;
     if (err != PBVR_OK)
       pbvr_particles_free(out);

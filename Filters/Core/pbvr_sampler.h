@@ -100,10 +100,11 @@ typedef struct pbvr_params
   uint32_t* cell_n_in; /* with cell_n, LAYERED: room for each cell's N_in, kept alike */
   int cell_n_known;
   /* Thinning (0, the default: off). With the mesh's index, independent
-   * passes, at most 16 of them (PBVR_THIN_MAX_PASSES), and a method whose
-   * n is at most V max ρ over the cell's values (EXACT, PREVIOUS,
-   * METROPOLIS, MONTECARLO), a cell of bound b = V max ρ 2^j (j the finest
-   * level of its chunk's box) with R b < 2 whose
+   * passes and a method whose n is at most V max ρ over the cell's values
+   * (EXACT, PREVIOUS, METROPOLIS, MONTECARLO), a cell of bound
+   * b = V max ρ 2^j (j the finest level of its chunk's box) below
+   * ln(100 / R) / R (where the test pays, pbvr_thinning.c; none for
+   * R >= 100) whose
    * rounding draws u_r (the ones the counting pass rounds n with) are all
    * at least b makes no particle in any pass of the run, since n <= b:
    * it is left out from its index entries and key alone, before its tet is

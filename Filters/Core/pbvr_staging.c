@@ -10,6 +10,7 @@ void pbvr_stage_free(block_stage* st)
 {
   pbvr_particles_free(&st->p);
   free(st->bucket);
+  free(st->deferred);
   memset(st, 0, sizeof(*st));
 }
 
@@ -26,7 +27,7 @@ static int grow(void** array, size_t cap, size_t size)
 int pbvr_stage_grow(block_stage* st, size_t more, int normals)
 {
   const size_t need = st->p.count + more;
-  size_t cap = st->cap ? 2 * st->cap : 1024;
+  size_t cap = st->cap ? 2 * st->cap : (st->hint > 1024 ? st->hint : 1024);
   cap = cap < need ? need : cap;
   if (!grow((void**)&st->p.xyz, cap, 3 * sizeof(float)) ||
     !grow((void**)&st->p.scalar, cap, sizeof(float)) ||
@@ -38,10 +39,24 @@ int pbvr_stage_grow(block_stage* st, size_t more, int normals)
   return PBVR_OK;
 }
 
-void pbvr_stage_scatter(block_stage* st, pbvr_particles* out, size_t* next)
+int pbvr_stage_defer(block_stage* st, size_t c, size_t count, double n, size_t N_in)
+{
+  if (st->ndeferred == st->deferred_cap)
+  {
+    const size_t cap = st->deferred_cap ? 2 * st->deferred_cap : 16;
+    if (!grow((void**)&st->deferred, cap, sizeof(deferred_cell)))
+      return PBVR_ERR_MEMORY;
+    st->deferred_cap = cap;
+  }
+  st->deferred[st->ndeferred++] = (deferred_cell){ st->p.count, c, count, N_in, n };
+  return PBVR_OK;
+}
+
+void pbvr_stage_scatter(const block_stage* st, size_t from, size_t to, pbvr_particles* out,
+  size_t* next)
 {
   const pbvr_particles* p = &st->p;
-  for (size_t i = 0; i < p->count; ++i)
+  for (size_t i = from; i < to; ++i)
   {
     const size_t j = next[st->bucket[i]]++;
     memcpy(out->xyz + 3 * j, p->xyz + 3 * i, 3 * sizeof(float));
@@ -50,5 +65,4 @@ void pbvr_stage_scatter(block_stage* st, pbvr_particles* out, size_t* next)
     if (out->normal)
       memcpy(out->normal + 3 * j, p->normal + 3 * i, 3 * sizeof(float));
   }
-  pbvr_stage_free(st);
 }

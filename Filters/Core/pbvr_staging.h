@@ -16,12 +16,31 @@
 #include <stddef.h>
 #include <stdint.h>
 
+/* A cell of many particles is not staged: it is filled straight into the
+ * output at the scatter, where its place in the block's cell order comes
+ * (its set-up done again costs little beside its particles, and staging
+ * them would cost a copy each). */
+#define PBVR_STAGE_MAX_PER_CELL 32
+typedef struct deferred_cell
+{
+  size_t at; /* the staged particles before it */
+  size_t c, count, N_in;
+  double n;
+} deferred_cell;
+
 typedef struct block_stage
 {
   pbvr_particles p; /* count, xyz, scalar, normal (with normals), pass; no offsets */
   uint32_t* bucket; /* per particle: its output bucket */
   size_t cap;
+  size_t hint;      /* the first room to make (the thread's last block's count): fewer copies */
+  deferred_cell* deferred; /* in cell order */
+  size_t ndeferred, deferred_cap;
 } block_stage;
+
+/* Cell c, of `count` particles, to be filled at the scatter after the
+ * particles staged so far; PBVR_OK or PBVR_ERR_MEMORY. */
+int pbvr_stage_defer(block_stage* stage, size_t c, size_t count, double n, size_t N_in);
 
 /* Room for `more` particles after the stage's count; PBVR_OK or PBVR_ERR_MEMORY. */
 int pbvr_stage_grow(block_stage* stage, size_t more, int normals);
@@ -30,8 +49,9 @@ static inline int pbvr_stage_reserve(block_stage* stage, size_t more, int normal
   return stage->p.count + more <= stage->cap ? 0 : pbvr_stage_grow(stage, more, normals);
 }
 void pbvr_stage_free(block_stage* stage);
-/* The stage's particles into out at next[bucket]++ (next: the block's
- * starts per bucket, from the scan), then the stage freed. */
-void pbvr_stage_scatter(block_stage* stage, pbvr_particles* out, size_t* next);
+/* The stage's particles [from, to) into out at next[bucket]++ (next: the
+ * block's starts per bucket, from the scan). */
+void pbvr_stage_scatter(const block_stage* stage, size_t from, size_t to, pbvr_particles* out,
+  size_t* next);
 
 #endif

@@ -22,11 +22,11 @@
  * cells counted is Σ (1 - (1 - b)^R) over the cells below 1, against the
  * Σ (1 - (1 - n)^R) that make particles.
  *
- * The cost. The test makes up to R draws and the cell's key; counting a
- * cell in full (its tet set up, n integrated) costs about as much as 100 to
- * 150 draws. So the test is made only for runs of at most
- * PBVR_THIN_MAX_PASSES passes, and for cells with R b < 2 (a cell above
- * is left out with a chance of at most e^-2).
+ * The cost. A cell left out took R draws; counting a cell in full (its tet
+ * set up, n integrated) costs about as much as PBVR_THIN_DRAWS = 100 draws.
+ * The test pays where the chance of leaving the cell out, (1 - b)^R, about
+ * e^(-R b), times 100 is above R: for b below ln(100 / R) / R (below 1),
+ * none for R >= 100 (pbvr_thin_limit).
  */
 #include "pbvr_cells.h"
 
@@ -118,6 +118,16 @@ static double mean_density(const thin_table* b, const pbvr_density_table* t, dou
   return (integral_at(b, t, c) - integral_at(b, t, a)) / (c - a);
 }
 
+#define PBVR_THIN_DRAWS 100.0
+
+double pbvr_thin_limit(int R)
+{
+  if (R >= PBVR_THIN_DRAWS)
+    return 0.0;
+  const double b = log(PBVR_THIN_DRAWS / R) / R;
+  return b < 1.0 ? b : 1.0;
+}
+
 int pbvr_thin_cell(
   const run_context* ctx, size_t c, const chunk_scale* scale, double* estimate, uint64_t* key)
 {
@@ -131,7 +141,7 @@ int pbvr_thin_cell(
   const double margin = 1e-9 * (1.0 + fabs(a) + fabs(b));
   const double bound =
     V * max_density(ctx->thin_table, a - margin, b + margin) * scale->bound * (1.0 + 1e-6);
-  if (!(bound * p->repeat_level < 2.0)) /* NaN too; (1 - b)^R > e^-2 below */
+  if (!(bound < ctx->thin_below)) /* NaN too */
     return 0;
   if (!pbvr_cell_key_of(ctx, c, key))
     return 0; /* counted in full, which reports it */

@@ -7,7 +7,8 @@
  *   MONTECARLO, and leaves some cells out (cells_thinned > 0): R = 4;
  *   passes 7 .. 9; a side small enough that cells pass one particle a pass
  *   (bound >= 1); with view planes and camera sizing of a perspective
- *   camera inside the mesh's box; LAYERED is not thinned (0 cells);
+ *   camera inside the mesh's box; R = 40 (only cells of small bound are
+ *   tested); R = 100 and LAYERED are not thinned (0 cells);
  * - a run with thinning writing cell_n, then a run of further passes
  *   reading it (cell_n_known, thinned cells NaN), gives the particles of
  *   those passes sampled without either;
@@ -246,6 +247,8 @@ int main(void)
   check_thinning(&m, &t, params(PBVR_EXACT, 3, 7, &v, 0), "exact, passes 7..9", 1);
   check_thinning(&m, &fine, params(PBVR_EXACT, 1, 0, &v, 0), "exact, small side (bound >= 1)", 1);
   check_thinning(&m, &t, params(PBVR_EXACT, 2, 0, &v, 1), "exact, view planes and sizing", 1);
+  check_thinning(&m, &t, params(PBVR_EXACT, 40, 0, &v, 0), "exact, R = 40", 1);
+  check_thinning(&m, &t, params(PBVR_EXACT, 100, 0, &v, 0), "exact, R = 100 (not thinned)", 0);
   check_thinning(&m, &t, params(PBVR_PREVIOUS, 4, 0, &v, 0), "previous, R = 4", 1);
   check_thinning(&m, &t, params(PBVR_MONTECARLO, 4, 0, &v, 0), "montecarlo, R = 4", 1);
   check_thinning(&m, &t, params(PBVR_LAYERED, 4, 0, &v, 0), "layered (not thinned)", 0);
