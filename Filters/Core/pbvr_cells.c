@@ -121,6 +121,15 @@ int pbvr_cell_level(const run_context* ctx, const pbvr_tet* tet)
 
 /* ---- writing particles --------------------------------------------------- */
 
+writer pbvr_writer_make(const run_context* ctx, block_stage* stage, pbvr_particles* out, size_t* next)
+{
+  const pbvr_params* p = ctx->params;
+  const pbvr_density_table* t = ctx->table;
+  writer w = { stage, out, next, p->order == PBVR_ORDER_PASS, 0, p->first_pass, NULL, t->range_min,
+    t->range_max - t->range_min, { 0.0f, 0.0f, 0.0f }, NULL, 0, { { 0.0 } }, 0, { 0.0 } };
+  return w;
+}
+
 static void emit(writer* w, const double x[3], double s, uint16_t pass)
 {
   const uint16_t r = (uint16_t)(pass - w->first);

@@ -182,10 +182,19 @@ typedef struct writer
   double C[4];
 } writer;
 
+/* A writer to the stage, or without one to out at next. */
+writer pbvr_writer_make(const run_context* ctx, block_stage* stage, pbvr_particles* out, size_t* next);
+
 typedef struct cell_tallies
 {
   size_t shortage, fallbacks;
 } cell_tallies;
+
+/* The stage's particles into out at next[bucket]++ (next: the block's
+ * starts per bucket, from the scan), its deferred cells filled there in
+ * their places (pbvr_staging.c); the stage freed. */
+int pbvr_stage_place(const run_context* ctx, block_stage* stage, pbvr_particles* out,
+  size_t* next, scratch* s, cell_tallies* tally);
 
 /* One cell being filled: its `count` particles, passes[j] the (absolute,
  * ascending) pass of the j-th, drawn from rng: the cell's placement stream

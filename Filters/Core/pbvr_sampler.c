@@ -404,11 +404,7 @@ static int count_block(run_context* ctx, size_t b, scratch* s, pass_arrays* a)
     memset(h, 0, sizeof(size_t) * ctx->buckets);
   const pbvr_params* p = ctx->params;
   const int fill = a->stages && !atomic_load(&a->over);
-  block_output o = { { fill ? &a->stages[b] : NULL, NULL, NULL, p->order == PBVR_ORDER_PASS, 0,
-                       p->first_pass,
-                       NULL, ctx->table->range_min, ctx->table->range_max - ctx->table->range_min,
-                       { 0.0f, 0.0f, 0.0f }, NULL, 0, { { 0.0 } }, 0, { 0.0 } },
-    { 0, 0 } };
+  block_output o = { pbvr_writer_make(ctx, fill ? &a->stages[b] : NULL, NULL, NULL), { 0, 0 } };
   if (fill)
     a->stages[b].hint = s->staged + s->staged / 4;
   int err = PBVR_OK;
@@ -474,30 +470,9 @@ static int scan(const run_context* ctx, size_t n, pass_arrays* a)
  * cells filled there in their places; its stage freed. */
 static int scatter_block(run_context* ctx, size_t b, scratch* s, pass_arrays* a)
 {
-  const pbvr_params* p = ctx->params;
-  block_stage* st = &a->stages[b];
-  size_t* next = a->hist + b * ctx->buckets;
-  writer w = { NULL, a->out, next, p->order == PBVR_ORDER_PASS, 0, p->first_pass, NULL,
-    ctx->table->range_min, ctx->table->range_max - ctx->table->range_min, { 0.0f, 0.0f, 0.0f },
-    NULL, 0, { { 0.0 } }, 0, { 0.0 } };
   cell_tallies tally = { 0, 0 };
-  size_t from = 0;
-  int err = PBVR_OK;
-  for (size_t d = 0; d < st->ndeferred && err == PBVR_OK; ++d)
-  {
-    const deferred_cell* dc = &st->deferred[d];
-    pbvr_stage_scatter(st, from, dc->at, a->out, next);
-    from = dc->at;
-    pbvr_tet tet;
-    uint64_t key;
-    pbvr_cell_load(ctx, dc->c, &tet, &key); /* ids were checked by the counting pass */
-    w.base = (size_t)pbvr_cell_level(ctx, &tet) * (size_t)p->repeat_level;
-    w.ids = ctx->mesh->tets + 4 * dc->c;
-    s->npieces = 0;
-    err = pbvr_cell_fill(ctx, &tet, key, dc->count, dc->n, dc->N_in, &w, s, &tally);
-  }
-  pbvr_stage_scatter(st, from, st->p.count, a->out, next);
-  pbvr_stage_free(st);
+  const int err =
+    pbvr_stage_place(ctx, &a->stages[b], a->out, a->hist + b * ctx->buckets, s, &tally);
   a->blocks[b].shortage += tally.shortage;
   a->blocks[b].fallbacks += tally.fallbacks;
   return err;

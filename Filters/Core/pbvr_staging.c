@@ -1,6 +1,7 @@
 /* A block's staged particles (pbvr_staging.h). */
 #include "pbvr_staging.h"
 
+#include "pbvr_cells.h"
 #include "pbvr_error.h"
 
 #include <stdlib.h>
@@ -55,6 +56,8 @@ int pbvr_stage_defer(block_stage* st, size_t c, size_t count, double n, size_t N
 void pbvr_stage_scatter(const block_stage* st, size_t from, size_t to, pbvr_particles* out,
   size_t* next)
 {
+  if (from >= to)
+    return;
   const pbvr_particles* p = &st->p;
   for (size_t i = from; i < to; ++i)
   {
@@ -65,4 +68,28 @@ void pbvr_stage_scatter(const block_stage* st, size_t from, size_t to, pbvr_part
     if (out->normal)
       memcpy(out->normal + 3 * j, p->normal + 3 * i, 3 * sizeof(float));
   }
+}
+
+int pbvr_stage_place(const run_context* ctx, block_stage* st, pbvr_particles* out, size_t* next,
+  scratch* s, cell_tallies* tally)
+{
+  writer w = pbvr_writer_make(ctx, NULL, out, next);
+  size_t from = 0;
+  int err = PBVR_OK;
+  for (size_t d = 0; d < st->ndeferred && err == PBVR_OK; ++d)
+  {
+    const deferred_cell* dc = &st->deferred[d];
+    pbvr_stage_scatter(st, from, dc->at, out, next);
+    from = dc->at;
+    pbvr_tet tet;
+    uint64_t key;
+    pbvr_cell_load(ctx, dc->c, &tet, &key); /* ids were checked by the counting pass */
+    w.base = (size_t)pbvr_cell_level(ctx, &tet) * (size_t)ctx->params->repeat_level;
+    w.ids = ctx->mesh->tets + 4 * dc->c;
+    s->npieces = 0;
+    err = pbvr_cell_fill(ctx, &tet, key, dc->count, dc->n, dc->N_in, &w, s, tally);
+  }
+  pbvr_stage_scatter(st, from, st->p.count, out, next);
+  pbvr_stage_free(st);
+  return err;
 }

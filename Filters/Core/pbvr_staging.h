@@ -5,6 +5,8 @@
  * block's particles are scattered into their slices of the output, in the
  * order a separate filling pass would write them (bucket by bucket, block
  * by block, cell by cell), so the output is the same, byte for byte.
+ * A cell of more than PBVR_STAGE_MAX_PER_CELL particles is deferred: filled
+ * at the scatter straight into the output, in its place.
  * Memory: the staged particles and the output are both held during the
  * scatter, block by block freed as it goes.
  */
