@@ -59,6 +59,17 @@ if(ParaView_FOUND AND PBVR_BIG_MESH_PVBATCH)
     PASS_REGULAR_EXPRESSION "PBVR_TIME_SERIES_BENCH_OK" FAIL_REGULAR_EXPRESSION "FAIL")
 endif()
 
+# The opacity-edit benchmark (opacity_edit_bench.py) runs on a small mesh
+# and its chart is drawn.
+if(ParaView_FOUND AND PBVR_BIG_MESH_PVBATCH)
+  add_test(NAME bench.opacity_edit
+    COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_opacity_edit.py $<TARGET_FILE:pbvr-make-mesh>
+            ${PBVR_BIG_MESH_PVBATCH} $<TARGET_FILE:PBVR> ${CMAKE_CURRENT_SOURCE_DIR}
+            ${CMAKE_CURRENT_BINARY_DIR}/opacity_edit)
+  set_tests_properties(bench.opacity_edit PROPERTIES TIMEOUT 600 LABELS render
+    PASS_REGULAR_EXPRESSION "PBVR_OPACITY_EDIT_BENCH_OK" FAIL_REGULAR_EXPRESSION "FAIL")
+endif()
+
 # The view-sampling benchmark (view_sampling_bench.py) runs and measures what
 # it states, on a small mesh.
 if(ParaView_FOUND AND PBVR_BIG_MESH_PVBATCH)

@@ -1,6 +1,6 @@
 """Charts opacity_edit_bench.py's CSV: for each mesh, the time of each step
 (first picture, orbit frame, opacity edits, the 1 % peak) per label and
-method, the range over runs as error bars, on a log scale.
+method, the range over runs as error bars, on a log scale, two meshes a row.
 
   /usr/bin/python3 opacity_edit_chart.py BENCH.csv OUT.png
 """
@@ -15,9 +15,11 @@ import matplotlib.pyplot as plt
 rows = [r for r in csv.DictReader(open(sys.argv[1])) if r["step"] != "read"]
 meshes = list(dict.fromkeys((r["mesh"], r["cells"]) for r in rows))
 steps = ["first picture", "orbit 30", "edit", "edit to a 1% peak"]
-fig, axes = plt.subplots(1, len(meshes), figsize=(6 * len(meshes), 4), squeeze=False)
+cols = min(2, len(meshes))
+rows_n = (len(meshes) + cols - 1) // cols
+fig, axes = plt.subplots(rows_n, cols, figsize=(6.5 * cols, 4 * rows_n), squeeze=False)
 for k, (mesh, cells) in enumerate(meshes):
-    ax = axes[0][k]
+    ax = axes[k // cols][k % cols]
     series = list(dict.fromkeys((r["label"], r["method"]) for r in rows if r["mesh"] == mesh))
     width = 0.8 / len(series)
     for j, (label, method) in enumerate(series):
