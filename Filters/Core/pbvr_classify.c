@@ -11,6 +11,7 @@
  * statistics, are those of a run without the index, bit for bit.
  */
 #include "pbvr_cells.h"
+#include "pbvr_view.h"
 
 #include <math.h>
 
@@ -74,12 +75,6 @@ static int culled(const run_context* ctx, size_t c)
   return hi <= ctx->support_lo || lo >= ctx->support_hi;
 }
 
-/* 1 when the point (x, y, z) lies outside the plane pl (a x + b y + c z + d < 0). */
-static inline int below(const double* pl, double x, double y, double z)
-{
-  return pl[0] * x + pl[1] * y + pl[2] * z + pl[3] < 0.0;
-}
-
 /* 1 when cell c's four points all lie outside one view plane; 0 otherwise,
  * or when a point id is out of range (pbvr_cell_load reports that). */
 static int outside_view(const run_context* ctx, size_t c)
@@ -88,30 +83,7 @@ static int outside_view(const run_context* ctx, size_t c)
   if (!pbvr_mesh_cell(ctx->mesh, c, v, S))
     return 0;
   const pbvr_params* p = ctx->params;
-  for (int j = 0; j < p->view_plane_count; ++j)
-  {
-    const double* pl = p->view_planes + 4 * j;
-    if (below(pl, v[0][0], v[0][1], v[0][2]) && below(pl, v[1][0], v[1][1], v[1][2]) &&
-      below(pl, v[2][0], v[2][1], v[2][2]) && below(pl, v[3][0], v[3][1], v[3][2]))
-      return 1;
-  }
-  return 0;
-}
-
-/* 1 when the box (min x y z, max x y z) lies outside one view plane: its
- * corner farthest along the plane's normal does (rounding is monotonic, so
- * every point of the box's cells then does too, by outside_view's test). */
-static int box_outside_view(const run_context* ctx, const double* box)
-{
-  const pbvr_params* p = ctx->params;
-  for (int j = 0; j < p->view_plane_count; ++j)
-  {
-    const double* pl = p->view_planes + 4 * j;
-    if (below(pl, pl[0] >= 0.0 ? box[3] : box[0], pl[1] >= 0.0 ? box[4] : box[1],
-          pl[2] >= 0.0 ? box[5] : box[2]))
-      return 1;
-  }
-  return 0;
+  return pbvr_planes_points_outside(p->view_planes, p->view_plane_count, (const double(*)[3])v);
 }
 
 cell_class pbvr_classify_chunk(const run_context* ctx, size_t c)
@@ -119,7 +91,8 @@ cell_class pbvr_classify_chunk(const run_context* ctx, size_t c)
   const pbvr_mesh_index* ix = ctx->mesh->index;
   if (surely_culled(ctx, ix->chunk_range + 2 * (c / PBVR_CHUNK)))
     return CELL_CULLED;
-  if (ctx->viewed && box_outside_view(ctx, ix->chunk_box + 6 * (c / PBVR_CHUNK)))
+  if (ctx->viewed && pbvr_planes_box_outside(ctx->params->view_planes, ctx->params->view_plane_count,
+                        ix->chunk_box + 6 * (c / PBVR_CHUNK)))
     return CELL_OUTSIDE;
   return CELL_KEPT;
 }

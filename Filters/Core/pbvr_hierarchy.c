@@ -2,6 +2,7 @@
 #include "pbvr_hierarchy.h"
 
 #include "pbvr_error.h"
+#include "pbvr_view.h"
 
 #include <math.h>
 #include <stdlib.h>
@@ -186,53 +187,15 @@ static void mean_density_per_bin(estimate_context* e, const pbvr_density_table* 
   }
 }
 
-/* The value of a plane (a, b, c, d) at a point. */
-static double plane_at(const double* pl, const double x[3])
-{
-  return pl[0] * x[0] + pl[1] * x[1] + pl[2] * x[2] + pl[3];
-}
-
-/* The plane's least (top = 0) or greatest (top = 1) value over the box. */
-static double plane_over_box(const double* pl, const double* box, int top)
-{
-  const double x[3] = { (pl[0] >= 0.0) == top ? box[3] : box[0],
-    (pl[1] >= 0.0) == top ? box[4] : box[1], (pl[2] >= 0.0) == top ? box[5] : box[2] };
-  return plane_at(pl, x);
-}
-
-/* 1 when every point of the box lies inside every view plane. */
-static int box_inside_view(const pbvr_params* p, const double* box)
-{
-  for (int j = 0; j < p->view_plane_count; ++j)
-    if (plane_over_box(p->view_planes + 4 * j, box, 0) < 0.0)
-      return 0;
-  return 1;
-}
-
-/* 1 when every point of the box lies outside one view plane. */
-static int box_outside_view(const pbvr_params* p, const double* box)
-{
-  for (int j = 0; j < p->view_plane_count; ++j)
-    if (plane_over_box(p->view_planes + 4 * j, box, 1) < 0.0)
-      return 1;
-  return 0;
-}
-
 /* The single level of every point of the box, or INT32_MIN when it has more. */
 static int box_level(const estimate_context* e, const double* box)
 {
   const pbvr_sizing* z = e->params->sizing;
   if (!z)
     return 0;
-  int lo = z->level_max, hi = z->level_min;
-  for (int k = 0; k < 8; ++k)
-  {
-    const double x[3] = { box[(k & 1) ? 3 : 0], box[(k & 2) ? 4 : 1], box[(k & 4) ? 5 : 2] };
-    const int j = pbvr_sizing_level(z, e->side, x);
-    lo = j < lo ? j : lo;
-    hi = j > hi ? j : hi;
-  }
-  return lo == hi ? lo : INT32_MIN;
+  int coarsest, finest;
+  pbvr_sizing_box_levels(z, e->side, box, &coarsest, &finest);
+  return coarsest == finest ? coarsest : INT32_MIN;
 }
 
 /* Σ_k w_ck ρ̄_k of cell c (0 for a cell not binned). */
@@ -259,13 +222,8 @@ static double cell_estimate(const estimate_context* e, size_t c)
   if (!pbvr_mesh_cell(e->mesh, c, v, S))
     return -1.0;
   const pbvr_params* p = e->params;
-  for (int j = 0; j < p->view_plane_count; ++j)
-  {
-    const double* pl = p->view_planes + 4 * j;
-    if (plane_at(pl, v[0]) < 0.0 && plane_at(pl, v[1]) < 0.0 && plane_at(pl, v[2]) < 0.0 &&
-      plane_at(pl, v[3]) < 0.0)
-      return 0.0;
-  }
+  if (pbvr_planes_points_outside(p->view_planes, p->view_plane_count, (const double(*)[3])v))
+    return 0.0;
   int level = 0;
   if (p->sizing)
   {
@@ -310,17 +268,18 @@ static double node_estimate(const estimate_context* e, size_t i, int* bad)
     return 0.0;
   const int viewed = p->view_planes && p->view_plane_count > 0;
   const double* box = ix->node_box + 6 * i;
-  if (viewed && box_outside_view(p, box))
+  if (viewed && pbvr_planes_box_outside(p->view_planes, p->view_plane_count, box))
     return 0.0;
   const int level = box_level(e, box);
-  if ((!viewed || box_inside_view(p, box)) && level != INT32_MIN)
+  if ((!viewed || pbvr_planes_box_inside(p->view_planes, p->view_plane_count, box)) &&
+    level != INT32_MIN)
     return ldexp(binned, level);
   size_t b0, b1;
   node_chunks(ix, i, &b0, &b1);
   double sum = 0.0;
   for (size_t b = b0; b < b1; ++b)
   {
-    if (viewed && box_outside_view(p, ix->chunk_box + 6 * b))
+    if (viewed && pbvr_planes_box_outside(p->view_planes, p->view_plane_count, ix->chunk_box + 6 * b))
       continue;
     const size_t end = (b + 1) * PBVR_CHUNK < ix->ncells ? (b + 1) * PBVR_CHUNK : ix->ncells;
     for (size_t c = b * PBVR_CHUNK; c < end; ++c)

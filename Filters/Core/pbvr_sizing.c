@@ -32,6 +32,20 @@ int pbvr_sizing_level(const pbvr_sizing* z, double l, const double centroid[3])
   return level_of_pixel(z, l, pbvr_sizing_pixel(z, centroid));
 }
 
+void pbvr_sizing_box_levels(
+  const pbvr_sizing* z, double l, const double box[6], int* coarsest, int* finest)
+{
+  *coarsest = z->level_max;
+  *finest = z->level_min;
+  for (int k = 0; k < 8; ++k)
+  {
+    const double x[3] = { box[(k & 1) ? 3 : 0], box[(k & 2) ? 4 : 1], box[(k & 4) ? 5 : 2] };
+    const int j = pbvr_sizing_level(z, l, x);
+    *coarsest = j < *coarsest ? j : *coarsest;
+    *finest = j > *finest ? j : *finest;
+  }
+}
+
 void pbvr_sizing_fit(pbvr_sizing* z, double l, const double box[6])
 {
   double lo = INFINITY, hi = -INFINITY; /* the depths of the corners */

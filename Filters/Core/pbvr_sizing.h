@@ -31,6 +31,11 @@ typedef struct pbvr_sizing
 double pbvr_sizing_pixel(const pbvr_sizing* sizing, const double x[3]);
 /* The level of a cell with this centroid under `sizing`, for a table of side l. */
 int pbvr_sizing_level(const pbvr_sizing* sizing, double l, const double centroid[3]);
+/* The coarsest and finest levels of the box's corners (min x y z, max x y
+ * z), clamped: every point of the box has a level between them (levels
+ * fall with depth, which is linear). */
+void pbvr_sizing_box_levels(
+  const pbvr_sizing* sizing, double l, const double box[6], int* coarsest, int* finest);
 /* Sets level_min and level_max to the levels of the points of the box
  * (min x y z, max x y z): every cell inside it then has its own level. Past
  * 64 levels the finest are dropped (the nearest cells get the finest kept). */

@@ -33,28 +33,18 @@
 #include <math.h>
 #include <stdlib.h>
 
-static int level_at(const run_context* ctx, const double x[3])
-{
-  return pbvr_sizing_level(ctx->params->sizing, ctx->table->particle_side, x);
-}
-
 chunk_scale pbvr_thin_chunk(const run_context* ctx, size_t c0)
 {
   chunk_scale s = { 1.0, 1.0 };
   if (!ctx->params->sizing)
     return s;
   const double* box = ctx->mesh->index->chunk_box + 6 * (c0 / PBVR_CHUNK);
-  int finest = ctx->params->sizing->level_min;
-  for (int k = 0; k < 8; ++k)
-  {
-    const double x[3] = { box[(k & 1) ? 3 : 0], box[(k & 2) ? 4 : 1], box[(k & 4) ? 5 : 2] };
-    const int j = level_at(ctx, x);
-    finest = j > finest ? j : finest;
-  }
+  int coarsest, finest;
+  pbvr_sizing_box_levels(ctx->params->sizing, ctx->table->particle_side, box, &coarsest, &finest);
   const double centre[3] = { 0.5 * (box[0] + box[3]), 0.5 * (box[1] + box[4]),
     0.5 * (box[2] + box[5]) };
   s.bound = ldexp(1.0, finest);
-  s.centre = ldexp(1.0, level_at(ctx, centre));
+  s.centre = ldexp(1.0, pbvr_sizing_level(ctx->params->sizing, ctx->table->particle_side, centre));
   return s;
 }
 

@@ -182,3 +182,45 @@ void pbvr_view_compare(const double box[6], double l, const pbvr_sizing* sampled
   if (!out->visible)
     out->side_min = 0.0;
 }
+
+/* The plane's value at a point. */
+static double plane_at(const double* pl, const double x[3])
+{
+  return pl[0] * x[0] + pl[1] * x[1] + pl[2] * x[2] + pl[3];
+}
+
+/* The plane's least (top = 0) or greatest (top = 1) value over the box. */
+static double plane_over_box(const double* pl, const double* box, int top)
+{
+  const double x[3] = { (pl[0] >= 0.0) == top ? box[3] : box[0],
+    (pl[1] >= 0.0) == top ? box[4] : box[1], (pl[2] >= 0.0) == top ? box[5] : box[2] };
+  return plane_at(pl, x);
+}
+
+int pbvr_planes_points_outside(const double* planes, int count, const double v[4][3])
+{
+  for (int j = 0; j < count; ++j)
+  {
+    const double* pl = planes + 4 * j;
+    if (plane_at(pl, v[0]) < 0.0 && plane_at(pl, v[1]) < 0.0 && plane_at(pl, v[2]) < 0.0 &&
+      plane_at(pl, v[3]) < 0.0)
+      return 1;
+  }
+  return 0;
+}
+
+int pbvr_planes_box_outside(const double* planes, int count, const double box[6])
+{
+  for (int j = 0; j < count; ++j)
+    if (plane_over_box(planes + 4 * j, box, 1) < 0.0)
+      return 1;
+  return 0;
+}
+
+int pbvr_planes_box_inside(const double* planes, int count, const double box[6])
+{
+  for (int j = 0; j < count; ++j)
+    if (plane_over_box(planes + 4 * j, box, 0) < 0.0)
+      return 0;
+  return 1;
+}

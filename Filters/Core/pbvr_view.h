@@ -33,6 +33,16 @@ typedef struct pbvr_camera
  * point, up along the view, no pixels). */
 int pbvr_camera_planes(const pbvr_camera* camera, double margin, double planes[16]);
 
+/* Tests against `count` planes (a, b, c, d; inside where a x + b y + c z
+ * + d >= 0), as the sampler classifies cells: 1 when the four points all
+ * lie outside one plane; when every point of the box (min x y z, max x y
+ * z) lies outside one plane (its corner farthest along the normal does:
+ * rounding is monotonic, so every point of its cells then does too); when
+ * every point of the box lies inside every plane. */
+int pbvr_planes_points_outside(const double* planes, int count, const double v[4][3]);
+int pbvr_planes_box_outside(const double* planes, int count, const double box[6]);
+int pbvr_planes_box_inside(const double* planes, int count, const double box[6]);
+
 /* The camera's pixel sizes as a sizing (levels left to pbvr_sizing_fit). */
 int pbvr_camera_sizing(const pbvr_camera* camera, pbvr_sizing* sizing);
 
