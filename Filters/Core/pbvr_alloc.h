@@ -1,5 +1,5 @@
 /* Large arrays written once: output particles, per-cell counts, the
- * pre-generated particles and their index. On Linux they are asked for
+ * pre-generated particles and their index, the mesh's index. On Linux they are asked for
  * transparent huge pages, which cuts the first-touch page faults (a quarter
  * of the filling time on a virtual machine, half of pre-generating 800,000
  * particles) by 512 times. The memory is released with free(). */

@@ -69,14 +69,11 @@ void pbvr_scratch_free(scratch* s)
   free(s->pass_count);
 }
 
-/* The key from the mesh's keys or index, or from the cell's points v. */
+/* The key from the mesh's keys, or from the cell's points v (the hashes
+ * the index holds for them, computed again: cheaper than reading them). */
 static uint64_t key_of(const pbvr_mesh* m, size_t c, const double v[4][3])
 {
-  if (m->cell_keys)
-    return m->cell_keys[c];
-  if (m->index)
-    return m->index->cell_keys[c];
-  return pbvr_cell_key_from_points(v);
+  return m->cell_keys ? m->cell_keys[c] : pbvr_cell_key_from_points(v);
 }
 
 int pbvr_cell_load(const run_context* ctx, size_t c, pbvr_tet* tet, uint64_t* key)
@@ -102,9 +99,14 @@ int pbvr_cell_key_of(const run_context* ctx, size_t c, uint64_t* key)
   const pbvr_mesh* m = ctx->mesh;
   double v[4][3], S[4];
   *key = 0;
-  if (!m->cell_keys && !m->index && !pbvr_mesh_cell(m, c, v, S))
+  if (m->cell_keys)
+    *key = m->cell_keys[c];
+  else if (m->index) /* the points' hashes: no coordinates read */
+    *key = pbvr_mesh_index_cell_key(m->index, m, c);
+  else if (pbvr_mesh_cell(m, c, v, S))
+    *key = pbvr_cell_key_from_points((const double(*)[3])v);
+  else
     return 0;
-  *key = key_of(m, c, (const double(*)[3])v);
   return 1;
 }
 

@@ -1,6 +1,7 @@
 /* The hierarchy's nodes, their bins, and the estimate (pbvr_hierarchy.h). */
 #include "pbvr_hierarchy.h"
 
+#include "pbvr_alloc.h"
 #include "pbvr_error.h"
 #include "pbvr_view.h"
 
@@ -102,9 +103,9 @@ typedef struct span
 
 /* The span of [a, b] (clamped to the bins); 0 for a range or volume that
  * is not finite (a NaN value, a bad point): no volume binned. */
-static int cell_span(const pbvr_mesh_index* ix, float a, float b, float volume, span* s)
+static int cell_span(const pbvr_mesh_index* ix, float a, float b, uint16_t volume, span* s)
 {
-  if (!isfinite(a) || !isfinite(b) || !isfinite(volume))
+  if (!isfinite(a) || !isfinite(b) || volume >= PBVR_VOLUME_INFINITE)
     return 0;
   const double w = (ix->bins_hi - ix->bins_lo) / PBVR_NODE_BINS;
   double x0 = ((double)a - ix->bins_lo) / w, x1 = ((double)b - ix->bins_lo) / w;
@@ -136,11 +137,11 @@ static void bin_node(pbvr_mesh_index* ix, size_t i)
   for (size_t c = b0 * PBVR_CHUNK; c < end; ++c)
   {
     span s;
-    const float V = ix->cell_volume[c];
-    if (!cell_span(ix, ix->cell_range[2 * c], ix->cell_range[2 * c + 1], V, &s))
+    if (!cell_span(ix, ix->cell_range[2 * c], ix->cell_range[2 * c + 1], ix->cell_volume[c], &s))
       continue;
+    const double V = pbvr_volume_middle(ix->cell_volume[c]);
     for (int k = s.k0; k <= s.k1; ++k)
-      bins[k] += (double)V * span_fraction(&s, k);
+      bins[k] += V * span_fraction(&s, k);
   }
 }
 
@@ -151,7 +152,7 @@ int pbvr_hierarchy_bin(pbvr_mesh_index* ix, double lo, double hi, int threads)
   if (ix->node_bins && ix->bins_lo == lo && ix->bins_hi == hi)
     return PBVR_OK;
   if (!ix->node_bins)
-    ix->node_bins = malloc(sizeof(double) * PBVR_NODE_BINS * (ix->nnodes ? ix->nnodes : 1));
+    ix->node_bins = pbvr_alloc_large(sizeof(double) * PBVR_NODE_BINS * (ix->nnodes ? ix->nnodes : 1));
   if (!ix->node_bins)
     return PBVR_ERR_MEMORY;
   ix->bins_lo = lo;
@@ -232,7 +233,7 @@ static double cell_estimate(const estimate_context* e, size_t c)
       centroid[k] = v[0][k] + 0.25 * ((v[1][k] - v[0][k]) + (v[2][k] - v[0][k]) + (v[3][k] - v[0][k]));
     level = pbvr_sizing_level(p->sizing, e->side, centroid);
   }
-  return ldexp((double)e->mesh->index->cell_volume[c] * rho, level);
+  return ldexp(pbvr_volume_middle(e->mesh->index->cell_volume[c]) * rho, level);
 }
 
 /* The bins of node i that its range covers, [*k0, *k1]; 0 when none. */

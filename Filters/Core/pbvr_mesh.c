@@ -1,5 +1,6 @@
 #include "pbvr_mesh.h"
 
+#include "pbvr_alloc.h"
 #include "pbvr_error.h"
 #include "pbvr_hierarchy.h"
 #include "pbvr_rng.h"
@@ -26,19 +27,26 @@ uint64_t pbvr_point_key(const double x[3])
 
 uint64_t pbvr_cell_key(const uint64_t point_keys[4])
 {
-  /* Order-independent: sort the four point hashes, then chain them. */
-  uint64_t h[4] = { point_keys[0], point_keys[1], point_keys[2], point_keys[3] };
-  for (int i = 1; i < 4; ++i)
-    for (int j = i; j > 0 && h[j] < h[j - 1]; --j)
-    {
-      uint64_t t = h[j];
-      h[j] = h[j - 1];
-      h[j - 1] = t;
-    }
-  uint64_t key = 0;
-  for (int i = 0; i < 4; ++i)
-    key = pbvr_mix64(key ^ h[i]);
-  return key;
+  /* Order-independent: the four point hashes sorted (a network of minima
+   * and maxima, which compile to conditional moves), then chained. */
+#define PBVR_SORT2(x, y)                                                                      \
+  do                                                                                         \
+  {                                                                                          \
+    const uint64_t lo_ = x < y ? x : y, hi_ = x < y ? y : x;                                 \
+    x = lo_;                                                                                 \
+    y = hi_;                                                                                 \
+  } while (0)
+  uint64_t a = point_keys[0], b = point_keys[1], c = point_keys[2], d = point_keys[3];
+  PBVR_SORT2(a, b);
+  PBVR_SORT2(c, d);
+  PBVR_SORT2(a, c);
+  PBVR_SORT2(b, d);
+  PBVR_SORT2(b, c);
+#undef PBVR_SORT2
+  uint64_t key = pbvr_mix64(a);
+  key = pbvr_mix64(key ^ b);
+  key = pbvr_mix64(key ^ c);
+  return pbvr_mix64(key ^ d);
 }
 
 uint64_t pbvr_cell_key_from_points(const double v[4][3])
@@ -66,7 +74,6 @@ int pbvr_mesh_cell(const pbvr_mesh* m, size_t c, double v[4][3], double S[4])
 void pbvr_mesh_index_free(pbvr_mesh_index* index)
 {
   free(index->point_keys);
-  free(index->cell_keys);
   free(index->cell_range);
   free(index->cell_volume);
   free(index->chunk_range);
@@ -87,9 +94,19 @@ static float float_above(double v)
   return (double)f < v ? nextafterf(f, INFINITY) : f;
 }
 
-/* The volume of the tet of these points, as a float rounded up (INFINITY
- * for a NaN or infinite one). */
-static float tet_volume_above(const double v[4][3])
+uint16_t pbvr_volume_code(double V)
+{
+  if (!(V >= 0.0) || !isfinite(V))
+    return PBVR_VOLUME_INFINITE;
+  const float f = float_above(V);
+  uint32_t bits;
+  memcpy(&bits, &f, sizeof(bits));
+  const uint32_t code = (bits + 0x7FFFu) >> 15; /* up to the next code */
+  return (uint16_t)(code < PBVR_VOLUME_INFINITE ? code : PBVR_VOLUME_INFINITE);
+}
+
+/* The volume code of the tet of these points (pbvr_volume_code). */
+static uint16_t tet_volume_code(const double v[4][3])
 {
   double e[3][3];
   for (int i = 0; i < 3; ++i)
@@ -99,14 +116,14 @@ static float tet_volume_above(const double v[4][3])
     e[0][1] * (e[1][0] * e[2][2] - e[1][2] * e[2][0]) +
     e[0][2] * (e[1][0] * e[2][1] - e[1][1] * e[2][0]);
   const double V = fabs(det) / 6.0;
-  return isfinite(V) ? float_above(V) : INFINITY;
+  return pbvr_volume_code(V);
 }
 
 /* Cell c's range of values as floats rounded outward (a NaN among them:
  * -inf, inf), its volume rounded up, its points added to `box` (min x, y,
  * z, max x, y, z) unless box is NULL (then the volume is not written); 0
  * when a point id is out of range (the range then -inf, inf). */
-static inline int cell_range(const pbvr_mesh* m, size_t c, float r[2], float* volume, double* box)
+static inline int cell_range(const pbvr_mesh* m, size_t c, float r[2], uint16_t* volume, double* box)
 {
   double v[4][3];
   double lo = INFINITY, hi = -INFINITY;
@@ -135,7 +152,7 @@ static inline int cell_range(const pbvr_mesh* m, size_t c, float r[2], float* vo
   r[0] = nan ? -INFINITY : float_below(lo);
   r[1] = nan ? INFINITY : float_above(hi);
   if (box)
-    *volume = ok ? tet_volume_above((const double(*)[3])v) : INFINITY;
+    *volume = ok ? tet_volume_code((const double(*)[3])v) : PBVR_VOLUME_INFINITE;
   return ok;
 }
 
@@ -167,7 +184,7 @@ static int chunk_ranges(pbvr_mesh_index* ix, const pbvr_mesh* m, size_t b, int w
 }
 
 /* Cell c's key from its points' hashes (0 for a point id out of range). */
-static uint64_t cell_key_of_points(const pbvr_mesh_index* ix, const pbvr_mesh* m, size_t c)
+uint64_t pbvr_mesh_index_cell_key(const pbvr_mesh_index* ix, const pbvr_mesh* m, size_t c)
 {
   uint64_t h[4];
   for (int i = 0; i < 4; ++i)
@@ -186,13 +203,12 @@ int pbvr_mesh_index_build(pbvr_mesh_index* ix, const pbvr_mesh* m, int threads)
   size_t nchunks = (m->ncells + PBVR_CHUNK - 1) / PBVR_CHUNK;
   ix->npoints = m->npoints;
   ix->ncells = m->ncells;
-  ix->point_keys = malloc(sizeof(uint64_t) * (m->npoints ? m->npoints : 1));
-  ix->cell_range = malloc(sizeof(float) * 2 * (m->ncells ? m->ncells : 1));
-  ix->cell_volume = malloc(sizeof(float) * (m->ncells ? m->ncells : 1));
-  ix->cell_keys = malloc(sizeof(uint64_t) * (m->ncells ? m->ncells : 1));
-  ix->chunk_range = malloc(sizeof(float) * 2 * (nchunks ? nchunks : 1));
-  ix->chunk_box = malloc(sizeof(double) * 6 * (nchunks ? nchunks : 1));
-  if (!ix->point_keys || !ix->cell_keys || !ix->cell_range || !ix->cell_volume || !ix->chunk_range ||
+  ix->point_keys = pbvr_alloc_large(sizeof(uint64_t) * (m->npoints ? m->npoints : 1));
+  ix->cell_range = pbvr_alloc_large(sizeof(float) * 2 * (m->ncells ? m->ncells : 1));
+  ix->cell_volume = pbvr_alloc_large(sizeof(uint16_t) * (m->ncells ? m->ncells : 1));
+  ix->chunk_range = pbvr_alloc_large(sizeof(float) * 2 * (nchunks ? nchunks : 1));
+  ix->chunk_box = pbvr_alloc_large(sizeof(double) * 6 * (nchunks ? nchunks : 1));
+  if (!ix->point_keys || !ix->cell_range || !ix->cell_volume || !ix->chunk_range ||
     !ix->chunk_box)
   {
     pbvr_mesh_index_free(ix);
@@ -215,9 +231,6 @@ int pbvr_mesh_index_build(pbvr_mesh_index* ix, const pbvr_mesh* m, int threads)
     for (size_t b = 0; b < nchunks; ++b)
       if (!chunk_ranges(ix, m, b, 1))
         atomic_store(&bad, 1);
-#pragma omp for schedule(static)
-    for (size_t c = 0; c < m->ncells; ++c)
-      ix->cell_keys[c] = cell_key_of_points(ix, m, c);
   }
   if (atomic_load(&bad))
   {

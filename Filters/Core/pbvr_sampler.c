@@ -412,7 +412,10 @@ static int count_block(run_context* ctx, size_t b, scratch* s, pass_arrays* a)
     err = count_chunk(
       ctx, c0, end - c0 < PBVR_CHUNK ? end - c0 : PBVR_CHUNK, s, &sum, h, a, fill ? &o : NULL);
   if (fill)
+  {
     s->staged = a->stages[b].p.count;
+    pbvr_stage_fit(&a->stages[b], p->compute_normals);
+  }
   sum.shortage = o.tally.shortage;
   sum.fallbacks = o.tally.fallbacks;
   a->blocks[b] = sum; /* as far as it got */

@@ -40,6 +40,30 @@ int pbvr_stage_grow(block_stage* st, size_t more, int normals)
   return PBVR_OK;
 }
 
+void pbvr_stage_fit(block_stage* st, int normals)
+{
+  const size_t n = st->p.count;
+  if (st->cap == n)
+    return;
+  if (n == 0)
+  {
+    pbvr_particles_free(&st->p);
+    free(st->bucket);
+    st->bucket = NULL;
+    st->cap = 0;
+    return;
+  }
+  /* Shrinking keeps the data and frees the tail (it cannot fail in a way
+   * that loses them: a failed realloc leaves the larger array). */
+  grow((void**)&st->p.xyz, n, 3 * sizeof(float));
+  grow((void**)&st->p.scalar, n, sizeof(float));
+  grow((void**)&st->p.pass, n, sizeof(uint16_t));
+  grow((void**)&st->bucket, n, sizeof(uint32_t));
+  if (normals)
+    grow((void**)&st->p.normal, n, 3 * sizeof(float));
+  st->cap = n;
+}
+
 int pbvr_stage_defer(block_stage* st, size_t c, size_t count, double n, size_t N_in)
 {
   if (st->ndeferred == st->deferred_cap)

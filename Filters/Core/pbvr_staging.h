@@ -50,6 +50,9 @@ static inline int pbvr_stage_reserve(block_stage* stage, size_t more, int normal
 {
   return stage->p.count + more <= stage->cap ? 0 : pbvr_stage_grow(stage, more, normals);
 }
+/* The stage's arrays cut to its particles once its block is counted: the
+ * room grown ahead is not held through the scatter. */
+void pbvr_stage_fit(block_stage* stage, int normals);
 void pbvr_stage_free(block_stage* stage);
 /* The stage's particles [from, to) into out at next[bucket]++ (next: the
  * block's starts per bucket, from the scan). */

@@ -6,7 +6,7 @@
  * (an integral, a mean or a point value of ρ over the cell, times V), and
  * with sizing n is that times 2^j, j <= the finest level of the chunk's box
  * (levels fall with depth, and the box's nearest corner is at least as
- * near as the cell's centroid). The index holds V rounded up and the
+ * near as the cell's centroid). The index holds V rounded up (16 bits) and the
  * values' range rounded outward; max ρ is taken over that range widened by
  * 1e-9, bounded above by the maxima of ρ on PBVR_THIN_BUCKETS buckets of s
  * (max ρ is reached at a knot or an end of a piece, both inside the
@@ -127,7 +127,7 @@ int pbvr_thin_cell(
   const pbvr_params* p = ctx->params;
   const double a = ((double)ix->cell_range[2 * c] - t->range_min) * ctx->inv_width;
   const double b = ((double)ix->cell_range[2 * c + 1] - t->range_min) * ctx->inv_width;
-  const double V = (double)ix->cell_volume[c];
+  const double V = pbvr_volume_above(ix->cell_volume[c]);
   const double margin = 1e-9 * (1.0 + fabs(a) + fabs(b));
   const double bound =
     V * max_density(ctx->thin_table, a - margin, b + margin) * scale->bound * (1.0 + 1e-6);
@@ -139,6 +139,7 @@ int pbvr_thin_cell(
   for (int r = 0; r < p->repeat_level; ++r)
     if (pbvr_rng_uniform_at(&round, (uint64_t)(p->first_pass + r)) < bound)
       return 0;
-  *estimate = V * mean_density(ctx->thin_table, t, a, b) * scale->centre * p->repeat_level;
+  *estimate = pbvr_volume_middle(ix->cell_volume[c]) * mean_density(ctx->thin_table, t, a, b) *
+    scale->centre * p->repeat_level;
   return 1;
 }
