@@ -60,21 +60,6 @@ void ScalarValues(vtkDataArray* array, int component, std::vector<double>& out)
   }
 }
 
-/* Whether every cell is a linear tet: then the connectivity is the core's
- * tet list as it stands. */
-bool AllTets(vtkUnstructuredGrid* grid)
-{
-  vtkUnsignedCharArray* types = grid->GetCellTypesArray();
-  if (!types)
-    return false;
-  const unsigned char* t = types->GetPointer(0);
-  const vtkIdType n = types->GetNumberOfTuples();
-  for (vtkIdType i = 0; i < n; ++i)
-    if (t[i] != VTK_TETRA)
-      return false;
-  return true;
-}
-
 /* A tets-only grid's connectivity as point ids, each tet its own input cell. */
 void CopyTets(vtkUnstructuredGrid* grid, std::vector<int64_t>& tets, std::vector<vtkIdType>* source)
 {
@@ -115,7 +100,7 @@ bool LinearTets(vtkDataSet* grid, std::vector<int64_t>& tets, std::vector<vtkIdT
   vtkIdType& skipped, vtkPBVRHigherOrderCells* refiner)
 {
   auto unstructured = vtkUnstructuredGrid::SafeDownCast(grid);
-  if (unstructured && AllTets(unstructured))
+  if (unstructured && vtkPBVRAllTets(unstructured))
   {
     CopyTets(unstructured, tets, source);
     return true;
@@ -279,7 +264,7 @@ bool vtkPBVRKeptMesh::ConvertCells(
   vtkTypeInt64Array* conn = vtkTypeInt64Array::SafeDownCast(
     unstructured && unstructured->GetCells() ? unstructured->GetCells()->GetConnectivityArray()
                                              : nullptr);
-  if (!ownPoints && conn && AllTets(unstructured))
+  if (!ownPoints && conn && vtkPBVRAllTets(unstructured))
   {
     this->Borrowed[2] = conn;
     this->Mesh.tets = reinterpret_cast<const int64_t*>(conn->GetPointer(0)); /* both 64-bit */

@@ -40,8 +40,10 @@ int GridTypeOf(vtkDataSet* g)
 }
 
 /* The arrays the conversion reads of `g`, in a fixed order (nullptr where
- * a kind of grid has none or this one lacks it). */
-std::vector<vtkDataArray*> ArraysOf(vtkDataSet* g)
+ * a kind of grid has none or this one lacks it); with `read` false, also
+ * those it holds but does not read (a grid of tets' offsets), as the fast
+ * path compares them. */
+std::vector<vtkDataArray*> ArraysOf(vtkDataSet* g, bool read)
 {
   std::vector<vtkDataArray*> arrays;
   auto ps = vtkPointSet::SafeDownCast(g);
@@ -49,7 +51,8 @@ std::vector<vtkDataArray*> ArraysOf(vtkDataSet* g)
   auto ug = vtkUnstructuredGrid::SafeDownCast(g);
   vtkCellArray* cells = ug ? ug->GetCells() : nullptr;
   arrays.push_back(cells ? cells->GetConnectivityArray() : nullptr);
-  arrays.push_back(cells ? cells->GetOffsetsArray() : nullptr);
+  const bool offsetsRead = !read || !ug || !vtkPBVRAllTets(ug);
+  arrays.push_back(cells && offsetsRead ? cells->GetOffsetsArray() : nullptr);
   arrays.push_back(ug ? ug->GetCellTypesArray() : nullptr);
   arrays.push_back(ug ? ug->GetFaces() : nullptr);
   arrays.push_back(ug ? ug->GetFaceLocations() : nullptr);
@@ -82,6 +85,19 @@ uint64_t HashArray(uint64_t h, vtkDataArray* a, int threads)
     copy[i] = a->GetComponent(static_cast<vtkIdType>(i / components), static_cast<int>(i % components));
   return pbvr_hash_bytes(copy.data(), sizeof(double) * values, h, threads);
 }
+}
+
+bool vtkPBVRAllTets(vtkUnstructuredGrid* grid)
+{
+  vtkUnsignedCharArray* types = grid->GetCellTypesArray();
+  if (!types)
+    return false;
+  const unsigned char* t = types->GetPointer(0);
+  const vtkIdType n = types->GetNumberOfTuples();
+  for (vtkIdType i = 0; i < n; ++i)
+    if (t[i] != VTK_TETRA)
+      return false;
+  return true;
 }
 
 bool vtkPBVRStructuredExtent(vtkDataSet* grid, int extent[6])
@@ -120,7 +136,7 @@ vtkPBVRMeshStructure vtkPBVRMeshStructure::Of(vtkDataSet* grid)
   s.Points = grid->GetNumberOfPoints();
   s.Cells = grid->GetNumberOfCells();
   s.Shape = vtkPBVRStructureOf(grid);
-  for (vtkDataArray* a : ArraysOf(grid))
+  for (vtkDataArray* a : ArraysOf(grid, false))
   {
     s.Arrays.push_back(a);
     s.Times.push_back(a ? a->GetMTime() : 0);
@@ -131,7 +147,7 @@ vtkPBVRMeshStructure vtkPBVRMeshStructure::Of(vtkDataSet* grid)
 void vtkPBVRMeshStructure::HashArrays(vtkDataSet* grid, int threads)
 {
   uint64_t h = pbvr_hash_combine(0, static_cast<uint64_t>(this->GridType + 1));
-  for (vtkDataArray* a : ArraysOf(grid))
+  for (vtkDataArray* a : ArraysOf(grid, true))
     h = HashArray(h, a, threads);
   this->Hash = h;
   this->Hashed = true;

@@ -8,7 +8,8 @@
  * Compared, in this order: the kind of grid, its point and cell counts and
  * its shape (structured data's extent; image data's origin, spacing and
  * direction); then the arrays that the conversion reads: a point set's
- * points, an unstructured grid's connectivity, offsets, cell types and
+ * points, an unstructured grid's connectivity, offsets (not of a grid of
+ * tets alone, whose connectivity is read four ids a cell), cell types and
  * polyhedra's faces, a rectilinear grid's axes, and any grid's point and
  * cell ghost arrays (they blank structured cells). The same array objects,
  * their MTimes unchanged, need nothing more (the fast path); other arrays
@@ -27,6 +28,7 @@
 #include <vector>
 
 class vtkDataSet;
+class vtkUnstructuredGrid;
 
 struct vtkPBVRMeshStructure
 {
@@ -46,6 +48,10 @@ struct vtkPBVRMeshStructure
    * then the same arrays unchanged, else the hashes (now's taken here). */
   bool Matches(vtkPBVRMeshStructure& now, vtkDataSet* grid, int threads) const;
 };
+
+/* Whether every cell is a linear tet: then the connectivity is the core's
+ * tet list as it stands, four ids a cell, and the offsets are not read. */
+bool vtkPBVRAllTets(vtkUnstructuredGrid* grid);
 
 /* The point extent of structured data (image data, a rectilinear or
  * structured grid); false for other data sets. */
