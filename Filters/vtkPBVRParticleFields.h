@@ -43,6 +43,8 @@ constexpr const char* RepeatLevel = "PBVRRepeatLevel";       /* int: R used */
 constexpr const char* RequestedRepeatLevel = "PBVRRequestedRepeatLevel"; /* int: R asked for */
 constexpr const char* MeshReused = "PBVRMeshReused";         /* int: 1 the kept mesh served */
 constexpr const char* MeshStructureKept = "PBVRMeshStructureKept"; /* int: 1 its structure, arrays re-read */
+constexpr const char* BudgetCount = "PBVRBudgetCount"; /* int: how the budget counted: 1 the cell
+                                                          hierarchy, 0 Exact's counting pass, -1 no budget */
 constexpr const char* Seed = "PBVRSeed";                     /* int */
 constexpr const char* PregeneratedParticles = "PBVRPregeneratedParticles"; /* int: N (Layered) */
 constexpr const char* PassOffsets = "PBVRPassOffsets"; /* vtkIdType: K R + 1, by level then pass */

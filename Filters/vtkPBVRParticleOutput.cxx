@@ -219,6 +219,7 @@ void vtkPBVRRecordParticles(const vtkPBVRScenePlan& plan, const vtkPBVRBlockReco
   AddInt(fd, fields::RequestedRepeatLevel, record.RequestedRepeatLevel);
   AddInt(fd, fields::MeshReused, record.MeshReused ? 1 : 0); /* the mesh as the last execution converted it */
   AddInt(fd, fields::MeshStructureKept, record.MeshStructureKept ? 1 : 0); /* its tets, points, index kept */
+  AddInt(fd, fields::BudgetCount, plan.BudgetCount);
   AddInt(fd, fields::Seed, record.Seed);
   AddInt(fd, fields::PregeneratedParticles, record.PregeneratedParticles);
   vtkNew<vtkIdTypeArray> passes;

@@ -342,6 +342,7 @@ double vtkPBVRSamplingFilter::BlockCountPerPass(vtkPBVRKeptMesh* m)
   if (m->Mesh.index && pbvr_hierarchy_bin(&m->Index, range[0], range[1], p.threads) == PBVR_OK &&
     pbvr_hierarchy_estimate(&m->Mesh, &this->Plan->Table, &p, &estimate) == PBVR_OK)
     return estimate;
+  this->Plan->BudgetCount = 0;
   pbvr_stats stats;
   return pbvr_count(&m->Mesh, &this->Plan->Table, &p, &stats) == PBVR_OK ? stats.estimate : 0.0;
 }
@@ -349,6 +350,7 @@ double vtkPBVRSamplingFilter::BlockCountPerPass(vtkPBVRKeptMesh* m)
 double vtkPBVRSamplingFilter::CountPerPass(std::vector<vtkPBVRBlock>& blocks)
 {
   double perPass = 0.0;
+  this->Plan->BudgetCount = 1; /* until a block falls back to the counting pass */
   for (size_t i = 0; i < blocks.size(); ++i)
   {
     vtkPBVRBlock& b = blocks[i];

@@ -73,6 +73,8 @@ struct vtkPBVRScenePlan
   /* 6. */
   int RepeatLevel = 0; /* R used: the filter's, or lower to fit its ParticleBudget */
   int Coarsening = 0;  /* levels the budget coarsened camera-sized particles by */
+  int BudgetCount = -1; /* how the budget counted this process's blocks: 1 all from the cell
+                           hierarchy, 0 one or more by Exact's counting pass, -1 no count */
   /* 7. Each block's n (and N_in, layered) per cell, written by the first
    * run of further passes (SamplePasses) and read by the next ones
    * (pbvr_params.cell_n); empty until written. */

@@ -12,8 +12,10 @@ UpdatePipeline), the first picture from Show, a frame after a 30 degree
 orbit, EDITS (3) edits of the tent's peak (0.5, 0.6, 0.4, ...) each to its
 picture, and one edit to a 1 %-wide peak of 0.6 at the middle. LABEL names
 the build in the first column (two plugin builds side by side).
-Columns: label,mesh,cells,method,step,seconds,particles,R,rss_mb
-(particles and R: PBVR's kept set; rss_mb: the process's peak so far).
+Columns: label,mesh,cells,method,step,seconds,particles,R,rss_mb,conversion_s
+(particles and R: PBVR's kept set; rss_mb: the process's peak so far;
+conversion_s: PBVR's LastConversionSeconds on the first picture's row, the
+grid's conversion and index within that picture's time, else 0).
 """
 import os
 import resource
@@ -74,6 +76,10 @@ def main(plugin, label, path, method="PBVR", edits=3):
 
     state = {}
     timed("first picture", lambda: state.update(d=show()))
+    conversion = 0.0
+    if method == "PBVR":
+        state["d"].UpdatePropertyInformation()
+        conversion = state["d"].GetProperty("LastConversionSeconds").GetData()
     timed("orbit 30", lambda: view.GetActiveCamera().Azimuth(30))
     for k in range(edits):
         timed("edit %d" % (k + 1), lambda: tent([0.5, 0.6, 0.4][k % 3]))
@@ -85,8 +91,8 @@ def main(plugin, label, path, method="PBVR", edits=3):
         particles = d.GetProperty("LastParticleCount").GetData()
         R = d.GetProperty("SampledRepeatLevel").GetData()
     for step, seconds in rows:
-        print("%s,%s,%d,%s,%s,%.3f,%d,%d,%.0f" % (label, name, cells, method, step, seconds, particles, R,
-                                                 rss_mb()))
+        print("%s,%s,%d,%s,%s,%.3f,%d,%d,%.0f,%.3f" % (label, name, cells, method, step, seconds, particles, R,
+                                                       rss_mb(), conversion if step == "first picture" else 0.0))
         sys.stdout.flush()
 
 
@@ -94,7 +100,7 @@ if __name__ == "__main__":
     if len(sys.argv) < 4:
         sys.exit(__doc__)
     if "--no-header" not in sys.argv:
-        print("label,mesh,cells,method,step,seconds,particles,R,rss_mb")
+        print("label,mesh,cells,method,step,seconds,particles,R,rss_mb,conversion_s")
     args = [a for a in sys.argv[1:] if a != "--no-header"]
     main(args[0], args[1], args[2], args[3] if len(args) > 3 else "PBVR",
          int(args[4]) if len(args) > 4 else 3)

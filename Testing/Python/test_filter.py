@@ -283,7 +283,28 @@ bR = bd.GetFieldData().GetArray("PBVRRepeatLevel").GetValue(0)
 bReq = bd.GetFieldData().GetArray("PBVRRequestedRepeatLevel").GetValue(0)
 check(bReq == 64 and bR == 10 and abs(bd.GetNumberOfPoints() - 10 * per_pass) < 0.01 * 10 * per_pass,
       "ParticleBudget %d: R %d of %d, %d particles (10 passes of %d)" % (limit, bR, bReq, bd.GetNumberOfPoints(), per_pass))
+check(field(bd, "PBVRBudgetCount") == 1, "the budget's count comes from the cell hierarchy (PBVRBudgetCount %s)"
+      % field(bd, "PBVRBudgetCount"))
 Delete(budget)
+# Where the hierarchy cannot bin (a single value over the scene) the budget
+# falls back to Exact's counting pass, and says so; without a budget there
+# is no count.
+flat = Calculator(Input=tets, ResultArrayName="flat", Function="1.5")
+flat_tf = GetOpacityTransferFunction("flat")
+flat_tf.Points = [1.0, 0.3, 0.5, 0.0, 2.0, 0.3, 0.5, 0.0]
+fb = PBVRLayeredSampling(Input=flat, Scalars=["POINTS", "flat"], SamplingMethod="Exact", RepeatLevel=4,
+                         ImageResolution=128, OpacityFunction=flat_tf, ParticleBudget=10000000)
+fb.UpdatePipeline()
+fd = sm.Fetch(fb)
+check(fd.GetNumberOfPoints() > 0 and field(fd, "PBVRBudgetCount") == 0,
+      "a single-valued field: the budget counts by Exact's counting pass (PBVRBudgetCount %s, %d particles)"
+      % (field(fd, "PBVRBudgetCount"), fd.GetNumberOfPoints()))
+fb.ParticleBudget = 0
+fb.UpdatePipeline()
+check(field(sm.Fetch(fb), "PBVRBudgetCount") == -1, "no budget: no count (PBVRBudgetCount %s)"
+      % field(sm.Fetch(fb), "PBVRBudgetCount"))
+Delete(fb)
+Delete(flat)
 
 # The memory guard: a clear error, no output.
 f.MaximumNumberOfParticles = 10
