@@ -46,6 +46,9 @@ typedef struct run_context
   /* With an index: a cell or chunk whose float range ends below surely_lo
    * or starts above surely_hi (data units) is culled without the exact test. */
   float surely_lo, surely_hi;
+  /* ... and a cell whose float range ends above kept_lo and starts below
+   * kept_hi (data units), one float step in, is surely kept by it. */
+  double kept_lo, kept_hi;
   int viewed;     /* view planes were given */
   int thin;       /* thinning (pbvr_params.thinning) applies to this run */
   const struct thin_table* thin_table; /* with thin: ρ's bounds per bucket (pbvr_thinning.c) */
@@ -68,11 +71,19 @@ typedef enum cell_class
 
 /* Sets ctx's support and culling thresholds from its table and inv_width. */
 void pbvr_classify_init(run_context* ctx);
-/* The class of the chunk of cell c (a multiple of PBVR_CHUNK); needs the mesh's index. */
-cell_class pbvr_classify_chunk(const run_context* ctx, size_t c);
-/* The class of cell c, in a chunk whose box is outside the view or not. A
- * point id out of range gives CELL_KEPT (pbvr_cell_load reports it). */
-cell_class pbvr_classify_cell(const run_context* ctx, size_t c, int chunk_outside);
+/* Where a chunk's box lies against the view planes. */
+typedef enum chunk_view
+{
+  CHUNK_CROSSES = 0, /* its cells are tested one by one */
+  CHUNK_OUTSIDE,     /* outside one plane: every cell is outside */
+  CHUNK_INSIDE       /* inside every plane: no cell is outside */
+} chunk_view;
+/* The class of the chunk of cell c (a multiple of PBVR_CHUNK), and where
+ * its box lies against the view planes; needs the mesh's index. */
+cell_class pbvr_classify_chunk(const run_context* ctx, size_t c, chunk_view* view);
+/* The class of cell c, in a chunk of that view. A point id out of range
+ * gives CELL_KEPT (pbvr_cell_load reports it). */
+cell_class pbvr_classify_cell(const run_context* ctx, size_t c, chunk_view view);
 
 /* ---- thinning (pbvr_thinning.c) ---- */
 

@@ -6,9 +6,11 @@
  * is not seen: outside. With the mesh's index (pbvr_mesh.h), a chunk whose
  * float value range lies surely outside the support is culled whole, and a
  * chunk whose box lies outside a view plane has every cell outside unless
- * the TF culls it first; the surely-culled test on a cell's float range
- * spares the exact test of its four values. The classes, and so the
- * statistics, are those of a run without the index, bit for bit.
+ * the TF culls it first, and a chunk whose box lies inside every plane has
+ * no cell outside; the surely-culled and surely-kept tests on a cell's
+ * float range spare the exact test of its four values but near the
+ * support's ends. The classes, and so the statistics, are those of a run
+ * without the index, bit for bit.
  */
 #include "pbvr_cells.h"
 #include "pbvr_view.h"
@@ -21,9 +23,20 @@ static int surely_culled(const run_context* ctx, const float* range)
   return range[1] < ctx->surely_lo || range[0] > ctx->surely_hi;
 }
 
+/* 1 when the index says cell values in `range` surely reach into the
+ * support: the largest value is above the float below range[1] (floats
+ * rounded outward are the nearest ones), the least below the float above
+ * range[0]. */
+static int surely_kept(const run_context* ctx, const float* range)
+{
+  return (double)nextafterf(range[1], -INFINITY) > ctx->kept_lo &&
+    (double)nextafterf(range[0], INFINITY) < ctx->kept_hi;
+}
+
 /* The culling thresholds of the index in data units: the support's ends
- * moved outward by far more than the rounding of the normalisation, so a
- * cell the index culls is one the exact test culls too. */
+ * moved outward (culled) or inward (kept) by far more than the rounding of
+ * the normalisation, so a cell the index culls or keeps is one the exact
+ * test culls or keeps too. */
 static void set_surely(run_context* ctx)
 {
   const pbvr_density_table* t = ctx->table;
@@ -36,6 +49,8 @@ static void set_surely(run_context* ctx)
   float flo = (float)(lo - margin_lo), fhi = (float)(hi + margin_hi);
   ctx->surely_lo = isinf(lo) ? -INFINITY : nextafterf(flo, -INFINITY);
   ctx->surely_hi = isinf(hi) ? INFINITY : nextafterf(fhi, INFINITY);
+  ctx->kept_lo = isinf(lo) ? -INFINITY : lo + margin_lo;
+  ctx->kept_hi = isinf(hi) ? INFINITY : hi - margin_hi;
   if (!ctx->cull)
   {
     ctx->surely_lo = -INFINITY;
@@ -86,24 +101,35 @@ static int outside_view(const run_context* ctx, size_t c)
   return pbvr_planes_points_outside(p->view_planes, p->view_plane_count, (const double(*)[3])v);
 }
 
-cell_class pbvr_classify_chunk(const run_context* ctx, size_t c)
+cell_class pbvr_classify_chunk(const run_context* ctx, size_t c, chunk_view* view)
 {
   const pbvr_mesh_index* ix = ctx->mesh->index;
+  const double* box = ix->chunk_box + 6 * (c / PBVR_CHUNK);
+  const pbvr_params* p = ctx->params;
+  *view = CHUNK_CROSSES;
   if (surely_culled(ctx, ix->chunk_range + 2 * (c / PBVR_CHUNK)))
     return CELL_CULLED;
-  if (ctx->viewed && pbvr_planes_box_outside(ctx->params->view_planes, ctx->params->view_plane_count,
-                        ix->chunk_box + 6 * (c / PBVR_CHUNK)))
+  if (ctx->viewed && pbvr_planes_box_outside(p->view_planes, p->view_plane_count, box))
+  {
+    *view = CHUNK_OUTSIDE;
     return CELL_OUTSIDE;
+  }
+  if (ctx->viewed && pbvr_planes_box_inside(p->view_planes, p->view_plane_count, box))
+    *view = CHUNK_INSIDE;
   return CELL_KEPT;
 }
 
-cell_class pbvr_classify_cell(const run_context* ctx, size_t c, int chunk_outside)
+cell_class pbvr_classify_cell(const run_context* ctx, size_t c, chunk_view view)
 {
   const pbvr_mesh_index* ix = ctx->mesh->index;
   /* The TF first: a cell both culled and outside the view is culled. */
-  if (ctx->cull && ((ix && surely_culled(ctx, ix->cell_range + 2 * c)) || culled(ctx, c)))
-    return CELL_CULLED;
-  if (chunk_outside || (ctx->viewed && outside_view(ctx, c)))
+  if (ctx->cull)
+  {
+    const float* range = ix ? ix->cell_range + 2 * c : NULL;
+    if (range ? surely_culled(ctx, range) || (!surely_kept(ctx, range) && culled(ctx, c)) : culled(ctx, c))
+      return CELL_CULLED;
+  }
+  if (view == CHUNK_OUTSIDE || (ctx->viewed && view != CHUNK_INSIDE && outside_view(ctx, c)))
     return CELL_OUTSIDE;
   return CELL_KEPT;
 }

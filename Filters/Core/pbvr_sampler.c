@@ -348,7 +348,8 @@ static int count_cell(const run_context* ctx, size_t c, uint64_t key, scratch* s
 static int count_chunk(const run_context* ctx, size_t c0, size_t n, scratch* s, block_sums* sum,
   size_t* h, const pass_arrays* a, block_output* o)
 {
-  const cell_class chunk = ctx->mesh->index ? pbvr_classify_chunk(ctx, c0) : CELL_KEPT;
+  chunk_view view = CHUNK_CROSSES;
+  const cell_class chunk = ctx->mesh->index ? pbvr_classify_chunk(ctx, c0, &view) : CELL_KEPT;
   if (chunk == CELL_CULLED)
   {
     sum->culled += n;
@@ -358,7 +359,7 @@ static int count_chunk(const run_context* ctx, size_t c0, size_t n, scratch* s, 
   const chunk_scale scale = ctx->thin ? pbvr_thin_chunk(ctx, c0) : (chunk_scale){ 1.0, 1.0 };
   for (size_t c = c0; c < c0 + n; ++c)
   {
-    const cell_class cell = pbvr_classify_cell(ctx, c, chunk == CELL_OUTSIDE);
+    const cell_class cell = pbvr_classify_cell(ctx, c, view);
     if (cell == CELL_KEPT)
     {
       double thinned_estimate;
@@ -397,8 +398,7 @@ static int count_block(run_context* ctx, size_t b, scratch* s, pass_arrays* a)
 {
   const size_t B = ctx->block, ncells = ctx->mesh->ncells;
   const size_t end = (b + 1) * B < ncells ? (b + 1) * B : ncells;
-  block_sums sum;
-  memset(&sum, 0, sizeof(sum));
+  block_sums sum = { 0 };
   size_t* h = a->hist ? a->hist + b * ctx->buckets : NULL;
   if (h)
     memset(h, 0, sizeof(size_t) * ctx->buckets);
