@@ -119,16 +119,24 @@ cell_class pbvr_classify_chunk(const run_context* ctx, size_t c, chunk_view* vie
   return CELL_KEPT;
 }
 
-cell_class pbvr_classify_cell(const run_context* ctx, size_t c, chunk_view view)
+/* Whether the TF culls cell c: from the index's float range where it is
+ * sure either way, else by the exact test of its values. */
+static int cell_culled(const run_context* ctx, size_t c)
 {
   const pbvr_mesh_index* ix = ctx->mesh->index;
+  if (!ix)
+    return culled(ctx, c);
+  const float* range = ix->cell_range + 2 * c;
+  if (surely_culled(ctx, range))
+    return 1;
+  return !surely_kept(ctx, range) && culled(ctx, c);
+}
+
+cell_class pbvr_classify_cell(const run_context* ctx, size_t c, chunk_view view)
+{
   /* The TF first: a cell both culled and outside the view is culled. */
-  if (ctx->cull)
-  {
-    const float* range = ix ? ix->cell_range + 2 * c : NULL;
-    if (range ? surely_culled(ctx, range) || (!surely_kept(ctx, range) && culled(ctx, c)) : culled(ctx, c))
-      return CELL_CULLED;
-  }
+  if (ctx->cull && cell_culled(ctx, c))
+    return CELL_CULLED;
   if (view == CHUNK_OUTSIDE || (ctx->viewed && view != CHUNK_INSIDE && outside_view(ctx, c)))
     return CELL_OUTSIDE;
   return CELL_KEPT;
