@@ -22,9 +22,26 @@ endif()
 if(PBVR_USE_PARAVIEW)
   # ParaView's Python wrapping refers to Python3::Module: find it first.
   find_package(Python3 QUIET COMPONENTS Interpreter Development)
-  find_package(ParaView 5.11 QUIET COMPONENTS RemotingViews)
+  # pqComponents (Qt's development files) gives the GUI's progress bar
+  # its refinement; without it the plugin builds without that part.
+  find_package(ParaView 5.11 QUIET COMPONENTS RemotingViews OPTIONAL_COMPONENTS pqComponents)
+  if(ParaView_pqComponents_FOUND)
+    # The GUI's libraries name third-party targets (HDF5, Boost, ...) in
+    # their link interfaces that only a build asking for those modules
+    # finds; the plugin never calls them (the shared libraries bring their
+    # own), so a missing one stands in as an empty target.
+    get_property(pbvr_imported DIRECTORY PROPERTY IMPORTED_TARGETS)
+    foreach(target IN LISTS pbvr_imported)
+      get_target_property(links ${target} INTERFACE_LINK_LIBRARIES)
+      foreach(link IN LISTS links)
+        if(link MATCHES "^[A-Za-z0-9_]+::[A-Za-z0-9_]+$" AND NOT TARGET ${link})
+          add_library(${link} INTERFACE IMPORTED)
+        endif()
+      endforeach()
+    endforeach()
+  endif()
   if(ParaView_FOUND)
-    message(STATUS "PBVR: ParaView ${ParaView_VERSION} found")
+    message(STATUS "PBVR: ParaView ${ParaView_VERSION} found (its GUI's components: ${ParaView_pqComponents_FOUND})")
   else()
     message(STATUS "PBVR: ParaView not found; building the core, its tests and the benchmark without VTK input")
   endif()

@@ -39,8 +39,24 @@ foreach(xml IN ITEMS PBVRLayeredSamplingFilter PBVRRepresentation)
   configure_file("${PROJECT_SOURCE_DIR}/xml/${xml}.xml.in" "${CMAKE_CURRENT_BINARY_DIR}/${xml}.xml" @ONLY)
 endforeach()
 
+# The GUI's part: the refinement in ParaView's progress bar, where ParaView's
+# Qt components (and Qt's development files) are there.
+set(pbvr_ui_interfaces)
+set(pbvr_ui_sources)
+if(ParaView_pqComponents_FOUND)
+  paraview_plugin_add_auto_start(
+    CLASS_NAME pqPBVRRefinementProgress
+    STARTUP onStartup
+    SHUTDOWN onShutdown
+    INTERFACES pbvr_ui_interfaces
+    SOURCES pbvr_ui_sources)
+  list(APPEND pbvr_ui_sources pqPBVRRefinementProgress.cxx pqPBVRRefinementProgress.h)
+endif()
+
 paraview_add_plugin(PBVR
   VERSION "0.1"
+  UI_INTERFACES ${pbvr_ui_interfaces}
+  SOURCES ${pbvr_ui_sources}
   MODULES PBVR::Filters PBVR::Rendering PBVR::Representation
   MODULE_FILES
     "${PROJECT_SOURCE_DIR}/Filters/vtk.module"

@@ -221,7 +221,7 @@ function(pbvr_gui_test name xml pass mesh)
             --script=${CMAKE_CURRENT_SOURCE_DIR}/gui_pbvr_setup.py
             --test-script=${CMAKE_CURRENT_BINARY_DIR}/${xml} --exit)
   set_tests_properties(gui.${name}${suffix} PROPERTIES TIMEOUT 300 LABELS gui
-    ENVIRONMENT "PBVR_GUI_DATA=${file};PBVR_GUI_ARRAY=${array};PBVR_GUI_DIR=${CMAKE_CURRENT_BINARY_DIR}/${dir};PBVR_GUI_BASELINE=${PROJECT_SOURCE_DIR}/Testing/Data/Baseline/${baseline}"
+    ENVIRONMENT "PBVR_GUI_DATA=${file};PBVR_GUI_ARRAY=${array};PBVR_GUI_DIR=${CMAKE_CURRENT_BINARY_DIR}/${dir};PBVR_PROGRESS_LOG=${CMAKE_CURRENT_BINARY_DIR}/${dir}/progress-bar.txt;PBVR_GUI_BASELINE=${PROJECT_SOURCE_DIR}/Testing/Data/Baseline/${baseline}"
     PASS_REGULAR_EXPRESSION "${pass}"
     SKIP_REGULAR_EXPRESSION "PBVR_GUI_SKIP"
     FAIL_REGULAR_EXPRESSION "PBVR_GUI_FAIL;Traceback;Success =  false;event FAILED;Couldn.t find object")

@@ -7,8 +7,8 @@
 # the screenshot with xwd.
 #   bash Testing/Python/gui_figures.sh [BUILD_DIR=build] [DATA_DIR=../shared/data]
 # Needs x11-apps (xwd) and imagemagick (/usr/bin/convert); writes
-# docs/figures/gui-pbvr-render-path.png, gui-pbvr-zoomed.png, gui-pbvr-opacity-array.png
-# and gui-pbvr-time-steps.png.
+# docs/figures/gui-pbvr-render-path.png, gui-pbvr-zoomed.png, gui-pbvr-opacity-array.png,
+# gui-pbvr-time-steps.png and gui-pbvr-progress-bar.png.
 set -euo pipefail
 cd "$(dirname "$0")/../.."
 build=${1:-build}
@@ -23,7 +23,7 @@ sleep 2
 gui() {
   local xml=$1 result=$2
   shift 2
-  DISPLAY=:77 PBVR_GUI_DATA="$data/spx.vtu" PBVR_GUI_DIR="$work/gui" \
+  DISPLAY=:77 PBVR_GUI_DATA="${gui_mesh:-$data/spx.vtu}" PBVR_GUI_DIR="$work/gui" \
     paraview --dr --plugin-search-paths="$build/lib/paraview-plugins/PBVR" --plugins=PBVR \
     "$@" --test-script="$work/$xml.xml" --exit 2>&1 | grep -E "Traceback|Error|FAILED" || true
   cat "$work/$result.txt"
@@ -158,3 +158,35 @@ cat > "$work/steps.xml" <<EOF4
 </pqevents>
 EOF4
 gui steps steps
+
+# The screenshot of a refinement in ParaView's progress bar: a 48-cube
+# Marschner-Lobb mesh of pbvr-make-mesh (552,960 tets; its refinement takes
+# a while), opened the same way, PBVR picked by XML playback, then nothing
+# clicked; the Python
+# shell checks that the view is still refining its picture and takes the
+# screenshot (the status bar shows the passes drawn and the noise left).
+# Writes docs/figures/gui-pbvr-progress-bar.png.
+out=$PWD/docs/figures/gui-pbvr-progress-bar.png
+cat > "$work/bar.py" <<EOF5
+import subprocess
+from paraview.simple import *
+d = GetDisplayProperties(GetActiveSource(), GetActiveView())
+d.UpdatePropertyInformation()
+passes, noise, refining = [d.GetProperty(n).GetData() for n in ("DrawnPasses", "NoiseLeft", "Refining")]
+shown = open("$work/bar-log.txt").read().splitlines()[-1]
+subprocess.run(["sh", "-c", "$grab $out"], check=True)
+# The bar shows the last frame whose end it has seen: this one, or the one before.
+bar = int(shown.split("PBVR: ")[1].split(" ")[0]) if "PBVR: " in shown else 0
+ok = refining and 0 < bar <= passes
+open("$work/bar.txt", "w").write("%d passes, noise %.2f, refining %d; the bar: %s: %s\\n" % (passes, noise, refining, shown, "ok" if ok else "FAILED"))
+EOF5
+cat > "$work/bar.xml" <<EOF5
+<?xml version="1.0" ?>
+<pqevents>
+  <pqevent object="pqClientMainWindow/representationToolbar/displayRepresentation/comboBox" command="activated" arguments="PBVR" />
+  <pqevent object="pqClientMainWindow" command="process_events" arguments="2000" />
+  <pqevent object="pqClientMainWindow/pythonShellDock/pythonShell/consoleWidget" command="executeCommand" arguments="import runpy; runpy.run_path('$work/bar.py')" />
+</pqevents>
+EOF5
+"$build/bin/pbvr-make-mesh" "$work/ml48.pvtu" 48 1 marschner-lobb > /dev/null
+gui_mesh=$work/ml48_0.vtu PBVR_PROGRESS_LOG=$work/bar-log.txt play bar bar

@@ -23,7 +23,7 @@ if not data or not os.path.isfile(data):
 out = os.environ["PBVR_GUI_DIR"]
 os.makedirs(out, exist_ok=True)
 for name in os.listdir(out):
-    if name.startswith("gui-pbvr-") and name.endswith(".png") or name == "state.json":
+    if name.startswith("gui-pbvr-") and name.endswith(".png") or name in ("state.json", "progress-bar.txt"):
         os.remove(os.path.join(out, name))
 with open(os.path.join(out, "state.json"), "w") as f:
     json.dump({"failures": [], "steps": []}, f)

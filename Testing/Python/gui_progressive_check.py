@@ -9,12 +9,18 @@
   dragged     the mouse drag moved the camera and started a refinement
               again (RefinementCount up);
   refinished  finished again, the same way, on the new view.
+At finished and refinished, ParaView's progress bar (the status bar's) must
+have shown the refinement: what its label held at each frame is in the
+file PBVR_PROGRESS_LOG (written by the plugin's GUI part); each refinement
+shows its frames' passes and noise with a percentage below 100 that does
+not fall, and hands the bar back when it is finished.
 A screenshot of the view is kept at each step (PBVR_GUI_DIR). Writes
 PBVR_GUI_PROGRESSIVE_OK after the last step, or PBVR_GUI_FAIL with the
 reason, to the process's stdout for ctest; the state between steps is
 kept in the shell's own namespace (`builtins`)."""
 import builtins
 import os
+import re
 import sys
 import traceback
 
@@ -36,6 +42,39 @@ def screenshot(view, name):
     reader.SetFileName(path)
     reader.Update()
     return vtk_to_numpy(reader.GetOutput().GetPointData().GetScalars())[:, :3].astype(int)
+
+
+def progress_bar_refinements():
+    """The progress bar's refinements from the log: each a list of (percent, passes, noise), and
+    whether the bar was handed back after it."""
+    shown, done = [[]], []
+    with open(os.environ["PBVR_PROGRESS_LOG"]) as f:
+        for line in f:
+            percent, text = line.rstrip("\n").split("\t")
+            if int(percent) < 0:
+                done.append(shown[-1])
+                shown.append([])
+                continue
+            m = re.fullmatch(r"PBVR: (\d+) passes, noise ([0-9.]+) levels \(target [0-9.]+\)", text)
+            shown[-1].append((int(percent), int(m.group(1)) if m else -1, float(m.group(2)) if m else -1.0))
+    return done
+
+
+def progress_bar_problems(frames, refinements):
+    """What is wrong with the bar's last refinement against the view's frames ((passes, noise))."""
+    if len(refinements) < (2 if step == "refinished" else 1):  # noqa: F821
+        return ["the progress bar showed %d finished refinements" % len(refinements)]
+    last = refinements[-1]
+    if not last:
+        return ["the progress bar showed nothing of the refinement"]
+    problems = []
+    for percent, passes, noise in last:
+        if not (0 <= percent < 100 and any(p == passes and abs(n - noise) < 0.006 for p, n in frames)):
+            problems.append("the bar showed %d %%, %d passes, noise %.2f: not a frame of the refinement %s"
+                            % (percent, passes, noise, frames))
+    if any(b[0] < a[0] for a, b in zip(last, last[1:])):
+        problems.append("the bar's percentage fell: %s" % last)
+    return problems
 
 
 def check():
@@ -68,6 +107,8 @@ def check():
                 all(b[1] <= 1.05 * a[1] for a, b in zip(rising, rising[1:]))):
             problems.append("the frames of the refinement did not add passes and lower the noise in "
                             "two steps or more: %s" % rising)
+        bar = progress_bar_refinements()
+        problems += progress_bar_problems(rising, bar)
     elif step == "dragged":  # noqa: F821
         if position == state["position"]:
             problems.append("the drag did not move the camera")
@@ -85,9 +126,11 @@ def check():
         say("PBVR_GUI_FAIL %s: %s" % (step, "; ".join(problems)))  # noqa: F821
         return
     say("%s: %d passes drawn (%d kept), noise left %.2f levels (target %.1f), refining %d, refinement %d, "
-        "its frames %s, %d pixels lit"
+        "its frames %s, %d pixels lit%s"
         % (step, passes, kept, noise, target, refining, count,  # noqa: F821
-           " ".join("%d:%.2f" % f for f in rising), lit))
+           " ".join("%d:%.2f" % f for f in rising), lit,
+           "; the progress bar showed %s, then handed back" % " ".join("%d:%.2f (%d %%)" % (p, n, c) for c, p, n in bar[-1])
+           if step in ("finished", "refinished") else ""))
     if step == "refinished":  # noqa: F821
         say("PBVR_GUI_PROGRESSIVE_OK")
 
