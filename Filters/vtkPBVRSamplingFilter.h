@@ -284,8 +284,11 @@ public:
   /// of an execution with a RepeatLevel above them; an empty multiblock
   /// where the scene has no cells. nullptr before an execution, for
   /// Layered (paper) (its passes share one set), or when sampling fails.
-  /// Not collective.
-  vtkSmartPointer<vtkDataObject> SamplePasses(int first, int count);
+  /// Not collective. With a region (pbvr_view.h, not NULL) only the cells
+  /// whose particles can reach its open tiles are sampled, where the cells'
+  /// n are known from an earlier run of the plan (every cell otherwise).
+  vtkSmartPointer<vtkDataObject> SamplePasses(
+    int first, int count, const struct pbvr_screen_region* region = nullptr);
 
   /// Why no block has the array to sample, as a user reads it.
   std::string NoArrayMessage(const std::vector<vtkPBVRBlock>& blocks);

@@ -17,6 +17,7 @@ extern "C"
 {
 #include "pbvr_error.h"
 #include "pbvr_sampler.h"
+#include "pbvr_view.h"
 }
 
 #include <vector>
@@ -41,7 +42,8 @@ void UseCellCounts(pbvr_params& p, vtkPBVRScenePlan::CellCounts& c, size_t ncell
 }
 }
 
-vtkSmartPointer<vtkDataObject> vtkPBVRSamplingFilter::SamplePasses(int first, int count)
+vtkSmartPointer<vtkDataObject> vtkPBVRSamplingFilter::SamplePasses(
+  int first, int count, const pbvr_screen_region* region)
 {
   const auto method = static_cast<pbvr_method>(this->SamplingMethod);
   if (!this->Plan || method == PBVR_LAYERED_PAPER || first < 0 || count < 1 ||
@@ -66,6 +68,7 @@ vtkSmartPointer<vtkDataObject> vtkPBVRSamplingFilter::SamplePasses(int first, in
     p.first_pass = first;
     p.point_gradients = this->PointGradientsOf(m);
     UseCellCounts(p, plan.PassCounts[i], m->Mesh.ncells, this->IsLayered());
+    p.region = region; /* applied where the counts are known (pbvr_params.region) */
     vtkPBVRBlockRecord record;
     pbvr_particles parts;
     ok = pbvr_sample(&m->Mesh, &plan.Table, &p, &parts, &record.Stats) == PBVR_OK;

@@ -8,10 +8,10 @@
 #include "pqView.h"
 #include "vtkCommand.h"
 #include "vtkEventQtSlotConnect.h"
-#include "vtkRenderWindow.h"
+#include "vtkRenderer.h"
 #include "vtkSMPropertyHelper.h"
 #include "vtkSMProxy.h"
-#include "vtkSMViewProxy.h"
+#include "vtkSMRenderViewProxy.h"
 
 #include <QFile>
 #include <QLabel>
@@ -47,18 +47,19 @@ void pqPBVRRefinementProgress::onShutdown()
   this->Frames->Disconnect();
 }
 
+/* The view's renderer: its end is where the representation starts its
+ * next step's timer, after this observer (added with the view). */
 void pqPBVRRefinementProgress::watchView(pqView* view)
 {
-  vtkRenderWindow* window = view && view->getViewProxy() ? view->getViewProxy()->GetRenderWindow() : nullptr;
-  if (window)
-    this->Frames->Connect(window, vtkCommand::EndEvent, this, SLOT(frameDrawn()));
+  auto* proxy = view ? vtkSMRenderViewProxy::SafeDownCast(view->getViewProxy()) : nullptr;
+  if (proxy && proxy->GetRenderer())
+    this->Frames->Connect(proxy->GetRenderer(), vtkCommand::EndEvent, this, SLOT(frameDrawn()));
 }
 
-/* At a frame's end, inside the render: a timer of no delay reads the
+/* At the renderer's end, inside the render: a timer of no delay reads the
  * properties and paints the bar once the frame is over (a paint inside a
  * render would move OpenGL's state under VTK), before the one-shot timer
- * of the next refinement step, which was started earlier with a longer
- * delay. */
+ * of the next refinement step (started after it, with a longer delay). */
 void pqPBVRRefinementProgress::frameDrawn()
 {
   if (!this->Pending.isActive())
@@ -119,7 +120,9 @@ void pqPBVRRefinementProgress::showRefinement()
       : nullptr;
   if (!this->Bar || (!refining && !this->Showing))
     return;
-  if (refining != this->Showing)
+  /* Enabled again at each frame: ParaView's own progress disables the bar
+   * when it ends. */
+  if (refining || this->Showing)
     this->Bar->enableProgress(refining);
   this->Showing = refining;
   if (refining)

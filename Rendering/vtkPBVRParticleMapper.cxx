@@ -404,6 +404,7 @@ void vtkPBVRParticleMapper::PrintSelf(ostream& os, vtkIndent indent)
      << indent << "Controller: "
      << (this->Impl->Ranks.Compositor ? "several processes" : "(none: this process alone)") << "\n"
      << indent << "CompositePasses: " << this->CompositePasses << "\n"
+     << indent << "RefineByRegion: " << this->RefineByRegion << "\n"
      << indent << "ParticleBounds: (" << b[0] << ", " << b[1] << ", " << b[2] << ", " << b[3]
      << ", " << b[4] << ", " << b[5] << ")\n"
      << indent << "ChosenRenderPath: " << this->ChosenRenderPath << "\n"

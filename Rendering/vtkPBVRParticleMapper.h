@@ -77,6 +77,7 @@
 
 #include "vtkSmartPointer.h"
 
+#include <algorithm>
 #include <functional>
 #include <memory>
 #include <vector>
@@ -226,7 +227,16 @@ public:
   /// once on the same path, and under several ranks the 1-rank frame.
   /// MaximumPasses 0 (default): no progressive passes; the
   /// environment variable PBVR_PROGRESSIVE=off turns them off too.
-  using PassSource = std::function<vtkSmartPointer<vtkDataObject>(int first, int count)>;
+  /// On the CPU path with RefineByRegion (default on), once
+  /// MinimumRefinedPasses passes are drawn, the frame is cut into tiles of
+  /// RegionTile(width, height) pixels (a 32nd of the shorter side, 4 to
+  /// 16 pixels), and a tile whose 3 x 3 tiles around it hold no
+  /// covered pixel with a standard error above NoiseTarget takes no further
+  /// passes: each pixel's sums are then those of its own passes, and the
+  /// source is given the region (the tiles still open, the view) to sample
+  /// only the cells whose particles can reach it (nullptr: every cell).
+  using PassSource = std::function<vtkSmartPointer<vtkDataObject>(
+    int first, int count, const struct pbvr_screen_region* region)>;
   void SetPassSource(PassSource source);
   /// The particles whose passes the source goes on with: a frame refines
   /// only when its input holds them (the same leaves). ParaView's animation
@@ -240,6 +250,12 @@ public:
   vtkGetMacro(NoiseTarget, double);
   vtkSetClampMacro(NoisePercentile, double, 0.0, 1.0);
   vtkGetMacro(NoisePercentile, double);
+  vtkSetMacro(RefineByRegion, bool);
+  vtkGetMacro(RefineByRegion, bool);
+  static int RegionTile(int width, int height)
+  {
+    return std::max(4, std::min(16, std::min(width, height) / 32));
+  }
   vtkSetClampMacro(RefinementSeconds, double, 0.0, 1e6);
   vtkGetMacro(RefinementSeconds, double);
   /// The noise left in the last frame (8-bit levels; -1 below 2 passes).
@@ -291,6 +307,7 @@ protected:
   double NoiseTarget = 1.0;
   double NoisePercentile = 0.95;
   double RefinementSeconds = 0.0;
+  bool RefineByRegion = true;
   double LastNoise = -1.0;
   /* Particles a progressive chunk holds (its passes: this over a pass's);
    * at least ChunkPassesAtLeast passes where that holds at most
@@ -328,12 +345,17 @@ private:
   bool DrawRefined(
     vtkOpenGLRenderWindow* win, const Frame& f, vtkDataObject* input, int path, int* passes);
   void StartRefinement(vtkOpenGLRenderWindow* win, size_t pixels);
+  int64_t DrawKeptPasses(
+    vtkOpenGLRenderWindow* win, const Frame& f, const std::vector<double>& key, int kept);
   int64_t AddPasses(vtkOpenGLRenderWindow* win, const Frame& f, vtkPBVRParticleInput& in, int n);
   int64_t AddSourcePasses(vtkOpenGLRenderWindow* win, const Frame& f, int n);
   void FinishRefinedFrame(vtkOpenGLRenderWindow* win, const Frame& f);
   void ReadSceneGrey(vtkOpenGLRenderWindow* win, const Frame& f);
   std::vector<double> RefinementKey(const Frame& f, vtkDataObject* input, int path);
   void UpdateNoise(vtkOpenGLRenderWindow* win, const Frame& f);
+  void NarrowRegion(const Frame& f);
+  void CountRegionPasses(int n, int64_t drawn);
+  void ScaleStoppedPixels(size_t pixels);
   double AllRanks(double value, int op) const;
   // The OpenGL path and selection (vtkPBVRParticleMapperGL.cxx).
   bool UpdateLookupTexture(vtkOpenGLRenderWindow* win);

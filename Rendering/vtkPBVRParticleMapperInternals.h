@@ -12,6 +12,7 @@
 #include "vtkPBVRParticleMapper.h"
 
 #include "pbvr_splat.h"
+#include "pbvr_view.h"
 #include "vtkPBVRColorTable.h"
 #include "vtkPBVRPassCompositor.h"
 
@@ -189,6 +190,14 @@ struct vtkPBVRParticleMapper::Internals
     std::vector<double> History; /* each frame of this one: its passes, its noise left */
     double Noise = -1.0;
     bool Refining = false, Failed = false;
+    /* Region by region (the CPU path): the tiles still open and their
+     * pixels (empty: all), each pixel's passes (empty while all are open),
+     * the particles' largest side seen, the region the source samples for. */
+    bool ByRegion = false;
+    std::vector<unsigned char> OpenTiles, Open;
+    std::vector<int32_t> PixelPasses;
+    float SideAtUnitW = 0.0f;
+    pbvr_screen_region Region;
   } Refine;
   bool Interactive = false; /* the frame is drawn while the camera moves */
 

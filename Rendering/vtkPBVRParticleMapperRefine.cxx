@@ -140,6 +140,7 @@ std::vector<double> vtkPBVRParticleMapper::RefinementKey(
   key.insert(key.end(),
     { double(path), double(f.Width), double(f.Height), double(f.X0), double(f.Y0), double(this->Seed),
       double(this->Shading), this->Ambient, this->Diffuse, double(this->NumberOfThreads),
+      double(this->RefineByRegion),
       double(input ? input->GetMTime() : 0),
       double(this->LookupTable ? this->LookupTable->GetMTime() : 0),
       Digest(I.CPU.SceneDepth.data(), I.CPU.SceneDepth.size() * sizeof(float)),
@@ -157,22 +158,103 @@ void vtkPBVRParticleMapper::UpdateNoise(vtkOpenGLRenderWindow* win, const Frame&
   if (P.Path == OPENGL)
     this->ReadExactSumsGL(win, f, P.Exact.data());
   size_t covered = 0;
+  const int32_t* passesAt = P.PixelPasses.empty() ? nullptr : P.PixelPasses.data();
   if (!I.Ranks.Frame || P.Passes < 2)
-    P.Noise = pbvr_splat_noise(
-      P.Exact.data(), P.SceneGrey.data(), pixels, P.Passes, this->NoisePercentile, &covered);
+    P.Noise = pbvr_splat_noise(P.Exact.data(), P.SceneGrey.data(), passesAt, pixels, P.Passes,
+      this->NoisePercentile, &covered);
   else
   {
     std::vector<unsigned char> shown(pixels);
     for (size_t q = 0; q < pixels; q++)
       shown[q] = I.Ranks.Frame->Shows(q) ? 1 : 0;
     std::vector<double> errors(pixels);
-    errors.resize(pbvr_splat_pixel_errors(
-      P.Exact.data(), P.SceneGrey.data(), shown.data(), pixels, P.Passes, errors.data()));
+    errors.resize(pbvr_splat_pixel_errors(P.Exact.data(), P.SceneGrey.data(), passesAt,
+      shown.data(), pixels, P.Passes, errors.data()));
     P.Noise = I.Ranks.Frame->SharedPercentile(errors, this->NoisePercentile, &covered);
   }
   const bool converged =
     P.Passes >= MinimumRefinedPasses && P.Noise >= 0.0 && P.Noise <= this->NoiseTarget;
   P.Refining = !converged && !P.Failed && P.Passes < this->MaximumPasses && P.Source;
+  if (P.ByRegion && P.Refining && P.Passes >= MinimumRefinedPasses)
+    this->NarrowRegion(f);
+}
+
+/* Region by region: the tiles with no noisy pixel around them closed (the
+ * noisy ones of every rank's shown pixels joined), their pixels' passes
+ * frozen, and the region the source samples for. */
+void vtkPBVRParticleMapper::NarrowRegion(const Frame& f)
+{
+  Internals& I = *this->Impl;
+  Internals::Refinement& P = I.Refine;
+  const int w = f.Width, h = f.Height, tile = RegionTile(w, h);
+  const size_t pixels = static_cast<size_t>(w) * h;
+  const size_t tiles = static_cast<size_t>((w + tile - 1) / tile) * ((h + tile - 1) / tile);
+  if (P.OpenTiles.empty())
+  {
+    P.OpenTiles.assign(tiles, 1);
+    P.Open.assign(pixels, 1);
+    P.PixelPasses.assign(pixels, P.Passes);
+  }
+  std::vector<unsigned char> noisy(tiles, 0), shown;
+  if (I.Ranks.Frame)
+  {
+    shown.resize(pixels);
+    for (size_t q = 0; q < pixels; q++)
+      shown[q] = I.Ranks.Frame->Shows(q) ? 1 : 0;
+  }
+  pbvr_splat_noisy_tiles(P.Exact.data(), P.SceneGrey.data(), P.Open.data(),
+    shown.empty() ? nullptr : shown.data(), w, h, tile, P.Passes, this->NoiseTarget, noisy.data());
+  if (I.Ranks.Frame)
+  {
+    std::vector<unsigned char> all(tiles);
+    I.Ranks.Frame->GetController()->AllReduce(
+      noisy.data(), all.data(), static_cast<vtkIdType>(tiles), vtkCommunicator::MAX_OP);
+    noisy.swap(all);
+  }
+  pbvr_splat_close_tiles(noisy.data(), w, h, tile, P.OpenTiles.data(), P.Open.data());
+  P.View.open = P.Open.data();
+  P.Region.width = w;
+  P.Region.height = h;
+  P.Region.tile = tile;
+  P.Region.open_tiles = P.OpenTiles.data();
+  P.Region.side_at_unit_w = P.SideAtUnitW;
+  std::copy(P.View.mcdc, P.View.mcdc + 16, P.Region.mcdc);
+}
+
+/* After a chunk of n passes drawn by region: the open pixels' passes, and
+ * a pass's particles now (the chunks' sizes follow them). */
+void vtkPBVRParticleMapper::CountRegionPasses(int n, int64_t drawn)
+{
+  Internals& I = *this->Impl;
+  Internals::Refinement& P = I.Refine;
+  if (P.PixelPasses.empty())
+    return;
+  for (size_t q = 0; q < P.PixelPasses.size(); q++)
+    P.PixelPasses[q] += P.Open[q] ? n : 0;
+  const bool own = I.Ranks.Frame && this->CompositePasses; /* each rank its own particles */
+  const double count = own ? this->AllRanks(double(drawn), vtkCommunicator::SUM_OP) : double(drawn);
+  P.PerPass = std::max(1.0, count / n);
+}
+
+/* The float sums of pixels that stopped sooner scaled to the frame's
+ * passes, so that the resolve (one R for all) shows their own passes'
+ * mean: Σ colour, hits and Σ depth alike times R / R_q. */
+void vtkPBVRParticleMapper::ScaleStoppedPixels(size_t pixels)
+{
+  Internals& I = *this->Impl;
+  const Internals::Refinement& P = I.Refine;
+  if (P.PixelPasses.size() != pixels)
+    return;
+  for (size_t q = 0; q < pixels; q++)
+  {
+    const int32_t r = P.PixelPasses[q];
+    if (r <= 0 || r >= P.Passes)
+      continue;
+    const float scale = static_cast<float>(double(P.Passes) / r);
+    for (int k = 0; k < 4; k++)
+      I.Sums.HostSum[4 * q + k] *= scale;
+    I.Sums.HostDepthSum[q] *= scale;
+  }
 }
 
 /* The passes of the next chunk: about PassChunkParticles (at least
@@ -230,6 +312,8 @@ int64_t vtkPBVRParticleMapper::AddPasses(
   }
   const std::vector<pbvr_splat_block> blocks = vtkPBVRSplatBlocks(in, f, P.UseLut);
   const int nblocks = static_cast<int>(blocks.size());
+  for (const pbvr_splat_block& b : blocks)
+    P.SideAtUnitW = std::max(P.SideAtUnitW, b.side_at_unit_w);
   int64_t drawn = 0;
   vtkPBVRPassCompositor* ranks = I.Ranks.Frame;
   if (ranks && this->CompositePasses)
@@ -254,7 +338,8 @@ int64_t vtkPBVRParticleMapper::AddSourcePasses(vtkOpenGLRenderWindow* win, const
 {
   Internals& I = *this->Impl;
   Internals::Refinement& P = I.Refine;
-  vtkSmartPointer<vtkDataObject> extra = P.Source(P.Passes, n);
+  vtkSmartPointer<vtkDataObject> extra =
+    P.Source(P.Passes, n, P.OpenTiles.empty() ? nullptr : &P.Region);
   vtkPBVRParticleInput chunk;
   bool changed = false;
   const std::string scalarsName = this->ColorArrayName ? this->ColorArrayName : "";
@@ -277,6 +362,11 @@ void vtkPBVRParticleMapper::StartRefinement(vtkOpenGLRenderWindow* win, size_t p
   Internals& I = *this->Impl;
   Internals::Refinement& P = I.Refine;
   P.Exact.assign(PBVR_SPLAT_EXACT * pixels, 0);
+  P.ByRegion = this->RefineByRegion && P.Path == CPU;
+  P.OpenTiles.clear();
+  P.Open.clear();
+  P.PixelPasses.clear();
+  P.SideAtUnitW = 0.0f;
   P.Failed = false;
   P.History.clear();
   P.Count++;
@@ -305,9 +395,36 @@ void vtkPBVRParticleMapper::FinishRefinedFrame(vtkOpenGLRenderWindow* win, const
   I.Sums.HostDepthSum.resize(pixels);
   pbvr_splat_exact_to_float(
     I.Refine.Exact.data(), pixels, I.Sums.HostSum.data(), I.Sums.HostDepthSum.data());
+  this->ScaleStoppedPixels(pixels);
   if (I.Ranks.Frame && !this->CompositePasses)
     I.Ranks.Frame->KeepShown(I.Sums.HostSum.data(), I.Sums.HostDepthSum.data());
   this->UploadSums(win, f.Width, f.Height);
+}
+
+/* New sums of the input's kept passes (their key, the particles a pass),
+ * and the noise left in them: the particles drawn, or -1 when memory for
+ * the pass images ran out. */
+int64_t vtkPBVRParticleMapper::DrawKeptPasses(
+  vtkOpenGLRenderWindow* win, const Frame& f, const std::vector<double>& key, int kept)
+{
+  Internals& I = *this->Impl;
+  Internals::Refinement& P = I.Refine;
+  P.Key = key;
+  this->StartRefinement(win, static_cast<size_t>(f.Width) * f.Height);
+  const int64_t drawn = this->AddPasses(win, f, I.Input, kept);
+  if (drawn < 0)
+  {
+    vtkErrorMacro("Out of memory for the pass images (" << f.Width << " x " << f.Height << ").");
+    P.Key.clear();
+    return -1;
+  }
+  P.Passes = kept;
+  const bool own = I.Ranks.Frame && this->CompositePasses; /* each rank its own particles */
+  const double count = own ? this->AllRanks(double(I.Input.Count()), vtkCommunicator::SUM_OP)
+                           : double(I.Input.Count());
+  P.PerPass = std::max(1.0, count / std::max(1, kept));
+  this->UpdateNoise(win, f);
+  return drawn;
 }
 
 /* A still frame with progressive passes: the input's R passes into new
@@ -345,27 +462,14 @@ bool vtkPBVRParticleMapper::DrawRefined(
     I.Sums.HostDepthSum = P.WholeDepthSum;
     this->UploadSums(win, f.Width, f.Height);
   }
+  if (resume && !P.Open.empty())
+    P.View.open = P.Open.data(); /* the parts still open, as the sums were left */
   if (resume)
     this->UpdateNoise(win, f); /* under the limits as they are now */
-  int64_t drawn = 0;
-  if (!resume)
-  {
-    P.Key = key;
-    this->StartRefinement(win, pixels);
-    drawn = this->AddPasses(win, f, I.Input, kept);
-    if (drawn < 0)
-    {
-      vtkErrorMacro("Out of memory for the pass images (" << f.Width << " x " << f.Height << ").");
-      P.Key.clear();
-      return false;
-    }
-    P.Passes = kept;
-    const bool own = I.Ranks.Frame && this->CompositePasses; /* each rank its own particles */
-    const double count = own ? this->AllRanks(double(I.Input.Count()), vtkCommunicator::SUM_OP)
-                             : double(I.Input.Count());
-    P.PerPass = std::max(1.0, count / std::max(1, kept));
-    this->UpdateNoise(win, f);
-  }
+  const int64_t drawnKept = resume ? 0 : this->DrawKeptPasses(win, f, key, kept);
+  if (drawnKept < 0)
+    return false;
+  int64_t drawn = drawnKept;
   const bool stepping = this->RefinementSeconds > 0.0;
   /* In steps, a refinement's first frame is the kept passes alone, shown at
    * once (after a drag, no step's wait); the next frames add the passes. */
@@ -380,6 +484,8 @@ bool vtkPBVRParticleMapper::DrawRefined(
     P.Failed = more < 0; /* the frame stays as far as it got */
     drawn += std::max<int64_t>(0, more);
     P.Passes += P.Failed ? 0 : n;
+    if (!P.Failed)
+      this->CountRegionPasses(n, more);
     clock->StopTimer();
     frameEnds = stepping &&
       this->AllRanks(clock->GetElapsedTime(), vtkCommunicator::MAX_OP) >= this->RefinementSeconds;

@@ -12,6 +12,7 @@ add_library(pbvr_core STATIC
   pbvr_layered.c
   pbvr_layered_index.c
   pbvr_layered_shift.c
+  pbvr_params.c
   pbvr_mesh.c
   pbvr_method.c
   pbvr_montecarlo.c

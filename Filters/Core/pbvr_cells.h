@@ -50,6 +50,7 @@ typedef struct run_context
    * kept_hi (data units), one float step in, is surely kept by it. */
   double kept_lo, kept_hi;
   int viewed;     /* view planes were given */
+  const struct pbvr_screen_region* region; /* params.region where it applies, else NULL */
   int thin;       /* thinning (pbvr_params.thinning) applies to this run */
   const struct thin_table* thin_table; /* with thin: ρ's bounds per bucket (pbvr_thinning.c) */
   double thin_below;  /* with thin: cells of bound below it are tested (pbvr_thin_limit) */
@@ -60,13 +61,17 @@ typedef struct run_context
   atomic_int abort;
 } run_context;
 
+/* The run's arguments checked (pbvr_params.c): PBVR_OK or the error. */
+int pbvr_params_check(const pbvr_mesh* mesh, const pbvr_density_table* table, const pbvr_params* p);
+
 /* ---- classification (pbvr_classify.c) ---- */
 
 typedef enum cell_class
 {
   CELL_KEPT = 0, /* sampled (a chunk: its cells are classified one by one) */
   CELL_CULLED,   /* outside the TF's support (a chunk: all its cells) */
-  CELL_OUTSIDE   /* outside a view plane (a chunk: its box; each cell is culled or outside) */
+  CELL_OUTSIDE,  /* outside a view plane (a chunk: its box; each cell is culled or outside) */
+  CELL_ELSEWHERE /* a chunk whose box lies outside params.region (its n left as it is) */
 } cell_class;
 
 /* Sets ctx's support and culling thresholds from its table and inv_width. */
@@ -84,6 +89,8 @@ cell_class pbvr_classify_chunk(const run_context* ctx, size_t c, chunk_view* vie
 /* The class of cell c, in a chunk of that view. A point id out of range
  * gives CELL_KEPT (pbvr_cell_load reports it). */
 cell_class pbvr_classify_cell(const run_context* ctx, size_t c, chunk_view view);
+/* 1 when cell c's particles cannot touch an open tile of ctx->region. */
+int pbvr_cell_elsewhere(const run_context* ctx, size_t c);
 
 /* ---- thinning (pbvr_thinning.c) ---- */
 

@@ -109,6 +109,8 @@ cell_class pbvr_classify_chunk(const run_context* ctx, size_t c, chunk_view* vie
   *view = CHUNK_CROSSES;
   if (surely_culled(ctx, ix->chunk_range + 2 * (c / PBVR_CHUNK)))
     return CELL_CULLED;
+  if (ctx->region && pbvr_region_box_elsewhere(ctx->region, box))
+    return CELL_ELSEWHERE;
   if (ctx->viewed && pbvr_planes_box_outside(p->view_planes, p->view_plane_count, box))
   {
     *view = CHUNK_OUTSIDE;
@@ -117,6 +119,13 @@ cell_class pbvr_classify_chunk(const run_context* ctx, size_t c, chunk_view* vie
   if (ctx->viewed && pbvr_planes_box_inside(p->view_planes, p->view_plane_count, box))
     *view = CHUNK_INSIDE;
   return CELL_KEPT;
+}
+
+int pbvr_cell_elsewhere(const run_context* ctx, size_t c)
+{
+  double v[4][3], S[4];
+  return pbvr_mesh_cell(ctx->mesh, c, v, S) &&
+    pbvr_region_points_elsewhere(ctx->region, (const double(*)[3])v, 4);
 }
 
 /* Whether the TF culls cell c: from the index's float range where it is

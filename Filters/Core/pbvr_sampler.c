@@ -41,16 +41,6 @@ static size_t block_cells(size_t ncells, int R)
   return block;
 }
 
-void pbvr_params_default(pbvr_params* p)
-{
-  memset(p, 0, sizeof(*p));
-  p->method = PBVR_EXACT;
-  p->repeat_level = 1;
-  p->seed = 1;
-  p->delta = 1.0 / 1024.0;
-  p->samples = 64;
-}
-
 void pbvr_particles_free(pbvr_particles* p)
 {
   free(p->xyz);
@@ -88,7 +78,8 @@ static void set_error(run_context* ctx, int code)
 typedef struct block_sums
 {
   double estimate;
-  size_t particles, flat, zero_volume, invalid, delta, shortage, fallbacks, culled, outside, thinned;
+  size_t particles, flat, zero_volume, invalid, delta, shortage, fallbacks, culled, outside, elsewhere,
+    thinned;
 } block_sums;
 
 /* What the passes share: per block, per cell, per (block, bucket). */
@@ -149,6 +140,7 @@ static void add_sums(pbvr_stats* st, const block_sums* blocks, size_t nblocks)
     st->cells_delta += blocks[b].delta;
     st->cells_culled += blocks[b].culled;
     st->cells_outside_view += blocks[b].outside;
+    st->cells_elsewhere += blocks[b].elsewhere;
     st->cells_thinned += blocks[b].thinned;
   }
 }
@@ -285,6 +277,11 @@ static int count_known_cell(const run_context* ctx, size_t c, block_sums* sum, s
   const float n = a->n[c];
   if (!(n > 0.0f))
     return PBVR_OK;
+  if (ctx->region && pbvr_cell_elsewhere(ctx, c))
+  {
+    sum->elsewhere += 1;
+    return PBVR_OK;
+  }
   uint64_t key;
   if (!pbvr_cell_key_of(ctx, c, &key))
     return PBVR_ERR_MESH;
@@ -354,6 +351,11 @@ static int count_chunk(const run_context* ctx, size_t c0, size_t n, scratch* s, 
   {
     sum->culled += n;
     no_particles(a, c0, n);
+    return PBVR_OK;
+  }
+  if (chunk == CELL_ELSEWHERE)
+  {
+    sum->elsewhere += n;
     return PBVR_OK;
   }
   const chunk_scale scale = ctx->thin ? pbvr_thin_chunk(ctx, c0) : (chunk_scale){ 1.0, 1.0 };
@@ -483,39 +485,6 @@ static int scatter_block(run_context* ctx, size_t b, scratch* s, pass_arrays* a)
 
 /* ---- a run ---------------------------------------------------------------- */
 
-static int validate(const pbvr_mesh* mesh, const pbvr_density_table* table, const pbvr_params* p)
-{
-  if (!mesh || !table || !p || p->repeat_level < 1 || p->repeat_level > 65535 ||
-    p->first_pass < 0 || p->first_pass + p->repeat_level > 65536 ||
-    !(p->delta >= 0.0) || (int)p->method < 0 || (int)p->method >= PBVR_METHOD_COUNT ||
-    (p->method == PBVR_MONTECARLO && p->samples < 1) || p->threads < 0 ||
-    (p->order != PBVR_ORDER_PASS && p->order != PBVR_ORDER_CELL) || p->view_plane_count < 0 ||
-    (p->view_plane_count > 0 && !p->view_planes))
-    return PBVR_ERR_ARGUMENT;
-  if (p->first_pass > 0 && pbvr_cell_method(p->method)->shared)
-    return PBVR_ERR_ARGUMENT;
-  if ((p->cell_n_known && !p->cell_n) ||
-    (p->cell_n && (pbvr_cell_method(p->method)->shared || p->sizing ||
-                    (pbvr_cell_method(p->method)->pregen && !p->cell_n_in))))
-    return PBVR_ERR_ARGUMENT;
-  const pbvr_sizing* z = p->sizing;
-  if (z && (z->level_max < z->level_min || z->level_max - z->level_min >= 64 ||
-             !(z->pixel > 0.0) || !(z->per_depth >= 0.0) || !isfinite(z->pixel) ||
-             !isfinite(z->per_depth) || !(table->particle_side > 0.0)))
-    return PBVR_ERR_ARGUMENT;
-  if (mesh->ncells > 0 && (!mesh->tets || !mesh->points || !mesh->scalars))
-    return PBVR_ERR_ARGUMENT;
-  if (table->n > 0 && !(table->range_max > table->range_min))
-    return PBVR_ERR_ARGUMENT;
-  if (pbvr_cell_method(p->method)->pregen &&
-    (!p->pregen || (table->n > 0 && table->M > 0.0 && p->pregen->N == 0)))
-    return PBVR_ERR_NO_PREGEN;
-  const pbvr_mesh_index* ix = mesh->index;
-  if (ix && (ix->ncells != mesh->ncells || ix->npoints != mesh->npoints))
-    return PBVR_ERR_ARGUMENT;
-  return PBVR_OK;
-}
-
 static void context_init(run_context* ctx, const pbvr_mesh* mesh, const pbvr_density_table* table,
   const pbvr_params* p)
 {
@@ -529,6 +498,7 @@ static void context_init(run_context* ctx, const pbvr_mesh* mesh, const pbvr_den
     ctx->inv_width = 1.0 / (table->range_max - table->range_min);
   pbvr_classify_init(ctx);
   ctx->viewed = p->view_planes && p->view_plane_count > 0;
+  ctx->region = p->cell_n_known ? p->region : NULL;
   ctx->independent = !pbvr_cell_method(p->method)->shared;
   ctx->thin_table = NULL;
   ctx->thin_below = pbvr_thin_limit(p->repeat_level);
@@ -545,7 +515,7 @@ static int run(const pbvr_mesh* mesh, const pbvr_density_table* table, const pbv
   memset(st, 0, sizeof(*st));
   if (out)
     memset(out, 0, sizeof(*out));
-  int err = validate(mesh, table, p);
+  int err = pbvr_params_check(mesh, table, p);
   if (err != PBVR_OK)
     return err;
   run_context ctx;

@@ -83,6 +83,12 @@ typedef struct pbvr_params
    * particles it makes without planes. NULL (the default): every cell. */
   const double* view_planes;
   int view_plane_count;
+  /* With cell_n_known (ignored otherwise): NULL (the default), or the part
+   * of the picture that this run's passes are drawn for (pbvr_view.h): a
+   * cell whose particles cannot touch one of its open tiles is skipped,
+   * its n left as it is (stats.cells_elsewhere; a chunk of the index by its
+   * box). Every other cell makes the particles it makes without it. */
+  const struct pbvr_screen_region* region;
   /* NULL (the default): every particle of side l. Otherwise sizing per
    * cell (pbvr_sizing.h); in pass order, the output is by level, then pass:
    * K = level_max - level_min + 1 levels of R passes each. */
@@ -148,6 +154,7 @@ typedef struct pbvr_stats
   size_t cells_culled; /* cells whose values all lie outside the TF's support: no particle,
                           skipped before their geometry is read */
   size_t cells_outside_view; /* of the cells not culled: outside a view plane, skipped */
+  size_t cells_elsewhere;    /* of the cells not culled: outside params.region, skipped */
   size_t cells_flat, cells_zero_volume, cells_invalid; /* pbvr_tet.h, of the cells kept */
   size_t cells_thinned;        /* of the cells kept: left out by thinning (params.thinning) */
   size_t cells_delta;          /* LAYERED: single-point cells, S_max - S_min < δ or flat */

@@ -224,3 +224,53 @@ int pbvr_planes_box_inside(const double* planes, int count, const double box[6])
       return 0;
   return 1;
 }
+
+/* ---- the picture's open part (pbvr_screen_region) ----------------------- */
+
+/* 1 when an open tile meets the pixel rectangle [x0, x1] x [y0, y1]. */
+static int open_tile_in(const pbvr_screen_region* r, double x0, double x1, double y0, double y1)
+{
+  const int tiles_x = (r->width + r->tile - 1) / r->tile, tiles_y = (r->height + r->tile - 1) / r->tile;
+  if (x1 < 0.0 || y1 < 0.0 || x0 >= r->width || y0 >= r->height)
+    return 0;
+  const int tx0 = x0 > 0.0 ? (int)(x0 / r->tile) : 0, ty0 = y0 > 0.0 ? (int)(y0 / r->tile) : 0;
+  const int tx1 = x1 < r->width ? (int)(x1 / r->tile) : tiles_x - 1;
+  const int ty1 = y1 < r->height ? (int)(y1 / r->tile) : tiles_y - 1;
+  for (int ty = ty0; ty <= ty1; ++ty)
+    for (int tx = tx0; tx <= tx1; ++tx)
+      if (r->open_tiles[ty * tiles_x + tx])
+        return 1;
+  return 0;
+}
+
+int pbvr_region_points_elsewhere(const pbvr_screen_region* r, const double (*v)[3], int n)
+{
+  double x0 = INFINITY, x1 = -INFINITY, y0 = INFINITY, y1 = -INFINITY, w_min = INFINITY;
+  for (int k = 0; k < n; ++k)
+  {
+    const double* m = r->mcdc;
+    const double w = m[12] * v[k][0] + m[13] * v[k][1] + m[14] * v[k][2] + m[15];
+    if (!(w > 0.0))
+      return 0;
+    const double x = (m[0] * v[k][0] + m[1] * v[k][1] + m[2] * v[k][2] + m[3]) / w;
+    const double y = (m[4] * v[k][0] + m[5] * v[k][1] + m[6] * v[k][2] + m[7]) / w;
+    x0 = fmin(x0, x), x1 = fmax(x1, x), y0 = fmin(y0, y), y1 = fmax(y1, y), w_min = fmin(w_min, w);
+  }
+  /* Clip to pixels, widened by half the largest side and a pixel. */
+  const double hw = 0.5 * r->width, hh = 0.5 * r->height;
+  const double reach = 0.5 * r->side_at_unit_w / w_min + 1.0;
+  return !open_tile_in(r, (x0 + 1.0) * hw - reach, (x1 + 1.0) * hw + reach, (y0 + 1.0) * hh - reach,
+    (y1 + 1.0) * hh + reach);
+}
+
+int pbvr_region_box_elsewhere(const pbvr_screen_region* r, const double box[6])
+{
+  double corners[8][3];
+  for (int k = 0; k < 8; ++k)
+  {
+    corners[k][0] = box[(k & 1) ? 3 : 0];
+    corners[k][1] = box[(k & 2) ? 4 : 1];
+    corners[k][2] = box[(k & 4) ? 5 : 2];
+  }
+  return pbvr_region_points_elsewhere(r, (const double(*)[3])corners, 8);
+}

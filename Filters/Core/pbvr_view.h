@@ -46,6 +46,27 @@ int pbvr_planes_box_inside(const double* planes, int count, const double box[6])
 /* The camera's pixel sizes as a sizing (levels left to pbvr_sizing_fit). */
 int pbvr_camera_sizing(const pbvr_camera* camera, pbvr_sizing* sizing);
 
+/* A part of the picture, for passes drawn there alone (region by region):
+ * the tiles of a width x height picture that are still open, and how the
+ * mesh's points land on it. */
+typedef struct pbvr_screen_region
+{
+  double mcdc[16];       /* model to clip coordinates, row-major, acting on columns */
+  int width, height;     /* pixels */
+  int tile;              /* pixels a side of a tile (the last column and row cut at the edge) */
+  const unsigned char* open_tiles; /* ceil(width / tile) x ceil(height / tile) flags, rows from
+                                      the bottom of the picture */
+  double side_at_unit_w; /* the particles' largest side in pixels, times their w_clip */
+} pbvr_screen_region;
+
+/* 1 when no particle inside the hull of the n points (or inside the box)
+ * can touch an open tile: the points (the box's corners) are projected,
+ * their pixels' rectangle is widened by the largest particle side there
+ * (at the nearest point's w_clip) plus a pixel, and no open tile meets it;
+ * 0 when one does, or when a point lies at or behind the eye's plane. */
+int pbvr_region_points_elsewhere(const pbvr_screen_region* r, const double (*v)[3], int n);
+int pbvr_region_box_elsewhere(const pbvr_screen_region* r, const double box[6]);
+
 /* How particles sampled for one view look in another. */
 typedef struct pbvr_view_check
 {

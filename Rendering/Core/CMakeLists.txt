@@ -1,6 +1,7 @@
 # The CPU splatting core of the particle mapper, and the per-pass depth
 # compositing of several ranks' passes: no VTK types.
 add_library(pbvr_splat STATIC pbvr_splat.c pbvr_splat_project.c pbvr_splat_depth.c pbvr_splat_sums.c pbvr_splat_noise.c
+  pbvr_splat_region.c
   pbvr_composite.c)
 target_include_directories(pbvr_splat PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(pbvr_splat PUBLIC OpenMP::OpenMP_C m)

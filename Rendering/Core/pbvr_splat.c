@@ -30,6 +30,7 @@ static void set_frame(frame* f, const pbvr_splat_view* view, float* lut)
   f->ambient = view->ambient;
   f->diffuse = view->diffuse;
   f->scene = view->scene_depth;
+  f->open = view->open;
   f->lut = lut;
   f->lut_size = view->lut_size;
   f->lut_log = view->lut_log;

@@ -79,6 +79,8 @@ typedef struct pbvr_splat_view
   float ambient, diffuse;
   int max_side;                /* the largest square side (OpenGL's point size range) */
   const float* scene_depth;    /* w x h window depths in [0, 1], or NULL */
+  const unsigned char* open;   /* w x h: 0 where no pass keeps a particle (the parts of a
+                                  picture already finished, pbvr_splat_open_tiles), or NULL */
   const unsigned char* lut;    /* lut_size RGBA entries, or NULL */
   int lut_size;
   double lut_range[2];         /* log10 of the table's range with lut_log */
@@ -131,16 +133,35 @@ double pbvr_splat_pixel_error(const uint64_t* e, float scene_grey, int R);
 
 /* The noise left in a frame of R passes: the `percentile` (0 .. 1) of the
  * covered pixels' (at least one hit) standard errors, in 8-bit levels;
- * scene_grey w h greys of the scene behind (NULL: black). *covered: how
- * many pixels were covered. -1 for R < 2 or when memory ran out. */
-double pbvr_splat_noise(const uint64_t* exact, const float* scene_grey, size_t pixels, int R,
-  double percentile, size_t* covered);
+ * scene_grey w h greys of the scene behind (NULL: black); passes_at each
+ * pixel's passes where parts of the frame stopped sooner (NULL: R at every
+ * pixel). *covered: how many pixels were covered. -1 for R < 2 or when
+ * memory ran out. */
+double pbvr_splat_noise(const uint64_t* exact, const float* scene_grey, const int32_t* passes_at,
+  size_t pixels, int R, double percentile, size_t* covered);
 
 /* The covered pixels' standard errors (pbvr_splat_pixel_error) into
  * errors (room for `pixels`), those where shown[q] is not 0 (shown NULL:
- * all); returns how many. */
+ * all), with each pixel's passes (passes_at as above); returns how many. */
 size_t pbvr_splat_pixel_errors(const uint64_t* exact, const float* scene_grey,
-  const unsigned char* shown, size_t pixels, int R, double* errors);
+  const int32_t* passes_at, const unsigned char* shown, size_t pixels, int R, double* errors);
+
+/* Region by region: a frame of w x h pixels in tiles of tile x tile (the
+ * last column and row of tiles cut at its edge), tiles_x = ceil(w / tile)
+ * by tiles_y. pbvr_splat_noisy_tiles marks (noisy[t] = 1) each tile holding
+ * a pixel that is open (open NULL: every pixel), shown (shown NULL: every
+ * pixel) and covered, whose standard error after R passes is above
+ * `target`; it leaves the other flags as they are, so that several ranks'
+ * marks can be joined. pbvr_splat_close_tiles then closes each open tile
+ * with no noisy tile in the 3 x 3 tiles around it (a tile's particles
+ * reach past it, and a pixel not covered yet may be) and sets open (w h
+ * pixel flags) from the tiles; a closed tile is never opened again.
+ * Returns the tiles left open. */
+void pbvr_splat_noisy_tiles(const uint64_t* exact, const float* scene_grey,
+  const unsigned char* open, const unsigned char* shown, int w, int h, int tile, int R,
+  double target, unsigned char* noisy);
+size_t pbvr_splat_close_tiles(
+  const unsigned char* noisy, int w, int h, int tile, unsigned char* open_tiles, unsigned char* open);
 
 /* The `percentile` (0 .. 1) of n values, sorting them: the ceil(p n)-th
  * smallest (the smallest for p = 0); 0 for n = 0. */

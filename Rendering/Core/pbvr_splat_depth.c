@@ -2,7 +2,7 @@
  * keep the key (window depth above drawing order) of the nearest particle,
  * the first drawn on a tie, as OpenGL's test LESS against a depth cleared
  * to 1 keeps it, and only where the particle is nearer than the scene's
- * depth; the pixels a pass touched are listed, so that only they are
+ * depth and the pixel is open; the pixels a pass touched are listed, so that only they are
  * summed and cleared. With fewer passes than threads, the threads' shares
  * of a pass are merged by their keys. */
 #include "pbvr_splat_internal.h"
@@ -40,6 +40,7 @@ int64_t pbvr_splat_draw(const frame* f, const pbvr_splat_block* b, int64_t first
 {
   uint64_t* key = im->key;
   const float* scene = f->scene;
+  const unsigned char* open = f->open;
   batch bt;
   for (int64_t base = first; base < last; base += BATCH)
   {
@@ -52,7 +53,7 @@ int64_t pbvr_splat_draw(const frame* f, const pbvr_splat_block* b, int64_t first
       const float zw = bt.z[k];
       const uint64_t kz = ((uint64_t)pbvr_float_bits(zw) << 32) | (ordinal + (uint32_t)(base - first + k));
       const int x0 = bt.x0[k], y0 = bt.y0[k], x1 = bt.x1[k], y1 = bt.y1[k];
-      if (x1 - x0 == 1 && y1 - y0 == 1 && !scene)
+      if (x1 - x0 == 1 && y1 - y0 == 1 && !scene && !open)
       {
         /* The common square of one pixel, without branches. */
         const int q = y0 * f->w + x0;
@@ -69,7 +70,7 @@ int64_t pbvr_splat_draw(const frame* f, const pbvr_splat_block* b, int64_t first
         for (int q = row + x0; q < row + x1; q++)
         {
           const uint64_t old = key[q];
-          const int win = (kz < old) & (!scene || zw < scene[q]);
+          const int win = (kz < old) & (!scene || zw < scene[q]) & (!open || open[q]);
           im->touched[touched] = q;
           touched += win & (old == CLEARED);
           key[q] = win ? kz : old;

@@ -68,6 +68,7 @@ typedef struct frame
   int parallel, shading;
   float ambient, diffuse;
   const float* scene;
+  const unsigned char* open;
   const float* lut;  /* 3 floats an entry */
   int lut_size;
   float lut_lo, lut_scale;

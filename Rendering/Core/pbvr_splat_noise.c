@@ -28,14 +28,15 @@ double pbvr_splat_pixel_error(const uint64_t* e, float scene_grey, int R)
 }
 
 size_t pbvr_splat_pixel_errors(const uint64_t* exact, const float* scene_grey,
-  const unsigned char* shown, size_t pixels, int R, double* errors)
+  const int32_t* passes_at, const unsigned char* shown, size_t pixels, int R, double* errors)
 {
   size_t n = 0;
   for (size_t q = 0; q < pixels; q++)
   {
     const uint64_t* e = exact + PBVR_SPLAT_EXACT * q;
     if (e[3] > 0 && (!shown || shown[q]))
-      errors[n++] = pbvr_splat_pixel_error(e, scene_grey ? scene_grey[q] : 0.0f, R);
+      errors[n++] =
+        pbvr_splat_pixel_error(e, scene_grey ? scene_grey[q] : 0.0f, passes_at ? passes_at[q] : R);
   }
   return n;
 }
@@ -49,8 +50,8 @@ double pbvr_splat_percentile(double* values, size_t n, double percentile)
   return values[k > 0 ? (k <= n ? k - 1 : n - 1) : 0];
 }
 
-double pbvr_splat_noise(const uint64_t* exact, const float* scene_grey, size_t pixels, int R,
-  double percentile, size_t* covered)
+double pbvr_splat_noise(const uint64_t* exact, const float* scene_grey, const int32_t* passes_at,
+  size_t pixels, int R, double percentile, size_t* covered)
 {
   *covered = 0;
   if (R < 2 || pixels == 0)
@@ -58,7 +59,7 @@ double pbvr_splat_noise(const uint64_t* exact, const float* scene_grey, size_t p
   double* errors = malloc(pixels * sizeof *errors);
   if (!errors)
     return -1.0;
-  *covered = pbvr_splat_pixel_errors(exact, scene_grey, NULL, pixels, R, errors);
+  *covered = pbvr_splat_pixel_errors(exact, scene_grey, passes_at, NULL, pixels, R, errors);
   const double result = pbvr_splat_percentile(errors, *covered, percentile);
   free(errors);
   return result;

@@ -208,6 +208,10 @@ public:
   vtkGetMacro(Refine, bool);
   void SetNoiseTarget(double);
   vtkGetMacro(NoiseTarget, double);
+  /// On the CPU path, the parts of the picture already finished take no
+  /// further passes (vtkPBVRParticleMapper::SetRefineByRegion; default on).
+  vtkSetMacro(RefineByRegion, bool);
+  vtkGetMacro(RefineByRegion, bool);
   /// The last frame's passes, the noise left in it (-1: not estimated) and
   /// whether it goes on refining.
   int GetDrawnPasses();
@@ -288,6 +292,7 @@ private:
   static void OnRefineTimer(vtkObject*, unsigned long, void* self, void* data);
   bool Refine = true;
   double NoiseTarget = 4.0;
+  bool RefineByRegion = true;
   int RefineTimer = 0;
   unsigned long TimerObserver = 0;
   vtkObject* TimerInteractor = nullptr; /* the interactor observed (not owned) */

@@ -35,8 +35,9 @@ constexpr unsigned long KeptStepPauseMs = 400;
  * mapper calls it on every rank, for every chunk). */
 void vtkPBVRRepresentation::SetUpRefinement()
 {
-  this->Mapper->SetPassSource([this](int first, int count) -> vtkSmartPointer<vtkDataObject> {
-    vtkSmartPointer<vtkDataObject> passes = this->Sampler->SamplePasses(first, count);
+  this->Mapper->SetPassSource([this](int first, int count,
+                                 const pbvr_screen_region* region) -> vtkSmartPointer<vtkDataObject> {
+    vtkSmartPointer<vtkDataObject> passes = this->Sampler->SamplePasses(first, count, region);
     if (!this->Gathered)
       return passes;
     vtkMultiProcessController* c = vtkMultiProcessController::GetGlobalController();
@@ -96,6 +97,7 @@ void vtkPBVRRepresentation::StepRefinement(vtkPVRenderView* view)
   const bool refine = this->Refine && !this->StepFromCache;
   this->Mapper->SetMaximumPasses(refine ? this->Sampler->GetRepeatLevel() : 0);
   this->Mapper->SetNoiseTarget(this->NoiseTarget);
+  this->Mapper->SetRefineByRegion(this->RefineByRegion);
   this->Mapper->SetRefinementSeconds(GUIInteractor(view) ? StepSeconds : 0.0);
 }
 

@@ -27,7 +27,8 @@ set(pbvr_core_tests
   test_carried
   test_hash
   test_index_update
-  test_hierarchy)
+  test_hierarchy
+  test_region)
 
 # Which tests need the synthetic meshes.
 set(pbvr_synthetic_tests
@@ -42,7 +43,8 @@ set(pbvr_synthetic_tests
   test_smooth_normals
   test_carried
   test_index_update
-  test_hierarchy)
+  test_hierarchy
+  test_region)
 
 foreach(name IN LISTS pbvr_core_tests)
   add_executable(${name} ${name}.c)
@@ -57,29 +59,16 @@ foreach(name IN LISTS pbvr_core_tests)
   set_tests_properties(core.${name} PROPERTIES TIMEOUT ${pbvr_core_timeout} LABELS core)
 endforeach()
 
-# The CPU splatting core of the particle mapper (Rendering/Core/pbvr_splat).
-add_executable(test_splat test_splat.c)
-target_link_libraries(test_splat PRIVATE pbvr_splat)
-if(CMAKE_C_COMPILER_ID MATCHES "GNU|Clang")
-  target_compile_options(test_splat PRIVATE -Wall -Wextra -Wshadow -Wno-unused-function)
-endif()
-add_test(NAME core.test_splat COMMAND test_splat)
-set_tests_properties(core.test_splat PROPERTIES TIMEOUT ${pbvr_core_timeout} LABELS core)
-
-# The noise left in a frame against the spread over independent frames.
-add_executable(test_splat_noise test_splat_noise.c)
-target_link_libraries(test_splat_noise PRIVATE pbvr_splat)
-if(CMAKE_C_COMPILER_ID MATCHES "GNU|Clang")
-  target_compile_options(test_splat_noise PRIVATE -Wall -Wextra -Wshadow -Wno-unused-function)
-endif()
-add_test(NAME core.test_splat_noise COMMAND test_splat_noise)
-set_tests_properties(core.test_splat_noise PROPERTIES TIMEOUT ${pbvr_core_timeout} LABELS core)
-
-# Per-pass depth compositing of several ranks' pass images (Rendering/Core/pbvr_composite).
-add_executable(test_composite test_composite.c)
-target_link_libraries(test_composite PRIVATE pbvr_splat)
-if(CMAKE_C_COMPILER_ID MATCHES "GNU|Clang")
-  target_compile_options(test_composite PRIVATE -Wall -Wextra -Wshadow -Wno-unused-function)
-endif()
-add_test(NAME core.test_composite COMMAND test_composite)
-set_tests_properties(core.test_composite PROPERTIES TIMEOUT ${pbvr_core_timeout} LABELS core)
+# The CPU splatting core of the particle mapper (Rendering/Core/pbvr_splat):
+# the splat itself, the noise left in a frame against the spread over
+# independent frames, the passes drawn for a part of a frame, and per-pass
+# depth compositing of several ranks' pass images (pbvr_composite).
+foreach(name IN ITEMS test_splat test_splat_noise test_splat_region test_composite)
+  add_executable(${name} ${name}.c)
+  target_link_libraries(${name} PRIVATE pbvr_splat)
+  if(CMAKE_C_COMPILER_ID MATCHES "GNU|Clang")
+    target_compile_options(${name} PRIVATE -Wall -Wextra -Wshadow -Wno-unused-function)
+  endif()
+  add_test(NAME core.${name} COMMAND ${name})
+  set_tests_properties(core.${name} PROPERTIES TIMEOUT ${pbvr_core_timeout} LABELS core)
+endforeach()

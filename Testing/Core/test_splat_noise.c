@@ -97,11 +97,11 @@ int main(void)
     if (frame == 0)
     {
       size_t c2 = 0;
-      CHECK_DBL(pbvr_splat_noise(exact, scene, P, 1, 0.5, &c2), -1.0);
+      CHECK_DBL(pbvr_splat_noise(exact, scene, NULL, P, 1, 0.5, &c2), -1.0);
       qsort(errors, covered, sizeof(double), compare);
-      CHECK_DBL(pbvr_splat_noise(exact, scene, P, R, 1.0, &c2), errors[covered - 1]);
+      CHECK_DBL(pbvr_splat_noise(exact, scene, NULL, P, R, 1.0, &c2), errors[covered - 1]);
       CHECK_INT(c2, covered);
-      CHECK_DBL(pbvr_splat_noise(exact, scene, P, R, 0.5, &c2), errors[(covered + 1) / 2 - 1]);
+      CHECK_DBL(pbvr_splat_noise(exact, scene, NULL, P, R, 0.5, &c2), errors[(covered + 1) / 2 - 1]);
       CHECK(covered > P / 2);
       /* The errors of the pixels shown (every other one: a rank's share),
        * and their percentile, as the ranks gather them. */
@@ -113,7 +113,7 @@ int main(void)
         shown[q] = (unsigned char)(q % 2);
         want += shown[q] && exact[PBVR_SPLAT_EXACT * q + 3] > 0;
       }
-      const size_t got = pbvr_splat_pixel_errors(exact, scene, shown, P, R, some);
+      const size_t got = pbvr_splat_pixel_errors(exact, scene, NULL, shown, P, R, some);
       CHECK(got == want && got > 0);
       for (size_t i = 0, q = 0; q < P; q++)
         if (shown[q] && exact[PBVR_SPLAT_EXACT * q + 3] > 0)

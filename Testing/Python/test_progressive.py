@@ -13,6 +13,12 @@ default; the OpenGL path sums in float on the GPU), 128 x 128:
   - with the default Noise Target the passes stop where the noise left is
     at most the target (or at RepeatLevel), and the noise falls with the
     passes;
+  - region by region (Refine By Region, on by default; the CPU path
+    alone): to Noise Target 3 both with it and without it reach the
+    target; with it, the frame draws at most 0.8 times the particles of the
+    frame without it, and the two pictures are within the noise of each
+    other (RMSE at most 0.012, 3 levels, over the pixels); on the OpenGL
+    path it changes nothing (the same passes, the same picture);
   - memory does not grow with R: RepeatLevel 4096 (1024 on the OpenGL
     path) drawn progressively holds at most 200 MiB more than RepeatLevel
     24 did (a chunk of passes; kept, the 4096 passes would take 2 GiB).
@@ -139,9 +145,30 @@ display.RepeatLevel = 1024
 display.NoiseTarget = 3.0
 Render(view)
 drawn, noise = info(display, "DrawnPasses"), info(display, "NoiseLeft")
+particles_by_region = info(display, "LastParticleCount")
 check(16 <= drawn and (noise <= 3.0 or drawn == 1024),
       "Noise Target 3: %d passes drawn, noise left %.2f levels" % (drawn, noise))
 check(noise < noise24, "the noise falls with the passes (%.2f at 24, %.2f at %d)" % (noise24, noise, drawn))
+by_region = shot(view, "by-region")
+
+# Every pass everywhere, the same target.
+display.RefineByRegion = 0
+Render(view)
+drawn_all, noise_all = info(display, "DrawnPasses"), info(display, "NoiseLeft")
+particles_all = info(display, "LastParticleCount")
+everywhere = shot(view, "everywhere")
+check(16 <= drawn_all and (noise_all <= 3.0 or drawn_all == 1024),
+      "Refine By Region off: %d passes drawn, noise left %.2f levels" % (drawn_all, noise_all))
+rmse = float(np.sqrt((((by_region - everywhere) / 255.0) ** 2).mean()))
+if PATH == "CPU":
+    check(particles_by_region <= 0.8 * particles_all,
+          "by region: %.0f particles drawn, against %.0f without (%.2f)"
+          % (particles_by_region, particles_all, particles_by_region / particles_all))
+    check(rmse <= 0.012, "by region and everywhere within the noise: RMSE %.4f" % rmse)
+else:
+    check(rmse == 0.0 and drawn_all == drawn, "OpenGL path: the same picture without it (RMSE %.4f, %d and %d passes)"
+          % (rmse, drawn, drawn_all))
+display.RefineByRegion = 1
 
 # Memory does not grow with R.
 most = 4096 if PATH == "CPU" else 1024  # llvmpipe's OpenGL: slower passes
