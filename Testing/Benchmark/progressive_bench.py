@@ -15,12 +15,14 @@ at its middle, unit distance D / 64 (D the bounds' diagonal), no shading.
     noise targets 16, 8, 6, 4 (the default), 3 and 2 levels in turn
     (PBVR_BENCH_TARGETS, e.g. "16,8,6,4") (each
     Render goes on from the last): time since Show, passes, noise left,
-    memory (VmRSS).
+    memory (VmRSS); by region (Refine By Region, the default) and then,
+    from a Show of its own, with every pass everywhere ("PBVR progressive
+    everywhere"; PBVR_BENCH_EVERYWHERE=0 leaves it out).
   - PBVR with every pass kept and sampled at once, R = 144 (PBVR_BENCH_KEPT;
     0 leaves it out), no budget.
   - PBVR's reference: RepeatLevel REF (1024; PBVR_BENCH_REF sets it)
     passes of seed 2 (independent of the others' seed 1), drawn
-    progressively to the end.
+    progressively to the end, every pass everywhere.
 Each picture's RMSE (0 .. 1 a channel, over all pixels) against Bunyk's
 and against PBVR's reference. The pictures are written to OUT_DIR.
 Columns: case,method,seconds,passes,noise,rmse_bunyk,rmse_reference,rss_mib
@@ -37,6 +39,7 @@ from vtkmodules.vtkIOImage import vtkPNGReader
 REF = int(os.environ.get("PBVR_BENCH_REF", "1024"))
 TARGETS = [float(t) for t in os.environ.get("PBVR_BENCH_TARGETS", "16,8,6,4,3,2").split(",")]
 KEPT = int(os.environ.get("PBVR_BENCH_KEPT", "144"))
+EVERYWHERE = os.environ.get("PBVR_BENCH_EVERYWHERE", "1") != "0"
 SIZE = 512
 
 
@@ -115,23 +118,28 @@ def main(plugin, out, cases):
             Hide(source, view)
         bunyk = volume["Bunyk ray cast"][1]
         rows = [(mapper, seconds, 0, -1, pic, rss_mib()) for mapper, (seconds, pic) in volume.items()]
-        # The timeline, from a Show of its own (the mesh converted in it).
-        t0 = time.time()
-        d = show(source, view, array, lut, pwf, rng, diagonal, "PBVR")
-        d.Shading = 0
-        d.RepeatLevel = 1024
-        d.Refine = 0
-        Render(view)
-        seconds = time.time() - t0
-        rows.append(("PBVR first picture", seconds, info(d, "DrawnPasses"), -1,
-                     picture(view, "%s/%s-pbvr-first.png" % (out, name)), rss_mib()))
-        d.Refine = 1
-        for target in TARGETS:
-            d.NoiseTarget = target
+        # The timelines, each from a Show of its own (the mesh converted in it).
+        for by_region in (1, 0) if EVERYWHERE else (1,):
+            suffix = "" if by_region else " everywhere"
+            tag = "" if by_region else "-everywhere"
+            Hide(source, view)
+            t0 = time.time()
+            d = show(source, view, array, lut, pwf, rng, diagonal, "PBVR")
+            d.Shading = 0
+            d.RepeatLevel = 1024
+            d.RefineByRegion = by_region
+            d.Refine = 0
             Render(view)
             seconds = time.time() - t0
-            rows.append(("PBVR progressive", seconds, info(d, "DrawnPasses"), info(d, "NoiseLeft"),
-                         picture(view, "%s/%s-pbvr-noise%g.png" % (out, name, target)), rss_mib()))
+            rows.append(("PBVR first picture" + suffix, seconds, info(d, "DrawnPasses"), -1,
+                         picture(view, "%s/%s-pbvr-first%s.png" % (out, name, tag)), rss_mib()))
+            d.Refine = 1
+            for target in TARGETS:
+                d.NoiseTarget = target
+                Render(view)
+                seconds = time.time() - t0
+                rows.append(("PBVR progressive" + suffix, seconds, info(d, "DrawnPasses"), info(d, "NoiseLeft"),
+                             picture(view, "%s/%s-pbvr-noise%g%s.png" % (out, name, target, tag)), rss_mib()))
         if KEPT > 0:
             # Every pass kept and sampled at once, R = KEPT, no budget (the
             # accurate picture without progressive passes), from a Show of its own.
@@ -147,6 +155,7 @@ def main(plugin, out, cases):
         # The reference: REF passes of another seed (its noise independent of
         # the pictures measured against it), drawn progressively.
         d.ParticleBudget = 4000000
+        d.RefineByRegion = 0
         d.Seed = 2
         d.RepeatLevel = REF
         d.NoiseTarget = 0

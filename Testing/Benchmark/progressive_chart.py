@@ -20,12 +20,15 @@ for k, case in enumerate(cases):
     for j, (column, title) in enumerate((("rmse_reference", "against PBVR's reference"),
                                          ("rmse_bunyk", "against Bunyk's ray cast"))):
         ax = axes[j][k]
-        line = [r for r in mine if r["method"] in ("PBVR first picture", "PBVR progressive")]
-        ax.plot([float(r["seconds"]) for r in line], [float(r[column]) for r in line], "o-",
-                label="PBVR progressive")
-        for r in line:
-            ax.annotate(r["passes"], (float(r["seconds"]), float(r[column])), fontsize=7,
-                        textcoords="offset points", xytext=(3, 3))
+        for suffix, label in (("", "PBVR progressive (by region)"), (" everywhere", "PBVR progressive, every pass everywhere")):
+            line = [r for r in mine if r["method"] in ("PBVR first picture" + suffix, "PBVR progressive" + suffix)]
+            if not line:
+                continue
+            ax.plot([float(r["seconds"]) for r in line], [float(r[column]) for r in line],
+                    "o-" if not suffix else "o--", label=label)
+            for r in line:
+                ax.annotate(r["passes"], (float(r["seconds"]), float(r[column])), fontsize=7,
+                            textcoords="offset points", xytext=(3, 3))
         for r in mine:
             if r["method"] in ("Bunyk ray cast", "Projected tetra", "Resample To Image", "PBVR R = 144 kept"):
                 ax.plot(float(r["seconds"]), float(r[column]), "s", label=r["method"])

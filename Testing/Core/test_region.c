@@ -159,6 +159,7 @@ int main(void)
   pbvr_particles_free(&again);
   pbvr_particles_free(&ignored);
   free(n);
+  pbvr_density_free(&table);
   pbvr_mesh_index_free(&index);
   pbvr_synthetic_free(&syn);
   PBVR_TEST_END();
