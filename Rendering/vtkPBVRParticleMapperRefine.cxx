@@ -179,9 +179,10 @@ void vtkPBVRParticleMapper::UpdateNoise(vtkOpenGLRenderWindow* win, const Frame&
     this->NarrowRegion(f);
 }
 
-/* Region by region: the tiles with no noisy pixel around them closed (the
- * noisy ones of every rank's shown pixels joined), their pixels' passes
- * frozen, and the region the source samples for. */
+/* Region by region: the tiles open where a noisy pixel is around them (the
+ * noisy ones of every rank's shown pixels joined; a tile closed opens again
+ * when its pixels are above a lower target), and the region the source
+ * samples for. */
 void vtkPBVRParticleMapper::NarrowRegion(const Frame& f)
 {
   Internals& I = *this->Impl;
@@ -202,7 +203,7 @@ void vtkPBVRParticleMapper::NarrowRegion(const Frame& f)
     for (size_t q = 0; q < pixels; q++)
       shown[q] = I.Ranks.Frame->Shows(q) ? 1 : 0;
   }
-  pbvr_splat_noisy_tiles(P.Exact.data(), P.SceneGrey.data(), P.Open.data(),
+  pbvr_splat_noisy_tiles(P.Exact.data(), P.SceneGrey.data(), P.PixelPasses.data(),
     shown.empty() ? nullptr : shown.data(), w, h, tile, P.Passes, this->NoiseTarget, noisy.data());
   if (I.Ranks.Frame)
   {
@@ -211,7 +212,7 @@ void vtkPBVRParticleMapper::NarrowRegion(const Frame& f)
       noisy.data(), all.data(), static_cast<vtkIdType>(tiles), vtkCommunicator::MAX_OP);
     noisy.swap(all);
   }
-  pbvr_splat_close_tiles(noisy.data(), w, h, tile, P.OpenTiles.data(), P.Open.data());
+  pbvr_splat_open_tiles(noisy.data(), w, h, tile, P.OpenTiles.data(), P.Open.data());
   P.View.open = P.Open.data();
   P.Region.width = w;
   P.Region.height = h;

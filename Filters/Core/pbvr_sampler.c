@@ -380,6 +380,8 @@ static int count_chunk(const run_context* ctx, size_t c0, size_t n, scratch* s, 
         if (a->n)
           a->n[c] = NAN; /* not known: a later run counts it anew */
       }
+      else if (ctx->region && pbvr_cell_elsewhere(ctx, c))
+        sum->elsewhere += 1;
       else
       {
         int err = count_cell(ctx, c, key, s, sum, h, a, o);
@@ -498,7 +500,7 @@ static void context_init(run_context* ctx, const pbvr_mesh* mesh, const pbvr_den
     ctx->inv_width = 1.0 / (table->range_max - table->range_min);
   pbvr_classify_init(ctx);
   ctx->viewed = p->view_planes && p->view_plane_count > 0;
-  ctx->region = p->cell_n_known ? p->region : NULL;
+  ctx->region = p->cell_n_known || !p->cell_n ? p->region : NULL; /* no n left unwritten */
   ctx->independent = !pbvr_cell_method(p->method)->shared;
   ctx->thin_table = NULL;
   ctx->thin_below = pbvr_thin_limit(p->repeat_level);

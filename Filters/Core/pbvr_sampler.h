@@ -83,11 +83,12 @@ typedef struct pbvr_params
    * particles it makes without planes. NULL (the default): every cell. */
   const double* view_planes;
   int view_plane_count;
-  /* With cell_n_known (ignored otherwise): NULL (the default), or the part
-   * of the picture that this run's passes are drawn for (pbvr_view.h): a
-   * cell whose particles cannot touch one of its open tiles is skipped,
-   * its n left as it is (stats.cells_elsewhere; a chunk of the index by its
-   * box). Every other cell makes the particles it makes without it. */
+  /* NULL (the default), or the part of the picture that this run's passes
+   * are drawn for (pbvr_view.h): a cell whose particles cannot touch one of
+   * its open tiles is skipped, its n left as it is (stats.cells_elsewhere;
+   * a chunk of the index by its box). Every other cell makes the particles
+   * it makes without it. Ignored by a run that writes cell_n (cell_n
+   * without cell_n_known), which must write every cell's. */
   const struct pbvr_screen_region* region;
   /* NULL (the default): every particle of side l. Otherwise sizing per
    * cell (pbvr_sizing.h); in pass order, the output is by level, then pass:

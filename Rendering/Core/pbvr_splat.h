@@ -149,18 +149,17 @@ size_t pbvr_splat_pixel_errors(const uint64_t* exact, const float* scene_grey,
 /* Region by region: a frame of w x h pixels in tiles of tile x tile (the
  * last column and row of tiles cut at its edge), tiles_x = ceil(w / tile)
  * by tiles_y. pbvr_splat_noisy_tiles marks (noisy[t] = 1) each tile holding
- * a pixel that is open (open NULL: every pixel), shown (shown NULL: every
- * pixel) and covered, whose standard error after R passes is above
- * `target`; it leaves the other flags as they are, so that several ranks'
- * marks can be joined. pbvr_splat_close_tiles then closes each open tile
- * with no noisy tile in the 3 x 3 tiles around it (a tile's particles
- * reach past it, and a pixel not covered yet may be) and sets open (w h
- * pixel flags) from the tiles; a closed tile is never opened again.
- * Returns the tiles left open. */
+ * a pixel, shown (shown NULL: every pixel) and covered, whose standard
+ * error after its passes (passes_at as above) is above `target`; it leaves
+ * the other flags as they are, so that several ranks' marks can be
+ * joined. pbvr_splat_open_tiles then opens exactly the tiles with a noisy
+ * tile in the 3 x 3 tiles around them (a tile's particles reach past it,
+ * and a pixel not covered yet may be) and sets open (w h pixel flags) from
+ * them. Returns the tiles open. */
 void pbvr_splat_noisy_tiles(const uint64_t* exact, const float* scene_grey,
-  const unsigned char* open, const unsigned char* shown, int w, int h, int tile, int R,
+  const int32_t* passes_at, const unsigned char* shown, int w, int h, int tile, int R,
   double target, unsigned char* noisy);
-size_t pbvr_splat_close_tiles(
+size_t pbvr_splat_open_tiles(
   const unsigned char* noisy, int w, int h, int tile, unsigned char* open_tiles, unsigned char* open);
 
 /* The `percentile` (0 .. 1) of n values, sorting them: the ceil(p n)-th

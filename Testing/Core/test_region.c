@@ -13,8 +13,9 @@
  *   reach the open tiles; it holds fewer particles (the check can fail);
  * - with the mesh's index (chunks skipped by their boxes) the same
  *   particles, byte for byte;
- * - without cell_n_known the region is ignored: the particles of the run
- *   without it.
+ * - a run that writes each cell's n (cell_n without cell_n_known) ignores
+ *   the region: the particles of the run without it; a run without cell_n
+ *   (integrating every cell) skips the same cells: the region's particles.
  */
 #include "pbvr_density.h"
 #include "pbvr_error.h"
@@ -152,6 +153,12 @@ int main(void)
   CHECK_INT((int)s.cells_elsewhere, 0);
   CHECK_INT((int)ignored.count, (int)whole.count);
   CHECK(memcmp(ignored.xyz, whole.xyz, sizeof(float) * 3 * whole.count) == 0);
+  pbvr_particles_free(&again);
+  p.cell_n = NULL;
+  CHECK_INT(pbvr_sample(&mesh, &table, &p, &again, &s), PBVR_OK);
+  CHECK(s.cells_elsewhere > 0);
+  CHECK_INT((int)again.count, (int)part.count);
+  CHECK(memcmp(again.xyz, part.xyz, sizeof(float) * 3 * part.count) == 0);
 
   pbvr_particles_free(&first);
   pbvr_particles_free(&whole);

@@ -1,18 +1,18 @@
 /* Passes drawn for a part of a frame (pbvr_splat.h: view.open,
- * pbvr_splat_noisy_tiles, pbvr_splat_close_tiles, passes_at), on a 48 x 40
+ * pbvr_splat_noisy_tiles, pbvr_splat_open_tiles, passes_at), on a 48 x 40
  * view in tiles of 8 (6 x 5 tiles), R = 32 passes of 500 random particles
  * each over a scene of grey 0.25, the particles denser and darker on the
  * left, so that the left's pixels are noisier:
  *
  * - after K = 16 passes, the tiles with a pixel above the target are
  *   marked noisy (the target: the 99th percentile of the errors) exactly where a pixel's pbvr_splat_pixel_error says so,
- *   and a tile stays open exactly where a noisy tile lies in the 3 x 3
- *   around it (both kinds of tile occur); a closed tile is not opened
- *   again;
+ *   and a tile is open exactly where a noisy tile lies in the 3 x 3
+ *   around it (both kinds of tile occur), whether it was open or closed;
  * - passes K .. R - 1 drawn with the open pixels add to the sums of the
  *   open pixels only: there the sums are, integer for integer, those of
  *   the R passes drawn at once, elsewhere those of the K passes;
  * - the noise with each pixel's passes (passes_at) is the percentile of
+ *   each pixel's error at its own passes, and the noisy tiles are marked by
  *   each pixel's error at its own passes;
  * - several ranks' marks joined: a tile marked by either half of the shown
  *   pixels is marked as by all of them.
@@ -114,19 +114,19 @@ int main(void)
   CHECK(memcmp(joined, noisy, sizeof noisy) == 0);
 
   unsigned char open_tiles[TX * TY], open[W * H];
-  memset(open_tiles, 1, sizeof open_tiles);
-  open_tiles[0] = 0; /* closed before: stays closed */
-  const size_t left = pbvr_splat_close_tiles(noisy, W, H, TILE, open_tiles, open);
+  for (int t = 0; t < TX * TY; t++)
+    open_tiles[t] = (unsigned char)(t % 2); /* open or closed before: the same after */
+  const size_t left = pbvr_splat_open_tiles(noisy, W, H, TILE, open_tiles, open);
   size_t opened = 0;
   for (int ty = 0; ty < TY; ty++)
     for (int tx = 0; tx < TX; tx++)
     {
       const int t = ty * TX + tx;
-      CHECK_INT(open_tiles[t], t != 0 && noisy_near(noisy, tx, ty));
+      CHECK_INT(open_tiles[t], noisy_near(noisy, tx, ty));
       opened += open_tiles[t];
     }
   CHECK_INT((int)left, (int)opened);
-  CHECK(left > 0 && left < TX * TY - 1);
+  CHECK(left > 0 && left < TX * TY);
   for (size_t q = 0; q < P; q++)
     CHECK_INT(open[q], open_tiles[(q / W / TILE) * TX + (q % W) / TILE]);
 
@@ -150,6 +150,13 @@ int main(void)
   size_t c2 = 0;
   CHECK_DBL(pbvr_splat_noise(part, scene, passes_at, P, R, 0.95, &c2), errors[(size_t)ceil(0.95 * c) - 1]);
   CHECK_INT((int)c2, (int)c);
+  unsigned char noisy2[TX * TY] = { 0 }, want2[TX * TY] = { 0 };
+  pbvr_splat_noisy_tiles(part, scene, passes_at, NULL, W, H, TILE, R, target, noisy2);
+  for (size_t q = 0; q < P; q++)
+    if (part[PBVR_SPLAT_EXACT * q + 3] > 0 &&
+      pbvr_splat_pixel_error(part + PBVR_SPLAT_EXACT * q, scene[q], passes_at[q]) > target)
+      want2[(q / W / TILE) * TX + (q % W) / TILE] = 1;
+  CHECK(memcmp(noisy2, want2, sizeof noisy2) == 0);
 
   pbvr_splat_workspace_free(ws);
   free(xyz);
