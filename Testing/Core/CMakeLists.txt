@@ -46,26 +46,22 @@ set(pbvr_synthetic_tests
   test_hierarchy
   test_region)
 
-foreach(name IN LISTS pbvr_core_tests)
-  add_executable(${name} ${name}.c)
-  target_link_libraries(${name} PRIVATE pbvr_core pbvr_reference)
-  if(name IN_LIST pbvr_synthetic_tests)
-    target_link_libraries(${name} PRIVATE pbvr_synthetic)
-  endif()
-  if(CMAKE_C_COMPILER_ID MATCHES "GNU|Clang")
-    target_compile_options(${name} PRIVATE -Wall -Wextra -Wshadow -Wno-unused-function)
-  endif()
-  add_test(NAME core.${name} COMMAND ${name})
-  set_tests_properties(core.${name} PROPERTIES TIMEOUT ${pbvr_core_timeout} LABELS core)
-endforeach()
-
 # The CPU splatting core of the particle mapper (Rendering/Core/pbvr_splat):
 # the splat itself, the noise left in a frame against the spread over
 # independent frames, the passes drawn for a part of a frame, and per-pass
 # depth compositing of several ranks' pass images (pbvr_composite).
-foreach(name IN ITEMS test_splat test_splat_noise test_splat_region test_composite)
+set(pbvr_splat_tests test_splat test_splat_noise test_splat_region test_composite)
+
+foreach(name IN LISTS pbvr_core_tests pbvr_splat_tests)
   add_executable(${name} ${name}.c)
-  target_link_libraries(${name} PRIVATE pbvr_splat)
+  if(name IN_LIST pbvr_splat_tests)
+    target_link_libraries(${name} PRIVATE pbvr_splat)
+  else()
+    target_link_libraries(${name} PRIVATE pbvr_core pbvr_reference)
+  endif()
+  if(name IN_LIST pbvr_synthetic_tests)
+    target_link_libraries(${name} PRIVATE pbvr_synthetic)
+  endif()
   if(CMAKE_C_COMPILER_ID MATCHES "GNU|Clang")
     target_compile_options(${name} PRIVATE -Wall -Wextra -Wshadow -Wno-unused-function)
   endif()

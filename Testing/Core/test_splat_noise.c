@@ -15,6 +15,7 @@
  */
 #include "pbvr_splat.h"
 #include "pbvr_test.h"
+#include "pbvr_test_splat.h"
 
 #include <math.h>
 #include <stdlib.h>
@@ -25,10 +26,7 @@ enum { W = 32, H = 32, R = 16, N = 600, F = 300 };
 static uint64_t state = 12345;
 static double uniform(void)
 {
-  uint64_t z = (state += UINT64_C(0x9E3779B97F4A7C15));
-  z = (z ^ (z >> 30)) * UINT64_C(0xBF58476D1CE4E5B9);
-  z = (z ^ (z >> 27)) * UINT64_C(0x94D049BB133111EB);
-  return (double)((z ^ (z >> 31)) >> 11) * 0x1.0p-53;
+  return pbvr_test_uniform(&state);
 }
 
 static int compare(const void* a, const void* b)
@@ -40,16 +38,7 @@ static int compare(const void* a, const void* b)
 int main(void)
 {
   pbvr_splat_view v;
-  memset(&v, 0, sizeof v);
-  v.width = W;
-  v.height = H;
-  for (int k = 0; k < 4; k++)
-    v.mcdc[5 * k] = v.mcvc[5 * k] = 1.0;
-  for (int k = 0; k < 3; k++)
-    v.normal_matrix[4 * k] = 1.0;
-  v.parallel = 1;
-  v.seed = 1;
-  v.max_side = 64;
+  pbvr_test_identity_view(&v, W, H, 1);
   const size_t P = (size_t)W * H;
   float* xyz = malloc(sizeof(float) * 3 * N * R);
   unsigned char* rgb = malloc(3 * N * R);

@@ -19,6 +19,7 @@
  */
 #include "pbvr_splat.h"
 #include "pbvr_test.h"
+#include "pbvr_test_splat.h"
 
 #include <math.h>
 #include <stdlib.h>
@@ -29,10 +30,7 @@ enum { W = 48, H = 40, TILE = 8, TX = 6, TY = 5, R = 32, K = 16, N = 500 };
 static uint64_t state = 777;
 static double uniform(void)
 {
-  uint64_t z = (state += UINT64_C(0x9E3779B97F4A7C15));
-  z = (z ^ (z >> 30)) * UINT64_C(0xBF58476D1CE4E5B9);
-  z = (z ^ (z >> 27)) * UINT64_C(0x94D049BB133111EB);
-  return (double)((z ^ (z >> 31)) >> 11) * 0x1.0p-53;
+  return pbvr_test_uniform(&state);
 }
 
 static int compare(const void* a, const void* b)
@@ -53,16 +51,7 @@ static int noisy_near(const unsigned char* noisy, int tx, int ty)
 int main(void)
 {
   pbvr_splat_view v;
-  memset(&v, 0, sizeof v);
-  v.width = W;
-  v.height = H;
-  for (int k = 0; k < 4; k++)
-    v.mcdc[5 * k] = v.mcvc[5 * k] = 1.0;
-  for (int k = 0; k < 3; k++)
-    v.normal_matrix[4 * k] = 1.0;
-  v.parallel = 1;
-  v.seed = 3;
-  v.max_side = 64;
+  pbvr_test_identity_view(&v, W, H, 3);
   const size_t P = (size_t)W * H;
   float* xyz = malloc(sizeof(float) * 3 * N * R);
   unsigned char* rgb = malloc(3 * N * R);

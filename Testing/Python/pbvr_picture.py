@@ -1,6 +1,7 @@
 """The main job: show a mesh with the PBVR representation and write a PNG.
 
   pvbatch pbvr_picture.py PLUGIN.so OUT.png [FILE [ARRAY]] [--method M] [--repeat R] [--resolution P]
+                          [--everywhere]
 
 Without FILE it shows the embedded default: the Marschner-Lobb function
 (f_M = 6, a = 0.25) on a 48^3 grid over [-1, 1]^3, tetrahedralised.
@@ -13,8 +14,9 @@ picture (the passes the budget keeps) and of the finished one (the
 progressive passes drawn until the noise target is met), the passes drawn
 and the noise left; the PNG is the finished picture. --method, --repeat and
 --resolution set the representation's SamplingMethod, RepeatLevel and
-ImageResolution (default: the view's height) when given. The view is 512 x
-512 (or P x P with --resolution).
+ImageResolution (default: the view's height) when given; --everywhere
+turns Refine By Region off (every progressive pass over the whole
+picture). The view is 512 x 512 (or P x P with --resolution).
 """
 import argparse
 import time
@@ -32,6 +34,7 @@ parser.add_argument("array", nargs="?")
 parser.add_argument("--method", choices=["Layered", "Exact", "Previous", "Metropolis"])
 parser.add_argument("--repeat", type=int)
 parser.add_argument("--resolution", type=int)
+parser.add_argument("--everywhere", action="store_true")
 args = parser.parse_args()
 LoadPlugin(args.plugin, remote=False, ns=globals())
 
@@ -94,6 +97,8 @@ if args.repeat:
     display.RepeatLevel = args.repeat
 if args.resolution:
     display.ImageResolution = args.resolution
+if args.everywhere:
+    display.RefineByRegion = 0
 bounds = source.GetDataInformation().GetBounds()
 centre = [0.5 * (bounds[2 * k] + bounds[2 * k + 1]) for k in range(3)]
 view.CameraFocalPoint = centre
