@@ -23,6 +23,13 @@ static inline void pbvr_test_identity_view(pbvr_splat_view* v, int w, int h, int
   v->max_side = 64;
 }
 
+/* qsort's order of doubles. */
+static inline int pbvr_test_compare_doubles(const void* a, const void* b)
+{
+  const double x = *(const double*)a, y = *(const double*)b;
+  return x < y ? -1 : x > y;
+}
+
 /* A uniform number in [0, 1) from *state. */
 static inline double pbvr_test_uniform(uint64_t* state)
 {

@@ -53,6 +53,7 @@
  */
 #include "pbvr_splat.h"
 #include "pbvr_test.h"
+#include "pbvr_test_splat.h"
 
 #include <math.h>
 #include <string.h>
@@ -99,18 +100,9 @@ static int render(img* m, const pbvr_splat_view* v, const pbvr_splat_block* b, i
 
 static void view_init(pbvr_splat_view* v, int w, int h)
 {
-  memset(v, 0, sizeof *v);
-  v->width = w;
-  v->height = h;
-  for (int k = 0; k < 4; k++)
-    v->mcdc[5 * k] = v->mcvc[5 * k] = 1.0;
-  for (int k = 0; k < 3; k++)
-    v->normal_matrix[4 * k] = 1.0;
-  v->parallel = 1;
-  v->seed = 1;
+  pbvr_test_identity_view(v, w, h, 1);
   v->ambient = 0.25f;
   v->diffuse = 0.5f;
-  v->max_side = 64;
 }
 
 /* The model point at window (xw, yw) and window depth d (identity MCDC). */

@@ -29,12 +29,6 @@ static double uniform(void)
   return pbvr_test_uniform(&state);
 }
 
-static int compare(const void* a, const void* b)
-{
-  const double x = *(const double*)a, y = *(const double*)b;
-  return x < y ? -1 : x > y;
-}
-
 int main(void)
 {
   pbvr_splat_view v;
@@ -87,7 +81,7 @@ int main(void)
     {
       size_t c2 = 0;
       CHECK_DBL(pbvr_splat_noise(exact, scene, NULL, P, 1, 0.5, &c2), -1.0);
-      qsort(errors, covered, sizeof(double), compare);
+      qsort(errors, covered, sizeof(double), pbvr_test_compare_doubles);
       CHECK_DBL(pbvr_splat_noise(exact, scene, NULL, P, R, 1.0, &c2), errors[covered - 1]);
       CHECK_INT(c2, covered);
       CHECK_DBL(pbvr_splat_noise(exact, scene, NULL, P, R, 0.5, &c2), errors[(covered + 1) / 2 - 1]);

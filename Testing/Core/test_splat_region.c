@@ -33,12 +33,6 @@ static double uniform(void)
   return pbvr_test_uniform(&state);
 }
 
-static int compare(const void* a, const void* b)
-{
-  const double x = *(const double*)a, y = *(const double*)b;
-  return x < y ? -1 : x > y;
-}
-
 static int noisy_near(const unsigned char* noisy, int tx, int ty)
 {
   for (int y = ty - 1; y <= ty + 1; y++)
@@ -82,7 +76,7 @@ int main(void)
   /* The noisy tiles after K passes, against each pixel's error. */
   double errors[W * H];
   size_t covered = pbvr_splat_pixel_errors(first, scene, NULL, NULL, P, K, errors);
-  qsort(errors, covered, sizeof(double), compare);
+  qsort(errors, covered, sizeof(double), pbvr_test_compare_doubles);
   const double target = errors[covered * 99 / 100]; /* the top 1 %: both kinds of tile */
   unsigned char noisy[TX * TY] = { 0 }, want[TX * TY] = { 0 };
   pbvr_splat_noisy_tiles(first, scene, NULL, NULL, W, H, TILE, K, target, noisy);
@@ -135,7 +129,7 @@ int main(void)
   for (size_t q = 0; q < P; q++)
     if (part[PBVR_SPLAT_EXACT * q + 3] > 0)
       errors[c++] = pbvr_splat_pixel_error(part + PBVR_SPLAT_EXACT * q, scene[q], passes_at[q]);
-  qsort(errors, c, sizeof(double), compare);
+  qsort(errors, c, sizeof(double), pbvr_test_compare_doubles);
   size_t c2 = 0;
   CHECK_DBL(pbvr_splat_noise(part, scene, passes_at, P, R, 0.95, &c2), errors[(size_t)ceil(0.95 * c) - 1]);
   CHECK_INT((int)c2, (int)c);
