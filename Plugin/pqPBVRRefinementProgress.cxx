@@ -122,8 +122,7 @@ void pqPBVRRefinementProgress::showRefinement()
     return;
   /* Enabled again at each frame: ParaView's own progress disables the bar
    * when it ends. */
-  if (refining || this->Showing)
-    this->Bar->enableProgress(refining);
+  this->Bar->enableProgress(refining);
   this->Showing = refining;
   if (refining)
     this->Bar->setProgress(message, percent);

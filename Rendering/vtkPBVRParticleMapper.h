@@ -353,10 +353,11 @@ private:
   void ReadSceneGrey(vtkOpenGLRenderWindow* win, const Frame& f);
   std::vector<double> RefinementKey(const Frame& f, vtkDataObject* input, int path);
   void UpdateNoise(vtkOpenGLRenderWindow* win, const Frame& f);
-  void NarrowRegion(const Frame& f);
+  void NarrowRegion(const Frame& f, const unsigned char* shown);
   void CountRegionPasses(int n, int64_t drawn);
   void ScaleStoppedPixels(size_t pixels);
   double AllRanks(double value, int op) const;
+  double FrameParticles(int64_t mine) const;
   // The OpenGL path and selection (vtkPBVRParticleMapperGL.cxx).
   bool UpdateLookupTexture(vtkOpenGLRenderWindow* win);
   bool BindLookupTexture(vtkOpenGLRenderWindow* win, vtkShaderProgram* prog, bool withRange);

@@ -159,14 +159,15 @@ void vtkPBVRParticleMapper::UpdateNoise(vtkOpenGLRenderWindow* win, const Frame&
     this->ReadExactSumsGL(win, f, P.Exact.data());
   size_t covered = 0;
   const int32_t* passesAt = P.PixelPasses.empty() ? nullptr : P.PixelPasses.data();
+  /* Under several ranks, the pixels this one shows. */
+  std::vector<unsigned char> shown(I.Ranks.Frame ? pixels : 0);
+  for (size_t q = 0; q < shown.size(); q++)
+    shown[q] = I.Ranks.Frame->Shows(q) ? 1 : 0;
   if (!I.Ranks.Frame || P.Passes < 2)
     P.Noise = pbvr_splat_noise(P.Exact.data(), P.SceneGrey.data(), passesAt, pixels, P.Passes,
       this->NoisePercentile, &covered);
   else
   {
-    std::vector<unsigned char> shown(pixels);
-    for (size_t q = 0; q < pixels; q++)
-      shown[q] = I.Ranks.Frame->Shows(q) ? 1 : 0;
     std::vector<double> errors(pixels);
     errors.resize(pbvr_splat_pixel_errors(P.Exact.data(), P.SceneGrey.data(), passesAt,
       shown.data(), pixels, P.Passes, errors.data()));
@@ -176,14 +177,14 @@ void vtkPBVRParticleMapper::UpdateNoise(vtkOpenGLRenderWindow* win, const Frame&
     P.Passes >= MinimumRefinedPasses && P.Noise >= 0.0 && P.Noise <= this->NoiseTarget;
   P.Refining = !converged && !P.Failed && P.Passes < this->MaximumPasses && P.Source;
   if (P.ByRegion && P.Refining && P.Passes >= MinimumRefinedPasses)
-    this->NarrowRegion(f);
+    this->NarrowRegion(f, shown.empty() ? nullptr : shown.data());
 }
 
 /* Region by region: the tiles open where a noisy pixel is around them (the
  * noisy ones of every rank's shown pixels joined; a tile closed opens again
  * when its pixels are above a lower target), and the region the source
- * samples for. */
-void vtkPBVRParticleMapper::NarrowRegion(const Frame& f)
+ * samples for; shown: the pixels this rank shows (nullptr: all). */
+void vtkPBVRParticleMapper::NarrowRegion(const Frame& f, const unsigned char* shown)
 {
   Internals& I = *this->Impl;
   Internals::Refinement& P = I.Refine;
@@ -196,15 +197,9 @@ void vtkPBVRParticleMapper::NarrowRegion(const Frame& f)
     P.Open.assign(pixels, 1);
     P.PixelPasses.assign(pixels, P.Passes);
   }
-  std::vector<unsigned char> noisy(tiles, 0), shown;
-  if (I.Ranks.Frame)
-  {
-    shown.resize(pixels);
-    for (size_t q = 0; q < pixels; q++)
-      shown[q] = I.Ranks.Frame->Shows(q) ? 1 : 0;
-  }
-  pbvr_splat_noisy_tiles(P.Exact.data(), P.SceneGrey.data(), P.PixelPasses.data(),
-    shown.empty() ? nullptr : shown.data(), w, h, tile, P.Passes, this->NoiseTarget, noisy.data());
+  std::vector<unsigned char> noisy(tiles, 0);
+  pbvr_splat_noisy_tiles(P.Exact.data(), P.SceneGrey.data(), P.PixelPasses.data(), shown, w, h,
+    tile, P.Passes, this->NoiseTarget, noisy.data());
   if (I.Ranks.Frame)
   {
     std::vector<unsigned char> all(tiles);
@@ -232,9 +227,16 @@ void vtkPBVRParticleMapper::CountRegionPasses(int n, int64_t drawn)
     return;
   for (size_t q = 0; q < P.PixelPasses.size(); q++)
     P.PixelPasses[q] += P.Open[q] ? n : 0;
-  const bool own = I.Ranks.Frame && this->CompositePasses; /* each rank its own particles */
-  const double count = own ? this->AllRanks(double(drawn), vtkCommunicator::SUM_OP) : double(drawn);
-  P.PerPass = std::max(1.0, count / n);
+  P.PerPass = std::max(1.0, this->FrameParticles(drawn) / n);
+}
+
+/* The frame's particles of which this rank holds `mine`: every rank's
+ * together where each draws its own (composited), else its own (alone, or
+ * every particle gathered on each rank). */
+double vtkPBVRParticleMapper::FrameParticles(int64_t mine) const
+{
+  const bool own = this->Impl->Ranks.Frame && this->CompositePasses;
+  return own ? this->AllRanks(double(mine), vtkCommunicator::SUM_OP) : double(mine);
 }
 
 /* The float sums of pixels that stopped sooner scaled to the frame's
@@ -420,10 +422,7 @@ int64_t vtkPBVRParticleMapper::DrawKeptPasses(
     return -1;
   }
   P.Passes = kept;
-  const bool own = I.Ranks.Frame && this->CompositePasses; /* each rank its own particles */
-  const double count = own ? this->AllRanks(double(I.Input.Count()), vtkCommunicator::SUM_OP)
-                           : double(I.Input.Count());
-  P.PerPass = std::max(1.0, count / std::max(1, kept));
+  P.PerPass = std::max(1.0, this->FrameParticles(I.Input.Count()) / std::max(1, kept));
   this->UpdateNoise(win, f);
   return drawn;
 }
@@ -467,10 +466,9 @@ bool vtkPBVRParticleMapper::DrawRefined(
     P.View.open = P.Open.data(); /* the parts still open, as the sums were left */
   if (resume)
     this->UpdateNoise(win, f); /* under the limits as they are now */
-  const int64_t drawnKept = resume ? 0 : this->DrawKeptPasses(win, f, key, kept);
-  if (drawnKept < 0)
+  int64_t drawn = resume ? 0 : this->DrawKeptPasses(win, f, key, kept);
+  if (drawn < 0)
     return false;
-  int64_t drawn = drawnKept;
   const bool stepping = this->RefinementSeconds > 0.0;
   /* In steps, a refinement's first frame is the kept passes alone, shown at
    * once (after a drag, no step's wait); the next frames add the passes. */
